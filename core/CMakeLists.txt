@@ -1,0 +1,9 @@
+# Plain data shared by every part of flowcave. Depends on GLM only.
+add_library(fc_core STATIC
+  bytes.cpp
+  line_set.cpp
+  serialize.cpp
+  vector_field.cpp
+)
+target_include_directories(fc_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fc_core PUBLIC glm::glm)

@@ -1,0 +1,25 @@
+#pragma once
+// Versioned, checksummed byte images of core objects, for the geometry cache and the
+// broadcast to renderers. Layout: magic (4 bytes), format version (u32), payload size (u64),
+// payload checksum (u64, checksum64), payload.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/bytes.h"
+#include "core/line_set.h"
+#include "core/vector_field.h"
+
+namespace fc {
+
+inline constexpr std::uint32_t kSerializationVersion = 1;
+
+std::vector<std::byte> serialize(const VectorField& f);
+std::vector<std::byte> serialize(const LineSet& s);
+
+// Both throw SerializationError for a wrong magic or version, a size or checksum mismatch,
+// truncation, or contents that fail validation.
+VectorField deserialize_vector_field(std::span<const std::byte> bytes);
+LineSet deserialize_line_set(std::span<const std::byte> bytes);
+
+}  // namespace fc

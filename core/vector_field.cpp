@@ -1,0 +1,66 @@
+#include "core/vector_field.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fc {
+
+std::size_t sample_count(glm::ivec3 d) {
+  return std::size_t(d.x) * std::size_t(d.y) * std::size_t(d.z);
+}
+
+Box bounds(const VectorField& f) {
+  return {f.origin, f.origin + glm::vec3(f.dims - 1) * f.spacing};
+}
+
+bool contains(const VectorField& f, glm::vec3 p) { return inside(view(f), p); }
+
+bool sample(const VectorField& f, glm::vec3 p, glm::vec3& out) {
+  return fc::sample(view(f), p, out) == SampleStatus::Ok;
+}
+
+FieldView view(const VectorField& f) {
+  FieldView v;
+  v.data = f.samples.empty() ? nullptr : &f.samples[0].x;
+  v.nx = f.dims.x;
+  v.ny = f.dims.y;
+  v.nz = f.dims.z;
+  v.origin = f.origin;
+  v.spacing = f.spacing;
+  v.inv_spacing = 1.f / f.spacing;
+  v.upper = bounds(f).upper;
+  v.grid_max = glm::vec3(f.dims - 1);
+  v.last = f.samples.empty() ? nullptr : &f.samples.back().x;
+  return v;
+}
+
+void validate(const VectorField& f, bool allow_non_finite) {
+  std::ostringstream e;
+  if (f.dims.x < 2 || f.dims.y < 2 || f.dims.z < 2) {
+    e << "dims " << f.dims.x << "x" << f.dims.y << "x" << f.dims.z
+      << ": a vector field needs at least 2 samples along each axis";
+  } else if (!(f.spacing.x > 0 && f.spacing.y > 0 && f.spacing.z > 0) ||
+             !std::isfinite(f.spacing.x + f.spacing.y + f.spacing.z)) {
+    e << "spacing " << f.spacing.x << " " << f.spacing.y << " " << f.spacing.z
+      << ": must be finite and positive";
+  } else if (!std::isfinite(f.origin.x + f.origin.y + f.origin.z)) {
+    e << "origin is not finite";
+  } else if (f.samples.size() != sample_count(f.dims)) {
+    e << "has " << f.samples.size() << " samples, dims " << f.dims.x << "x" << f.dims.y << "x"
+      << f.dims.z << " need " << sample_count(f.dims);
+  } else if (!allow_non_finite) {
+    for (std::size_t i = 0; i < f.samples.size(); ++i) {
+      const glm::vec3 s = f.samples[i];
+      if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z)) {
+        const std::size_t nx = f.dims.x, nxy = nx * f.dims.y;
+        e << "sample " << i << " (grid index " << i % nx << "," << (i / nx) % f.dims.y << ","
+          << i / nxy << ") is not finite";
+        break;
+      }
+    }
+  }
+  if (!e.str().empty()) throw std::invalid_argument(e.str());
+}
+
+}  // namespace fc

@@ -1,0 +1,23 @@
+# The master: readers and writers, analytic fields, the trace job, and the flowcave CLI.
+add_library(fc_master STATIC
+  fields/analytic_fields.cpp
+  io/base64.cpp
+  io/field_file.cpp
+  io/file_bytes.cpp
+  io/obj_lines.cpp
+  io/raw_field.cpp
+  io/seed_file.cpp
+  io/vti.cpp
+  io/vtk_legacy.cpp
+  progress_bar.cpp
+  trace_job.cpp
+)
+target_link_libraries(fc_master PUBLIC fc_gpu fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
+
+add_executable(flowcave
+  cli/main.cpp
+  cli/bench_command.cpp
+  cli/trace_command.cpp
+  cli/trace_options.cpp
+)
+target_link_libraries(flowcave PRIVATE fc_master CLI11::CLI11)

@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of the flowcave executable. Each registers its options on the app and
+// returns the function that runs it (exit code).
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace fc {
+
+using CommandRun = std::function<int()>;
+
+CommandRun add_trace_command(CLI::App& app);
+CommandRun add_bench_command(CLI::App& app);
+
+}  // namespace fc

@@ -1,0 +1,56 @@
+// flowcave trace: trace lines through a field, compute their attributes, write them to a VTK
+// file, print a one-line summary.
+#include <cstdio>
+#include <memory>
+
+#include "master/cli/commands.h"
+#include "master/cli/trace_options.h"
+#include "master/io/field_file.h"
+#include "master/io/seed_file.h"
+#include "master/io/vtk_legacy.h"
+#include "master/progress_bar.h"
+
+namespace fc {
+
+namespace {
+struct TraceCommand {
+  TraceOptions opt;
+  std::string out = "tornado_lines.vtk";
+  bool ascii = false;
+  bool quiet = false;
+  std::string write_field, write_seeds;
+};
+}  // namespace
+
+CommandRun add_trace_command(CLI::App& app) {
+  auto cmd = std::make_shared<TraceCommand>();
+  CLI::App* sub = app.add_subcommand("trace", "Trace integral lines through a vector field and write them as VTK POLYDATA");
+  add_trace_options(*sub, cmd->opt);
+  sub->add_option("-o,--out", cmd->out, "output line file (.vtk)")->capture_default_str();
+  sub->add_flag("--ascii", cmd->ascii, "write ASCII VTK instead of binary");
+  sub->add_option("--write-field", cmd->write_field, "also write the sampled field (.vtk, .vti or .json)");
+  sub->add_option("--write-seeds", cmd->write_seeds, "also write the seeds (text)");
+  sub->add_flag("-q,--quiet", cmd->quiet, "no progress bar");
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    TraceCommand& c = *cmd;
+    finish_trace_options(c.opt);
+    const VectorField field = load_field(c.opt.field);
+    const std::vector<glm::vec3> seeds = place_seeds(c.opt.seeds, field);
+    if (!c.write_field.empty()) write_field_file(c.write_field, field);
+    if (!c.write_seeds.empty()) write_seed_file(c.write_seeds, seeds);
+    const Backend backend = Backend::cpu(c.opt.threads);
+    ProgressBar bar("tracing " + std::to_string(seeds.size()) + " seeds", !c.quiet);
+    const TracedLines r = trace_with_attributes(field, seeds, c.opt.trace, c.opt.filters, backend,
+                                                [&](std::int64_t d, std::int64_t t) { bar.update(d, t); });
+    bar.finish();
+    write_vtk_polydata(c.out, r.lines, c.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary);
+    std::printf("traced %zu seeds -> %zu lines, %zu vertices (%zu seeds outside, %zu stationary, %zu filtered out) "
+                "in %.3f s on %u threads; wrote %s\n",
+                r.seeds, r.lines.line_count(), r.lines.vertex_count(), r.seeds_outside, r.seeds_stationary,
+                r.filtered_out, r.trace_seconds + r.attribute_seconds + r.filter_seconds, backend.threads(), c.out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace fc

@@ -1,0 +1,38 @@
+#pragma once
+// Command-line options shared by `flowcave trace` and `flowcave bench trace`, parsed into the
+// plain structs of trace_job.h.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "gpu/filter/filter_lines.h"
+#include "gpu/trace/trace_params.h"
+#include "master/trace_job.h"
+
+namespace fc {
+
+struct TraceOptions {
+  FieldSource field;
+  SeedSpec seeds;
+  TraceParams trace;
+  std::vector<LineFilter> filters;
+  unsigned threads = 0;
+
+  // Raw strings, checked in finish().
+  std::string dims = "64";
+  std::string seeding = "random";
+  std::string integrator = "rk4";
+  std::string direction = "forward";
+  std::string step_unit = "cell";
+  std::vector<float> box, rake, plane;
+  std::string plane_resolution = "10x10";
+  std::vector<std::string> filter_texts;
+  bool no_frame = false;
+};
+
+void add_trace_options(CLI::App& app, TraceOptions& o);
+// Validates and converts the raw strings; throws CLI::ValidationError naming the option.
+void finish_trace_options(TraceOptions& o);
+
+}  // namespace fc

@@ -1,0 +1,17 @@
+#pragma once
+// Reads and writes vector-field and line-set files, choosing the format by extension:
+// fields .vtk (legacy STRUCTURED_POINTS), .vti (XML ImageData), .json (raw + header);
+// lines .vtk (legacy POLYDATA), .obj.
+#include <filesystem>
+
+#include "core/line_set.h"
+#include "core/vector_field.h"
+#include "master/io/vtk_legacy.h"
+
+namespace fc {
+
+VectorField read_field_file(const std::filesystem::path& path, const FieldReadOptions& options = {});
+void write_field_file(const std::filesystem::path& path, const VectorField& field);
+LineSet read_line_file(const std::filesystem::path& path);
+
+}  // namespace fc

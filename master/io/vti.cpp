@@ -1,0 +1,401 @@
+#include "master/io/vti.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "core/bytes.h"
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+#include <pugixml.hpp>
+#include <zlib.h>
+
+#include "master/io/base64.h"
+#include "master/io/file_bytes.h"
+#include "master/io/input_error.h"
+
+namespace fc {
+namespace {
+
+constexpr std::size_t kMaxSamples = std::size_t(1) << 31;
+
+struct Context {
+  std::filesystem::path path;
+  std::string_view text;  // the whole file, for line numbers
+  bool big_endian = false;
+  bool header64 = false;
+  bool zlib = false;
+  std::string_view appended;  // bytes (raw) or characters (base64) after the '_' marker
+  bool appended_base64 = false;
+  std::vector<std::size_t> appended_offsets;  // sorted, to find where a base64 array ends
+
+  std::size_t line_of(std::ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    return std::size_t(std::count(text.begin(), text.begin() + std::min<std::ptrdiff_t>(offset, std::ptrdiff_t(text.size())), '\n')) + 1;
+  }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& msg) const {
+    const std::size_t line = line_of(n.offset_debug());
+    if (line) throw InputError(path, line, msg);
+    throw InputError(path, msg);
+  }
+};
+
+template <class T>
+bool parse_list(const char* s, T* out, int n) {
+  std::string_view v(s ? s : "");
+  for (int i = 0; i < n; ++i) {
+    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out[i]);
+    if (ec != std::errc()) return false;
+    v.remove_prefix(std::size_t(end - v.data()));
+  }
+  while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
+  return v.empty();
+}
+
+std::size_t scalar_size(const std::string& type) {
+  if (type == "Float32" || type == "Int32" || type == "UInt32") return 4;
+  if (type == "Float64" || type == "Int64" || type == "UInt64") return 8;
+  if (type == "Int16" || type == "UInt16") return 2;
+  if (type == "Int8" || type == "UInt8") return 1;
+  return 0;
+}
+
+std::uint64_t read_uint(const std::uint8_t* p, bool is64, bool big) {
+  if (is64) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    return big ? byte_swap(v) : v;
+  }
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return big ? byte_swap(v) : v;
+}
+
+double read_scalar(const std::uint8_t* p, const std::string& type, bool big) {
+  std::uint8_t b[8];
+  const std::size_t n = scalar_size(type);
+  std::memcpy(b, p, n);
+  if (big) std::reverse(b, b + n);
+  if (type == "Float32") { float v; std::memcpy(&v, b, 4); return v; }
+  if (type == "Float64") { double v; std::memcpy(&v, b, 8); return v; }
+  if (type == "Int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+  if (type == "UInt32") { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+  if (type == "Int64") { std::int64_t v; std::memcpy(&v, b, 8); return double(v); }
+  if (type == "UInt64") { std::uint64_t v; std::memcpy(&v, b, 8); return double(v); }
+  if (type == "Int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+  if (type == "UInt16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+  if (type == "Int8") return double(std::int8_t(b[0]));
+  return double(b[0]);
+}
+
+// Header + payload bytes of one binary array -> the uncompressed payload.
+std::vector<std::uint8_t> unpack(const Context& c, const pugi::xml_node& n, const std::string& name,
+                                 const std::uint8_t* p, std::size_t size) {
+  const std::size_t w = c.header64 ? 8 : 4;
+  auto need = [&](std::size_t bytes, const char* what) {
+    if (bytes > size) {
+      c.fail(n, "array '" + name + "': data is truncated (" + what + " needs " + std::to_string(bytes) + " bytes, have " + std::to_string(size) + ")");
+    }
+  };
+  std::vector<std::uint8_t> out;
+  if (!c.zlib) {
+    need(w, "the size header");
+    const std::uint64_t bytes = read_uint(p, c.header64, c.big_endian);
+    need(w + bytes, "the declared size");
+    out.assign(p + w, p + w + bytes);
+    return out;
+  }
+  need(3 * w, "the compression header");
+  const std::uint64_t blocks = read_uint(p, c.header64, c.big_endian);
+  const std::uint64_t block_size = read_uint(p + w, c.header64, c.big_endian);
+  const std::uint64_t last_size = read_uint(p + 2 * w, c.header64, c.big_endian);
+  if (blocks > size / w) c.fail(n, "array '" + name + "': compression header claims " + std::to_string(blocks) + " blocks");
+  need((3 + blocks) * w, "the block sizes");
+  const std::uint64_t total = blocks == 0 ? 0 : (blocks - 1) * block_size + (last_size ? last_size : block_size);
+  if (total > kMaxSamples * 8) c.fail(n, "array '" + name + "': uncompressed size " + std::to_string(total) + " is absurd");
+  out.resize(total);
+  std::size_t in_at = (3 + blocks) * w, out_at = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = read_uint(p + (3 + b) * w, c.header64, c.big_endian);
+    need(in_at + csize, "a compressed block");
+    uLongf expect = uLongf(b + 1 == blocks && last_size ? last_size : block_size);
+    uLongf got = expect;
+    if (uncompress(out.data() + out_at, &got, p + in_at, uLong(csize)) != Z_OK || got != expect) {
+      c.fail(n, "array '" + name + "': zlib block " + std::to_string(b) + " is corrupt");
+    }
+    in_at += csize;
+    out_at += got;
+  }
+  return out;
+}
+
+struct ArrayData {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+ArrayData read_array(const Context& c, const pugi::xml_node& n, std::size_t tuples) {
+  ArrayData a;
+  a.name = n.attribute("Name").as_string();
+  a.components = n.attribute("NumberOfComponents").as_int(1);
+  const std::string type = n.attribute("type").as_string();
+  const std::string format = n.attribute("format").as_string();
+  const std::size_t ss = scalar_size(type);
+  if (ss == 0) c.fail(n, "array '" + a.name + "': unsupported type '" + type + "'");
+  if (a.components < 1 || a.components > 16) c.fail(n, "array '" + a.name + "': NumberOfComponents " + std::to_string(a.components));
+  const std::size_t count = tuples * std::size_t(a.components);
+  if (format == "ascii") {
+    std::string_view v(n.child_value());
+    a.values.reserve(count);
+    while (true) {
+      while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
+      if (v.empty()) break;
+      std::size_t len = 0;
+      while (len < v.size() && !std::isspace(static_cast<unsigned char>(v[len]))) ++len;
+      double x;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + len, x);
+      if (ec != std::errc() || end != v.data() + len) {
+        c.fail(n, "array '" + a.name + "': '" + std::string(v.substr(0, std::min<std::size_t>(len, 40))) + "' is not a number");
+      }
+      a.values.push_back(x);
+      v.remove_prefix(len);
+    }
+  } else {
+    std::vector<std::uint8_t> raw;
+    if (format == "binary") {
+      if (!base64_decode(n.child_value(), raw)) c.fail(n, "array '" + a.name + "': invalid base64 data");
+    } else if (format == "appended") {
+      if (c.appended.data() == nullptr) c.fail(n, "array '" + a.name + "' is appended but the file has no AppendedData");
+      const auto off_attr = n.attribute("offset");
+      std::size_t off = 0;
+      if (!off_attr || !parse_list(off_attr.value(), &off, 1)) c.fail(n, "array '" + a.name + "': missing or bad offset");
+      if (off > c.appended.size()) c.fail(n, "array '" + a.name + "': offset " + std::to_string(off) + " lies beyond the appended data");
+      if (c.appended_base64) {
+        const auto next = std::upper_bound(c.appended_offsets.begin(), c.appended_offsets.end(), off);
+        const std::size_t end = next == c.appended_offsets.end() ? c.appended.size() : *next;
+        if (!base64_decode(c.appended.substr(off, end - off), raw)) c.fail(n, "array '" + a.name + "': invalid base64 data");
+      } else {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(c.appended.data()) + off;
+        raw.assign(p, p + (c.appended.size() - off));
+      }
+    } else {
+      c.fail(n, "array '" + a.name + "': unknown format '" + format + "'");
+    }
+    const std::vector<std::uint8_t> bytes = unpack(c, n, a.name, raw.data(), raw.size());
+    if (bytes.size() % ss) c.fail(n, "array '" + a.name + "': " + std::to_string(bytes.size()) + " bytes is not a whole number of " + type);
+    a.values.resize(bytes.size() / ss);
+    for (std::size_t i = 0; i < a.values.size(); ++i) a.values[i] = read_scalar(bytes.data() + i * ss, type, c.big_endian);
+  }
+  if (a.values.size() != count) {
+    c.fail(n, "array '" + a.name + "' has " + std::to_string(a.values.size()) + " values, the extent needs " +
+                  std::to_string(tuples) + " tuples x " + std::to_string(a.components) + " = " + std::to_string(count));
+  }
+  return a;
+}
+
+}  // namespace
+
+VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options) {
+  const std::string text = read_file(path);
+  Context c;
+  c.path = path;
+  c.text = text;
+  // Appended raw data is not XML: parse only what precedes it.
+  std::string xml;
+  const std::size_t app = text.find("<AppendedData");
+  if (app != std::string::npos) {
+    const std::size_t gt = text.find('>', app);
+    const std::size_t mark = gt == std::string::npos ? gt : text.find('_', gt);
+    if (mark == std::string::npos) throw InputError(path, c.line_of(std::ptrdiff_t(app)), "AppendedData has no '_' marker");
+    const std::string head = text.substr(app, gt - app);
+    c.appended_base64 = head.find("\"base64\"") != std::string::npos;
+    std::size_t end = text.rfind("</AppendedData>");
+    if (end == std::string::npos || end < mark) end = text.size();
+    std::string_view data = std::string_view(text).substr(mark + 1, end - mark - 1);
+    if (c.appended_base64) {
+      while (!data.empty() && std::isspace(static_cast<unsigned char>(data.back()))) data.remove_suffix(1);
+    }
+    c.appended = data;
+    xml = text.substr(0, app) + "</VTKFile>";
+  } else {
+    xml = text;
+  }
+  pugi::xml_document doc;
+  const pugi::xml_parse_result r = doc.load_buffer(xml.data(), xml.size());
+  if (!r) throw InputError(path, c.line_of(r.offset), std::string("XML error: ") + r.description());
+  const pugi::xml_node file = doc.child("VTKFile");
+  if (!file) throw InputError(path, "no <VTKFile> element: not a VTK XML file");
+  if (std::string(file.attribute("type").as_string()) != "ImageData") {
+    c.fail(file, std::string("VTKFile type is '") + file.attribute("type").as_string() + "', expected ImageData");
+  }
+  const std::string order = file.attribute("byte_order").as_string("LittleEndian");
+  if (order != "LittleEndian" && order != "BigEndian") c.fail(file, "unknown byte_order '" + order + "'");
+  c.big_endian = order == "BigEndian";
+  const std::string header = file.attribute("header_type").as_string("UInt32");
+  if (header != "UInt32" && header != "UInt64") c.fail(file, "unknown header_type '" + header + "'");
+  c.header64 = header == "UInt64";
+  const std::string comp = file.attribute("compressor").as_string("");
+  if (!comp.empty() && comp != "vtkZLibDataCompressor") c.fail(file, "unsupported compressor '" + comp + "' (flowcave reads zlib)");
+  c.zlib = !comp.empty();
+
+  const pugi::xml_node image = file.child("ImageData");
+  if (!image) c.fail(file, "no <ImageData> element");
+  int whole[6];
+  if (!parse_list(image.attribute("WholeExtent").value(), whole, 6)) c.fail(image, "WholeExtent must be six integers");
+  VectorField f;
+  float origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
+  if (image.attribute("Origin") && !parse_list(image.attribute("Origin").value(), origin, 3)) c.fail(image, "Origin must be three numbers");
+  if (image.attribute("Spacing") && !parse_list(image.attribute("Spacing").value(), spacing, 3)) c.fail(image, "Spacing must be three numbers");
+  if (image.attribute("Direction")) {
+    float d[9];
+    if (!parse_list(image.attribute("Direction").value(), d, 9)) c.fail(image, "Direction must be nine numbers");
+    for (int i = 0; i < 9; ++i)
+      if (d[i] != (i % 4 == 0 ? 1.f : 0.f)) c.fail(image, "a rotated grid (Direction not identity) is not supported");
+  }
+  for (int k = 0; k < 3; ++k) {
+    f.dims[k] = whole[2 * k + 1] - whole[2 * k] + 1;
+    if (!(spacing[k] > 0)) c.fail(image, "Spacing must be positive");
+    f.spacing[k] = spacing[k];
+    f.origin[k] = origin[k] + float(whole[2 * k]) * spacing[k];
+  }
+  if (f.dims.x < 2 || f.dims.y < 2 || f.dims.z < 2) {
+    c.fail(image, "extent gives " + std::to_string(f.dims.x) + "x" + std::to_string(f.dims.y) + "x" + std::to_string(f.dims.z) +
+                      " samples; a vector field needs at least 2 along each axis");
+  }
+  if (sample_count(f.dims) > kMaxSamples) c.fail(image, "extent is absurdly large");
+
+  const auto pieces = image.children("Piece");
+  const std::size_t piece_count = std::size_t(std::distance(pieces.begin(), pieces.end()));
+  if (piece_count != 1) c.fail(image, "has " + std::to_string(piece_count) + " pieces; flowcave reads single-piece files");
+  const pugi::xml_node piece = image.child("Piece");
+  int ext[6];
+  if (!parse_list(piece.attribute("Extent").value(), ext, 6)) c.fail(piece, "Extent must be six integers");
+  for (int k = 0; k < 6; ++k)
+    if (ext[k] != whole[k]) c.fail(piece, "piece extent differs from WholeExtent (partial pieces are not supported)");
+
+  for (pugi::xpath_node x : doc.select_nodes("//DataArray[@format='appended']")) {
+    std::size_t off = 0;
+    if (parse_list(x.node().attribute("offset").value(), &off, 1)) c.appended_offsets.push_back(off);
+  }
+  std::sort(c.appended_offsets.begin(), c.appended_offsets.end());
+
+  const pugi::xml_node pd = piece.child("PointData");
+  if (!pd) c.fail(piece, "no <PointData>: the file has no point arrays");
+  const std::string active = pd.attribute("Vectors").as_string("");
+  pugi::xml_node pick;
+  std::string found;
+  for (pugi::xml_node a : pd.children("DataArray")) {
+    const std::string name = a.attribute("Name").as_string();
+    found += (found.empty() ? "" : ", ") + name + "(" + std::to_string(a.attribute("NumberOfComponents").as_int(1)) + ")";
+    if (pick) continue;
+    if (!options.array.empty() ? name == options.array : (!active.empty() && name == active)) pick = a;
+  }
+  if (!pick && options.array.empty()) {
+    for (pugi::xml_node a : pd.children("DataArray"))
+      if (a.attribute("NumberOfComponents").as_int(1) == 3) { pick = a; break; }
+  }
+  if (!pick) {
+    c.fail(pd, options.array.empty() ? "no 3-component point array (found: " + (found.empty() ? std::string("none") : found) + ")"
+                                     : "no point array named '" + options.array + "' (found: " + found + ")");
+  }
+  if (pick.attribute("NumberOfComponents").as_int(1) != 3) {
+    c.fail(pick, std::string("array '") + pick.attribute("Name").as_string() + "' has " +
+                     std::to_string(pick.attribute("NumberOfComponents").as_int(1)) + " components, a vector field needs 3");
+  }
+  const ArrayData a = read_array(c, pick, sample_count(f.dims));
+  f.samples.resize(sample_count(f.dims));
+  for (std::size_t i = 0; i < f.samples.size(); ++i) {
+    f.samples[i] = glm::vec3(float(a.values[3 * i]), float(a.values[3 * i + 1]), float(a.values[3 * i + 2]));
+    if (!options.allow_non_finite && !(std::isfinite(f.samples[i].x) && std::isfinite(f.samples[i].y) && std::isfinite(f.samples[i].z))) {
+      c.fail(pick, "array '" + a.name + "' has a non-finite value at tuple " + std::to_string(i));
+    }
+  }
+  return f;
+}
+
+namespace {
+
+void put_uint(std::string& out, std::uint64_t v, bool is64) {
+  if (is64) out.append(reinterpret_cast<const char*>(&v), 8);
+  else {
+    const std::uint32_t u = std::uint32_t(v);
+    out.append(reinterpret_cast<const char*>(&u), 4);
+  }
+}
+
+// The header and payload of one binary array, as VTK lays them out.
+void pack(const std::uint8_t* data, std::size_t size, const VtiWriteOptions& o, std::string& header, std::string& payload) {
+  if (!o.zlib) {
+    put_uint(header, size, o.header64);
+    payload.assign(reinterpret_cast<const char*>(data), size);
+    return;
+  }
+  const std::size_t blocks = (size + o.block_size - 1) / o.block_size;
+  const std::size_t last = size - (blocks ? (blocks - 1) * o.block_size : 0);
+  put_uint(header, blocks, o.header64);
+  put_uint(header, o.block_size, o.header64);
+  put_uint(header, last == o.block_size ? 0 : last, o.header64);
+  std::vector<std::uint8_t> buf(compressBound(uLong(o.block_size)));
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t n = b + 1 == blocks ? last : o.block_size;
+    uLongf out_size = uLongf(buf.size());
+    if (compress2(buf.data(), &out_size, data + b * o.block_size, uLong(n), Z_DEFAULT_COMPRESSION) != Z_OK) {
+      throw std::runtime_error("zlib compression failed");
+    }
+    put_uint(header, out_size, o.header64);
+    payload.append(reinterpret_cast<const char*>(buf.data()), out_size);
+  }
+}
+
+}  // namespace
+
+void write_vti(const std::filesystem::path& path, const VectorField& f, const VtiWriteOptions& o) {
+  validate(f);
+  const bool compressed = o.zlib && o.format != VtiFormat::Ascii;
+  std::string header, payload;
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(f.samples.data());
+  const std::size_t size = f.samples.size() * sizeof(glm::vec3);
+  if (o.format != VtiFormat::Ascii) pack(bytes, size, VtiWriteOptions{o.format, compressed, o.header64, o.block_size, o.array_name}, header, payload);
+  write_file_atomic(path, [&](std::ostream& out) {
+    char buf[32];
+    auto num = [&](float v) { return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\""
+        << (o.header64 ? "UInt64" : "UInt32") << "\"" << (compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n";
+    const std::string extent = "0 " + std::to_string(f.dims.x - 1) + " 0 " + std::to_string(f.dims.y - 1) + " 0 " + std::to_string(f.dims.z - 1);
+    out << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << num(f.origin.x) << " " << num(f.origin.y) << " "
+        << num(f.origin.z) << "\" Spacing=\"" << num(f.spacing.x) << " " << num(f.spacing.y) << " " << num(f.spacing.z) << "\">\n";
+    out << "    <Piece Extent=\"" << extent << "\">\n      <PointData Vectors=\"" << o.array_name << "\">\n";
+    out << "        <DataArray type=\"Float32\" Name=\"" << o.array_name << "\" NumberOfComponents=\"3\" format=\""
+        << (o.format == VtiFormat::Ascii ? "ascii" : o.format == VtiFormat::Binary ? "binary" : "appended") << "\""
+        << (o.format == VtiFormat::Appended ? " offset=\"0\"" : "") << ">";
+    if (o.format == VtiFormat::Ascii) {
+      out << "\n";
+      for (std::size_t i = 0; i < f.samples.size(); ++i) {
+        out << num(f.samples[i].x) << " " << num(f.samples[i].y) << " " << num(f.samples[i].z) << "\n";
+      }
+    } else if (o.format == VtiFormat::Binary) {
+      // VTK encodes a compressed array's header and blocks as two base64 streams; the
+      // uncompressed one as one stream.
+      if (compressed) out << "\n" << base64_encode(header.data(), header.size()) << base64_encode(payload.data(), payload.size()) << "\n";
+      else {
+        const std::string all = header + payload;
+        out << "\n" << base64_encode(all.data(), all.size()) << "\n";
+      }
+    }
+    out << "        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n";
+    if (o.format == VtiFormat::Appended) {
+      out << "  <AppendedData encoding=\"raw\">\n   _";
+      out.write(header.data(), std::streamsize(header.size()));
+      out.write(payload.data(), std::streamsize(payload.size()));
+      out << "\n  </AppendedData>\n";
+    }
+    out << "</VTKFile>\n";
+  });
+}
+
+}  // namespace fc

@@ -1,0 +1,24 @@
+#pragma once
+// VTK XML ImageData (.vti): ascii, base64 binary and appended (raw or base64) arrays, with or
+// without zlib-compressed blocks, UInt32 or UInt64 headers, either byte order.
+#include <filesystem>
+
+#include "core/vector_field.h"
+#include "master/io/vtk_legacy.h"  // FieldReadOptions
+
+namespace fc {
+
+// Throws InputError naming the file (and the XML line where there is one).
+VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options = {});
+
+enum class VtiFormat { Ascii, Binary, Appended };
+struct VtiWriteOptions {
+  VtiFormat format = VtiFormat::Appended;
+  bool zlib = true;        // ignored for Ascii
+  bool header64 = true;    // header_type UInt64 (else UInt32)
+  std::size_t block_size = 32768;
+  std::string array_name = "velocity";
+};
+void write_vti(const std::filesystem::path& path, const VectorField& field, const VtiWriteOptions& options = {});
+
+}  // namespace fc

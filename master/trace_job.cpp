@@ -1,0 +1,66 @@
+#include "master/trace_job.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "gpu/attributes/curve_attributes.h"
+#include "gpu/seed/seeding.h"
+#include "master/fields/analytic_fields.h"
+#include "master/io/field_file.h"
+#include "master/io/seed_file.h"
+
+namespace fc {
+
+VectorField load_field(const FieldSource& s) {
+  for (const std::string& n : analytic_field_names())
+    if (s.name_or_path == n) return make_named_field(n, s.dims, s.time);
+  if (!std::filesystem::exists(s.name_or_path)) {
+    std::string known;
+    for (const auto& n : analytic_field_names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--field '" + s.name_or_path + "': no such file, and not a built-in field (" + known + ")");
+  }
+  return read_field_file(s.name_or_path, s.read);
+}
+
+std::vector<glm::vec3> place_seeds(const SeedSpec& s, const VectorField& field) {
+  switch (s.placement) {
+    case SeedPlacement::Random: return seed_stratified(s.box.value_or(bounds(field)), s.count, s.random_seed);
+    case SeedPlacement::LineRake: return seed_line_rake(s.rake_from, s.rake_to, s.count);
+    case SeedPlacement::PlaneRake:
+      return seed_plane_rake(s.plane_origin, s.plane_u, s.plane_v, s.plane_resolution.x, s.plane_resolution.y);
+    case SeedPlacement::File: return read_seed_file(s.file);
+  }
+  throw std::logic_error("unknown seed placement");
+}
+
+TracedLines trace_with_attributes(const VectorField& field, const std::vector<glm::vec3>& seeds,
+                                  const TraceParams& params, const std::vector<LineFilter>& filters,
+                                  const Backend& backend, const ProgressFn& progress) {
+  using clock = std::chrono::steady_clock;
+  auto secs = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  TracedLines out;
+  const auto t0 = clock::now();
+  TraceResult r = trace_lines(field, seeds, params, backend, progress);
+  const auto t1 = clock::now();
+  out.seeds = seeds.size();
+  out.seeds_outside = r.seeds_outside;
+  out.seeds_stationary = r.seeds_stationary;
+  compute_curve_attributes(r.lines, backend);
+  compute_field_attributes(r.lines, field, backend);
+  std::vector<float> seed_index(r.seed_of_line.begin(), r.seed_of_line.end());
+  r.lines.set_line_attribute("seed", std::move(seed_index));
+  const auto t2 = clock::now();
+  out.trace_seconds = secs(t0, t1);
+  out.attribute_seconds = secs(t1, t2);
+  if (filters.empty()) {
+    out.lines = std::move(r.lines);
+  } else {
+    FilterResult f = filter_lines(r.lines, filters, backend);
+    out.filtered_out = r.lines.line_count() - f.lines.line_count();
+    out.lines = std::move(f.lines);
+    out.filter_seconds = secs(t2, clock::now());
+  }
+  return out;
+}
+
+}  // namespace fc

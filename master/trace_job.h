@@ -1,0 +1,57 @@
+#pragma once
+// What `flowcave trace` and `flowcave bench trace` do, as plain data and two functions: where
+// the field comes from, where the seeds go, and the pipeline trace -> attributes -> filter.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/ext/vector_int2.hpp>
+#include <glm/ext/vector_int3.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/line_set.h"
+#include "core/vector_field.h"
+#include "gpu/backend/backend.h"
+#include "gpu/filter/filter_lines.h"
+#include "gpu/trace/trace.h"
+#include "master/io/vtk_legacy.h"
+
+namespace fc {
+
+struct FieldSource {
+  std::string name_or_path = "tornado";  // a built-in field name or a file
+  glm::ivec3 dims{64};                   // built-in fields only
+  float time = 0.f;                      // tornado only
+  FieldReadOptions read;
+};
+
+enum class SeedPlacement { Random, LineRake, PlaneRake, File };
+
+struct SeedSpec {
+  SeedPlacement placement = SeedPlacement::Random;
+  std::size_t count = 1000;          // Random, LineRake
+  std::uint64_t random_seed = 1;     // Random
+  std::optional<Box> box;            // Random: sub-box (default: the whole domain)
+  glm::vec3 rake_from{0.f}, rake_to{0.f};                // LineRake
+  glm::vec3 plane_origin{0.f}, plane_u{0.f}, plane_v{0.f};  // PlaneRake
+  glm::ivec2 plane_resolution{10, 10};
+  std::filesystem::path file;        // File
+};
+
+VectorField load_field(const FieldSource& source);
+std::vector<glm::vec3> place_seeds(const SeedSpec& spec, const VectorField& field);
+
+struct TracedLines {
+  LineSet lines;
+  std::size_t seeds = 0, seeds_outside = 0, seeds_stationary = 0, filtered_out = 0;
+  double trace_seconds = 0, attribute_seconds = 0, filter_seconds = 0;
+};
+
+// Trace, curve and field attributes, then the filters (if any). Progress goes to `progress`.
+TracedLines trace_with_attributes(const VectorField& field, const std::vector<glm::vec3>& seeds,
+                                  const TraceParams& params, const std::vector<LineFilter>& filters,
+                                  const Backend& backend, const ProgressFn& progress = {});
+
+}  // namespace fc

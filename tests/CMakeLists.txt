@@ -1,0 +1,44 @@
+include(GoogleTest)
+
+add_executable(flowcave_tests
+  core/test_line_set.cpp
+  core/test_serialize.cpp
+  core/test_vector_field.cpp
+  gpu/test_curve_attributes.cpp
+  gpu/test_filter_lines.cpp
+  gpu/test_seeding.cpp
+  gpu/test_thread_pool.cpp
+  gpu/test_trace.cpp
+  master/test_field_readers.cpp
+  master/test_line_files.cpp
+  master/test_malformed_inputs.cpp
+)
+target_link_libraries(flowcave_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)
+target_compile_definitions(flowcave_tests PRIVATE
+  FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FC_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+gtest_discover_tests(flowcave_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, as a user types it: clear errors for bad options, a working trace and bench.
+set(fc $<TARGET_FILE:flowcave>)
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${scratch})
+add_test(NAME cli.help COMMAND ${fc} trace --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--max-steps")
+add_test(NAME cli.unknown_option COMMAND ${fc} trace --bogus)
+set_tests_properties(cli.unknown_option PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.unknown_option_message COMMAND ${fc} trace --bogus)
+set_tests_properties(cli.unknown_option_message PROPERTIES PASS_REGULAR_EXPRESSION "bogus")
+add_test(NAME cli.bad_dims COMMAND ${fc} trace --dims 1x2)
+set_tests_properties(cli.bad_dims PROPERTIES PASS_REGULAR_EXPRESSION "--dims.*NXxNYxNZ")
+add_test(NAME cli.bad_enum COMMAND ${fc} trace --integrator euler)
+set_tests_properties(cli.bad_enum PROPERTIES PASS_REGULAR_EXPRESSION "'euler' is not one of: rk4, rk45")
+add_test(NAME cli.missing_field COMMAND ${fc} trace --field ${scratch}/no_such_field.vti)
+set_tests_properties(cli.missing_field PROPERTIES PASS_REGULAR_EXPRESSION "no such file, and not a built-in field")
+add_test(NAME cli.bad_filter COMMAND ${fc} trace --filter "length=3")
+set_tests_properties(cli.bad_filter PROPERTIES PASS_REGULAR_EXPRESSION "no comparison operator")
+add_test(NAME cli.trace_tornado COMMAND ${fc} trace --field tornado --dims 32 --seeds 50 --max-steps 100 -q
+         --filter length>=0.01 -o ${scratch}/cli_tornado.vtk)
+set_tests_properties(cli.trace_tornado PROPERTIES PASS_REGULAR_EXPRESSION "traced 50 seeds -> [0-9]+ lines")
+add_test(NAME cli.bench_trace COMMAND ${fc} bench trace --field abc --dims 16 --seeds 20 --max-steps 50 --runs 1)
+set_tests_properties(cli.bench_trace PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices_per_s\"")
