@@ -253,6 +253,22 @@ void skip_field_data(TextCursor& c, bool binary, const std::vector<std::string>&
   }
 }
 
+// Keywords every dataset's geometry section shares: dataset-level FIELD data (skipped) and the
+// start of the attribute blocks (sets `next`). False for anything else.
+bool header_keyword(TextCursor& c, bool binary, const std::vector<std::string>& t, std::string& next) {
+  const std::string kw = upper(t[0]);
+  if (kw == "FIELD") {
+    skip_field_data(c, binary, t);
+    return true;
+  }
+  if (kw == "POINT_DATA" || kw == "CELL_DATA") {
+    if (t.size() < 2) c.fail(kw + " needs a count");
+    next = kw + " " + t[1];
+    return true;
+  }
+  return false;
+}
+
 std::string describe(const std::vector<LegacyArray>& arrays) {
   std::string s;
   for (const auto& a : arrays) s += (s.empty() ? "" : ", ") + a.name + "(" + std::to_string(a.components) + ")";
@@ -307,15 +323,10 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
       f.spacing = parse_vec3(c, t, kw.c_str());
       if (!(f.spacing.x > 0 && f.spacing.y > 0 && f.spacing.z > 0)) c.fail(kw + " must be positive");
       have_spacing = true;
-    } else if (kw == "FIELD") {
-      skip_field_data(c, h.binary, t);
-    } else if (kw == "POINT_DATA" || kw == "CELL_DATA") {
-      if (t.size() < 2) c.fail(kw + " needs a count");
-      next = kw + " " + t[1];
-      break;
-    } else {
+    } else if (!header_keyword(c, h.binary, t, next)) {
       c.fail("unexpected '" + t[0] + "' in STRUCTURED_POINTS header");
     }
+    if (!next.empty()) break;
   }
   if (!have_dims) c.fail("no DIMENSIONS before the data");
   if (!have_origin) f.origin = glm::vec3(0.f);
@@ -416,15 +427,10 @@ LineSet read_vtk_polydata(const std::filesystem::path& path) {
       } else {
         other_cells += cells.size();
       }
-    } else if (kw == "FIELD") {
-      skip_field_data(c, h.binary, t);
-    } else if (kw == "POINT_DATA" || kw == "CELL_DATA") {
-      if (t.size() < 2) c.fail(kw + " needs a count");
-      next = kw + " " + t[1];
-      break;
-    } else {
+    } else if (!header_keyword(c, h.binary, t, next)) {
       c.fail("unexpected '" + t[0] + "' in POLYDATA");
     }
+    if (!next.empty()) break;
   }
   for (std::size_t l = 0; l < lines.size(); ++l) {
     for (std::uint32_t i : lines[l]) {
