@@ -1,11 +1,11 @@
 #pragma once
-// A non-owning view of a regular-grid vector field, and the per-element sampling functions
-// every stage uses (trilinear interpolation). Plain pointers and sizes only, so the same view
-// works in host loops and CUDA kernels.
+// A non-owning view of a regular-grid vector field, and the per-element sampling function every
+// stage uses (trilinear interpolation). Plain pointers, sizes and SIMD lanes (core/float4.h).
 #include <cstdint>
 
 #include <glm/vec3.hpp>
 
+#include "core/float4.h"
 #include "core/host_device.h"
 
 namespace fc {
@@ -17,78 +17,77 @@ struct FieldView {
   glm::vec3 spacing{1.f};
   glm::vec3 inv_spacing{1.f};
   glm::vec3 upper{0.f};  // origin + (dims - 1) * spacing
-  glm::vec3 grid_max{0.f};  // dims - 1, as floats (grid-space upper bound)
-  const float* last = nullptr;  // data + 3 * (samples - 1): the last sample
+  // The same in SIMD lanes (spare lane 0), for the kernels' hot path.
+  F4 origin4{}, inv_spacing4{}, upper4{};
+  F4 grid_max4{};   // dims - 1: the grid-space upper bound
+  F4 cell_max4{};   // dims - 2: index of the last cell
+  const float* last = nullptr;  // the last sample (nothing may be read past it)
 };
 
 enum class SampleStatus : std::uint8_t { Ok, Outside };
 
 // True when p lies in the closed box [origin, upper].
-FC_HOST_DEVICE inline bool inside(const FieldView& f, glm::vec3 p) {
+inline bool inside(const FieldView& f, glm::vec3 p) {
   return p.x >= f.origin.x && p.y >= f.origin.y && p.z >= f.origin.z && p.x <= f.upper.x &&
          p.y <= f.upper.y && p.z <= f.upper.z;
 }
 
-// Trilinear interpolation at world position p. A NaN position counts as outside.
-#if defined(__GNUC__) && !defined(__CUDACC__)
-__attribute__((always_inline))
-#endif
-FC_HOST_DEVICE inline SampleStatus sample(const FieldView& f, glm::vec3 p, glm::vec3& out) {
-  const float gx = (p.x - f.origin.x) * f.inv_spacing.x;
-  const float gy = (p.y - f.origin.y) * f.inv_spacing.y;
-  const float gz = (p.z - f.origin.z) * f.inv_spacing.z;
-  // Negated comparisons so that NaN fails the test.
-  if (!(gx >= 0.f && gy >= 0.f && gz >= 0.f && gx <= f.grid_max.x && gy <= f.grid_max.y &&
-        gz <= f.grid_max.z)) {
-    return SampleStatus::Outside;
-  }
-  int ix = int(gx), iy = int(gy), iz = int(gz);
-  ix = ix > f.nx - 2 ? f.nx - 2 : ix;  // a point on the upper face uses the last cell
-  iy = iy > f.ny - 2 ? f.ny - 2 : iy;
-  iz = iz > f.nz - 2 ? f.nz - 2 : iz;
-  const float fx = gx - float(ix), fy = gy - float(iy), fz = gz - float(iz);
+// Trilinear interpolation at world position p; with `gradient`, also the velocity's partial
+// derivatives d v/dx, dv/dy, dv/dz inside the cell, from the same eight corners. A NaN position
+// counts as outside.
+__attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out,
+                                                          F4* gradient = nullptr) {
+  const F4 g = (p - f.origin4) * f.inv_spacing4;
+  // Ordered comparisons are false for NaN, so a NaN position fails too.
+  if (!all3((g >= F4{}) & (g <= f.grid_max4))) return SampleStatus::Outside;
+  const I4 i = truncate_to_int(min4(g, f.cell_max4));  // a point on the upper face uses the last cell
+  const F4 t = g - to_float(i);
   const std::int64_t sx = 3, sy = 3 * std::int64_t(f.nx), sz = sy * f.ny;
-  const float* c = f.data + ix * sx + iy * sy + iz * sz;
-#if !defined(__CUDACC__)
-  // Host fast path: each corner as one 16-byte load (x, y, z and the next sample's x, which
-  // is ignored), lerped four lanes at a time. The very last sample has nothing after it, so
-  // the last cell takes the scalar path below.
+  // Sample index in 32 bits (grids hold at most 2^31 samples), scaled to floats once.
+  const float* c = f.data + 3 * std::int64_t(std::uint32_t(i[0] + f.nx * (i[1] + f.ny * i[2])));
+  const float fx = t[0], fy = t[1], fz = t[2];
+  auto interpolate = [&](auto load) {
+    const F4 c000 = load(c), c100 = load(c + sx), c010 = load(c + sy), c110 = load(c + sy + sx);
+    const F4 c001 = load(c + sz), c101 = load(c + sz + sx), c011 = load(c + sz + sy), c111 = load(c + sz + sy + sx);
+    const F4 e00 = c100 - c000, e10 = c110 - c010, e01 = c101 - c001, e11 = c111 - c011;
+    const F4 c00 = c000 + fx * e00, c10 = c010 + fx * e10, c01 = c001 + fx * e01, c11 = c011 + fx * e11;
+    const F4 dy0 = c10 - c00, dy1 = c11 - c01;
+    const F4 c0 = c00 + fy * dy0, c1 = c01 + fy * dy1;
+    const F4 dz = c1 - c0;
+    out = c0 + fz * dz;
+    out[3] = 0.f;
+    if (gradient) {
+      const F4 ex0 = e00 + fy * (e10 - e00), ex1 = e01 + fy * (e11 - e01);
+      gradient[0] = (ex0 + fz * (ex1 - ex0)) * f.inv_spacing[0];
+      gradient[1] = (dy0 + fz * (dy1 - dy0)) * f.inv_spacing[1];
+      gradient[2] = dz * f.inv_spacing[2];
+    }
+  };
   if (c + sz + sy + sx < f.last) {
-    typedef float v4 __attribute__((vector_size(16)));
-    auto load = [](const float* q) {
-      v4 v;
+    // Each corner as one 16-byte load: x, y, z and the next sample's x (ignored).
+    interpolate([](const float* q) {
+      F4 v;
       __builtin_memcpy(&v, q, 16);
       return v;
-    };
-    const v4 c000 = load(c), c100 = load(c + sx), c010 = load(c + sy), c110 = load(c + sy + sx);
-    const v4 c001 = load(c + sz), c101 = load(c + sz + sx), c011 = load(c + sz + sy), c111 = load(c + sz + sy + sx);
-    const v4 c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
-    const v4 c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
-    const v4 c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-    const v4 r = c0 + fz * (c1 - c0);
-    out = glm::vec3(r[0], r[1], r[2]);
-    return SampleStatus::Ok;
+    });
+  } else {
+    interpolate([](const float* q) { return f4(q[0], q[1], q[2]); });  // the last corner: nothing after it
   }
-#endif
-  float r[3];
-  for (int k = 0; k < 3; ++k) {
-    const float c00 = c[k] + fx * (c[sx + k] - c[k]);
-    const float c10 = c[sy + k] + fx * (c[sy + sx + k] - c[sy + k]);
-    const float c01 = c[sz + k] + fx * (c[sz + sx + k] - c[sz + k]);
-    const float c11 = c[sz + sy + k] + fx * (c[sz + sy + sx + k] - c[sz + sy + k]);
-    const float c0 = c00 + fy * (c10 - c00);
-    const float c1 = c01 + fy * (c11 - c01);
-    r[k] = c0 + fz * (c1 - c0);
-  }
-  out = glm::vec3(r[0], r[1], r[2]);
   return SampleStatus::Ok;
 }
 
-// p clamped into the domain box.
-FC_HOST_DEVICE inline glm::vec3 clamp_to_domain(const FieldView& f, glm::vec3 p) {
-  return glm::vec3(p.x < f.origin.x ? f.origin.x : (p.x > f.upper.x ? f.upper.x : p.x),
-                   p.y < f.origin.y ? f.origin.y : (p.y > f.upper.y ? f.upper.y : p.y),
-                   p.z < f.origin.z ? f.origin.z : (p.z > f.upper.z ? f.upper.z : p.z));
+// The gradient applied to d: (J d) = sum_a d_a dv/dx_a.
+inline F4 apply_gradient(const F4* gradient, F4 d) { return d[0] * gradient[0] + d[1] * gradient[1] + d[2] * gradient[2]; }
+
+inline SampleStatus sample(const FieldView& f, glm::vec3 p, glm::vec3& out) {
+  F4 o;
+  const SampleStatus s = sample(f, f4(p), o);
+  if (s == SampleStatus::Ok) out = to_vec3(o);
+  return s;
 }
+
+// p clamped into the domain box.
+inline F4 clamp_to_domain(const FieldView& f, F4 p) { return min4(max4(p, f.origin4), f.upper4); }
+inline glm::vec3 clamp_to_domain(const FieldView& f, glm::vec3 p) { return to_vec3(clamp_to_domain(f, f4(p))); }
 
 }  // namespace fc

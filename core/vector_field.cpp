@@ -30,7 +30,11 @@ FieldView view(const VectorField& f) {
   v.spacing = f.spacing;
   v.inv_spacing = 1.f / f.spacing;
   v.upper = bounds(f).upper;
-  v.grid_max = glm::vec3(f.dims - 1);
+  v.origin4 = f4(v.origin);
+  v.inv_spacing4 = f4(v.inv_spacing);
+  v.upper4 = f4(v.upper);
+  v.grid_max4 = f4(glm::vec3(f.dims - 1));
+  v.cell_max4 = f4(glm::vec3(f.dims - 2));
   v.last = f.samples.empty() ? nullptr : &f.samples.back().x;
   return v;
 }

@@ -8,4 +8,4 @@ scripts/install-deps.sh
 scripts/build.sh
 mkdir -p out
 build/master/flowcave trace --field tornado --dims 64 --seeds 353 --max-steps 400 \
-  --direction both --out out/tornado_lines.vtk "$@"
+  --direction both --frame linearized --out out/tornado_lines.vtk "$@"

@@ -25,6 +25,7 @@ def main():
     ap.add_argument("--step-unit", choices=["cell", "world"], default="cell")
     ap.add_argument("--max-steps", type=int, default=500)
     ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--no-vorticity", action="store_true", help="skip VTK's vorticity/rotation (its default computes them)")
     a = ap.parse_args()
 
     reader = vtk.vtkXMLImageDataReader()
@@ -49,7 +50,9 @@ def main():
     tracer.SetMaximumPropagation(1e30)
     tracer.SetTerminalSpeed(1e-7)
     tracer.SetIntegrationDirectionToForward()
-    tracer.SetComputeVorticity(True)  # VTK's default; its counterpart of flowcave's ribbon frame
+    # VTK's default computes vorticity and the ribbon rotation angle: its counterpart of
+    # flowcave's ribbon frame (--frame linearized); --no-vorticity is the plain streamline.
+    tracer.SetComputeVorticity(not a.no_vorticity)
 
     secs = []
     for _ in range(a.runs + 1):  # first run is a warm-up
@@ -66,6 +69,7 @@ def main():
         "seeds": len(pts),
         "max_steps": a.max_steps,
         "step_world": step,
+        "vorticity": not a.no_vorticity,
         "runs": a.runs,
         "seconds": med,
         "seconds_min": min(secs),

@@ -49,7 +49,9 @@ TraceConfig resolve(const VectorField& f, const TraceParams& p) {
     c.tolerance = p.tolerance * unit;
     c.h = std::clamp(c.h, c.h_min, c.h_max);
   }
-  if (p.track_frame) {
+  c.frame = p.frame;
+  if (p.integrator == Integrator::Rk45 && p.frame != FrameMode::None) c.frame = FrameMode::Companion;
+  if (c.frame == FrameMode::Companion) {
     require(p.frame_offset > 0.f, "frame_offset must be positive");
     c.offset = p.frame_offset * unit;
   }
@@ -70,11 +72,11 @@ TraceResult trace_lines(const VectorField& field, const std::vector<glm::vec3>& 
 
   // Seeds go in batches whose slots fit in about 512 MiB; slots are left uninitialized, so
   // only the pages a line touches are ever committed.
-  const std::int64_t bytes_per_seed = capacity * std::int64_t(sizeof(glm::vec3)) * (params.track_frame ? 2 : 1);
+  const std::int64_t bytes_per_seed = capacity * std::int64_t(sizeof(glm::vec3)) * ((params.frame != FrameMode::None) ? 2 : 1);
   const std::int64_t batch = std::max<std::int64_t>(1, (std::int64_t(512) << 20) / bytes_per_seed);
   const std::size_t slot_points = std::size_t(std::min(n, batch)) * std::size_t(capacity);
   std::unique_ptr<glm::vec3[]> positions(new glm::vec3[slot_points]);
-  std::unique_ptr<glm::vec3[]> normals(params.track_frame ? new glm::vec3[slot_points] : nullptr);
+  std::unique_ptr<glm::vec3[]> normals((params.frame != FrameMode::None) ? new glm::vec3[slot_points] : nullptr);
   std::vector<std::int32_t> first(std::min(n, batch)), count(std::min(n, batch));
   std::vector<LineEnds> ends(std::min(n, batch));
   const SlotView slots{positions.get(), normals.get(), capacity, mid, first.data(), count.data(), ends.data()};
@@ -108,12 +110,12 @@ TraceResult trace_lines(const VectorField& field, const std::vector<glm::vec3>& 
     const std::uint64_t base = lines.positions.size();
     if (base + added > 0xffffffffull) throw std::length_error("trace: more than 2^32 vertices");
     lines.positions.resize(base + added);
-    if (params.track_frame) lines.normals.resize(base + added);
+    if ((params.frame != FrameMode::None)) lines.normals.resize(base + added);
     for (std::size_t l = 1; l < local.size(); ++l) lines.offsets.push_back(std::uint32_t(base + local[l]));
     const std::uint32_t* offs = lines.offsets.data() + line0;
     const std::int64_t* from = kept_slot.data();
     glm::vec3* dst_p = lines.positions.data();
-    glm::vec3* dst_n = params.track_frame ? lines.normals.data() : nullptr;
+    glm::vec3* dst_n = (params.frame != FrameMode::None) ? lines.normals.data() : nullptr;
     const glm::vec3* src_p = positions.get();
     const glm::vec3* src_n = normals.get();
     parallel_for(backend, std::int64_t(kept_counts.size()), 64, [=](std::int64_t l) {

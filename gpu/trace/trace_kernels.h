@@ -1,6 +1,7 @@
 #pragma once
 // Per-element tracing functions: one particle, one direction. No allocation, no exceptions, no
-// std containers, so the same code runs in the CPU backend's loop and (later) a CUDA kernel.
+// std containers; points and velocities are F4 lanes (core/float4.h), so the same code runs in
+// the CPU backend's loop and, with the CUDA F4, in a kernel.
 #include <cmath>
 #include <cstdint>
 
@@ -19,7 +20,8 @@ struct TraceConfig {
   Integrator integrator = Integrator::Rk4;
   float h = 0.f, h_min = 0.f, h_max = 0.f;  // step lengths
   float tolerance = 0.f;                    // RK45 position error per step
-  float offset = 0.f;                       // companion distance (0: no frame tracking)
+  FrameMode frame = FrameMode::None;
+  float offset = 0.f;                       // companion distance (FrameMode::Companion)
   float max_length = 0.f;
   float min_speed = 0.f;
   int max_steps = 0;
@@ -38,13 +40,9 @@ struct DirectionResult {
   StopReason reason = StopReason::MaxSteps;
 };
 
-FC_HOST_DEVICE inline bool finite3(glm::vec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
 // The point where segment p->q (p inside, q outside) leaves the domain box, placed exactly on
 // the face it crosses.
-FC_HOST_DEVICE inline glm::vec3 clip_to_boundary(const FieldView& f, glm::vec3 p, glm::vec3 q) {
+inline F4 clip_to_boundary(const FieldView& f, F4 p, F4 q) {
   float s = 1.f;
   int axis = -1;
   float face = 0.f;
@@ -59,13 +57,13 @@ FC_HOST_DEVICE inline glm::vec3 clip_to_boundary(const FieldView& f, glm::vec3 p
     }
   }
   s = s < 0.f ? 0.f : s;
-  glm::vec3 r = p + s * (q - p);
+  F4 r = p + s * (q - p);
   if (axis >= 0) r[axis] = face;
   return clamp_to_domain(f, r);
 }
 
 // Distance from p (inside) along unit direction d to the domain boundary.
-FC_HOST_DEVICE inline float distance_to_boundary(const FieldView& f, glm::vec3 p, glm::vec3 d) {
+inline float distance_to_boundary(const FieldView& f, F4 p, F4 d) {
   float s = 3.4e38f;
   for (int a = 0; a < 3; ++a) {
     if (d[a] > 0.f) s = glm::min(s, (f.upper[a] - p[a]) / d[a]);
@@ -75,9 +73,8 @@ FC_HOST_DEVICE inline float distance_to_boundary(const FieldView& f, glm::vec3 p
 }
 
 // Classic RK4 from p with k1 = v(p) already known.
-FC_HOST_DEVICE inline SampleStatus rk4_step(const FieldView& f, glm::vec3 p, glm::vec3 k1, float dt,
-                                            glm::vec3& out) {
-  glm::vec3 k2, k3, k4;
+inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out) {
+  F4 k2, k3, k4;
   if (sample(f, p + (0.5f * dt) * k1, k2) != SampleStatus::Ok) return SampleStatus::Outside;
   if (sample(f, p + (0.5f * dt) * k2, k3) != SampleStatus::Ok) return SampleStatus::Outside;
   if (sample(f, p + dt * k3, k4) != SampleStatus::Ok) return SampleStatus::Outside;
@@ -89,11 +86,10 @@ FC_HOST_DEVICE inline SampleStatus rk4_step(const FieldView& f, glm::vec3 p, glm
 // point, `k_out` = v(out) (first-same-as-last), `err` the norm of the 5th-4th order difference.
 // Returns Outside if a stage left the domain; `last_stage_outside` tells whether only the final
 // point (out) did, in which case `out` is still valid.
-FC_HOST_DEVICE inline SampleStatus dopri5_step(const FieldView& f, glm::vec3 p, glm::vec3 k1,
-                                               float dt, glm::vec3& out, glm::vec3& k_out,
-                                               float& err, bool& last_stage_outside) {
+inline SampleStatus dopri5_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out, F4& k_out,
+                                float& err, bool& last_stage_outside) {
   last_stage_outside = false;
-  glm::vec3 k2, k3, k4, k5, k6, k7;
+  F4 k2, k3, k4, k5, k6, k7;
   if (sample(f, p + dt * (0.2f * k1), k2) != SampleStatus::Ok) return SampleStatus::Outside;
   if (sample(f, p + dt * ((3.f / 40.f) * k1 + (9.f / 40.f) * k2), k3) != SampleStatus::Ok)
     return SampleStatus::Outside;
@@ -116,155 +112,243 @@ FC_HOST_DEVICE inline SampleStatus dopri5_step(const FieldView& f, glm::vec3 p, 
     last_stage_outside = true;
     return SampleStatus::Outside;
   }
-  const glm::vec3 e = dt * ((71.f / 57600.f) * k1 - (71.f / 16695.f) * k3 + (71.f / 1920.f) * k4 -
-                            (17253.f / 339200.f) * k5 + (22.f / 525.f) * k6 - (1.f / 40.f) * k7);
-  err = glm::length(e);
+  const F4 e = dt * ((71.f / 57600.f) * k1 - (71.f / 16695.f) * k3 + (71.f / 1920.f) * k4 -
+                     (17253.f / 339200.f) * k5 + (22.f / 525.f) * k6 - (1.f / 40.f) * k7);
+  err = length3(e);
   k_out = k7;
   return SampleStatus::Ok;
 }
 
+inline F4 normalize3(F4 v) { return v / splat(length3(v)); }
+
 // Any unit vector perpendicular to t (|t| > 0).
-FC_HOST_DEVICE inline glm::vec3 any_perpendicular(glm::vec3 t) {
-  const glm::vec3 a = glm::abs(t);
-  const glm::vec3 e = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
-                      : a.y <= a.z            ? glm::vec3(0, 1, 0)
-                                              : glm::vec3(0, 0, 1);
-  return glm::normalize(glm::cross(t, e));
+inline F4 any_perpendicular(F4 t) {
+  const float ax = std::fabs(t[0]), ay = std::fabs(t[1]), az = std::fabs(t[2]);
+  const F4 e = ax <= ay && ax <= az ? f4(1, 0, 0) : ay <= az ? f4(0, 1, 0) : f4(0, 0, 1);
+  return normalize3(cross3(t, e));
 }
 
 // n made perpendicular to the unit tangent t (parallel transport's projection step).
-FC_HOST_DEVICE inline glm::vec3 transport_normal(glm::vec3 n, glm::vec3 t) {
-  const glm::vec3 m = n - glm::dot(n, t) * t;
-  const float l = glm::length(m);
-  return l > 1e-6f ? m / l : any_perpendicular(t);
+inline F4 transport_normal(F4 n, F4 t) {
+  const F4 m = n - dot3(n, t) * t;
+  const float l = length3(m);
+  return l > 1e-6f ? m / splat(l) : any_perpendicular(t);
 }
 
-// Two-particle frame tracking [Tel07]: the companion q, kept at distance `offset` from p
-// perpendicular to the flow, is advected with the same time step; the direction from the new
-// p to the new q is the ribbon normal. The companion is re-placed at exactly `offset` after each
-// step so it never drifts onto a different streamline far away. Falls back to parallel transport
-// where the companion leaves the domain.
-FC_HOST_DEVICE inline glm::vec3 advance_companion(const FieldView& f, glm::vec3& q, glm::vec3 n,
-                                                  float dt, glm::vec3 p_new, glm::vec3 t_new,
-                                                  float offset) {
-  glm::vec3 kq, q_new;
-  glm::vec3 n_new;
-  if (sample(f, q, kq) == SampleStatus::Ok && rk4_step(f, q, kq, dt, q_new) == SampleStatus::Ok) {
-    const glm::vec3 d = q_new - p_new;
-    const glm::vec3 m = d - glm::dot(d, t_new) * t_new;
-    const float l = glm::length(m);
-    n_new = l > 1e-3f * offset ? m / l : transport_normal(n, t_new);
-  } else {
-    n_new = transport_normal(n, t_new);
-  }
-  q = p_new + offset * n_new;
-  return n_new;
+inline F4 unit_or(F4 v, F4 fallback) {
+  const float l = length3(v);
+  return l > 0.f ? v / splat(l) : fallback;
 }
 
-FC_HOST_DEVICE inline glm::vec3 unit_or(glm::vec3 v, glm::vec3 fallback) {
-  const float l = glm::length(v);
-  return l > 0.f ? v / l : fallback;
-}
-
-// Traces one direction (sign = +1 forward, -1 backward) from seed p0 with v0 = v(p0), writing
-// the points after the seed through `out`. n0 is the initial frame normal (perpendicular to
-// v0). `length` tracks arc length for max_length.
-FC_HOST_DEVICE inline DirectionResult trace_direction(const FieldView& f, const TraceConfig& c,
-                                                      glm::vec3 p0, glm::vec3 v0, glm::vec3 n0,
-                                                      float sign, LineCursor out) {
+// One direction of one line in flight: the state a launcher keeps between steps, so that it can
+// advance several particles in lockstep (the CPU backend interleaves lanes to hide the latency
+// of each particle's dependent chain of samples).
+struct Particle {
+  F4 p{}, v{}, n{}, q{};  // position, velocity, frame normal, companion position (Companion)
+  F4 grad[3]{};           // velocity gradient at p (Linearized)
+  float length = 0.f;     // arc length so far
+  float h = 0.f;          // step length (RK45 adapts it)
+  float sign = 1.f;       // +1 forward, -1 backward
+  int step = 0;
   DirectionResult r;
-  glm::vec3 p = p0, v = v0, n = n0;
-  glm::vec3 q = p0 + c.offset * n0;
-  const bool frame = out.normals != nullptr;
-  float length = 0.f;
-  float h = c.h;
-  auto emit = [&](glm::vec3 point, glm::vec3 normal) {
-    ++r.points;
-    out.positions[r.points * out.stride] = point;
-    if (frame) out.normals[r.points * out.stride] = normal;
-  };
-  // Ends the line at `point` (on the boundary, or at max_length).
-  auto finish = [&](glm::vec3 point, StopReason why) {
-    if (frame) n = transport_normal(n, unit_or(point - p, unit_or(v, n)) );
-    if (glm::length(point - p) > 0.f) emit(point, n);
-    r.reason = why;
-    return r;
-  };
+  LineCursor out;
+  bool done = false;
+};
 
-  for (int step = 0; step < c.max_steps; ++step) {
-    const float speed = glm::length(v);
-    if (!std::isfinite(speed)) { r.reason = StopReason::InvalidField; return r; }
-    if (!(speed > c.min_speed)) { r.reason = StopReason::CriticalPoint; return r; }
-
-    glm::vec3 pn, vn;
-    float dt = 0.f;
-    bool leaves = false;  // pn is a point outside the domain to clip to
-    if (c.integrator == Integrator::Rk4) {
-      dt = sign * h / speed;
-      if (rk4_step(f, p, v, dt, pn) != SampleStatus::Ok) {
-        // A stage left the domain: end with an Euler step to the boundary.
-        const glm::vec3 d = (sign / speed) * v;
-        const float s = distance_to_boundary(f, p, d);
-        if (s <= h) return finish(clamp_to_domain(f, p + s * d), StopReason::Boundary);
-        pn = p + h * d;
-      }
-      if (!finite3(pn)) { r.reason = StopReason::InvalidField; return r; }
-      if (sample(f, pn, vn) != SampleStatus::Ok) leaves = true;
-    } else {
-      for (;;) {  // shrink the step until the error is within tolerance
-        dt = sign * h / speed;
-        float err = 0.f;
-        bool last_outside = false;
-        const SampleStatus st = dopri5_step(f, p, v, dt, pn, vn, err, last_outside);
-        if (st == SampleStatus::Ok) {
-          if (!std::isfinite(err)) { r.reason = StopReason::InvalidField; return r; }
-          if (err <= c.tolerance || h <= c.h_min) {
-            const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
-            h = glm::clamp(h * glm::min(grow, 5.f), c.h_min, c.h_max);
-            break;
-          }
-          h = glm::max(h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
-        } else if (last_outside) {
-          leaves = true;
-          break;
-        } else if (h > c.h_min) {
-          h = glm::max(0.5f * h, c.h_min);
-        } else {
-          const glm::vec3 d = (sign / speed) * v;
-          const float s = distance_to_boundary(f, p, d);
-          if (s <= h) return finish(clamp_to_domain(f, p + s * d), StopReason::Boundary);
-          pn = p + h * d;
-          if (sample(f, pn, vn) != SampleStatus::Ok) leaves = true;
-          break;
-        }
-      }
-      if (!finite3(pn)) { r.reason = StopReason::InvalidField; return r; }
-    }
-    if (leaves) return finish(clip_to_boundary(f, p, pn), StopReason::Boundary);
-
-    const float seg = glm::length(pn - p);
-    // Steps are sized to move h; one that moves far less has met a critical point inside the
-    // step (near a sink dt = h/|v| grows without bound and the particle would circle it).
-    if (seg < 0.1f * h) {
-      if (seg > 0.f) emit(pn, n);
-      r.reason = StopReason::CriticalPoint;
-      return r;
-    }
-    if (length + seg >= c.max_length) {
-      const float s = seg > 0.f ? (c.max_length - length) / seg : 0.f;
-      return finish(p + s * (pn - p), StopReason::MaxLength);
-    }
-    length += seg;
-    if (frame) {
-      const glm::vec3 t_new = unit_or(sign * vn, unit_or(pn - p, n));
-      n = advance_companion(f, q, n, dt, pn, t_new, c.offset);
-    }
-    emit(pn, n);
-    p = pn;
-    v = vn;
+inline Particle start_direction(const FieldView& f, const TraceConfig& c, F4 p0, F4 v0, F4 n0, float sign,
+                                LineCursor out) {
+  Particle s;
+  s.p = p0;
+  s.v = v0;
+  s.n = n0;
+  s.q = c.frame == FrameMode::Companion ? p0 + c.offset * n0 : n0;
+  s.h = c.h;
+  if (c.frame == FrameMode::Linearized && out.normals) {
+    F4 v;
+    sample(f, p0, v, s.grad);
   }
-  r.reason = StopReason::MaxSteps;
-  return r;
+  s.sign = sign;
+  s.out = out;
+  return s;
+}
+
+inline void emit(Particle& s, F4 point) {
+  ++s.r.points;
+  s.out.positions[s.r.points * s.out.stride] = to_vec3(point);
+  if (s.out.normals) s.out.normals[s.r.points * s.out.stride] = to_vec3(s.n);
+}
+
+inline void stop(Particle& s, StopReason why) {
+  s.r.reason = why;
+  s.done = true;
+}
+
+// Ends the line at `point` (on the boundary, or at max_length).
+inline void end_at(Particle& s, F4 point, StopReason why) {
+  if (s.out.normals) s.n = transport_normal(s.n, unit_or(point - s.p, unit_or(s.v, s.n)));
+  if (length3(point - s.p) > 0.f) emit(s, point);
+  stop(s, why);
+}
+
+// Before a step: false (and the particle stopped) at max_steps, NaN or below min_speed.
+inline bool begin_step(const TraceConfig& c, Particle& s, float& speed) {
+  if (s.step >= c.max_steps) {
+    stop(s, StopReason::MaxSteps);
+    return false;
+  }
+  speed = length3(s.v);
+  if (!std::isfinite(speed)) {
+    stop(s, StopReason::InvalidField);
+    return false;
+  }
+  if (!(speed > c.min_speed)) {
+    stop(s, StopReason::CriticalPoint);
+    return false;
+  }
+  return true;
+}
+
+// A stage left the domain: end with an Euler step to the boundary, or, when the boundary is
+// further than a step, take that Euler step. Returns false when the line ended.
+inline bool euler_toward_boundary(const FieldView& f, Particle& s, float speed, F4& pn) {
+  const F4 d = (s.sign / speed) * s.v;
+  const float dist = distance_to_boundary(f, s.p, d);
+  if (dist <= s.h) {
+    end_at(s, clamp_to_domain(f, s.p + dist * d), StopReason::Boundary);
+    return false;
+  }
+  pn = s.p + s.h * d;
+  return true;
+}
+
+// After the integrator moved the particle to pn (vn = v(pn) unless `leaves`), with the frame
+// offset carried to `frame_dir` when `frame_ok` (companion minus pn, or the linearized
+// offset): the bookkeeping every integrator shares.
+inline void complete_step(const FieldView& f, const TraceConfig& c, Particle& s, F4 pn, F4 vn,
+                          bool leaves, bool frame_ok, F4 frame_dir) {
+  ++s.step;
+  if (!finite3(pn)) return stop(s, StopReason::InvalidField);
+  if (leaves) return end_at(s, clip_to_boundary(f, s.p, pn), StopReason::Boundary);
+  const float seg = length3(pn - s.p);
+  // Steps are sized to move h; one that moves far less has met a critical point inside the
+  // step (near a sink dt = h/|v| grows without bound and the particle would circle it).
+  if (seg < 0.1f * s.h) {
+    if (seg > 0.f) emit(s, pn);
+    return stop(s, StopReason::CriticalPoint);
+  }
+  if (s.length + seg >= c.max_length) {
+    return end_at(s, s.p + ((c.max_length - s.length) / seg) * (pn - s.p), StopReason::MaxLength);
+  }
+  s.length += seg;
+  if (s.out.normals) {
+    // Two-particle frame tracking [Tel07]: the carried offset, made perpendicular to the flow,
+    // is the ribbon normal. It is then reset to that unit normal (at `offset` for a real
+    // companion) so it never drifts onto a far streamline; where the companion left the domain
+    // the normal is parallel-transported instead.
+    const float vl = length3(vn);
+    const F4 t = vl > 0.f ? (s.sign / vl) * vn : unit_or(pn - s.p, s.n);
+    const F4 m = frame_dir - dot3(frame_dir, t) * t;
+    const float m2 = dot3(m, m);
+    const F4 n_new = frame_ok && m2 > 1e-6f * dot3(frame_dir, frame_dir) ? m * (1.f / std::sqrt(m2)) : transport_normal(s.n, t);
+    s.n = n_new;
+    s.q = c.frame == FrameMode::Companion ? pn + c.offset * n_new : n_new;
+  }
+  emit(s, pn);
+  s.p = pn;
+  s.v = vn;
+}
+
+// One RK4 step for each of K particles, stage by stage across the lanes so the K independent
+// chains of samples overlap in the CPU's pipeline (K = 1 is the plain per-thread form). With
+// FrameMode::Linearized the frame offset d rides along: m_i = J(stage i) d_i, the same RK4
+// weights, gradients from the stage samples themselves.
+template <int K, FrameMode M>
+inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lanes) {
+  constexpr bool lin = M == FrameMode::Linearized, comp = M == FrameMode::Companion;
+  float dt[K], speed[K];
+  bool live[K], ok[K], cok[K];
+  F4 k2[K], k3[K], k4[K], pn[K], vn[K], q1[K], q2[K], q3[K], q4[K], qn[K];
+  F4 g[K][3];
+  for (int j = 0; j < K; ++j) {
+    live[j] = !lanes[j].done && begin_step(c, lanes[j], speed[j]);
+    dt[j] = live[j] ? lanes[j].sign * lanes[j].h / speed[j] : 0.f;
+    ok[j] = live[j];
+    cok[j] = live[j] && M != FrameMode::None && lanes[j].out.normals != nullptr;
+    if (lin && cok[j]) q1[j] = apply_gradient(lanes[j].grad, lanes[j].q);  // m1
+  }
+  for (int j = 0; j < K; ++j) {
+    const Particle& s = lanes[j];
+    if (ok[j]) ok[j] = sample(f, s.p + (0.5f * dt[j]) * s.v, k2[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
+    if (lin && ok[j] && cok[j]) q2[j] = apply_gradient(g[j], s.q + (0.5f * dt[j]) * q1[j]);
+    if (comp && cok[j]) cok[j] = sample(f, s.q, q1[j]) == SampleStatus::Ok;
+  }
+  for (int j = 0; j < K; ++j) {
+    const Particle& s = lanes[j];
+    if (ok[j]) ok[j] = sample(f, s.p + (0.5f * dt[j]) * k2[j], k3[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
+    if (lin && ok[j] && cok[j]) q3[j] = apply_gradient(g[j], s.q + (0.5f * dt[j]) * q2[j]);
+    if (comp && cok[j]) cok[j] = sample(f, s.q + (0.5f * dt[j]) * q1[j], q2[j]) == SampleStatus::Ok;
+  }
+  for (int j = 0; j < K; ++j) {
+    const Particle& s = lanes[j];
+    if (ok[j]) ok[j] = sample(f, s.p + dt[j] * k3[j], k4[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
+    if (lin && ok[j] && cok[j]) q4[j] = apply_gradient(g[j], s.q + dt[j] * q3[j]);
+    if (comp && cok[j]) cok[j] = sample(f, s.q + (0.5f * dt[j]) * q2[j], q3[j]) == SampleStatus::Ok;
+  }
+  for (int j = 0; j < K; ++j) {
+    const Particle& s = lanes[j];
+    if (ok[j]) pn[j] = s.p + (dt[j] * (1.f / 6.f)) * (s.v + 2.f * (k2[j] + k3[j]) + k4[j]);
+    if (lin && ok[j] && cok[j]) qn[j] = s.q + (dt[j] * (1.f / 6.f)) * (q1[j] + 2.f * (q2[j] + q3[j]) + q4[j]);
+    if (comp && cok[j]) cok[j] = sample(f, s.q + dt[j] * q3[j], q4[j]) == SampleStatus::Ok;
+    if (comp && cok[j]) qn[j] = s.q + (dt[j] * (1.f / 6.f)) * (q1[j] + 2.f * (q2[j] + q3[j]) + q4[j]);
+  }
+  for (int j = 0; j < K; ++j) {
+    if (!live[j]) continue;
+    Particle& s = lanes[j];
+    if (!ok[j]) {
+      if (!euler_toward_boundary(f, s, speed[j], pn[j])) continue;
+      cok[j] = cok[j] && comp;  // the linearized offset needs all four stages
+    }
+    const bool leaves = finite3(pn[j]) && sample(f, pn[j], vn[j], lin ? s.grad : nullptr) != SampleStatus::Ok;
+    complete_step(f, c, s, pn[j], vn[j], leaves, cok[j], comp ? qn[j] - pn[j] : qn[j]);
+  }
+}
+
+// One adaptive Dormand-Prince step (the step length shrinks until the error is within
+// tolerance, then grows for the next step); the frame always uses a real companion here (RK4
+// with the same dt), whatever the frame mode.
+inline void advance_rk45(const FieldView& f, const TraceConfig& c, Particle& s) {
+  float speed;
+  if (s.done || !begin_step(c, s, speed)) return;
+  F4 pn, vn;
+  float dt = 0.f;
+  bool leaves = false;
+  for (;;) {
+    dt = s.sign * s.h / speed;
+    float err = 0.f;
+    bool last_outside = false;
+    const SampleStatus st = dopri5_step(f, s.p, s.v, dt, pn, vn, err, last_outside);
+    if (st == SampleStatus::Ok) {
+      if (!std::isfinite(err)) return stop(s, StopReason::InvalidField);
+      if (err <= c.tolerance || s.h <= c.h_min) {
+        const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
+        s.h = glm::clamp(s.h * glm::min(grow, 5.f), c.h_min, c.h_max);
+        break;
+      }
+      s.h = glm::max(s.h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
+    } else if (last_outside) {
+      leaves = true;
+      break;
+    } else if (s.h > c.h_min) {
+      s.h = glm::max(0.5f * s.h, c.h_min);
+    } else {
+      if (!euler_toward_boundary(f, s, speed, pn)) return;
+      leaves = finite3(pn) && sample(f, pn, vn) != SampleStatus::Ok;
+      break;
+    }
+  }
+  F4 kq, qn{};
+  const bool cok = s.out.normals && sample(f, s.q, kq) == SampleStatus::Ok && rk4_step(f, s.q, kq, dt, qn) == SampleStatus::Ok;
+  complete_step(f, c, s, pn, vn, leaves, cok, qn - pn);
 }
 
 // Output slots: one per seed, `capacity` points each, the seed at index `mid` of its slot.
@@ -278,46 +362,43 @@ struct SlotView {
   LineEnds* ends = nullptr;
 };
 
-// Traces seed i into its slot: backward points to the left of mid (nearest first), forward to
-// the right, so the slot holds the joined line in order.
-FC_HOST_DEVICE inline void trace_one_seed(const FieldView& f, const TraceConfig& c,
-                                          Direction direction, const glm::vec3* seeds,
-                                          SlotView slots, std::int64_t i) {
-  const glm::vec3 p0 = seeds[i];
-  glm::vec3 v0;
+// Writes seed i into the middle of its slot and returns its particles: backward points go to
+// the left of mid (nearest first), forward ones to the right, so the slot holds the joined line
+// in order. Returns the number of particles (0: seed outside the domain, already recorded).
+inline int start_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds,
+                      const SlotView& slots, std::int64_t i, Particle out[2]) {
+  const F4 p0 = f4(seeds[i]);
+  F4 v0;
+  slots.first[i] = slots.mid;
   if (!finite3(p0) || sample(f, p0, v0) != SampleStatus::Ok) {
-    slots.first[i] = slots.mid;
     slots.count[i] = 0;
     slots.ends[i] = LineEnds{StopReason::Boundary, StopReason::Boundary};
-    return;
+    return 0;
   }
   const std::int64_t base = i * slots.capacity + slots.mid;
   glm::vec3* pos = slots.positions + base;
   glm::vec3* nor = slots.normals ? slots.normals + base : nullptr;
-  const float speed0 = glm::length(v0);
-  const glm::vec3 n0 =
-      speed0 > 0.f && std::isfinite(speed0) ? any_perpendicular(v0 / speed0) : glm::vec3(0, 0, 1);
-  pos[0] = p0;
-  if (nor) nor[0] = n0;
-  LineEnds ends;
-  int back = 0, fwd = 0;
-  if (direction != Direction::Forward) {
-    const DirectionResult b = trace_direction(f, c, p0, v0, n0, -1.f, LineCursor{pos, nor, -1});
-    back = b.points;
-    ends.start = b.reason;
+  const float speed0 = length3(v0);
+  const F4 n0 = speed0 > 0.f && std::isfinite(speed0) ? any_perpendicular(v0 / splat(speed0)) : f4(0, 0, 1);
+  pos[0] = seeds[i];
+  if (nor) nor[0] = to_vec3(n0);
+  slots.count[i] = 1;
+  slots.ends[i] = LineEnds{};
+  int n = 0;
+  if (direction != Direction::Forward) out[n++] = start_direction(f, c, p0, v0, n0, -1.f, LineCursor{pos, nor, -1});
+  if (direction != Direction::Backward) out[n++] = start_direction(f, c, p0, v0, n0, +1.f, LineCursor{pos, nor, +1});
+  return n;
+}
+
+// Records a finished particle of seed i in its slot.
+inline void finish_particle(const SlotView& slots, std::int64_t i, const Particle& s) {
+  slots.count[i] += s.r.points;
+  if (s.sign < 0.f) {
+    slots.first[i] -= s.r.points;
+    slots.ends[i].start = s.r.reason;
+  } else {
+    slots.ends[i].end = s.r.reason;
   }
-  if (direction != Direction::Backward) {
-    const DirectionResult fr = trace_direction(f, c, p0, v0, n0, +1.f, LineCursor{pos, nor, +1});
-    fwd = fr.points;
-    ends.end = fr.reason;
-  }
-  if (direction == Direction::Backward) {
-    // A backward-only line runs from its far end to the seed: reported as start, end = seed.
-    ends.end = StopReason::Seed;
-  }
-  slots.first[i] = slots.mid - back;
-  slots.count[i] = back + 1 + fwd;
-  slots.ends[i] = ends;
 }
 
 }  // namespace fc

@@ -8,6 +8,14 @@ enum class Integrator : std::uint8_t { Rk4, Rk45 };
 enum class Direction : std::uint8_t { Forward, Backward, Both };
 enum class StepUnit : std::uint8_t { World, Cell };  // Cell: fraction of the smallest spacing
 
+// How the ribbon frame is tracked (two-particle frame tracking, geometric-flow paper §3.1 [Tel07]).
+enum class FrameMode : std::uint8_t {
+  None,        // no normals
+  Linearized,  // the companion at an infinitesimal offset: its displacement is advanced with the
+               // velocity gradient at the particle's own RK4 stages (no extra field samples)
+  Companion,   // a second particle traced at frame_offset, re-placed perpendicular each step
+};
+
 // Why a line end is where it is.
 enum class StopReason : std::uint8_t {
   Seed,           // the line starts at its seed (forward-only / backward-only tracing)
@@ -35,8 +43,10 @@ struct TraceParams {
   int max_steps = 1000;          // per direction
   float max_length = 1e30f;      // world units, per direction
   float min_speed = 1e-7f;       // below this the particle is at a critical point
-  bool track_frame = true;       // trace a companion particle for the ribbon normal
-  float frame_offset = 0.05f;    // companion distance, in cells (StepUnit::Cell) or world
+  // Ribbon normals are needed for ribbon glyphs only (tubes use rotation-minimizing frames built
+  // at extrusion), so tracing leaves them off unless asked. RK45 uses Companion when not None.
+  FrameMode frame = FrameMode::None;
+  float frame_offset = 0.05f;    // Companion distance, in step units
 };
 
 }  // namespace fc

@@ -59,7 +59,7 @@ CommandRun add_bench_command(CLI::App& app) {
         {"step", c.opt.trace.step},
         {"step_unit", c.opt.step_unit},
         {"max_steps", c.opt.trace.max_steps},
-        {"frame", c.opt.trace.track_frame},
+        {"frame", c.opt.frame},
         {"runs", c.runs},
         {"seconds", med},
         {"seconds_min", *std::min_element(secs.begin(), secs.end())},

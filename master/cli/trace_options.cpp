@@ -66,7 +66,10 @@ void add_trace_options(CLI::App& app, TraceOptions& o) {
   app.add_option("--max-steps", o.trace.max_steps, "steps per direction")->capture_default_str();
   app.add_option("--max-length", o.trace.max_length, "arc length per direction, world units");
   app.add_option("--min-speed", o.trace.min_speed, "speed below which a line stops (critical point)")->capture_default_str();
-  app.add_flag("--no-frame", o.no_frame, "do not trace the companion particle (no ribbon normals)");
+  app.add_option("--frame", o.frame,
+                 "ribbon normals (two-particle frame tracking): none, linearized (companion at an infinitesimal "
+                 "offset, no extra samples) or companion (a second particle at --frame-offset)")
+      ->capture_default_str();
   app.add_option("--frame-offset", o.trace.frame_offset, "companion particle distance, in step units")->capture_default_str();
   app.add_option("--filter", o.filter_texts, "keep lines whose per-line attribute passes, e.g. length>=0.2 (repeatable)");
   app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
@@ -81,7 +84,8 @@ void finish_trace_options(TraceOptions& o) {
   o.trace.direction = pick<Direction>("--direction", o.direction,
                                       {{"forward", Direction::Forward}, {"backward", Direction::Backward}, {"both", Direction::Both}});
   o.trace.step_unit = pick<StepUnit>("--step-unit", o.step_unit, {{"cell", StepUnit::Cell}, {"world", StepUnit::World}});
-  o.trace.track_frame = !o.no_frame;
+  o.trace.frame = pick<FrameMode>("--frame", o.frame,
+                                  {{"linearized", FrameMode::Linearized}, {"companion", FrameMode::Companion}, {"none", FrameMode::None}});
   if (!o.box.empty()) {
     const Box b{vec3_at(o.box, 0), vec3_at(o.box, 3)};
     if (!(b.lower.x < b.upper.x && b.lower.y < b.upper.y && b.lower.z < b.upper.z)) {

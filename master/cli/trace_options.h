@@ -28,7 +28,7 @@ struct TraceOptions {
   std::vector<float> box, rake, plane;
   std::string plane_resolution = "10x10";
   std::vector<std::string> filter_texts;
-  bool no_frame = false;
+  std::string frame = "none";
 };
 
 void add_trace_options(CLI::App& app, TraceOptions& o);

@@ -20,7 +20,7 @@ TraceParams world_rk4(float h, int steps) {
   p.step = h;
   p.step_unit = StepUnit::World;
   p.max_steps = steps;
-  p.track_frame = false;
+  p.frame = FrameMode::None;
   return p;
 }
 
@@ -136,7 +136,7 @@ TEST(TraceRk45, AdaptiveStepsStayOnTheCircle) {
   p.max_step = 0.5f;
   p.tolerance = 1e-6f;
   p.max_steps = 200;
-  p.track_frame = false;
+  p.frame = FrameMode::None;
   const TraceResult r = trace_lines(rotation_field({5, 5, 5}), {{0.5f, 0.f, 0.f}}, p, cpu());
   ASSERT_EQ(r.lines.line_count(), 1u);
   for (const glm::vec3& q : r.lines.positions) EXPECT_NEAR(glm::length(q), 0.5f, 5e-5f);  // 200 steps of 1e-6
@@ -146,14 +146,12 @@ TEST(TraceRk45, AdaptiveStepsStayOnTheCircle) {
   EXPECT_GT(length, float(2 * std::numbers::pi * 0.5));
 }
 
-TEST(TraceFrame, CompanionNormalRotatesWithTheFlow) {
-  // Rotation about z plus axial drift: the flow map is a screw motion, so a perpendicular
-  // offset rotates rigidly with the particle: n_i = Rz(theta_i - theta_0) n_0.
-  TraceParams p = world_rk4(0.01f, 400);
-  p.track_frame = true;
-  p.frame_offset = 0.01f;
+// Rotation about z plus axial drift: the flow map is a screw motion, so a perpendicular offset
+// rotates rigidly with the particle: n_i = Rz(theta_i - theta_0) n_0.
+void expect_normals_rotate_with_the_flow(TraceParams p) {
   const TraceResult r = trace_lines(helix_field({5, 5, 5}, 1.f, 0.2f), {{0.5f, 0.f, -0.5f}}, p, cpu());
   ASSERT_EQ(r.lines.normals.size(), r.lines.vertex_count());
+  ASSERT_GT(r.lines.vertex_count(), 50u);
   const glm::vec3 n0 = r.lines.normals[0];
   for (std::size_t i = 0; i < r.lines.vertex_count(); i += 25) {
     const glm::vec3 q = r.lines.positions[i];
@@ -165,6 +163,46 @@ TEST(TraceFrame, CompanionNormalRotatesWithTheFlow) {
     const glm::vec3 t = glm::normalize(glm::vec3(-q.y, q.x, 0.2f));
     EXPECT_LT(std::fabs(glm::dot(n, t)), 1e-3f) << "normal not perpendicular at vertex " << i;
   }
+}
+
+TEST(TraceFrame, LinearizedCompanionRotatesWithTheFlow) {
+  TraceParams p = world_rk4(0.01f, 400);
+  p.frame = FrameMode::Linearized;
+  expect_normals_rotate_with_the_flow(p);
+}
+
+TEST(TraceFrame, CompanionParticleRotatesWithTheFlow) {
+  TraceParams p = world_rk4(0.01f, 400);
+  p.frame = FrameMode::Companion;
+  p.frame_offset = 0.01f;
+  expect_normals_rotate_with_the_flow(p);
+}
+
+TEST(TraceFrame, Rk45CompanionRotatesWithTheFlow) {
+  TraceParams p = world_rk4(0.01f, 400);
+  p.integrator = Integrator::Rk45;
+  p.min_step = 1e-3f;
+  p.max_step = 0.05f;
+  p.tolerance = 1e-6f;
+  p.frame = FrameMode::Linearized;  // RK45 traces a real companion in every frame mode
+  p.frame_offset = 0.01f;
+  expect_normals_rotate_with_the_flow(p);
+}
+
+TEST(TraceFrame, ModesAgreeOnTheTornado) {
+  // The linearized companion is the limit of a real one as the offset shrinks.
+  const VectorField f = tornado_field({32, 32, 32});
+  TraceParams p;
+  p.max_steps = 200;
+  p.frame = FrameMode::Linearized;
+  const TraceResult a = trace_lines(f, {{0.3f, 0.5f, 0.2f}, {0.6f, 0.4f, 0.7f}}, p, cpu());
+  p.frame = FrameMode::Companion;
+  p.frame_offset = 0.01f;
+  const TraceResult b = trace_lines(f, {{0.3f, 0.5f, 0.2f}, {0.6f, 0.4f, 0.7f}}, p, cpu());
+  ASSERT_EQ(a.lines.positions, b.lines.positions);
+  float worst = 1.f;
+  for (std::size_t i = 0; i < a.lines.normals.size(); ++i) worst = std::min(worst, glm::dot(a.lines.normals[i], b.lines.normals[i]));
+  EXPECT_GT(worst, 0.99f);
 }
 
 TEST(Trace, BadParametersAreRejected) {
