@@ -21,7 +21,9 @@ struct FieldView {
   F4 origin4{}, inv_spacing4{}, upper4{};
   F4 grid_max4{};   // dims - 1: the grid-space upper bound
   F4 cell_max4{};   // dims - 2: index of the last cell
-  const float* last = nullptr;  // the last sample (nothing may be read past it)
+  std::int64_t stride_y = 0, stride_z = 0;  // floats between neighbours along y and z
+  int nxy = 0;                               // samples per z slice
+  int wide_limit = 0;  // cells with a lower sample index may read 16 bytes per corner
 };
 
 enum class SampleStatus : std::uint8_t { Ok, Outside };
@@ -42,9 +44,10 @@ __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4
   if (!all3((g >= F4{}) & (g <= f.grid_max4))) return SampleStatus::Outside;
   const I4 i = truncate_to_int(min4(g, f.cell_max4));  // a point on the upper face uses the last cell
   const F4 t = g - to_float(i);
-  const std::int64_t sx = 3, sy = 3 * std::int64_t(f.nx), sz = sy * f.ny;
+  const std::int64_t sx = 3, sy = f.stride_y, sz = f.stride_z;
   // Sample index in 32 bits (grids hold at most 2^31 samples), scaled to floats once.
-  const float* c = f.data + 3 * std::int64_t(std::uint32_t(i[0] + f.nx * (i[1] + f.ny * i[2])));
+  const int index = i[0] + f.nx * i[1] + f.nxy * i[2];
+  const float* c = f.data + 3 * std::int64_t(index);
   const float fx = t[0], fy = t[1], fz = t[2];
   auto interpolate = [&](auto load) {
     const F4 c000 = load(c), c100 = load(c + sx), c010 = load(c + sy), c110 = load(c + sy + sx);
@@ -63,7 +66,7 @@ __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4
       gradient[2] = dz * f.inv_spacing[2];
     }
   };
-  if (c + sz + sy + sx < f.last) {
+  if (index < f.wide_limit) {
     // Each corner as one 16-byte load: x, y, z and the next sample's x (ignored).
     interpolate([](const float* q) {
       F4 v;

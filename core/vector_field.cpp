@@ -35,7 +35,12 @@ FieldView view(const VectorField& f) {
   v.upper4 = f4(v.upper);
   v.grid_max4 = f4(glm::vec3(f.dims - 1));
   v.cell_max4 = f4(glm::vec3(f.dims - 2));
-  v.last = f.samples.empty() ? nullptr : &f.samples.back().x;
+  v.stride_y = 3 * std::int64_t(f.dims.x);
+  v.stride_z = v.stride_y * f.dims.y;
+  v.nxy = f.dims.x * f.dims.y;
+  // A cell's last corner is index + nxy + nx + 1; its 16-byte load reads one float of the next
+  // sample, which must exist.
+  v.wide_limit = int(std::int64_t(sample_count(f.dims)) - 1 - (std::int64_t(v.nxy) + f.dims.x + 1));
   return v;
 }
 

@@ -35,18 +35,18 @@ std::vector<glm::vec3> place_seeds(const SeedSpec& s, const VectorField& field) 
 
 TracedLines trace_with_attributes(const VectorField& field, const std::vector<glm::vec3>& seeds,
                                   const TraceParams& params, const std::vector<LineFilter>& filters,
-                                  const Backend& backend, const ProgressFn& progress) {
+                                  const Backend& backend, const TraceProgress& progress) {
   using clock = std::chrono::steady_clock;
   auto secs = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   TracedLines out;
   const auto t0 = clock::now();
-  TraceResult r = trace_lines(field, seeds, params, backend, progress);
+  TraceResult r = trace_lines(field, seeds, params, backend, progress.trace);
   const auto t1 = clock::now();
   out.seeds = seeds.size();
   out.seeds_outside = r.seeds_outside;
   out.seeds_stationary = r.seeds_stationary;
   compute_curve_attributes(r.lines, backend);
-  compute_field_attributes(r.lines, field, backend);
+  compute_field_attributes(r.lines, field, backend, progress.attributes);
   std::vector<float> seed_index(r.seed_of_line.begin(), r.seed_of_line.end());
   r.lines.set_line_attribute("seed", std::move(seed_index));
   const auto t2 = clock::now();

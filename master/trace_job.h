@@ -49,9 +49,14 @@ struct TracedLines {
   double trace_seconds = 0, attribute_seconds = 0, filter_seconds = 0;
 };
 
-// Trace, curve and field attributes, then the filters (if any). Progress goes to `progress`.
+// Progress of the two long stages (seeds traced, vertices given attributes).
+struct TraceProgress {
+  ProgressFn trace, attributes;
+};
+
+// Trace, curve and field attributes, then the filters (if any).
 TracedLines trace_with_attributes(const VectorField& field, const std::vector<glm::vec3>& seeds,
                                   const TraceParams& params, const std::vector<LineFilter>& filters,
-                                  const Backend& backend, const ProgressFn& progress = {});
+                                  const Backend& backend, const TraceProgress& progress = {});
 
 }  // namespace fc

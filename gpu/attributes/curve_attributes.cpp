@@ -35,17 +35,33 @@ void compute_curve_attributes(LineSet& lines, const Backend& backend) {
   for (int i = 0; i < 11; ++i) lines.set_line_attribute(names[i], std::move(stats[i]));
 }
 
-void compute_field_attributes(LineSet& lines, const VectorField& field, const Backend& backend) {
+VectorField curl_field(const VectorField& field, const Backend& backend) {
+  validate(field, /*allow_non_finite=*/true);
+  VectorField curl{field.dims, field.origin, field.spacing, std::vector<glm::vec3>(field.samples.size())};
+  const FieldView f = view(field);
+  glm::vec3* out = curl.samples.data();
+  const int nx = field.dims.x, ny = field.dims.y;
+  parallel_for(backend, std::int64_t(field.dims.z) * ny, 8, [=](std::int64_t row) {
+    const int y = int(row % ny), z = int(row / ny);
+    for (int x = 0; x < nx; ++x) out[row * nx + x] = curl_at_grid_point(f, x, y, z);
+  });
+  return curl;
+}
+
+void compute_field_attributes(LineSet& lines, const VectorField& field, const Backend& backend,
+                              const ProgressFn& progress) {
   validate(field, /*allow_non_finite=*/true);
   const std::size_t nv = lines.vertex_count();
   std::vector<float> speed(nv), vort(nv), hel(nv);
-  const FieldView f = view(field);
+  const VectorField curl = curl_field(field, backend);
+  const FieldView f = view(field), w = view(curl);
   const glm::vec3* r = lines.positions.data();
   float* sp = speed.data();
   float* vo = vort.data();
   float* he = hel.data();
-  parallel_for(backend, std::int64_t(nv), 1024,
-               [=](std::int64_t i) { field_attributes_at(f, r[i], sp[i], vo[i], he[i]); });
+  parallel_for(
+      backend, std::int64_t(nv), 4096, [=](std::int64_t i) { field_attributes_at(f, w, r[i], sp[i], vo[i], he[i]); },
+      progress);
   lines.set_vertex_attribute("velocity_magnitude", std::move(speed));
   lines.set_vertex_attribute("vorticity_magnitude", std::move(vort));
   lines.set_vertex_attribute("normalized_helicity", std::move(hel));

@@ -8,8 +8,9 @@
 // three-point stencils, so adaptive (RK45) and clipped steps are handled.
 // Per line: length, vertex_count, curvature/torsion/segment_length min, max and mean.
 //
-// Per vertex, from the field: velocity_magnitude, vorticity_magnitude (|curl v| by central
-// differences one grid spacing wide) and normalized_helicity (v.w / (|v||w|), in [-1,1]).
+// Per vertex, from the field: velocity_magnitude, vorticity_magnitude (|curl v|: the curl by
+// central differences on the grid, interpolated trilinearly) and normalized_helicity
+// (v.w / (|v||w|), in [-1,1]).
 #include "core/line_set.h"
 #include "core/vector_field.h"
 #include "gpu/backend/backend.h"
@@ -17,6 +18,9 @@
 namespace fc {
 
 void compute_curve_attributes(LineSet& lines, const Backend& backend);
-void compute_field_attributes(LineSet& lines, const VectorField& field, const Backend& backend);
+// The vorticity field (curl of v) on the same grid.
+VectorField curl_field(const VectorField& field, const Backend& backend);
+void compute_field_attributes(LineSet& lines, const VectorField& field, const Backend& backend,
+                              const ProgressFn& progress = {});
 
 }  // namespace fc

@@ -106,28 +106,33 @@ FC_HOST_DEVICE inline void line_stats_of_line(const glm::vec3* r, int n, const f
   o.segment_mean[line] = n > 1 ? length / float(n - 1) : 0.f;
 }
 
-// Velocity, vorticity magnitude and normalized helicity at point p.
-FC_HOST_DEVICE inline void field_attributes_at(const FieldView& f, glm::vec3 p, float& speed,
-                                               float& vorticity, float& helicity) {
-  p = clamp_to_domain(f, p);
-  glm::vec3 v(0.f);
-  sample(f, p, v);
-  glm::vec3 grad[3];  // grad[a] = dv/dx_a
+// The curl at grid point (x, y, z) by central differences of the grid samples (one-sided on the
+// boundary): the vorticity field, computed once so each line vertex needs one more sample.
+inline glm::vec3 curl_at_grid_point(const FieldView& f, int x, int y, int z) {
+  const int idx[3] = {x, y, z}, dims[3] = {f.nx, f.ny, f.nz};
+  const std::int64_t stride[3] = {1, f.nx, std::int64_t(f.nx) * f.ny};
+  const std::int64_t at = x + stride[1] * y + stride[2] * z;
+  glm::vec3 d[3];  // d[a] = dv/dx_a
   for (int a = 0; a < 3; ++a) {
-    glm::vec3 lo = p, hi = p;
-    lo[a] -= f.spacing[a];
-    hi[a] += f.spacing[a];
-    lo = clamp_to_domain(f, lo);
-    hi = clamp_to_domain(f, hi);
-    glm::vec3 vlo(0.f), vhi(0.f);
-    sample(f, lo, vlo);
-    sample(f, hi, vhi);
-    grad[a] = (vhi - vlo) / (hi[a] - lo[a]);
+    const std::int64_t lo = idx[a] > 0 ? at - stride[a] : at, hi = idx[a] + 1 < dims[a] ? at + stride[a] : at;
+    const float* vl = f.data + 3 * lo;
+    const float* vh = f.data + 3 * hi;
+    const float h = float(hi - lo) / float(stride[a]) * f.spacing[a];
+    d[a] = glm::vec3(vh[0] - vl[0], vh[1] - vl[1], vh[2] - vl[2]) / h;
   }
-  const glm::vec3 w(grad[1].z - grad[2].y, grad[2].x - grad[0].z, grad[0].y - grad[1].x);
-  speed = glm::length(v);
-  vorticity = glm::length(w);
-  helicity = speed > 0.f && vorticity > 0.f ? glm::dot(v, w) / (speed * vorticity) : 0.f;
+  return glm::vec3(d[1].z - d[2].y, d[2].x - d[0].z, d[0].y - d[1].x);
+}
+
+// Velocity, vorticity magnitude and normalized helicity at point p (curl: the curl field).
+inline void field_attributes_at(const FieldView& f, const FieldView& curl, glm::vec3 point, float& speed,
+                                float& vorticity, float& helicity) {
+  const F4 p = clamp_to_domain(f, f4(point));
+  F4 v{}, w{};
+  sample(f, p, v);
+  sample(curl, p, w);
+  speed = length3(v);
+  vorticity = length3(w);
+  helicity = speed > 0.f && vorticity > 0.f ? dot3(v, w) / (speed * vorticity) : 0.f;
 }
 
 }  // namespace fc

@@ -29,7 +29,7 @@ CommandRun add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks; each prints JSON lines");
   bench->require_subcommand(1);
   auto cmd = std::make_shared<BenchTrace>();
-  CLI::App* trace = bench->add_subcommand("trace", "Time tracing (RK4 or RK45, with the companion particle) on a field");
+  CLI::App* trace = bench->add_subcommand("trace", "Time tracing (RK4 or RK45; --frame adds ribbon normals) on a field");
   add_trace_options(*trace, cmd->opt);
   trace->add_option("--runs", cmd->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   return [cmd, trace]() -> int {

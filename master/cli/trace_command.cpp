@@ -40,15 +40,26 @@ CommandRun add_trace_command(CLI::App& app) {
     if (!c.write_field.empty()) write_field_file(c.write_field, field);
     if (!c.write_seeds.empty()) write_seed_file(c.write_seeds, seeds);
     const Backend backend = Backend::cpu(c.opt.threads);
-    ProgressBar bar("tracing " + std::to_string(seeds.size()) + " seeds", !c.quiet);
-    const TracedLines r = trace_with_attributes(field, seeds, c.opt.trace, c.opt.filters, backend,
-                                                [&](std::int64_t d, std::int64_t t) { bar.update(d, t); });
-    bar.finish();
-    write_vtk_polydata(c.out, r.lines, c.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary);
+    ProgressBar trace_bar("tracing " + std::to_string(seeds.size()) + " seeds", !c.quiet);
+    ProgressBar attribute_bar("attributes", !c.quiet);
+    TraceProgress progress;
+    progress.trace = [&](std::int64_t d, std::int64_t t) { trace_bar.update(d, t); };
+    progress.attributes = [&](std::int64_t d, std::int64_t t) {
+      trace_bar.finish();
+      attribute_bar.update(d, t);
+    };
+    const TracedLines r = trace_with_attributes(field, seeds, c.opt.trace, c.opt.filters, backend, progress);
+    trace_bar.finish();
+    attribute_bar.finish();
+    ProgressBar write_bar("writing " + c.out, !c.quiet);
+    write_vtk_polydata(c.out, r.lines, c.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary,
+                       [&](std::int64_t d, std::int64_t t) { write_bar.update(d, t); });
+    write_bar.finish();
     std::printf("traced %zu seeds -> %zu lines, %zu vertices (%zu seeds outside, %zu stationary, %zu filtered out) "
-                "in %.3f s on %u threads; wrote %s\n",
+                "in %.3f s (trace %.3f, attributes %.3f) on %u threads; wrote %s\n",
                 r.seeds, r.lines.line_count(), r.lines.vertex_count(), r.seeds_outside, r.seeds_stationary,
-                r.filtered_out, r.trace_seconds + r.attribute_seconds + r.filter_seconds, backend.threads(), c.out.c_str());
+                r.filtered_out, r.trace_seconds + r.attribute_seconds + r.filter_seconds, r.trace_seconds, r.attribute_seconds,
+                backend.threads(), c.out.c_str());
     return 0;
   };
 }

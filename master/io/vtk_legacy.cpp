@@ -566,12 +566,19 @@ void write_vtk_structured_points(const std::filesystem::path& path, const Vector
   });
 }
 
-void write_vtk_polydata(const std::filesystem::path& path, const LineSet& s, VtkEncoding e) {
+void write_vtk_polydata(const std::filesystem::path& path, const LineSet& s, VtkEncoding e,
+                        const std::function<void(std::int64_t, std::int64_t)>& progress) {
   validate(s);
+  const std::int64_t arrays = 2 + std::int64_t(s.vertex_attributes.size() + s.line_attributes.size()) + !s.normals.empty();
+  std::int64_t written = 0;
+  auto wrote = [&] {
+    if (progress) progress(++written, arrays);
+  };
   write_file_atomic(path, [&](std::ostream& o) {
     put_header(o, "flowcave lines", e, "POLYDATA");
     o << "POINTS " << s.vertex_count() << " float\n";
     if (s.vertex_count()) put_floats(o, &s.positions[0].x, s.vertex_count() * 3, e, 3);
+    wrote();
     std::vector<std::int32_t> cells;
     cells.reserve(s.line_count() + s.vertex_count());
     for (std::size_t l = 0; l < s.line_count(); ++l) {
@@ -580,15 +587,18 @@ void write_vtk_polydata(const std::filesystem::path& path, const LineSet& s, Vtk
     }
     o << "LINES " << s.line_count() << " " << cells.size() << "\n";
     if (!cells.empty()) put_ints(o, cells, e);
+    wrote();
     if (s.vertex_count() && (!s.vertex_attributes.empty() || !s.normals.empty())) {
       o << "POINT_DATA " << s.vertex_count() << "\n";
       for (const Attribute& a : s.vertex_attributes) {
         o << "SCALARS " << vtk_name(a.name) << " float 1\nLOOKUP_TABLE default\n";
         put_floats(o, a.values.data(), a.values.size(), e, 9);
+        wrote();
       }
       if (!s.normals.empty()) {
         o << "NORMALS ribbon_normal float\n";
         put_floats(o, &s.normals[0].x, s.normals.size() * 3, e, 3);
+        wrote();
       }
     }
     if (s.line_count() && !s.line_attributes.empty()) {
@@ -596,6 +606,7 @@ void write_vtk_polydata(const std::filesystem::path& path, const LineSet& s, Vtk
       for (const Attribute& a : s.line_attributes) {
         o << "SCALARS " << vtk_name(a.name) << " float 1\nLOOKUP_TABLE default\n";
         put_floats(o, a.values.data(), a.values.size(), e, 9);
+        wrote();
       }
     }
   });

@@ -1,7 +1,9 @@
 #pragma once
 // VTK legacy files (the "# vtk DataFile Version" format), ASCII and BINARY (big-endian, as VTK
 // writes it): STRUCTURED_POINTS vector fields and POLYDATA line sets.
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/line_set.h"
@@ -26,7 +28,9 @@ enum class VtkEncoding { Ascii, Binary };
 
 void write_vtk_structured_points(const std::filesystem::path& path, const VectorField& field,
                                  VtkEncoding encoding, const std::string& array_name = "velocity");
-// Every attribute is written, so the lines open in ParaView with all their data.
-void write_vtk_polydata(const std::filesystem::path& path, const LineSet& lines, VtkEncoding encoding);
+// Every attribute is written, so the lines open in ParaView with all their data. `progress`
+// counts arrays written.
+void write_vtk_polydata(const std::filesystem::path& path, const LineSet& lines, VtkEncoding encoding,
+                        const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
 }  // namespace fc

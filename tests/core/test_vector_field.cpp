@@ -21,6 +21,21 @@ TEST(VectorField, TrilinearSamplingIsExactForAffineFields) {
   }
 }
 
+TEST(VectorField, EveryCellSamplesExactlyIncludingTheLastOnes) {
+  // The host path reads corners 16 bytes at a time except near the end of the array: both
+  // paths must agree with the affine field everywhere.
+  const VectorField f = sample_field({4, 3, 3}, Box{{0, 0, 0}, {3, 2, 2}}, affine);
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 3; ++x)
+        for (glm::vec3 t : {glm::vec3(0.5f), glm::vec3(0.99f), glm::vec3(0.01f, 0.7f, 0.3f)}) {
+          const glm::vec3 p = glm::vec3(x, y, z) + t;
+          glm::vec3 v;
+          ASSERT_TRUE(sample(f, p, v));
+          for (int k = 0; k < 3; ++k) ASSERT_NEAR(v[k], affine(p)[k], 1e-5f) << "cell " << x << "," << y << "," << z;
+        }
+}
+
 TEST(VectorField, SamplingOutsideOrAtNanFails) {
   const VectorField f = uniform_field({3, 3, 3});
   glm::vec3 v;
