@@ -12,6 +12,7 @@ add_executable(flowcave_tests
   master/test_field_readers.cpp
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
+  master/test_reader_fuzz.cpp
 )
 target_link_libraries(flowcave_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE

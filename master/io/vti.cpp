@@ -94,7 +94,13 @@ double read_scalar(const std::uint8_t* p, const std::string& type, bool big) {
 
 // Header + payload bytes of one binary array -> the uncompressed payload.
 std::vector<std::uint8_t> unpack(const Context& c, const pugi::xml_node& n, const std::string& name,
-                                 const std::uint8_t* p, std::size_t size) {
+                                 const std::uint8_t* p, std::size_t size, std::size_t expected) {
+  auto check_size = [&](std::uint64_t declared) {
+    if (declared != expected) {
+      c.fail(n, "array '" + name + "': header declares " + std::to_string(declared) + " bytes, the extent needs " +
+                    std::to_string(expected));
+    }
+  };
   const std::size_t w = c.header64 ? 8 : 4;
   auto need = [&](std::size_t bytes, const char* what) {
     if (bytes > size) {
@@ -105,6 +111,7 @@ std::vector<std::uint8_t> unpack(const Context& c, const pugi::xml_node& n, cons
   if (!c.zlib) {
     need(w, "the size header");
     const std::uint64_t bytes = read_uint(p, c.header64, c.big_endian);
+    check_size(bytes);
     need(w + bytes, "the declared size");
     out.assign(p + w, p + w + bytes);
     return out;
@@ -115,8 +122,10 @@ std::vector<std::uint8_t> unpack(const Context& c, const pugi::xml_node& n, cons
   const std::uint64_t last_size = read_uint(p + 2 * w, c.header64, c.big_endian);
   if (blocks > size / w) c.fail(n, "array '" + name + "': compression header claims " + std::to_string(blocks) + " blocks");
   need((3 + blocks) * w, "the block sizes");
+  if (blocks > 0 && block_size == 0) c.fail(n, "array '" + name + "': compression header has block size 0");
+  if (blocks > 0 && (blocks - 1) > expected / block_size) check_size(blocks * block_size);  // overflow-safe reject
   const std::uint64_t total = blocks == 0 ? 0 : (blocks - 1) * block_size + (last_size ? last_size : block_size);
-  if (total > kMaxSamples * 8) c.fail(n, "array '" + name + "': uncompressed size " + std::to_string(total) + " is absurd");
+  check_size(total);
   out.resize(total);
   std::size_t in_at = (3 + blocks) * w, out_at = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -186,7 +195,7 @@ ArrayData read_array(const Context& c, const pugi::xml_node& n, std::size_t tupl
     } else {
       c.fail(n, "array '" + a.name + "': unknown format '" + format + "'");
     }
-    const std::vector<std::uint8_t> bytes = unpack(c, n, a.name, raw.data(), raw.size());
+    const std::vector<std::uint8_t> bytes = unpack(c, n, a.name, raw.data(), raw.size(), count * ss);
     if (bytes.size() % ss) c.fail(n, "array '" + a.name + "': " + std::to_string(bytes.size()) + " bytes is not a whole number of " + type);
     a.values.resize(bytes.size() / ss);
     for (std::size_t i = 0; i < a.values.size(); ++i) a.values[i] = read_scalar(bytes.data() + i * ss, type, c.big_endian);
