@@ -34,11 +34,18 @@ inline bool inside(const FieldView& f, glm::vec3 p) {
          p.y <= f.upper.y && p.z <= f.upper.z;
 }
 
-// Trilinear interpolation at world position p; with `gradient`, also the velocity's partial
-// derivatives d v/dx, dv/dy, dv/dz inside the cell, from the same eight corners. A NaN position
-// counts as outside.
-__attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out,
-                                                          F4* gradient = nullptr) {
+// Trilinear interpolation at world position p. `use_gradient(gx, gy, gz)` receives the
+// velocity's partial derivatives inside the cell in grid units (dv/dx = gx / spacing.x, ...),
+// computed from the same eight corners; pass no_gradient when they are not needed (the compiler
+// then drops them). A NaN position counts as outside.
+struct NoGradient {
+  void operator()(F4, F4, F4) const {}
+};
+inline constexpr NoGradient no_gradient{};
+
+template <class UseGradient>
+__attribute__((always_inline)) inline SampleStatus sample_with_gradient(const FieldView& f, F4 p, F4& out,
+                                                                        UseGradient&& use_gradient) {
   const F4 g = (p - f.origin4) * f.inv_spacing4;
   // Ordered comparisons are false for NaN, so a NaN position fails too.
   if (!all3((g >= F4{}) & (g <= f.grid_max4))) return SampleStatus::Outside;
@@ -59,12 +66,8 @@ __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4
     const F4 dz = c1 - c0;
     out = c0 + fz * dz;
     out[3] = 0.f;
-    if (gradient) {
-      const F4 ex0 = e00 + fy * (e10 - e00), ex1 = e01 + fy * (e11 - e01);
-      gradient[0] = (ex0 + fz * (ex1 - ex0)) * f.inv_spacing[0];
-      gradient[1] = (dy0 + fz * (dy1 - dy0)) * f.inv_spacing[1];
-      gradient[2] = dz * f.inv_spacing[2];
-    }
+    const F4 ex0 = e00 + fy * (e10 - e00), ex1 = e01 + fy * (e11 - e01);
+    use_gradient(ex0 + fz * (ex1 - ex0), dy0 + fz * (dy1 - dy0), dz);
   };
   if (index < f.wide_limit) {
     // Each corner as one 16-byte load: x, y, z and the next sample's x (ignored).
@@ -77,6 +80,19 @@ __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4
     interpolate([](const float* q) { return f4(q[0], q[1], q[2]); });  // the last corner: nothing after it
   }
   return SampleStatus::Ok;
+}
+
+__attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out) {
+  return sample_with_gradient(f, p, out, no_gradient);
+}
+
+// With the world-space gradient: gradient[a] = dv/dx_a.
+inline SampleStatus sample(const FieldView& f, F4 p, F4& out, F4* gradient) {
+  return sample_with_gradient(f, p, out, [&](F4 gx, F4 gy, F4 gz) {
+    gradient[0] = gx * f.inv_spacing[0];
+    gradient[1] = gy * f.inv_spacing[1];
+    gradient[2] = gz * f.inv_spacing[2];
+  });
 }
 
 // The gradient applied to d: (J d) = sum_a d_a dv/dx_a.

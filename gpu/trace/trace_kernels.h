@@ -268,7 +268,11 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
   float dt[K], speed[K];
   bool live[K], ok[K], cok[K];
   F4 k2[K], k3[K], k4[K], pn[K], vn[K], q1[K], q2[K], q3[K], q4[K], qn[K];
-  F4 g[K][3];
+  // Linearized: J(stage) applied to the stage's offset, straight from the stage sample.
+  auto jd = [&f](F4 d, F4& m) {
+    const F4 dg = d * f.inv_spacing4;
+    return [&m, dg](F4 gx, F4 gy, F4 gz) { m = dg[0] * gx + dg[1] * gy + dg[2] * gz; };
+  };
   for (int j = 0; j < K; ++j) {
     live[j] = !lanes[j].done && begin_step(c, lanes[j], speed[j]);
     dt[j] = live[j] ? lanes[j].sign * lanes[j].h / speed[j] : 0.f;
@@ -278,20 +282,32 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
   }
   for (int j = 0; j < K; ++j) {
     const Particle& s = lanes[j];
-    if (ok[j]) ok[j] = sample(f, s.p + (0.5f * dt[j]) * s.v, k2[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
-    if (lin && ok[j] && cok[j]) q2[j] = apply_gradient(g[j], s.q + (0.5f * dt[j]) * q1[j]);
+    const F4 at = s.p + (0.5f * dt[j]) * s.v;
+    if constexpr (lin) {
+      if (ok[j]) ok[j] = sample_with_gradient(f, at, k2[j], jd(s.q + (0.5f * dt[j]) * q1[j], q2[j])) == SampleStatus::Ok;
+    } else {
+      if (ok[j]) ok[j] = sample(f, at, k2[j]) == SampleStatus::Ok;
+    }
     if (comp && cok[j]) cok[j] = sample(f, s.q, q1[j]) == SampleStatus::Ok;
   }
   for (int j = 0; j < K; ++j) {
     const Particle& s = lanes[j];
-    if (ok[j]) ok[j] = sample(f, s.p + (0.5f * dt[j]) * k2[j], k3[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
-    if (lin && ok[j] && cok[j]) q3[j] = apply_gradient(g[j], s.q + (0.5f * dt[j]) * q2[j]);
+    const F4 at = s.p + (0.5f * dt[j]) * k2[j];
+    if constexpr (lin) {
+      if (ok[j]) ok[j] = sample_with_gradient(f, at, k3[j], jd(s.q + (0.5f * dt[j]) * q2[j], q3[j])) == SampleStatus::Ok;
+    } else {
+      if (ok[j]) ok[j] = sample(f, at, k3[j]) == SampleStatus::Ok;
+    }
     if (comp && cok[j]) cok[j] = sample(f, s.q + (0.5f * dt[j]) * q1[j], q2[j]) == SampleStatus::Ok;
   }
   for (int j = 0; j < K; ++j) {
     const Particle& s = lanes[j];
-    if (ok[j]) ok[j] = sample(f, s.p + dt[j] * k3[j], k4[j], lin ? g[j] : nullptr) == SampleStatus::Ok;
-    if (lin && ok[j] && cok[j]) q4[j] = apply_gradient(g[j], s.q + dt[j] * q3[j]);
+    const F4 at = s.p + dt[j] * k3[j];
+    if constexpr (lin) {
+      if (ok[j]) ok[j] = sample_with_gradient(f, at, k4[j], jd(s.q + dt[j] * q3[j], q4[j])) == SampleStatus::Ok;
+    } else {
+      if (ok[j]) ok[j] = sample(f, at, k4[j]) == SampleStatus::Ok;
+    }
     if (comp && cok[j]) cok[j] = sample(f, s.q + (0.5f * dt[j]) * q2[j], q3[j]) == SampleStatus::Ok;
   }
   for (int j = 0; j < K; ++j) {
@@ -308,7 +324,9 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
       if (!euler_toward_boundary(f, s, speed[j], pn[j])) continue;
       cok[j] = cok[j] && comp;  // the linearized offset needs all four stages
     }
-    const bool leaves = finite3(pn[j]) && sample(f, pn[j], vn[j], lin ? s.grad : nullptr) != SampleStatus::Ok;
+    bool leaves;
+    if constexpr (lin) leaves = finite3(pn[j]) && sample(f, pn[j], vn[j], s.grad) != SampleStatus::Ok;
+    else leaves = finite3(pn[j]) && sample(f, pn[j], vn[j]) != SampleStatus::Ok;
     complete_step(f, c, s, pn[j], vn[j], leaves, cok[j], comp ? qn[j] - pn[j] : qn[j]);
   }
 }
@@ -319,7 +337,7 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
 inline void advance_rk45(const FieldView& f, const TraceConfig& c, Particle& s) {
   float speed;
   if (s.done || !begin_step(c, s, speed)) return;
-  F4 pn, vn;
+  F4 pn, vn{};
   float dt = 0.f;
   bool leaves = false;
   for (;;) {
