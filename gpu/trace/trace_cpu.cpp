@@ -62,7 +62,7 @@ void trace_seeds_cpu(const Backend& backend, const FieldView& field, const Trace
                      Direction direction, const glm::vec3* seeds, std::int64_t count,
                      const SlotView& slots, const ProgressFn& progress) {
   backend.pool().run(
-      count, 64,
+      count, 512,
       [&](std::int64_t begin, std::int64_t end) { trace_chunk(field, config, direction, seeds, slots, begin, end); },
       progress);
 }
