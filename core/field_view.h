@@ -64,8 +64,7 @@ __attribute__((always_inline)) inline SampleStatus sample_with_gradient(const Fi
     const F4 dy0 = c10 - c00, dy1 = c11 - c01;
     const F4 c0 = c00 + fy * dy0, c1 = c01 + fy * dy1;
     const F4 dz = c1 - c0;
-    out = c0 + fz * dz;
-    out[3] = 0.f;
+    out = c0 + fz * dz;  // lane 3 holds the next sample's x: kernels ignore the spare lane
     const F4 ex0 = e00 + fy * (e10 - e00), ex1 = e01 + fy * (e11 - e01);
     use_gradient(ex0 + fz * (ex1 - ex0), dy0 + fz * (dy1 - dy0), dz);
   };

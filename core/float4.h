@@ -1,7 +1,7 @@
 #pragma once
-// Four-lane float vectors for per-element kernels: x, y, z and a spare lane kept at 0, so each
-// operation on a point or a velocity is one SIMD instruction on the host (GCC/Clang vector
-// extensions; no intrinsics). The CUDA backend (its own issue) supplies a struct with the same
+// Four-lane float vectors for per-element kernels: x, y, z and a spare lane that every helper
+// here ignores (it may hold garbage), so each operation on a point or a velocity is one SIMD
+// instruction on the host (GCC/Clang vector extensions; no intrinsics). The CUDA backend (its own issue) supplies a struct with the same
 // operators and helper names under __CUDACC__.
 #include <cmath>
 
@@ -40,6 +40,7 @@ inline bool all3(I4 m) {
   return (m[0] & m[1] & m[2]) != 0;
 #endif
 }
-inline bool finite3(F4 v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+// x - x is 0 for finite x and NaN for NaN or infinity.
+inline bool finite3(F4 v) { return all3((v - v) == F4{}); }
 
 }  // namespace fc

@@ -197,15 +197,9 @@ inline bool begin_step(const TraceConfig& c, Particle& s, float& speed) {
     return false;
   }
   speed = length3(s.v);
-  if (!std::isfinite(speed)) {
-    stop(s, StopReason::InvalidField);
-    return false;
-  }
-  if (!(speed > c.min_speed)) {
-    stop(s, StopReason::CriticalPoint);
-    return false;
-  }
-  return true;
+  if (speed > c.min_speed && speed < 3.4e38f) return true;
+  stop(s, std::isfinite(speed) ? StopReason::CriticalPoint : StopReason::InvalidField);
+  return false;
 }
 
 // A stage left the domain: end with an Euler step to the boundary, or, when the boundary is
@@ -327,7 +321,8 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
     bool leaves;
     if constexpr (lin) leaves = finite3(pn[j]) && sample(f, pn[j], vn[j], s.grad) != SampleStatus::Ok;
     else leaves = finite3(pn[j]) && sample(f, pn[j], vn[j]) != SampleStatus::Ok;
-    complete_step(f, c, s, pn[j], vn[j], leaves, cok[j], comp ? qn[j] - pn[j] : qn[j]);
+    const F4 frame_dir = comp ? qn[j] - pn[j] : lin ? qn[j] : F4{};
+    complete_step(f, c, s, pn[j], vn[j], leaves, cok[j], frame_dir);
   }
 }
 
