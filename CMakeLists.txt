@@ -29,6 +29,7 @@ if(FLOWCAVE_NATIVE)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(gpu)
 add_subdirectory(master)
 

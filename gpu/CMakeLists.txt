@@ -8,5 +8,6 @@ add_library(fc_gpu STATIC
   trace/trace_cpu.cpp
   attributes/curve_attributes.cpp
   filter/filter_lines.cpp
+  distance/traveled_distance.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)

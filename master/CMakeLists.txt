@@ -12,7 +12,7 @@ add_library(fc_master STATIC
   progress_bar.cpp
   trace_job.cpp
 )
-target_link_libraries(fc_master PUBLIC fc_gpu fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
+target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
 
 add_executable(flowcave
   cli/main.cpp

@@ -1,13 +1,17 @@
 include(GoogleTest)
 
 add_executable(flowcave_tests
+  config/test_glyph_json.cpp
+  core/test_glyph.cpp
   core/test_line_set.cpp
   core/test_serialize.cpp
   core/test_vector_field.cpp
+  core/test_volumetric_opacity.cpp
   gpu/test_curve_attributes.cpp
   gpu/test_filter_lines.cpp
   gpu/test_seeding.cpp
   gpu/test_thread_pool.cpp
+  gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp
@@ -43,3 +47,5 @@ add_test(NAME cli.trace_tornado COMMAND ${fc} trace --field tornado --dims 32 --
 set_tests_properties(cli.trace_tornado PROPERTIES PASS_REGULAR_EXPRESSION "traced 50 seeds -> [0-9]+ lines")
 add_test(NAME cli.bench_trace COMMAND ${fc} bench trace --field abc --dims 16 --seeds 20 --max-steps 50 --runs 1)
 set_tests_properties(cli.bench_trace PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices_per_s\"")
+add_test(NAME cli.bench_distance_table COMMAND ${fc} bench distance-table --size 16 --intermediates 3 --vertices 8 --runs 1)
+set_tests_properties(cli.bench_distance_table PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"distance_table_morph_stack\"")
