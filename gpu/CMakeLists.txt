@@ -9,5 +9,8 @@ add_library(fc_gpu STATIC
   attributes/curve_attributes.cpp
   filter/filter_lines.cpp
   distance/traveled_distance.cpp
+  extrude/extrude.cpp
+  extrude/frames.cpp
+  extrude/longitudinal_kernel.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)

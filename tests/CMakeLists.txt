@@ -8,6 +8,7 @@ add_executable(flowcave_tests
   core/test_vector_field.cpp
   core/test_volumetric_opacity.cpp
   gpu/test_curve_attributes.cpp
+  gpu/test_extrude.cpp
   gpu/test_filter_lines.cpp
   gpu/test_seeding.cpp
   gpu/test_thread_pool.cpp

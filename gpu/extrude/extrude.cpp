@@ -1,0 +1,261 @@
+#include "gpu/extrude/extrude.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpu/extrude/extrude_kernels.h"
+
+namespace fc {
+
+namespace {
+
+// The glyph transfer function as flat arrays, every stop counter-clockwise.
+struct FlatGlyphs {
+  std::vector<glm::vec2> points;
+  std::vector<unsigned char> flat;
+  std::vector<float> values;
+  GlyphTfView view(bool threshold) const {
+    return {points.data(), flat.data(), values.data(), int(values.size()), int(points.size() / values.size()), threshold};
+  }
+};
+
+FlatGlyphs flatten(const GlyphTransferFunction& tf) {
+  validate(tf);
+  const std::size_t m = tf.stops[0].glyph.points.size();
+  if (m > std::size_t(kMaxExtrudeGlyphVertices)) {
+    throw std::invalid_argument("extrude: glyphs have " + std::to_string(m) + " vertices, the limit is " + std::to_string(kMaxExtrudeGlyphVertices));
+  }
+  const bool ccw = signed_area2(tf.stops[0].glyph) > 0.f;
+  FlatGlyphs f;
+  for (std::size_t s = 0; s < tf.stops.size(); ++s) {
+    const Glyph& g = tf.stops[s].glyph;
+    if ((signed_area2(g) > 0.f) != ccw) {
+      throw std::invalid_argument("extrude: glyph stop " + std::to_string(s) + " winds the other way from stop 0; morphing needs one orientation");
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t k = ccw ? j : (m - j) % m;  // clockwise stops reversed, vertex 0 kept
+      f.points.push_back(g.points[k]);
+      f.flat.push_back(g.kinds[k] == VertexKind::Flat);
+    }
+    f.values.push_back(tf.stops[s].value);
+  }
+  return f;
+}
+
+const Attribute& require_attribute(const LineSet& lines, const std::string& name, const char* role) {
+  const Attribute* a = lines.find_vertex_attribute(name);
+  if (!a) {
+    std::string known;
+    for (const Attribute& b : lines.vertex_attributes) known += (known.empty() ? "" : ", ") + b.name;
+    throw std::invalid_argument(std::string("extrude: ") + role + " attribute '" + name + "' is not on the lines (have: " +
+                                (known.empty() ? "none" : known) + ")");
+  }
+  return *a;
+}
+
+float sample_table(const std::vector<float>& table, float x) {
+  const float c = (x < 0.f ? 0.f : (x > 1.f ? 1.f : x)) * float(table.size() - 1);
+  const std::size_t i = std::min(std::size_t(c), table.size() - 2);
+  return table[i] + (c - float(i)) * (table[i + 1] - table[i]);
+}
+
+// Per line vertex: glyph value, kernel parameter, radius and opacity, all in [0,1] or world.
+struct VertexInputs {
+  std::vector<float> value, param, radius, opacity;
+};
+
+VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
+  if (!(p.radius > 0.f)) throw std::invalid_argument("extrude: radius must be positive");
+  const Attribute& glyph_attr = require_attribute(lines, p.glyph_attribute, "glyph");
+  const Attribute& kernel_attr = require_attribute(lines, p.kernel_attribute, "kernel");
+  const Attribute* radius_attr = p.radius_attribute.empty() ? nullptr : &require_attribute(lines, p.radius_attribute, "radius");
+  const std::vector<float> rk = sample_kernel(p.radius_kernel), ok = sample_kernel(p.opacity_kernel);
+  const std::size_t nv = lines.vertex_count();
+  VertexInputs in{std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv)};
+  parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t i) {
+    const float x = glyph_attr.normalized(std::size_t(i)), k = kernel_attr.normalized(std::size_t(i));
+    float scale = 1.f;
+    if (radius_attr) scale = p.radius_min_scale + radius_attr->normalized(std::size_t(i)) * (p.radius_max_scale - p.radius_min_scale);
+    in.value[i] = std::isfinite(x) ? x : 0.f;
+    in.param[i] = std::isfinite(k) ? k : 0.f;
+    in.radius[i] = p.radius * sample_table(rk, in.param[i]) * (std::isfinite(scale) ? scale : 1.f);
+    in.opacity[i] = sample_table(ok, in.param[i]);
+  });
+  return in;
+}
+
+// Per-vertex offsets into the mesh arrays (exclusive scans of the count pass).
+struct Offsets {
+  std::vector<std::uint32_t> vertices, indices, rings;
+};
+
+void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings) {
+  m.positions.resize(vertices);
+  m.normals.resize(vertices);
+  m.ring_of_vertex.resize(vertices);
+  m.indices.resize(indices);
+  m.ring_line.resize(rings);
+  m.ring_center.resize(rings);
+  m.ring_normal.resize(rings);
+  m.ring_binormal.resize(rings);
+  m.ring_t.resize(rings);
+  m.ring_value.resize(rings);
+  m.ring_radius.resize(rings);
+  m.ring_opacity.resize(rings);
+  m.ring_ao.assign(rings, 1.f);
+}
+
+// Which line each vertex belongs to.
+std::vector<std::uint32_t> line_of_vertex(const LineSet& lines) {
+  std::vector<std::uint32_t> l(lines.vertex_count());
+  for (std::size_t i = 0; i < lines.line_count(); ++i)
+    for (std::uint32_t v = lines.offsets[i]; v < lines.offsets[i + 1]; ++v) l[v] = std::uint32_t(i);
+  return l;
+}
+
+}  // namespace
+
+Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
+  validate(lines);
+  const FlatGlyphs glyphs = flatten(p.glyphs);
+  const GlyphTfView g = glyphs.view(p.glyphs.mode == MorphMode::Threshold);
+  VertexInputs in = vertex_inputs(lines, p, backend);
+  if (p.glyphs.mode == MorphMode::Instant) std::fill(in.value.begin(), in.value.end(), p.glyphs.instant);
+  const LineFrames frames = compute_frames(lines, p.frames, backend);
+  const std::vector<std::uint32_t> line = line_of_vertex(lines);
+  const std::size_t nv = lines.vertex_count();
+  const std::uint32_t* offsets = lines.offsets.data();
+  const float* x = in.value.data();
+
+  // Count.
+  std::vector<std::uint32_t> cv(nv), ci(nv), cr(nv);
+  parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t v) {
+    const std::uint32_t l = line[v], b = offsets[l];
+    const int n = int(offsets[l + 1] - b);
+    if (n < 2) return;  // a single point has no extent to extrude
+    const VertexBudget c = count_vertex(g, plan_vertex(g, x + b, int(v - b), n));
+    cv[v] = c.vertices;
+    ci[v] = c.indices;
+    cr[v] = c.rings;
+  });
+  // Scan.
+  Offsets o{std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1)};
+  Mesh mesh;
+  resize(mesh, exclusive_scan(cv.data(), nv, o.vertices.data()), exclusive_scan(ci.data(), nv, o.indices.data()),
+         exclusive_scan(cr.data(), nv, o.rings.data()));
+  // Emit.
+  parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) {
+    const std::uint32_t l = line[v], b = offsets[l];
+    const int n = int(offsets[l + 1] - b), i = int(v - b);
+    if (n < 2) return;
+    const VertexPlan plan = plan_vertex(g, x + b, i, n);
+    const RingFrame f{lines.positions[v], frames.normals[v], frames.binormals[v], in.radius[v]};
+    std::uint32_t vert = o.vertices[v], ring = o.rings[v], idx = o.indices[v];
+    auto add_ring = [&](Shape s) {
+      mesh.ring_line[ring] = l;
+      mesh.ring_center[ring] = f.center;
+      mesh.ring_normal[ring] = f.normal;
+      mesh.ring_binormal[ring] = f.binormal;
+      mesh.ring_t[ring] = in.param[v];
+      mesh.ring_value[ring] = x[v];
+      mesh.ring_radius[ring] = f.radius;
+      mesh.ring_opacity[ring] = in.opacity[v];
+      const std::uint32_t base = vert;
+      const int k = write_ring(g, s, f, &mesh.positions[vert], &mesh.normals[vert]);
+      for (int j = 0; j < k; ++j) mesh.ring_of_vertex[vert + std::uint32_t(j)] = ring;
+      vert += std::uint32_t(k);
+      ++ring;
+      return std::pair{base, ring - 1};
+    };
+    std::pair<std::uint32_t, std::uint32_t> in_ring{0, 0}, out_ring{0, 0};
+    if (plan.has_in) in_ring = add_ring(plan.in);
+    out_ring = plan.has_out && (plan.split || !plan.has_in) ? add_ring(plan.out) : in_ring;
+    const glm::vec3 tangent = frames.tangents[v];
+    int scratch[kMaxExtrudeGlyphVertices];
+    std::uint32_t tri[3 * (kMaxExtrudeGlyphVertices - 2)];
+    auto add_cap = [&](Shape s, std::uint32_t ring_id, bool start) {
+      const std::uint32_t base = vert;
+      for (int j = 0; j < g.m; ++j) {
+        const glm::vec2 q = shape_point(g, s, j);
+        mesh.positions[vert] = f.center + f.radius * (q.x * f.normal + q.y * f.binormal);
+        mesh.normals[vert] = start ? -tangent : tangent;
+        mesh.ring_of_vertex[vert] = ring_id;
+        ++vert;
+      }
+      triangulate_shape(g, s, scratch, tri);
+      for (int t = 0; t < g.m - 2; ++t) {
+        // Counter-clockwise seen from +tangent: the end cap keeps it, the start cap flips it.
+        mesh.indices[idx++] = base + tri[3 * t];
+        mesh.indices[idx++] = base + tri[3 * t + (start ? 2 : 1)];
+        mesh.indices[idx++] = base + tri[3 * t + (start ? 1 : 2)];
+      }
+    };
+    if (plan.end_cap) add_cap(plan.in, in_ring.second, false);
+    if (plan.start_cap) add_cap(plan.out, out_ring.second, true);
+    if (plan.has_out) {
+      // Side quads to the arriving ring of vertex i + 1, which is the first ring it writes.
+      const VertexPlan next = plan_vertex(g, x + b, i + 1, n);
+      int* a_start = scratch;  // reuse: caps are done
+      int a_end[kMaxExtrudeGlyphVertices], b_start[kMaxExtrudeGlyphVertices], b_end[kMaxExtrudeGlyphVertices];
+      ring_slots(g, plan.out, a_start, a_end);
+      ring_slots(g, next.in, b_start, b_end);
+      const std::uint32_t A = out_ring.first, B = o.vertices[v + 1];
+      for (int j = 0; j < g.m; ++j) {
+        const int jn = (j + 1) % g.m;
+        const std::uint32_t a0 = A + std::uint32_t(a_start[j]), a1 = A + std::uint32_t(a_end[jn]);
+        const std::uint32_t b0 = B + std::uint32_t(b_start[j]), b1 = B + std::uint32_t(b_end[jn]);
+        mesh.indices[idx++] = a0;
+        mesh.indices[idx++] = a1;
+        mesh.indices[idx++] = b1;
+        mesh.indices[idx++] = a0;
+        mesh.indices[idx++] = b1;
+        mesh.indices[idx++] = b0;
+      }
+    }
+  });
+  return mesh;
+}
+
+Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
+  validate(lines);
+  const VertexInputs in = vertex_inputs(lines, p, backend);
+  const LineFrames frames = compute_frames(lines, p.frames, backend);
+  const std::vector<std::uint32_t> line = line_of_vertex(lines);
+  const std::size_t nv = lines.vertex_count();
+  std::size_t segments = 0;
+  for (std::size_t l = 0; l < lines.line_count(); ++l) segments += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;
+  Mesh mesh;
+  resize(mesh, 2 * nv, 6 * segments, nv);
+  // Segment s of line l starts at vertex offsets[l] + k; its triangles follow those of the
+  // lines before (each line of n vertices has n - 1 segments).
+  std::vector<std::uint32_t> first_segment(lines.line_count());
+  for (std::size_t l = 0, s = 0; l < lines.line_count(); ++l) {
+    first_segment[l] = std::uint32_t(s);
+    s += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;
+  }
+  parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t v) {
+    const std::uint32_t l = line[v], i = std::uint32_t(v) - lines.offsets[l];
+    const glm::vec3 c = lines.positions[v], side = in.radius[v] * frames.normals[v];
+    mesh.positions[2 * v] = c - side;
+    mesh.positions[2 * v + 1] = c + side;
+    mesh.normals[2 * v] = mesh.normals[2 * v + 1] = frames.binormals[v];
+    mesh.ring_of_vertex[2 * v] = mesh.ring_of_vertex[2 * v + 1] = std::uint32_t(v);
+    mesh.ring_line[v] = l;
+    mesh.ring_center[v] = c;
+    mesh.ring_normal[v] = frames.normals[v];
+    mesh.ring_binormal[v] = frames.binormals[v];
+    mesh.ring_t[v] = in.param[v];
+    mesh.ring_value[v] = in.value[v];
+    mesh.ring_radius[v] = in.radius[v];
+    mesh.ring_opacity[v] = in.opacity[v];
+    if (i + 1 < lines.line_size(l)) {
+      std::uint32_t* t = &mesh.indices[6 * (first_segment[l] + i)];
+      const std::uint32_t a0 = std::uint32_t(2 * v), a1 = a0 + 1, b0 = a0 + 2, b1 = a0 + 3;
+      t[0] = a0, t[1] = b0, t[2] = b1, t[3] = a0, t[4] = b1, t[5] = a1;
+    }
+  });
+  return mesh;
+}
+
+}  // namespace fc

@@ -1,0 +1,183 @@
+#pragma once
+// Per-line-vertex functions of the extrusion: which rings and caps a vertex owns (count), and
+// writing them (emit). Plain pointers only; a morph is a pair of stops and a fraction.
+#include <cmath>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/host_device.h"
+
+namespace fc {
+
+inline constexpr int kMaxExtrudeGlyphVertices = 1024;
+
+// The glyph transfer function flattened: stop s's vertex j is points[s * m + j].
+struct GlyphTfView {
+  const glm::vec2* points = nullptr;
+  const unsigned char* flat = nullptr;  // 1 = flat
+  const float* values = nullptr;        // stop values, increasing
+  int stops = 0, m = 0;
+  bool threshold = false;
+};
+
+struct Shape {  // stop `lower`, morphed toward lower + 1 by u (u = 0: exactly that stop)
+  int lower = 0;
+  float u = 0.f;
+  bool operator==(const Shape&) const = default;
+};
+
+FC_HOST_DEVICE inline Shape shape_at(const GlyphTfView& g, float x) {
+  const int last = g.stops - 1;
+  if (!(x > g.values[0])) return {0, 0.f};
+  if (x >= g.values[last]) return {last, 0.f};
+  int i = 0;
+  while (i + 1 < last && x >= g.values[i + 1]) ++i;
+  if (g.threshold) return {i, 0.f};
+  return {i, (x - g.values[i]) / (g.values[i + 1] - g.values[i])};
+}
+
+FC_HOST_DEVICE inline glm::vec2 shape_point(const GlyphTfView& g, Shape s, int j) {
+  const glm::vec2 a = g.points[s.lower * g.m + j];
+  return s.u > 0.f ? a + s.u * (g.points[(s.lower + 1) * g.m + j] - a) : a;
+}
+
+FC_HOST_DEVICE inline bool shape_flat(const GlyphTfView& g, Shape s, int j) {
+  return g.flat[s.lower * g.m + j] || (s.u > 0.f && g.flat[(s.lower + 1) * g.m + j]);
+}
+
+FC_HOST_DEVICE inline int ring_size(const GlyphTfView& g, Shape s) {
+  int n = g.m;
+  for (int j = 0; j < g.m; ++j) n += shape_flat(g, s, j);
+  return n;
+}
+
+// What line vertex i of a line with n vertices owns. Segment (i, i+1) leaves vertex i with
+// out-shape shape(x_i) and arrives at i+1 with the same shape in threshold mode (a hard switch
+// at i+1) or shape(x_{i+1}) otherwise. Where the arriving and leaving shapes differ the tube is
+// split: two rings, an end cap and a start cap.
+struct VertexPlan {
+  bool has_in = false, has_out = false, split = false;
+  Shape in, out;
+  int rings = 0;         // 1 or 2 (split)
+  bool start_cap = false, end_cap = false;
+};
+
+FC_HOST_DEVICE inline VertexPlan plan_vertex(const GlyphTfView& g, const float* x, int i, int n) {
+  VertexPlan p;
+  p.has_in = i > 0;
+  p.has_out = i + 1 < n;
+  if (p.has_out) p.out = shape_at(g, x[i]);
+  if (p.has_in) p.in = g.threshold ? shape_at(g, x[i - 1]) : shape_at(g, x[i]);
+  p.split = p.has_in && p.has_out && !(p.in == p.out);
+  p.rings = p.split ? 2 : 1;
+  p.start_cap = !p.has_in || p.split;
+  p.end_cap = !p.has_out || p.split;
+  return p;
+}
+
+struct VertexBudget {
+  std::uint32_t vertices = 0, indices = 0, rings = 0;
+};
+
+FC_HOST_DEVICE inline VertexBudget count_vertex(const GlyphTfView& g, const VertexPlan& p) {
+  VertexBudget b;
+  if (p.has_in) b.vertices += std::uint32_t(ring_size(g, p.in));
+  if (p.has_out && (p.split || !p.has_in)) b.vertices += std::uint32_t(ring_size(g, p.out));
+  b.rings = std::uint32_t(p.rings);
+  const std::uint32_t caps = std::uint32_t(p.start_cap) + std::uint32_t(p.end_cap);
+  b.vertices += caps * std::uint32_t(g.m);
+  b.indices = (p.has_out ? 6u * std::uint32_t(g.m) : 0u) + caps * 3u * std::uint32_t(g.m - 2);
+  return b;
+}
+
+// Slot of vertex j in a ring: `start` is where edge j begins, `end` where edge j-1 ends (the
+// same slot for a smooth vertex, two for a flat one).
+FC_HOST_DEVICE inline void ring_slots(const GlyphTfView& g, Shape s, int* start, int* end) {
+  int k = 0;
+  for (int j = 0; j < g.m; ++j) {
+    end[j] = k;
+    if (shape_flat(g, s, j)) ++k;
+    start[j] = k;
+    ++k;
+  }
+}
+
+// Outward 2D edge normal of a counter-clockwise polygon edge a -> b (radial if degenerate).
+FC_HOST_DEVICE inline glm::vec2 edge_normal(glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 d = b - a;
+  const float l = glm::length(d);
+  if (l > 0.f) return glm::vec2(d.y, -d.x) / l;
+  const float r = glm::length(a);
+  return r > 0.f ? a / r : glm::vec2(1.f, 0.f);
+}
+
+struct RingFrame {
+  glm::vec3 center, normal, binormal;
+  float radius;
+};
+
+// Writes one ring's vertices (positions, normals) at `out`; returns the count.
+FC_HOST_DEVICE inline int write_ring(const GlyphTfView& g, Shape s, const RingFrame& f, glm::vec3* pos, glm::vec3* nor) {
+  int k = 0;
+  for (int j = 0; j < g.m; ++j) {
+    const glm::vec2 p = shape_point(g, s, j);
+    const glm::vec2 prev = shape_point(g, s, (j + g.m - 1) % g.m), next = shape_point(g, s, (j + 1) % g.m);
+    const glm::vec2 n_in = edge_normal(prev, p), n_out = edge_normal(p, next);
+    const glm::vec3 world = f.center + f.radius * (p.x * f.normal + p.y * f.binormal);
+    auto emit = [&](glm::vec2 n2) {
+      pos[k] = world;
+      nor[k] = n2.x * f.normal + n2.y * f.binormal;
+      ++k;
+    };
+    if (shape_flat(g, s, j)) {
+      emit(n_in);   // end of edge j-1
+      emit(n_out);  // start of edge j
+    } else {
+      const glm::vec2 avg = n_in + n_out;
+      const float l = glm::length(avg);
+      emit(l > 0.f ? avg / l : n_out);
+    }
+  }
+  return k;
+}
+
+// Ear clipping of the shape (counter-clockwise, simple, possibly concave; collinear vertices
+// allowed) into m - 2 triangles of local indices. `scratch` holds m ints.
+FC_HOST_DEVICE inline void triangulate_shape(const GlyphTfView& g, Shape s, int* scratch, std::uint32_t* tri) {
+  int n = g.m;
+  for (int j = 0; j < n; ++j) scratch[j] = j;
+  auto pt = [&](int j) { return shape_point(g, s, scratch[j]); };
+  auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
+  int written = 0, guard = 0;
+  int i = 0;
+  while (n > 3 && guard < 4 * g.m * g.m) {
+    ++guard;
+    const int ip = (i + n - 1) % n, in = (i + 1) % n;
+    const glm::vec2 a = pt(ip), b = pt(i), c = pt(in);
+    bool ear = cross(b - a, c - b) >= 0.f;
+    for (int j = 0; ear && j < n; ++j) {
+      if (j == ip || j == i || j == in) continue;
+      const glm::vec2 q = pt(j);
+      // Strictly inside the ear (points on its border, e.g. collinear ones, do not block it).
+      if (cross(b - a, q - a) > 0.f && cross(c - b, q - b) > 0.f && cross(a - c, q - c) > 0.f) ear = false;
+    }
+    if (ear || guard > 2 * g.m * g.m) {  // after many passes take any ear: degenerate input
+      tri[written++] = std::uint32_t(scratch[ip]);
+      tri[written++] = std::uint32_t(scratch[i]);
+      tri[written++] = std::uint32_t(scratch[in]);
+      for (int j = i; j + 1 < n; ++j) scratch[j] = scratch[j + 1];
+      --n;
+      i = i % n;
+    } else {
+      i = (i + 1) % n;
+    }
+  }
+  tri[written++] = std::uint32_t(scratch[0]);
+  tri[written++] = std::uint32_t(scratch[1]);
+  tri[written++] = std::uint32_t(scratch[2]);
+}
+
+}  // namespace fc
