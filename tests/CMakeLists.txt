@@ -50,3 +50,5 @@ add_test(NAME cli.bench_trace COMMAND ${fc} bench trace --field abc --dims 16 --
 set_tests_properties(cli.bench_trace PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices_per_s\"")
 add_test(NAME cli.bench_distance_table COMMAND ${fc} bench distance-table --size 16 --intermediates 3 --vertices 8 --runs 1)
 set_tests_properties(cli.bench_distance_table PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"distance_table_morph_stack\"")
+add_test(NAME cli.bench_extrude COMMAND ${fc} bench extrude --glyph-vertices 8 --runs 1)
+set_tests_properties(cli.bench_extrude PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"extrude_dense_circle_to_ribbon\"")

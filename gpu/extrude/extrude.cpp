@@ -117,6 +117,12 @@ std::vector<std::uint32_t> line_of_vertex(const LineSet& lines) {
 }  // namespace
 
 Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
+  Mesh mesh;
+  extrude_lines(lines, p, backend, mesh);
+  return mesh;
+}
+
+void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
   validate(lines);
   const FlatGlyphs glyphs = flatten(p.glyphs);
   const GlyphTfView g = glyphs.view(p.glyphs.mode == MorphMode::Threshold);
@@ -141,7 +147,6 @@ Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
   });
   // Scan.
   Offsets o{std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1)};
-  Mesh mesh;
   resize(mesh, exclusive_scan(cv.data(), nv, o.vertices.data()), exclusive_scan(ci.data(), nv, o.indices.data()),
          exclusive_scan(cr.data(), nv, o.rings.data()));
   // Emit.
@@ -176,9 +181,10 @@ Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
     std::uint32_t tri[3 * (kMaxExtrudeGlyphVertices - 2)];
     auto add_cap = [&](Shape s, std::uint32_t ring_id, bool start) {
       const std::uint32_t base = vert;
+      const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;  // as write_ring: identical positions
       for (int j = 0; j < g.m; ++j) {
         const glm::vec2 q = shape_point(g, s, j);
-        mesh.positions[vert] = f.center + f.radius * (q.x * f.normal + q.y * f.binormal);
+        mesh.positions[vert] = f.center + q.x * N + q.y * B;
         mesh.normals[vert] = start ? -tangent : tangent;
         mesh.ring_of_vertex[vert] = ring_id;
         ++vert;
@@ -214,7 +220,6 @@ Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
       }
     }
   });
-  return mesh;
 }
 
 Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {

@@ -30,6 +30,9 @@ struct ExtrudeParams {
 // Throws std::invalid_argument naming the problem: invalid glyphs or kernels, attributes the
 // line set does not have, stops of different orientation, a non-positive radius.
 Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& params, const Backend& backend);
+// The same into `mesh`, reusing its storage: the master re-extrudes as parameters change, and
+// writing into memory that is already mapped avoids a page fault every 4 KiB of output.
+void extrude_lines(const LineSet& lines, const ExtrudeParams& params, const Backend& backend, Mesh& mesh);
 
 // Ribbons as quads between adjacent vertices (§3.5): a strip of half-width radius x kernel along
 // each vertex's frame normal, normals along the binormal (lit from both sides).

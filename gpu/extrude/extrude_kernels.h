@@ -119,26 +119,29 @@ struct RingFrame {
   float radius;
 };
 
-// Writes one ring's vertices (positions, normals) at `out`; returns the count.
+// Writes one ring's vertices (positions, normals); returns the count. Points and edge normals
+// are computed once each (every vertex needs both neighbouring edges).
 FC_HOST_DEVICE inline int write_ring(const GlyphTfView& g, Shape s, const RingFrame& f, glm::vec3* pos, glm::vec3* nor) {
+  glm::vec2 pts[kMaxExtrudeGlyphVertices], en[kMaxExtrudeGlyphVertices];
+  const int m = g.m;
+  for (int j = 0; j < m; ++j) pts[j] = shape_point(g, s, j);
+  for (int j = 0; j < m; ++j) en[j] = edge_normal(pts[j], pts[j + 1 < m ? j + 1 : 0]);
+  const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;
   int k = 0;
-  for (int j = 0; j < g.m; ++j) {
-    const glm::vec2 p = shape_point(g, s, j);
-    const glm::vec2 prev = shape_point(g, s, (j + g.m - 1) % g.m), next = shape_point(g, s, (j + 1) % g.m);
-    const glm::vec2 n_in = edge_normal(prev, p), n_out = edge_normal(p, next);
-    const glm::vec3 world = f.center + f.radius * (p.x * f.normal + p.y * f.binormal);
-    auto emit = [&](glm::vec2 n2) {
-      pos[k] = world;
-      nor[k] = n2.x * f.normal + n2.y * f.binormal;
-      ++k;
-    };
+  for (int j = 0; j < m; ++j) {
+    const glm::vec3 world = f.center + pts[j].x * N + pts[j].y * B;
+    const glm::vec2 n_in = en[j > 0 ? j - 1 : m - 1], n_out = en[j];
     if (shape_flat(g, s, j)) {
-      emit(n_in);   // end of edge j-1
-      emit(n_out);  // start of edge j
+      pos[k] = world;  // end of edge j-1
+      nor[k++] = n_in.x * f.normal + n_in.y * f.binormal;
+      pos[k] = world;  // start of edge j
+      nor[k++] = n_out.x * f.normal + n_out.y * f.binormal;
     } else {
       const glm::vec2 avg = n_in + n_out;
       const float l = glm::length(avg);
-      emit(l > 0.f ? avg / l : n_out);
+      const glm::vec2 n2 = l > 0.f ? avg / l : n_out;
+      pos[k] = world;
+      nor[k++] = n2.x * f.normal + n2.y * f.binormal;
     }
   }
   return k;

@@ -2,11 +2,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "gpu/attributes/curve_attributes.h"
 #include "gpu/distance/traveled_distance.h"
+#include "gpu/extrude/extrude.h"
+#include "master/fields/analytic_fields.h"
+#include "gpu/seed/seeding.h"
 #include "gpu/trace/trace.h"
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
@@ -26,6 +31,17 @@ struct BenchDistanceTable {
   int runs = 5;
   unsigned threads = 0;
 };
+
+struct BenchExtrude {
+  int glyph_vertices = 16;
+  int runs = 7;
+  unsigned threads = 0;
+};
+
+std::size_t mesh_bytes(const Mesh& m) {
+  return m.positions.size() * 12 + m.normals.size() * 12 + m.ring_of_vertex.size() * 4 + m.indices.size() * 4 +
+         m.ring_count() * (4 + 3 * 12 + 5 * 4);
+}
 
 // Median seconds of `runs` calls of f after one warm-up call.
 template <class F>
@@ -60,7 +76,64 @@ CommandRun add_bench_command(CLI::App& app) {
   table->add_option("--vertices", dt->vertices, "glyph vertex count")->capture_default_str()->check(CLI::Range(4, kMaxTableGlyphVertices));
   table->add_option("--runs", dt->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   table->add_option("--threads", dt->threads, "worker threads (0: all cores)")->capture_default_str();
-  return [cmd, trace, dt, table]() -> int {
+  auto ex = std::make_shared<BenchExtrude>();
+  CLI::App* extrude = bench->add_subcommand("extrude", "Time glyph extrusion on the paper's tornado sizes (and the distance tables)");
+  extrude->add_option("--glyph-vertices", ex->glyph_vertices, "vertices per glyph")->capture_default_str()->check(CLI::Range(4, 256));
+  extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+  extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
+  return [cmd, trace, dt, table, ex, extrude]() -> int {
+    if (extrude->parsed()) {
+      const Backend backend = Backend::cpu(ex->threads);
+      const VectorField field = tornado_field(glm::ivec3(64));
+      const int n = ex->glyph_vertices % 2 ? ex->glyph_vertices + 1 : ex->glyph_vertices;
+      // The write bandwidth the machine gives, for comparison: memset of a large buffer.
+      std::vector<std::byte> buffer(std::size_t(256) << 20);
+      const auto [set_med, set_min] = time_runs(3, [&] {
+        const std::int64_t parts = backend.threads(), chunk = std::int64_t(buffer.size()) / parts;
+        parallel_for(backend, parts, 1, [&](std::int64_t i) { std::memset(buffer.data() + i * chunk, int(i), std::size_t(chunk)); });
+      });
+      (void)set_min;
+      const double write_gb_s = double(buffer.size()) / set_med / 1e9;
+      std::printf("%s\n", nlohmann::json{{"bench", "memset_bandwidth"}, {"gb_per_s", write_gb_s}, {"threads", backend.threads()}}.dump().c_str());
+      struct Case {
+        const char* name;
+        int seeds, max_steps;
+        GlyphTransferFunction glyphs;
+      };
+      const Case cases[] = {
+          // The paper's Table 1 sizes: tornado 353 lines / ~21.7k vertices, dense ~3,000 / ~300k.
+          {"extrude_tornado_circle", 353, 90, {{{0.f, make_circle(n)}}, MorphMode::Continuous, 0.f}},
+          {"extrude_dense_circle_to_ribbon", 3000, 240, {{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f}},
+      };
+      for (const Case& k : cases) {
+        TraceParams tp;
+        tp.max_steps = k.max_steps;
+        tp.direction = Direction::Forward;
+        TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(k.seeds), 1), tp, backend);
+        compute_curve_attributes(r.lines, backend);
+        compute_field_attributes(r.lines, field, backend);
+        ExtrudeParams p;
+        p.glyphs = k.glyphs;
+        p.radius = 0.004f;
+        Mesh mesh;  // reused across runs, as the master reuses it when parameters change
+        const auto [med, mn] = time_runs(ex->runs, [&] { extrude_lines(r.lines, p, backend, mesh); });
+        const double gb_s = double(mesh_bytes(mesh)) / med / 1e9;
+        std::printf("%s\n", nlohmann::json{{"bench", k.name}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
+                                            {"lines", r.lines.line_count()}, {"in_vertices", r.lines.vertex_count()},
+                                            {"out_vertices", mesh.vertex_count()}, {"out_indices", mesh.indices.size()},
+                                            {"glyph_vertices", n}, {"out_mb", double(mesh_bytes(mesh)) / 1e6},
+                                            {"write_gb_per_s", gb_s}, {"fraction_of_memset", gb_s / write_gb_s},
+                                            {"threads", backend.threads()}}.dump().c_str());
+      }
+      const GlyphTransferFunction morph{{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f};
+      const auto [t1, t1min] = time_runs(3, [&] { build_distance_table(make_circle(n), 512, backend); });
+      const auto [t16, t16min] = time_runs(3, [&] { build_distance_table(morph, 512, 16, backend); });
+      std::printf("%s\n", nlohmann::json{{"bench", "distance_table"}, {"size", 512}, {"layers", 1}, {"median_ms", t1 * 1e3}}.dump().c_str());
+      std::printf("%s\n", nlohmann::json{{"bench", "distance_table_morph_stack"}, {"size", 512}, {"layers", 16}, {"median_ms", t16 * 1e3}}.dump().c_str());
+      (void)t1min;
+      (void)t16min;
+      return 0;
+    }
     if (table->parsed()) {
       const Backend backend = Backend::cpu(dt->threads);
       const int n = dt->vertices % 2 ? dt->vertices + 1 : dt->vertices;  // the ribbon needs an even count
