@@ -10,6 +10,7 @@ add_library(fc_master STATIC
   io/vti.cpp
   io/vtk_legacy.cpp
   progress_bar.cpp
+  extrusion_json.cpp
   trace_job.cpp
 )
 target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
@@ -17,6 +18,7 @@ target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::n
 add_executable(flowcave
   cli/main.cpp
   cli/bench_command.cpp
+  cli/extrude_command.cpp
   cli/trace_command.cpp
   cli/trace_options.cpp
 )

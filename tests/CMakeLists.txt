@@ -14,6 +14,7 @@ add_executable(flowcave_tests
   gpu/test_thread_pool.cpp
   gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
+  master/test_extrusion_json.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
@@ -52,3 +53,8 @@ add_test(NAME cli.bench_distance_table COMMAND ${fc} bench distance-table --size
 set_tests_properties(cli.bench_distance_table PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"distance_table_morph_stack\"")
 add_test(NAME cli.bench_extrude COMMAND ${fc} bench extrude --glyph-vertices 8 --runs 1)
 set_tests_properties(cli.bench_extrude PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"extrude_dense_circle_to_ribbon\"")
+add_test(NAME cli.extrude_scene COMMAND ${fc} extrude --field tornado --dims 24 --seeds 20 --max-steps 60
+         --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json -o ${scratch}/cli_mesh.vtk)
+set_tests_properties(cli.extrude_scene PROPERTIES PASS_REGULAR_EXPRESSION "extruded 20 lines .* triangles")
+add_test(NAME cli.extrude_bad_glyph COMMAND ${fc} extrude --glyph blob)
+set_tests_properties(cli.extrude_bad_glyph PROPERTIES PASS_REGULAR_EXPRESSION "unknown shape 'blob'")

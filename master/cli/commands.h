@@ -11,5 +11,6 @@ using CommandRun = std::function<int()>;
 
 CommandRun add_trace_command(CLI::App& app);
 CommandRun add_bench_command(CLI::App& app);
+CommandRun add_extrude_command(CLI::App& app);
 
 }  // namespace fc

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/mesh.h"
 #include "master/io/file_bytes.h"
 #include "master/io/text_cursor.h"
 
@@ -609,6 +610,37 @@ void write_vtk_polydata(const std::filesystem::path& path, const LineSet& s, Vtk
         wrote();
       }
     }
+  });
+}
+
+void write_vtk_mesh(const std::filesystem::path& path, const Mesh& m, VtkEncoding e) {
+  write_file_atomic(path, [&](std::ostream& o) {
+    put_header(o, "flowcave mesh", e, "POLYDATA");
+    o << "POINTS " << m.vertex_count() << " float\n";
+    if (m.vertex_count()) put_floats(o, &m.positions[0].x, m.vertex_count() * 3, e, 3);
+    std::vector<std::int32_t> cells;
+    cells.reserve(m.triangle_count() * 4);
+    for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+      cells.push_back(3);
+      for (int k = 0; k < 3; ++k) cells.push_back(std::int32_t(m.indices[3 * t + std::size_t(k)]));
+    }
+    o << "POLYGONS " << m.triangle_count() << " " << cells.size() << "\n";
+    if (!cells.empty()) put_ints(o, cells, e);
+    if (!m.vertex_count()) return;
+    o << "POINT_DATA " << m.vertex_count() << "\nNORMALS normals float\n";
+    put_floats(o, &m.normals[0].x, m.vertex_count() * 3, e, 3);
+    auto per_point = [&](const char* name, auto ring_value) {
+      std::vector<float> v(m.vertex_count());
+      for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(ring_value(m.ring_of_vertex[i]));
+      o << "SCALARS " << name << " float 1\nLOOKUP_TABLE default\n";
+      put_floats(o, v.data(), v.size(), e, 9);
+    };
+    per_point("t", [&](std::uint32_t r) { return m.ring_t[r]; });
+    per_point("value", [&](std::uint32_t r) { return m.ring_value[r]; });
+    per_point("radius", [&](std::uint32_t r) { return m.ring_radius[r]; });
+    per_point("opacity", [&](std::uint32_t r) { return m.ring_opacity[r]; });
+    per_point("ao", [&](std::uint32_t r) { return m.ring_ao[r]; });
+    per_point("line", [&](std::uint32_t r) { return m.ring_line[r]; });
   });
 }
 

@@ -26,11 +26,17 @@ LineSet read_vtk_polydata(const std::filesystem::path& path);
 
 enum class VtkEncoding { Ascii, Binary };
 
+struct Mesh;
+
 void write_vtk_structured_points(const std::filesystem::path& path, const VectorField& field,
                                  VtkEncoding encoding, const std::string& array_name = "velocity");
 // Every attribute is written, so the lines open in ParaView with all their data. `progress`
 // counts arrays written.
 void write_vtk_polydata(const std::filesystem::path& path, const LineSet& lines, VtkEncoding encoding,
                         const std::function<void(std::int64_t, std::int64_t)>& progress = {});
+
+// An extruded mesh as POLYDATA triangles with normals and, per point, its ring's t, value,
+// radius, opacity, AO and line id: opens in ParaView.
+void write_vtk_mesh(const std::filesystem::path& path, const Mesh& mesh, VtkEncoding encoding);
 
 }  // namespace fc

@@ -1,0 +1,44 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "config/config_error.h"
+#include "master/extrusion_json.h"
+#include "master/io/file_bytes.h"
+#include "tests/test_paths.h"
+
+namespace fc {
+namespace {
+
+TEST(ExtrusionJson, ShippedSceneParses) {
+  const auto j = nlohmann::json::parse(read_file(std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/scenes/tornado_ribbons.json"));
+  const ExtrusionConfig c = parse_extrusion(j["extrusion"], "/extrusion");
+  EXPECT_EQ(c.params.glyphs.stops.size(), 2u);
+  EXPECT_EQ(c.params.glyphs.stops[1].glyph, make_ribbon(16));
+  EXPECT_EQ(c.params.radius_kernel.shape, KernelShape::Ramps);
+  EXPECT_EQ(c.params.radius_kernel.ramps, 4);
+  EXPECT_FLOAT_EQ(c.params.radius_kernel.floor, 0.2f);
+  EXPECT_FLOAT_EQ(c.params.radius, 0.006f);
+}
+
+void expect_error(const std::string& text, const std::string& path, const std::string& fragment) {
+  try {
+    parse_extrusion(nlohmann::json::parse(text), "/extrusion");
+    FAIL() << "accepted " << text;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path, path) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExtrusionJson, ErrorsNameTheJsonPath) {
+  expect_error(R"({"radius": -1})", "/extrusion/radius", "positive");
+  expect_error(R"({"radius_kernel": {"shape": "wave"}})", "/extrusion/radius_kernel/shape", "'wave' is not");
+  expect_error(R"({"radius_kernel": {"table": [1]}})", "/extrusion/radius_kernel", "at least 2 values");
+  expect_error(R"({"opacity_kernel": {"table": [0, "x"]}})", "/extrusion/opacity_kernel/table/1", "number");
+  expect_error(R"({"frames": "frenet"})", "/extrusion/frames", "rmf");
+  expect_error(R"({"glyphs": {"stops": []}})", "/extrusion/glyphs/stops", "non-empty");
+  expect_error(R"({"thickness": 1})", "/extrusion/thickness", "unknown key");
+}
+
+}  // namespace
+}  // namespace fc
