@@ -1,5 +1,6 @@
 #include "gpu/extrude/extrude.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -10,15 +11,36 @@ namespace fc {
 
 namespace {
 
-// The glyph transfer function as flat arrays, every stop counter-clockwise.
+// The glyph transfer function as flat arrays, every stop counter-clockwise, with the ring
+// layouts and the stops' normals precomputed.
 struct FlatGlyphs {
   std::vector<glm::vec2> points;
   std::vector<unsigned char> flat;
   std::vector<float> values;
-  GlyphTfView view(bool threshold) const {
-    return {points.data(), flat.data(), values.data(), int(values.size()), int(points.size() / values.size()), threshold};
+  std::vector<int> slot_start, slot_end, layout_size;
+  std::vector<glm::vec2> stop_normals;
+  bool threshold = false;
+  GlyphTfView view() const {
+    return {points.data(), flat.data(), values.data(), int(values.size()), int(points.size() / values.size()), threshold,
+            slot_start.data(), slot_end.data(), layout_size.data(), stop_normals.data()};
   }
 };
+
+void precompute_layouts(FlatGlyphs& f) {
+  const int stops = int(f.values.size()), m = int(f.points.size()) / stops;
+  const int layouts = 2 * stops - 1;  // each stop, then each pair
+  f.slot_start.assign(std::size_t(layouts) * m, 0);
+  f.slot_end.assign(std::size_t(layouts) * m, 0);
+  f.layout_size.assign(std::size_t(layouts), 0);
+  f.stop_normals.assign(std::size_t(stops) * 2 * m, glm::vec2(0.f));
+  GlyphTfView g = f.view();
+  for (int L = 0; L < layouts; ++L) {
+    const Shape s = L < stops ? Shape{L, 0.f} : Shape{L - stops, 0.5f};
+    ring_slots(g, s, f.slot_start.data() + std::size_t(L) * m, f.slot_end.data() + std::size_t(L) * m);
+    f.layout_size[std::size_t(L)] = f.slot_start[std::size_t(L) * m + std::size_t(m) - 1] + 1;
+    if (L < stops) shape_normals(g, s, f.points.data() + std::size_t(L) * m, f.stop_normals.data() + std::size_t(L) * 2 * m);
+  }
+}
 
 FlatGlyphs flatten(const GlyphTransferFunction& tf) {
   validate(tf);
@@ -40,6 +62,8 @@ FlatGlyphs flatten(const GlyphTransferFunction& tf) {
     }
     f.values.push_back(tf.stops[s].value);
   }
+  f.threshold = tf.mode == MorphMode::Threshold;
+  precompute_layouts(f);
   return f;
 }
 
@@ -85,10 +109,11 @@ VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const B
   return in;
 }
 
-// Per-vertex offsets into the mesh arrays (exclusive scans of the count pass).
-struct Offsets {
-  std::vector<std::uint32_t> vertices, indices, rings;
-};
+// Temporaries written in full before they are read: no zero-fill.
+template <class T>
+std::unique_ptr<T[]> scratch_array(std::size_t n) {
+  return std::make_unique_for_overwrite<T[]>(n);
+}
 
 void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings) {
   m.positions.resize(vertices);
@@ -107,8 +132,8 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
 }
 
 // Which line each vertex belongs to.
-std::vector<std::uint32_t> line_of_vertex(const LineSet& lines) {
-  std::vector<std::uint32_t> l(lines.vertex_count());
+std::unique_ptr<std::uint32_t[]> line_of_vertex(const LineSet& lines) {
+  auto l = scratch_array<std::uint32_t>(lines.vertex_count());
   for (std::size_t i = 0; i < lines.line_count(); ++i)
     for (std::uint32_t v = lines.offsets[i]; v < lines.offsets[i + 1]; ++v) l[v] = std::uint32_t(i);
   return l;
@@ -125,30 +150,35 @@ Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
 void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
   validate(lines);
   const FlatGlyphs glyphs = flatten(p.glyphs);
-  const GlyphTfView g = glyphs.view(p.glyphs.mode == MorphMode::Threshold);
+  const GlyphTfView g = glyphs.view();
   VertexInputs in = vertex_inputs(lines, p, backend);
   if (p.glyphs.mode == MorphMode::Instant) std::fill(in.value.begin(), in.value.end(), p.glyphs.instant);
   const LineFrames frames = compute_frames(lines, p.frames, backend);
-  const std::vector<std::uint32_t> line = line_of_vertex(lines);
+  const auto line = line_of_vertex(lines);
   const std::size_t nv = lines.vertex_count();
   const std::uint32_t* offsets = lines.offsets.data();
   const float* x = in.value.data();
 
   // Count.
-  std::vector<std::uint32_t> cv(nv), ci(nv), cr(nv);
+  auto cv = scratch_array<std::uint32_t>(nv), ci = scratch_array<std::uint32_t>(nv), cr = scratch_array<std::uint32_t>(nv);
   parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t v) {
     const std::uint32_t l = line[v], b = offsets[l];
     const int n = int(offsets[l + 1] - b);
-    if (n < 2) return;  // a single point has no extent to extrude
+    if (n < 2) {  // a single point has no extent to extrude
+      cv[v] = ci[v] = cr[v] = 0;
+      return;
+    }
     const VertexBudget c = count_vertex(g, plan_vertex(g, x + b, int(v - b), n));
     cv[v] = c.vertices;
     ci[v] = c.indices;
     cr[v] = c.rings;
   });
   // Scan.
-  Offsets o{std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1), std::vector<std::uint32_t>(nv + 1)};
-  resize(mesh, exclusive_scan(cv.data(), nv, o.vertices.data()), exclusive_scan(ci.data(), nv, o.indices.data()),
-         exclusive_scan(cr.data(), nv, o.rings.data()));
+  struct {
+    std::unique_ptr<std::uint32_t[]> vertices, indices, rings;
+  } o{scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1)};
+  resize(mesh, exclusive_scan(cv.get(), nv, o.vertices.get()), exclusive_scan(ci.get(), nv, o.indices.get()),
+         exclusive_scan(cr.get(), nv, o.rings.get()));
   // Emit.
   parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) {
     const std::uint32_t l = line[v], b = offsets[l];
@@ -202,10 +232,10 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
     if (plan.has_out) {
       // Side quads to the arriving ring of vertex i + 1, which is the first ring it writes.
       const VertexPlan next = plan_vertex(g, x + b, i + 1, n);
-      int* a_start = scratch;  // reuse: caps are done
-      int a_end[kMaxExtrudeGlyphVertices], b_start[kMaxExtrudeGlyphVertices], b_end[kMaxExtrudeGlyphVertices];
-      ring_slots(g, plan.out, a_start, a_end);
-      ring_slots(g, next.in, b_start, b_end);
+      const int* a_start = g.slot_start + layout_of(g, plan.out) * g.m;
+      const int* a_end = g.slot_end + layout_of(g, plan.out) * g.m;
+      const int* b_start = g.slot_start + layout_of(g, next.in) * g.m;
+      const int* b_end = g.slot_end + layout_of(g, next.in) * g.m;
       const std::uint32_t A = out_ring.first, B = o.vertices[v + 1];
       for (int j = 0; j < g.m; ++j) {
         const int jn = (j + 1) % g.m;
@@ -226,7 +256,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
   validate(lines);
   const VertexInputs in = vertex_inputs(lines, p, backend);
   const LineFrames frames = compute_frames(lines, p.frames, backend);
-  const std::vector<std::uint32_t> line = line_of_vertex(lines);
+  const auto line = line_of_vertex(lines);
   const std::size_t nv = lines.vertex_count();
   std::size_t segments = 0;
   for (std::size_t l = 0; l < lines.line_count(); ++l) segments += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;

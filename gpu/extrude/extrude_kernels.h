@@ -14,13 +14,21 @@ namespace fc {
 
 inline constexpr int kMaxExtrudeGlyphVertices = 1024;
 
-// The glyph transfer function flattened: stop s's vertex j is points[s * m + j].
+// The glyph transfer function flattened: stop s's vertex j is points[s * m + j]. Ring layouts
+// (slot of each vertex, see ring_slots) are precomputed for every stop and every morphing pair
+// of stops, and so are each stop's vertex normals: a ring of an exact stop is then only a
+// change of basis.
 struct GlyphTfView {
   const glm::vec2* points = nullptr;
   const unsigned char* flat = nullptr;  // 1 = flat
   const float* values = nullptr;        // stop values, increasing
   int stops = 0, m = 0;
   bool threshold = false;
+  // Layouts: index L = stop (u = 0) or stops + pair (u > 0); slots start[L * m + j], end[...].
+  const int* slot_start = nullptr;
+  const int* slot_end = nullptr;
+  const int* layout_size = nullptr;       // ring size of layout L
+  const glm::vec2* stop_normals = nullptr;  // stop s, slot k: stop_normals[s * 2m + k]
 };
 
 struct Shape {  // stop `lower`, morphed toward lower + 1 by u (u = 0: exactly that stop)
@@ -48,11 +56,9 @@ FC_HOST_DEVICE inline bool shape_flat(const GlyphTfView& g, Shape s, int j) {
   return g.flat[s.lower * g.m + j] || (s.u > 0.f && g.flat[(s.lower + 1) * g.m + j]);
 }
 
-FC_HOST_DEVICE inline int ring_size(const GlyphTfView& g, Shape s) {
-  int n = g.m;
-  for (int j = 0; j < g.m; ++j) n += shape_flat(g, s, j);
-  return n;
-}
+FC_HOST_DEVICE inline int layout_of(const GlyphTfView& g, Shape s) { return s.u > 0.f ? g.stops + s.lower : s.lower; }
+
+FC_HOST_DEVICE inline int ring_size(const GlyphTfView& g, Shape s) { return g.layout_size[layout_of(g, s)]; }
 
 // What line vertex i of a line with n vertices owns. Segment (i, i+1) leaves vertex i with
 // out-shape shape(x_i) and arrives at i+1 with the same shape in threshold mode (a hard switch
@@ -94,7 +100,7 @@ FC_HOST_DEVICE inline VertexBudget count_vertex(const GlyphTfView& g, const Vert
 }
 
 // Slot of vertex j in a ring: `start` is where edge j begins, `end` where edge j-1 ends (the
-// same slot for a smooth vertex, two for a flat one).
+// same slot for a smooth vertex, two for a flat one). Precomputed per layout (see GlyphTfView).
 FC_HOST_DEVICE inline void ring_slots(const GlyphTfView& g, Shape s, int* start, int* end) {
   int k = 0;
   for (int j = 0; j < g.m; ++j) {
@@ -119,32 +125,48 @@ struct RingFrame {
   float radius;
 };
 
-// Writes one ring's vertices (positions, normals); returns the count. Points and edge normals
-// are computed once each (every vertex needs both neighbouring edges).
-FC_HOST_DEVICE inline int write_ring(const GlyphTfView& g, Shape s, const RingFrame& f, glm::vec3* pos, glm::vec3* nor) {
-  glm::vec2 pts[kMaxExtrudeGlyphVertices], en[kMaxExtrudeGlyphVertices];
+// Vertex normals of a shape with points `pts`, one per slot (2D, outward).
+FC_HOST_DEVICE inline void shape_normals(const GlyphTfView& g, Shape s, const glm::vec2* pts, glm::vec2* out) {
+  glm::vec2 en[kMaxExtrudeGlyphVertices];
   const int m = g.m;
-  for (int j = 0; j < m; ++j) pts[j] = shape_point(g, s, j);
   for (int j = 0; j < m; ++j) en[j] = edge_normal(pts[j], pts[j + 1 < m ? j + 1 : 0]);
-  const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;
   int k = 0;
   for (int j = 0; j < m; ++j) {
-    const glm::vec3 world = f.center + pts[j].x * N + pts[j].y * B;
     const glm::vec2 n_in = en[j > 0 ? j - 1 : m - 1], n_out = en[j];
     if (shape_flat(g, s, j)) {
-      pos[k] = world;  // end of edge j-1
-      nor[k++] = n_in.x * f.normal + n_in.y * f.binormal;
-      pos[k] = world;  // start of edge j
-      nor[k++] = n_out.x * f.normal + n_out.y * f.binormal;
+      out[k++] = n_in;   // end of edge j-1
+      out[k++] = n_out;  // start of edge j
     } else {
       const glm::vec2 avg = n_in + n_out;
       const float l = glm::length(avg);
-      const glm::vec2 n2 = l > 0.f ? avg / l : n_out;
-      pos[k] = world;
-      nor[k++] = n2.x * f.normal + n2.y * f.binormal;
+      out[k++] = l > 0.f ? avg / l : n_out;
     }
   }
-  return k;
+}
+
+// Writes one ring's vertices (positions, normals); returns the count. An exact stop reads its
+// precomputed points and normals; a morph computes them once.
+FC_HOST_DEVICE inline int write_ring(const GlyphTfView& g, Shape s, const RingFrame& f, glm::vec3* pos, glm::vec3* nor) {
+  glm::vec2 morphed_pts[kMaxExtrudeGlyphVertices], morphed_normals[2 * kMaxExtrudeGlyphVertices];
+  const glm::vec2* pts = g.points + std::size_t(s.lower) * g.m;
+  const glm::vec2* n2 = g.stop_normals + std::size_t(s.lower) * 2 * g.m;
+  if (s.u > 0.f) {
+    for (int j = 0; j < g.m; ++j) morphed_pts[j] = shape_point(g, s, j);
+    shape_normals(g, s, morphed_pts, morphed_normals);
+    pts = morphed_pts;
+    n2 = morphed_normals;
+  }
+  const int* start = g.slot_start + layout_of(g, s) * g.m;
+  const int* end = g.slot_end + layout_of(g, s) * g.m;
+  const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;
+  for (int j = 0; j < g.m; ++j) {
+    const glm::vec3 world = f.center + pts[j].x * N + pts[j].y * B;
+    for (int k = end[j]; k <= start[j]; ++k) {
+      pos[k] = world;
+      nor[k] = n2[k].x * f.normal + n2[k].y * f.binormal;
+    }
+  }
+  return g.layout_size[layout_of(g, s)];
 }
 
 // Ear clipping of the shape (counter-clockwise, simple, possibly concave; collinear vertices

@@ -33,6 +33,7 @@ struct BenchDistanceTable {
 };
 
 struct BenchExtrude {
+  std::string only;  // run just this case
   int glyph_vertices = 16;
   int runs = 7;
   unsigned threads = 0;
@@ -79,6 +80,7 @@ CommandRun add_bench_command(CLI::App& app) {
   auto ex = std::make_shared<BenchExtrude>();
   CLI::App* extrude = bench->add_subcommand("extrude", "Time glyph extrusion on the paper's tornado sizes (and the distance tables)");
   extrude->add_option("--glyph-vertices", ex->glyph_vertices, "vertices per glyph")->capture_default_str()->check(CLI::Range(4, 256));
+  extrude->add_option("--only", ex->only, "run one case: extrude_tornado_circle or extrude_dense_circle_to_ribbon");
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
   return [cmd, trace, dt, table, ex, extrude]() -> int {
@@ -106,6 +108,7 @@ CommandRun add_bench_command(CLI::App& app) {
           {"extrude_dense_circle_to_ribbon", 3000, 240, {{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f}},
       };
       for (const Case& k : cases) {
+        if (!ex->only.empty() && ex->only != k.name) continue;
         TraceParams tp;
         tp.max_steps = k.max_steps;
         tp.direction = Direction::Forward;
