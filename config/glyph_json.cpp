@@ -4,16 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/json_fields.h"
+
 namespace fc {
 
-namespace {
+using json_fields::allow_keys;
+using json_fields::number;
 
-float number(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_number()) throw ConfigError(path, "must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw ConfigError(path, "must be finite");
-  return float(v);
-}
+namespace {
 
 template <class F>
 auto with_path(const std::string& path, F&& f) {
@@ -21,19 +19,6 @@ auto with_path(const std::string& path, F&& f) {
     return f();
   } catch (const std::invalid_argument& e) {
     throw ConfigError(path, e.what());
-  }
-}
-
-void allow_keys(const nlohmann::json& j, const std::string& path, std::initializer_list<const char*> keys) {
-  for (const auto& [k, v] : j.items()) {
-    (void)v;
-    bool known = false;
-    for (const char* key : keys) known |= k == key;
-    if (!known) {
-      std::string list;
-      for (const char* key : keys) list += (list.empty() ? "" : ", ") + std::string(key);
-      throw ConfigError(path + "/" + k, "unknown key (known: " + list + ")");
-    }
   }
 }
 

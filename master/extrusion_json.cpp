@@ -5,36 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "config/config_error.h"
+#include "config/json_fields.h"
 #include "config/glyph_json.h"
 
 namespace fc {
 
-namespace {
-
-float number(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_number() || !std::isfinite(j.get<double>())) throw ConfigError(path, "must be a finite number");
-  return j.get<float>();
-}
-
-std::string text(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_string()) throw ConfigError(path, "must be a string");
-  return j.get<std::string>();
-}
-
-void allow_keys(const nlohmann::json& j, const std::string& path, std::initializer_list<const char*> keys) {
-  for (const auto& [k, v] : j.items()) {
-    (void)v;
-    bool known = false;
-    for (const char* key : keys) known |= k == key;
-    if (!known) {
-      std::string list;
-      for (const char* key : keys) list += (list.empty() ? "" : ", ") + std::string(key);
-      throw ConfigError(path + "/" + k, "unknown key (known: " + list + ")");
-    }
-  }
-}
-
-}  // namespace
+using json_fields::allow_keys;
+using json_fields::number;
+using json_fields::text;
 
 LongitudinalKernel parse_longitudinal_kernel(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "a kernel is {\"shape\": ...} or {\"table\": [...]}");
