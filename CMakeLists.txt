@@ -31,6 +31,8 @@ endif()
 add_subdirectory(core)
 add_subdirectory(config)
 add_subdirectory(gpu)
+add_subdirectory(shaders)
+add_subdirectory(renderer)
 add_subdirectory(master)
 
 if(FLOWCAVE_BUILD_TESTS)

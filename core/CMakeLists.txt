@@ -1,6 +1,7 @@
 # Plain data shared by every part of flowcave. Depends on GLM only.
 add_library(fc_core STATIC
   bytes.cpp
+  colormap.cpp
   glyph.cpp
   line_set.cpp
   serialize.cpp

@@ -19,7 +19,9 @@ add_executable(flowcave
   cli/main.cpp
   cli/bench_command.cpp
   cli/extrude_command.cpp
+  cli/mesh_source.cpp
+  cli/render_command.cpp
   cli/trace_command.cpp
   cli/trace_options.cpp
 )
-target_link_libraries(flowcave PRIVATE fc_master CLI11::CLI11)
+target_link_libraries(flowcave PRIVATE fc_master fc_renderer CLI11::CLI11)

@@ -19,8 +19,9 @@ add_executable(flowcave_tests
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
   master/test_reader_fuzz.cpp
+  renderer/test_mesh_renderer.cpp
 )
-target_link_libraries(flowcave_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)
+target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE
   FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FC_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -58,3 +59,6 @@ add_test(NAME cli.extrude_scene COMMAND ${fc} extrude --field tornado --dims 24 
 set_tests_properties(cli.extrude_scene PROPERTIES PASS_REGULAR_EXPRESSION "extruded 20 lines .* triangles")
 add_test(NAME cli.extrude_bad_glyph COMMAND ${fc} extrude --glyph blob)
 set_tests_properties(cli.extrude_bad_glyph PROPERTIES PASS_REGULAR_EXPRESSION "unknown shape 'blob'")
+add_test(NAME cli.render_tornado COMMAND ${fc} render --field tornado --dims 24 --seeds 30 --max-steps 80
+         --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --width 160 --height 120 --out ${scratch}/cli_render)
+set_tests_properties(cli.render_tornado PROPERTIES PASS_REGULAR_EXPRESSION "rendered [0-9]+ triangles at 160x120")

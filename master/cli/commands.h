@@ -12,5 +12,6 @@ using CommandRun = std::function<int()>;
 CommandRun add_trace_command(CLI::App& app);
 CommandRun add_bench_command(CLI::App& app);
 CommandRun add_extrude_command(CLI::App& app);
+CommandRun add_render_command(CLI::App& app);
 
 }  // namespace fc

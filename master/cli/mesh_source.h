@@ -1,0 +1,31 @@
+#pragma once
+// Where `flowcave extrude` and `flowcave render` get their mesh: lines from a file or traced
+// with the trace options, extruded by a scene file's "extrusion" object or a built-in glyph.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/mesh.h"
+#include "gpu/backend/backend.h"
+#include "master/cli/trace_options.h"
+
+namespace fc {
+
+struct MeshSource {
+  TraceOptions trace;
+  std::string lines_file, scene;
+  std::string glyph = "circle";
+  int glyph_vertices = 16;
+  float radius = 0.004f;
+};
+
+void add_mesh_source_options(CLI::App& app, MeshSource& s);
+
+struct BuiltMesh {
+  std::size_t lines = 0, line_vertices = 0;
+  Mesh mesh;
+};
+// Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
+BuiltMesh build_mesh(MeshSource& s, const Backend& backend);
+
+}  // namespace fc

@@ -1,0 +1,12 @@
+# The renderer: GL 4.5 contexts, GPU resources, passes, capture. Never includes gpu/ or master/.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(OpenEXR 3 REQUIRED)
+find_package(PNG REQUIRED)
+add_library(fc_renderer STATIC
+  gl/headless_context.cpp
+  gl/program.cpp
+  image.cpp
+  mesh_renderer.cpp
+)
+target_link_libraries(fc_renderer PUBLIC fc_core fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG)

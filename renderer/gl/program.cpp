@@ -1,0 +1,82 @@
+#include "renderer/gl/program.h"
+
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "shaders/embedded_shaders.h"
+
+namespace fc {
+
+ShaderSource embedded_shader(std::string_view name) {
+  for (const EmbeddedShader& s : embedded_shaders()) {
+    if (s.name == name) return {s.name, s.text};
+  }
+  throw std::invalid_argument("no embedded shader '" + std::string(name) + "'");
+}
+
+std::string locate_shader_errors(std::string_view name, std::string_view log) {
+  // Mesa: "0:12(3): error: ...", NVIDIA: "0(12) : error C0000: ...".
+  static const std::regex line_re(R"(^\s*\d+[:(](\d+)[)(][^:]*:\s*(.*)$)");
+  std::istringstream in{std::string(log)};
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, line_re)) out += std::string(name) + ":" + m[1].str() + ": " + m[2].str() + "\n";
+    else if (!line.empty()) out += std::string(name) + ": " + line + "\n";
+  }
+  return out;
+}
+
+namespace {
+GLenum stage_of(std::string_view name) {
+  if (name.ends_with(".vert")) return GL_VERTEX_SHADER;
+  if (name.ends_with(".frag")) return GL_FRAGMENT_SHADER;
+  if (name.ends_with(".comp")) return GL_COMPUTE_SHADER;
+  throw std::invalid_argument("shader '" + std::string(name) + "': unknown stage (use .vert, .frag or .comp)");
+}
+}  // namespace
+
+GlProgram link_program(const std::vector<ShaderSource>& stages) {
+  GlProgram program = GlProgram::create();
+  std::vector<GlShader> shaders;
+  for (const ShaderSource& s : stages) {
+    GlShader sh = GlShader::create_shader(stage_of(s.name));
+    const GLchar* text = s.text.data();
+    const GLint length = GLint(s.text.size());
+    glShaderSource(sh.get(), 1, &text, &length);
+    glCompileShader(sh.get());
+    GLint ok = 0;
+    glGetShaderiv(sh.get(), GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      GLint n = 0;
+      glGetShaderiv(sh.get(), GL_INFO_LOG_LENGTH, &n);
+      std::string log(std::size_t(n > 0 ? n : 1), '\0');
+      glGetShaderInfoLog(sh.get(), n, nullptr, log.data());
+      throw std::runtime_error("shader compile failed:\n" + locate_shader_errors(s.name, log));
+    }
+    glAttachShader(program.get(), sh.get());
+    shaders.push_back(std::move(sh));
+  }
+  glLinkProgram(program.get());
+  GLint ok = 0;
+  glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint n = 0;
+    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &n);
+    std::string log(std::size_t(n > 0 ? n : 1), '\0');
+    glGetProgramInfoLog(program.get(), n, nullptr, log.data());
+    std::string names;
+    for (const ShaderSource& s : stages) names += (names.empty() ? "" : " + ") + std::string(s.name);
+    throw std::runtime_error("program link failed (" + names + "): " + log);
+  }
+  return program;
+}
+
+GlProgram link_program(std::initializer_list<std::string_view> names) {
+  std::vector<ShaderSource> stages;
+  for (std::string_view n : names) stages.push_back(embedded_shader(n));
+  return link_program(stages);
+}
+
+}  // namespace fc

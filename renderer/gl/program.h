@@ -1,0 +1,28 @@
+#pragma once
+// Shader programs from the GLSL sources embedded at build time (shaders/). A compile or link
+// error throws, naming the shader file and line as the driver reported them.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "renderer/gl/gl_object.h"
+
+namespace fc {
+
+struct ShaderSource {
+  std::string_view name;  // file name in shaders/, e.g. "mesh.frag"
+  std::string_view text;
+};
+
+// The embedded shader called `name`; throws std::invalid_argument when there is none.
+ShaderSource embedded_shader(std::string_view name);
+
+// Compiles and links the named stages (stage from the extension: .vert, .frag, .comp).
+GlProgram link_program(const std::vector<ShaderSource>& stages);
+GlProgram link_program(std::initializer_list<std::string_view> names);
+
+// "mesh.frag:12: error: ..." from a driver log such as "0:12(3): error: ..." (Mesa) or
+// "0(12) : error ..." (NVIDIA), for the shader `name`.
+std::string locate_shader_errors(std::string_view name, std::string_view log);
+
+}  // namespace fc

@@ -1,0 +1,118 @@
+#include "renderer/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include <ImfArray.h>
+#include <ImfRgbaFile.h>
+#include <png.h>
+
+namespace fc {
+
+namespace {
+
+std::filesystem::path temp_beside(const std::filesystem::path& p) {
+  std::filesystem::path t = p;
+  t += ".tmp";
+  return t;
+}
+
+float to_srgb(float linear) {
+  const float c = linear <= 0.f ? 0.f : (linear >= 1.f ? 1.f : linear);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.f / 2.4f) - 0.055f;
+}
+float from_srgb(float s) { return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f); }
+
+}  // namespace
+
+void write_exr(const std::filesystem::path& path, const Image& image) {
+  const auto tmp = temp_beside(path);
+  try {
+    std::vector<Imf::Rgba> px(image.pixels.size());
+    for (std::size_t i = 0; i < px.size(); ++i) {
+      const glm::vec4 c = image.pixels[i];
+      px[i] = Imf::Rgba(c.r, c.g, c.b, c.a);
+    }
+    Imf::RgbaOutputFile out(tmp.c_str(), image.width, image.height, Imf::WRITE_RGBA);
+    out.setFrameBuffer(px.data(), 1, std::size_t(image.width));
+    out.writePixels(image.height);
+  } catch (const std::exception& e) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error(path.string() + ": cannot write EXR: " + e.what());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Image read_exr(const std::filesystem::path& path) {
+  try {
+    Imf::RgbaInputFile in(path.c_str());
+    const Imath::Box2i dw = in.dataWindow();
+    Image img;
+    img.width = dw.max.x - dw.min.x + 1;
+    img.height = dw.max.y - dw.min.y + 1;
+    std::vector<Imf::Rgba> px(std::size_t(img.width) * std::size_t(img.height));
+    in.setFrameBuffer(px.data() - dw.min.x - std::ptrdiff_t(dw.min.y) * img.width, 1, std::size_t(img.width));
+    in.readPixels(dw.min.y, dw.max.y);
+    img.pixels.resize(px.size());
+    for (std::size_t i = 0; i < px.size(); ++i) img.pixels[i] = glm::vec4(float(px[i].r), float(px[i].g), float(px[i].b), float(px[i].a));
+    return img;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": cannot read EXR: " + e.what());
+  }
+}
+
+void write_png(const std::filesystem::path& path, const Image& image) {
+  const auto tmp = temp_beside(path);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(tmp.c_str(), "wb"), &std::fclose);
+  if (!f) throw std::runtime_error(tmp.string() + ": cannot create");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  std::vector<png_byte> row(std::size_t(image.width) * 4);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    f.reset();
+    std::filesystem::remove(tmp);
+    throw std::runtime_error(path.string() + ": PNG write failed");
+  }
+  png_init_io(png, f.get());
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const glm::vec4 c = image.at(x, y);
+      row[std::size_t(4 * x)] = png_byte(std::lround(255.f * to_srgb(c.r)));
+      row[std::size_t(4 * x + 1)] = png_byte(std::lround(255.f * to_srgb(c.g)));
+      row[std::size_t(4 * x + 2)] = png_byte(std::lround(255.f * to_srgb(c.b)));
+      row[std::size_t(4 * x + 3)] = png_byte(std::lround(255.f * std::clamp(c.a, 0.f, 1.f)));
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fflush(f.get()) != 0) throw std::runtime_error(path.string() + ": write failed");
+  f.reset();
+  std::filesystem::rename(tmp, path);
+}
+
+Image read_png(const std::filesystem::path& path) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path.c_str())) throw std::runtime_error(path.string() + ": cannot read PNG: " + img.message);
+  img.format = PNG_FORMAT_RGBA;
+  std::vector<png_byte> buf(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr)) throw std::runtime_error(path.string() + ": cannot read PNG: " + img.message);
+  Image out;
+  out.width = int(img.width);
+  out.height = int(img.height);
+  out.pixels.resize(std::size_t(out.width) * std::size_t(out.height));
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+    out.pixels[i] = glm::vec4(from_srgb(buf[4 * i] / 255.f), from_srgb(buf[4 * i + 1] / 255.f), from_srgb(buf[4 * i + 2] / 255.f), buf[4 * i + 3] / 255.f);
+  }
+  return out;
+}
+
+}  // namespace fc

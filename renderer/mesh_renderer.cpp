@@ -1,0 +1,143 @@
+#include "renderer/mesh_renderer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/colormap.h"
+#include "renderer/gl/gl_object.h"
+#include "renderer/gl/program.h"
+
+namespace fc {
+
+struct MeshRenderer::Gl {
+  GlProgram program;
+  GlVertexArray vao;
+  GlBuffer positions, normals, rings, indices, ring_values;
+  GlTexture transfer;
+  std::string transfer_name;
+  // The offscreen target, resized on demand.
+  GlFramebuffer fbo;
+  GlTexture color;
+  GlRenderbuffer depth;
+  int width = 0, height = 0;
+};
+
+View framing_view(const Mesh& mesh, int width, int height) {
+  glm::vec3 lo(0.f), hi(1.f);
+  if (mesh.vertex_count()) {
+    lo = hi = mesh.positions[0];
+    for (const glm::vec3& p : mesh.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  const glm::vec3 center = 0.5f * (lo + hi);
+  const float radius = std::max(0.5f * glm::length(hi - lo), 1e-6f);
+  View v;
+  v.width = width;
+  v.height = height;
+  const float fov = glm::radians(40.f);
+  const float distance = radius / std::sin(0.5f * fov) * 0.8f;  // the box corners may leave the frame; the flow fills it
+  v.eye = center + distance * glm::normalize(glm::vec3(0.f, -1.f, 0.45f));
+  v.view = glm::lookAt(v.eye, center, glm::vec3(0, 0, 1));
+  v.projection = glm::perspective(fov, float(width) / float(height), 0.05f * distance, 3.f * distance);
+  return v;
+}
+
+MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
+  Gl& g = *gl_;
+  g.program = link_program({"mesh.vert", "mesh.frag"});
+  g.vao = GlVertexArray::create();
+  auto upload = [](GlBuffer& b, const void* data, std::size_t bytes) {
+    b = GlBuffer::create();
+    glNamedBufferStorage(b.get(), GLsizeiptr(std::max<std::size_t>(bytes, 4)), bytes ? data : nullptr, 0);
+  };
+  upload(g.positions, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  upload(g.normals, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
+  upload(g.rings, mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
+  upload(g.indices, mesh.indices.data(), mesh.indices.size() * 4);
+  upload(g.ring_values, mesh.ring_value.data(), mesh.ring_value.size() * 4);
+  glVertexArrayVertexBuffer(g.vao.get(), 0, g.positions.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(g.vao.get(), 1, g.normals.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(g.vao.get(), 2, g.rings.get(), 0, 4);
+  glVertexArrayAttribFormat(g.vao.get(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribFormat(g.vao.get(), 1, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribIFormat(g.vao.get(), 2, 1, GL_UNSIGNED_INT, 0);
+  for (GLuint a = 0; a < 3; ++a) {
+    glVertexArrayAttribBinding(g.vao.get(), a, a);
+    glEnableVertexArrayAttrib(g.vao.get(), a);
+  }
+  glVertexArrayElementBuffer(g.vao.get(), g.indices.get());
+  indices_ = mesh.indices.size();
+}
+
+MeshRenderer::~MeshRenderer() = default;
+
+Image MeshRenderer::render(const View& v) {
+  if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384) {
+    throw std::invalid_argument("render size " + std::to_string(v.width) + "x" + std::to_string(v.height) + " is not in 1..16384");
+  }
+  Gl& g = *gl_;
+  if (g.width != v.width || g.height != v.height) {
+    g.color = GlTexture::create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(g.color.get(), 1, GL_RGBA32F, v.width, v.height);
+    g.depth = GlRenderbuffer::create();
+    glNamedRenderbufferStorage(g.depth.get(), GL_DEPTH_COMPONENT32F, v.width, v.height);
+    g.fbo = GlFramebuffer::create();
+    glNamedFramebufferTexture(g.fbo.get(), GL_COLOR_ATTACHMENT0, g.color.get(), 0);
+    glNamedFramebufferRenderbuffer(g.fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth.get());
+    if (glCheckNamedFramebufferStatus(g.fbo.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("offscreen framebuffer is incomplete");
+    }
+    g.width = v.width;
+    g.height = v.height;
+  }
+  if (g.transfer_name != v.colormap) {
+    const std::vector<glm::vec3> table = colormap_table(v.colormap);
+    g.transfer = GlTexture::create_texture(GL_TEXTURE_1D);
+    glTextureStorage1D(g.transfer.get(), 1, GL_RGB32F, GLsizei(table.size()));
+    glTextureSubImage1D(g.transfer.get(), 0, 0, GLsizei(table.size()), GL_RGB, GL_FLOAT, table.data());
+    glTextureParameteri(g.transfer.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(g.transfer.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(g.transfer.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    g.transfer_name = v.colormap;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.get());
+  glViewport(0, 0, v.width, v.height);
+  glClearNamedFramebufferfv(g.fbo.get(), GL_COLOR, 0, &v.background.x);
+  const float one = 1.f;
+  glClearNamedFramebufferfv(g.fbo.get(), GL_DEPTH, 0, &one);
+  if (indices_) {
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(g.program.get());
+    const glm::mat4 vp = v.projection * v.view;
+    glUniformMatrix4fv(glGetUniformLocation(g.program.get(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
+    glUniform3fv(glGetUniformLocation(g.program.get(), "u_eye"), 1, glm::value_ptr(v.eye));
+    glUniform1f(glGetUniformLocation(g.program.get(), "u_roughness"), v.roughness);
+    glBindTextureUnit(0, g.transfer.get());
+    glUniform1i(glGetUniformLocation(g.program.get(), "u_transfer"), 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, g.ring_values.get());
+    glBindVertexArray(g.vao.get());
+    glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+  }
+  Image img;
+  img.width = v.width;
+  img.height = v.height;
+  img.pixels.resize(std::size_t(v.width) * std::size_t(v.height));
+  std::vector<glm::vec4> rows(img.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, v.width, v.height, GL_RGBA, GL_FLOAT, rows.data());
+  for (int y = 0; y < v.height; ++y) {  // GL rows start at the bottom
+    std::copy_n(rows.begin() + std::ptrdiff_t(y) * v.width, v.width, img.pixels.begin() + std::ptrdiff_t(v.height - 1 - y) * v.width);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+  return img;
+}
+
+}  // namespace fc

@@ -1,0 +1,44 @@
+#pragma once
+// Opaque rendering of an extruded Mesh into an offscreen target, captured as an Image: the
+// first pass of the renderer (issue 4). The mesh is uploaded once at construction; render()
+// draws it for a view. A HeadlessContext (or window context) must be current.
+#include <memory>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/mesh.h"
+#include "renderer/image.h"
+
+namespace fc {
+
+struct View {
+  int width = 640, height = 480;
+  glm::mat4 view{1.f}, projection{1.f};
+  glm::vec3 eye{0.f, 0.f, 1.f};
+  glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
+  std::string colormap = "viridis";
+  float roughness = 0.45f;
+};
+
+// A perspective view of the mesh's bounding box from the -y side, slightly above.
+View framing_view(const Mesh& mesh, int width, int height);
+
+class MeshRenderer {
+ public:
+  explicit MeshRenderer(const Mesh& mesh);
+  ~MeshRenderer();
+  MeshRenderer(const MeshRenderer&) = delete;
+  MeshRenderer& operator=(const MeshRenderer&) = delete;
+
+  Image render(const View& view);
+
+ private:
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  std::size_t indices_ = 0;
+};
+
+}  // namespace fc

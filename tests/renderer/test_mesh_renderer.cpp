@@ -1,0 +1,140 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/gl/program.h"
+#include "renderer/mesh_renderer.h"
+#include "tests/renderer/gl_test_context.h"
+#include "tests/test_paths.h"
+
+namespace fc {
+namespace {
+
+// Two triangles covering [-0.5, 0.5]^2 at z = 0, facing +z, one ring with value 1.
+Mesh square() {
+  Mesh m;
+  m.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+  m.normals.assign(4, {0, 0, 1});
+  m.ring_of_vertex.assign(4, 0);
+  m.indices = {0, 1, 2, 0, 2, 3};
+  m.ring_line = {0};
+  m.ring_center = {{0, 0, 0}};
+  m.ring_normal = {{0, 1, 0}};
+  m.ring_binormal = {{1, 0, 0}};
+  m.ring_t = {0};
+  m.ring_value = {1};
+  m.ring_radius = {1};
+  m.ring_opacity = {1};
+  m.ring_ao = {1};
+  return m;
+}
+
+View orthographic(int w, int h) {
+  View v;
+  v.width = w;
+  v.height = h;
+  v.eye = {0, 0, 5};
+  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
+  v.projection = glm::ortho(-1.f, 1.f, -1.f, 1.f, 0.1f, 10.f);
+  return v;
+}
+
+TEST(HeadlessGl, ContextIsOpenGl45Core) {
+  FC_REQUIRE_GL();
+  const GlInfo& info = test::headless_gl()->info();
+  EXPECT_NE(info.version.find("4.5"), std::string::npos) << info.version;
+  EXPECT_FALSE(info.renderer.empty());
+}
+
+TEST(MeshRenderer, EmptySceneIsExactlyTheBackground) {
+  FC_REQUIRE_GL();
+  MeshRenderer r{Mesh{}};
+  View v = orthographic(37, 23);
+  v.background = {0.25f, 0.5f, 0.125f, 1.f};
+  const Image img = r.render(v);
+  ASSERT_EQ(img.pixels.size(), 37u * 23u);
+  for (const glm::vec4& p : img.pixels) ASSERT_EQ(p, v.background);
+}
+
+TEST(MeshRenderer, SquareCoversExactlyItsPixels) {
+  FC_REQUIRE_GL();
+  MeshRenderer r(square());
+  View v = orthographic(64, 64);
+  v.colormap = "grey";
+  const Image img = r.render(v);
+  // [-0.5, 0.5] of [-1, 1] is pixels 16..47 on both axes; pixel centres decide coverage.
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const bool inside = x >= 16 && x < 48 && y >= 16 && y < 48;
+      const glm::vec4 p = img.at(x, y);
+      if (inside) {
+        ASSERT_NE(p, v.background) << x << "," << y;
+        // Facing the headlight, lit by it: brighter than the ambient term alone.
+        ASSERT_GT(p.r, 0.3f) << x << "," << y;
+        ASSERT_NEAR(p.r, img.at(32, 32).r, 0.05f) << "shading is not smooth at " << x << "," << y;
+      } else {
+        ASSERT_EQ(p, v.background) << x << "," << y;
+      }
+    }
+}
+
+TEST(MeshRenderer, ColourFollowsTheTransferFunction) {
+  FC_REQUIRE_GL();
+  Mesh m = square();
+  m.ring_value = {0};
+  MeshRenderer dark(m);
+  View v = orthographic(16, 16);
+  v.colormap = "grey";
+  const float low = dark.render(v).at(8, 8).r;
+  MeshRenderer bright(square());
+  const float high = bright.render(v).at(8, 8).r;
+  EXPECT_LT(low, 0.1f);  // grey(0) is black: only specular is left
+  EXPECT_GT(high, 0.5f);
+}
+
+TEST(Shaders, CompileErrorsNameTheFileAndLine) {
+  FC_REQUIRE_GL();
+  try {
+    link_program(std::vector<ShaderSource>{{"bad.frag", "#version 450 core\nout vec4 c;\nvoid main() { c = undefined_thing; }\n"}});
+    FAIL() << "a broken shader compiled";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.frag:3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(embedded_shader("nope.frag"), std::invalid_argument);
+}
+
+TEST(ShaderLog, DriverFormatsMapToFileAndLine) {
+  EXPECT_EQ(locate_shader_errors("a.frag", "0:12(3): error: `x' undeclared\n"), "a.frag:12: error: `x' undeclared\n");
+  EXPECT_EQ(locate_shader_errors("a.frag", "0(7) : error C1008: undefined variable \"x\"\n"), "a.frag:7: error C1008: undefined variable \"x\"\n");
+}
+
+TEST(Images, ExrRoundTripIsExactForHalfValues) {
+  Image img;
+  img.width = 5;
+  img.height = 3;
+  for (int i = 0; i < 15; ++i) img.pixels.push_back({0.5f * float(i), 0.125f, -2.f, 1.f / 1024.f});  // all exact in half
+  const auto path = test::scratch_dir() / "round.exr";
+  write_exr(path, img);
+  const Image back = read_exr(path);
+  ASSERT_EQ(back.width, 5);
+  ASSERT_EQ(back.height, 3);
+  EXPECT_EQ(back.pixels, img.pixels);
+}
+
+TEST(Images, PngRoundTripWithinOneStep) {
+  Image img;
+  img.width = 4;
+  img.height = 2;
+  for (int i = 0; i < 8; ++i) img.pixels.push_back({float(i) / 7.f, 0.5f, 0.01f, 1.f});
+  const auto path = test::scratch_dir() / "round.png";
+  write_png(path, img);
+  const Image back = read_png(path);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_NEAR(back.pixels[i].r, img.pixels[i].r, 0.01f) << i;
+    EXPECT_NEAR(back.pixels[i].a, 1.f, 1e-6f);
+  }
+}
+
+}  // namespace
+}  // namespace fc
