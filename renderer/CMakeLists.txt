@@ -3,10 +3,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 add_library(fc_renderer STATIC
   gl/headless_context.cpp
   gl/program.cpp
+  gl/window_context.cpp
   image.cpp
   mesh_renderer.cpp
 )
-target_link_libraries(fc_renderer PUBLIC fc_core fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG)
+target_link_libraries(fc_renderer PUBLIC fc_core fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)

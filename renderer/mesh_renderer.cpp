@@ -77,6 +77,11 @@ MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
 MeshRenderer::~MeshRenderer() = default;
 
 Image MeshRenderer::render(const View& v) {
+  draw(v);
+  return capture();
+}
+
+void MeshRenderer::draw(const View& v) {
   if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384) {
     throw std::invalid_argument("render size " + std::to_string(v.width) + "x" + std::to_string(v.height) + " is not in 1..16384");
   }
@@ -125,19 +130,28 @@ Image MeshRenderer::render(const View& v) {
     glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
   }
-  Image img;
-  img.width = v.width;
-  img.height = v.height;
-  img.pixels.resize(std::size_t(v.width) * std::size_t(v.height));
-  std::vector<glm::vec4> rows(img.pixels.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, v.width, v.height, GL_RGBA, GL_FLOAT, rows.data());
-  for (int y = 0; y < v.height; ++y) {  // GL rows start at the bottom
-    std::copy_n(rows.begin() + std::ptrdiff_t(y) * v.width, v.width, img.pixels.begin() + std::ptrdiff_t(v.height - 1 - y) * v.width);
-  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+}
+
+Image MeshRenderer::capture() const {
+  const Gl& g = *gl_;
+  Image img;
+  img.width = g.width;
+  img.height = g.height;
+  img.pixels.resize(std::size_t(g.width) * std::size_t(g.height));
+  std::vector<glm::vec4> rows(img.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(g.color.get(), 0, GL_RGBA, GL_FLOAT, GLsizei(rows.size() * sizeof(glm::vec4)), rows.data());
+  for (int y = 0; y < g.height; ++y) {  // GL rows start at the bottom
+    std::copy_n(rows.begin() + std::ptrdiff_t(y) * g.width, g.width, img.pixels.begin() + std::ptrdiff_t(g.height - 1 - y) * g.width);
+  }
   return img;
+}
+
+void MeshRenderer::blit_to(unsigned framebuffer, int width, int height) const {
+  const Gl& g = *gl_;
+  glBlitNamedFramebuffer(g.fbo.get(), framebuffer, 0, 0, g.width, g.height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
 }  // namespace fc

@@ -33,6 +33,12 @@ class MeshRenderer {
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;
 
+  // Draws into the offscreen target (sized to the view).
+  void draw(const View& view);
+  // The last draw, read back / copied into `framebuffer` (0: a window's) scaled to its size.
+  Image capture() const;
+  void blit_to(unsigned framebuffer, int width, int height) const;
+  // draw + capture.
   Image render(const View& view);
 
  private:

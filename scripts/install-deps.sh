@@ -4,14 +4,16 @@
 #   scripts/install-deps.sh           build + test dependencies
 #   scripts/install-deps.sh --peers   also the peer tools used by bench/peers (python3-vtk9)
 # OpenGL comes from Mesa: EGL (surfaceless or device platform) with llvmpipe where there is no
-# GPU, so rendering and its tests work on every machine.
+# GPU, so rendering and its tests work on every machine; windows through GLFW, tested under
+# Xvfb.
 set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libpugixml-dev zlib1g-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopenexr-dev
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopenexr-dev libglfw3-dev
+  xvfb xauth
 )
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(python3-vtk9 python3-numpy)

@@ -59,6 +59,16 @@ add_test(NAME cli.extrude_scene COMMAND ${fc} extrude --field tornado --dims 24 
 set_tests_properties(cli.extrude_scene PROPERTIES PASS_REGULAR_EXPRESSION "extruded 20 lines .* triangles")
 add_test(NAME cli.extrude_bad_glyph COMMAND ${fc} extrude --glyph blob)
 set_tests_properties(cli.extrude_bad_glyph PROPERTIES PASS_REGULAR_EXPRESSION "unknown shape 'blob'")
-add_test(NAME cli.render_tornado COMMAND ${fc} render --field tornado --dims 24 --seeds 30 --max-steps 80
+add_test(NAME cli.render_tornado COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 30 --max-steps 80
          --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --width 160 --height 120 --out ${scratch}/cli_render)
-set_tests_properties(cli.render_tornado PROPERTIES PASS_REGULAR_EXPRESSION "rendered [0-9]+ triangles at 160x120")
+set_tests_properties(cli.render_tornado PROPERTIES PASS_REGULAR_EXPRESSION "rendered [0-9]+ triangles, 1 frame at 160x120 headless")
+# A window needs a display: the test runs one under Xvfb (installed by scripts/install-deps.sh).
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME cli.render_window COMMAND ${XVFB_RUN} -a ${fc} render --field tornado --dims 24 --seeds 20 --max-steps 60
+           --width 160 --height 120 --window yes --frames 3 --out ${scratch}/cli_window)
+  set_tests_properties(cli.render_window PROPERTIES PASS_REGULAR_EXPRESSION "3 frames at 160x120 in a window")
+endif()
+add_test(NAME cli.render_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+         ${fc} render --field tornado --dims 24 --seeds 20 --max-steps 60 --width 64 --height 48 --out ${scratch}/cli_nodisplay)
+set_tests_properties(cli.render_no_display PROPERTIES PASS_REGULAR_EXPRESSION "no display.*rendering headless with EGL")

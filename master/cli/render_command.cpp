@@ -1,12 +1,18 @@
-// flowcave render: the scene rendered headless (EGL) and written as PNG and OpenEXR.
+// flowcave render: the scene rendered in a window where there is a display (orbiting; Escape or
+// closing the window ends it), else headless with EGL; frames are written as PNG and OpenEXR.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "master/cli/commands.h"
 #include "master/cli/mesh_source.h"
 #include "renderer/gl/headless_context.h"
+#include "renderer/gl/window_context.h"
 #include "renderer/mesh_renderer.h"
 
 namespace fc {
@@ -16,41 +22,99 @@ struct RenderCommand {
   MeshSource source;
   std::string out = "out";
   int width = 1280, height = 720;
+  int frames = -1;  // window: until closed; headless: one
   std::string colormap = "viridis";
+  std::string window = "auto";
   int device = -1;
 };
+
+// The framing view turned by `angle` about the vertical axis through the scene's centre.
+View orbit(const View& base, const glm::vec3& center, float angle) {
+  View v = base;
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.f), angle, glm::vec3(0, 0, 1));
+  v.eye = center + glm::vec3(turn * glm::vec4(base.eye - center, 0.f));
+  v.view = glm::lookAt(v.eye, center, glm::vec3(0, 0, 1));
+  return v;
+}
+
+void write_frame(const Image& image, const std::filesystem::path& dir, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d", index);
+  write_png(dir / (std::string(name) + ".png"), image);
+  write_exr(dir / (std::string(name) + ".exr"), image);
+}
 }  // namespace
 
 CommandRun add_render_command(CLI::App& app) {
   auto cmd = std::make_shared<RenderCommand>();
-  CLI::App* sub = app.add_subcommand("render", "Render the scene headless (EGL) to PNG and OpenEXR images");
+  CLI::App* sub = app.add_subcommand("render", "Render the scene in a window, or headless (EGL) to PNG and OpenEXR images");
   add_mesh_source_options(*sub, cmd->source);
-  sub->add_option("--out", cmd->out, "output folder (frame_0000.png and .exr)")->capture_default_str();
+  sub->add_option("--out", cmd->out, "output folder for frame_NNNN.png and .exr")->capture_default_str();
   sub->add_option("--width", cmd->width, "image width")->capture_default_str()->check(CLI::Range(1, 16384));
   sub->add_option("--height", cmd->height, "image height")->capture_default_str()->check(CLI::Range(1, 16384));
+  sub->add_option("--frames", cmd->frames,
+                 "headless: frames written, one orbit in all (default 1); window: frames shown (default: until closed)")
+      ->check(CLI::Range(1, 100000));
   sub->add_option("--colormap", cmd->colormap, "transfer function: viridis, magma, coolwarm or grey")->capture_default_str();
-  sub->add_option("--device", cmd->device, "EGL device index (-1: the first that works)")->capture_default_str();
+  sub->add_option("--window", cmd->window, "auto (a window where there is a display), yes, or no (headless)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
+  sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
     const Backend backend = Backend::cpu(c.source.trace.threads);
     const BuiltMesh b = build_mesh(c.source, backend);
-    const auto context = HeadlessContext::create(c.device);
-    std::fprintf(stderr, "flowcave: rendering headless on %s (%s, %s)\n", context->info().renderer.c_str(),
-                 context->info().version.c_str(), context->info().platform.c_str());
+    std::unique_ptr<WindowContext> window;
+    std::unique_ptr<HeadlessContext> headless;
+    if (c.window != "no") {
+      std::string why;
+      window = WindowContext::create(c.width, c.height, "flowcave", &why);
+      if (!window && c.window == "yes") throw std::runtime_error("cannot open a window: " + why);
+      if (!window) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
+    }
+    if (!window) headless = HeadlessContext::create(c.device);
+    const GlContext& context = window ? static_cast<const GlContext&>(*window) : *headless;
+    std::fprintf(stderr, "flowcave: rendering %s on %s (%s)\n", window ? "in a window" : "headless", context.info().renderer.c_str(),
+                 context.info().version.c_str());
     MeshRenderer renderer(b.mesh);
-    View view = framing_view(b.mesh, c.width, c.height);
-    view.colormap = c.colormap;
-    const auto t0 = std::chrono::steady_clock::now();
-    const Image image = renderer.render(view);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    View base = framing_view(b.mesh, c.width, c.height);
+    base.colormap = c.colormap;
+    glm::vec3 center(0.5f);
+    if (b.mesh.vertex_count()) {
+      glm::vec3 lo = b.mesh.positions[0], hi = lo;
+      for (const glm::vec3& p : b.mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+      center = 0.5f * (lo + hi);
+    }
     std::filesystem::create_directories(c.out);
-    const std::filesystem::path png = std::filesystem::path(c.out) / "frame_0000.png";
-    const std::filesystem::path exr = std::filesystem::path(c.out) / "frame_0000.exr";
-    write_png(png, image);
-    write_exr(exr, image);
-    std::printf("rendered %zu triangles at %dx%d in %.1f ms; wrote %s and %s\n", b.mesh.triangle_count(), c.width, c.height, ms,
-                png.c_str(), exr.c_str());
+    const auto t0 = std::chrono::steady_clock::now();
+    int shown = 0;
+    if (window) {
+      while (!window->should_close() && (c.frames < 0 || shown < c.frames)) {
+        int w = 0, h = 0;
+        window->framebuffer_size(w, h);
+        View v = orbit(base, center, 0.004f * float(shown));
+        if (w > 0 && h > 0) {
+          v.width = w, v.height = h;
+          v.projection = glm::perspective(glm::radians(40.f), float(w) / float(h), 0.01f, 100.f);
+          renderer.draw(v);
+          renderer.blit_to(0, w, h);
+        }
+        window->swap_buffers();
+        window->poll_events();
+        ++shown;
+      }
+      write_frame(renderer.capture(), c.out, 0);  // the last frame shown
+    } else {
+      const int n = std::max(c.frames, 1);
+      for (int i = 0; i < n; ++i) {
+        write_frame(renderer.render(orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n))), c.out, i);
+        ++shown;
+      }
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", b.mesh.triangle_count(), shown,
+                shown == 1 ? "" : "s", c.width, c.height, window ? "in a window" : "headless", ms, c.out.c_str(),
+                shown > 1 && !window ? " ..." : "");
     return 0;
   };
 }

@@ -27,6 +27,14 @@ EGLContext create_core_context(EGLDisplay display) {
 
 }  // namespace
 
+GlInfo current_gl_info(std::string platform) {
+  auto str = [](GLenum e) {
+    const GLubyte* s = glGetString(e);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+  };
+  return {std::move(platform), str(GL_VERSION), str(GL_RENDERER), str(GL_VENDOR)};
+}
+
 std::unique_ptr<HeadlessContext> HeadlessContext::create(int device_index) {
   std::unique_ptr<HeadlessContext> c(new HeadlessContext);
   std::string tried;
@@ -50,8 +58,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(int device_index) {
     }
     c->display_ = d;
     c->context_ = ctx;
-    c->info_ = {name, reinterpret_cast<const char*>(glGetString(GL_VERSION)),
-                reinterpret_cast<const char*>(glGetString(GL_RENDERER)), reinterpret_cast<const char*>(glGetString(GL_VENDOR))};
+    c->info_ = current_gl_info(name);
     return true;
   };
   if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration")) {

@@ -6,24 +6,21 @@
 #include <memory>
 #include <string>
 
+#include "renderer/gl/gl_context.h"
+
 namespace fc {
 
-struct GlInfo {
-  std::string platform;  // "device N" or "surfaceless"
-  std::string version, renderer, vendor;
-};
-
-class HeadlessContext {
+class HeadlessContext : public GlContext {
  public:
   // device_index < 0: the first device that gives a 4.5 core context. Throws std::runtime_error
   // saying what EGL or GL offered when no 4.5 core context can be made.
   static std::unique_ptr<HeadlessContext> create(int device_index = -1);
-  ~HeadlessContext();
+  ~HeadlessContext() override;
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-  void make_current() const;
-  const GlInfo& info() const { return info_; }
+  void make_current() const override;
+  const GlInfo& info() const override { return info_; }
 
  private:
   HeadlessContext() = default;
