@@ -90,11 +90,10 @@ CommandRun add_bench_command(CLI::App& app) {
       const int n = ex->glyph_vertices % 2 ? ex->glyph_vertices + 1 : ex->glyph_vertices;
       // The write bandwidth the machine gives, for comparison: memset of a large buffer.
       std::vector<std::byte> buffer(std::size_t(256) << 20);
-      const auto [set_med, set_min] = time_runs(3, [&] {
+      const double set_med = time_runs(3, [&] {
         const std::int64_t parts = backend.threads(), chunk = std::int64_t(buffer.size()) / parts;
         parallel_for(backend, parts, 1, [&](std::int64_t i) { std::memset(buffer.data() + i * chunk, int(i), std::size_t(chunk)); });
-      });
-      (void)set_min;
+      }).first;
       const double write_gb_s = double(buffer.size()) / set_med / 1e9;
       std::printf("%s\n", nlohmann::json{{"bench", "memset_bandwidth"}, {"gb_per_s", write_gb_s}, {"threads", backend.threads()}}.dump().c_str());
       struct Case {
@@ -129,12 +128,10 @@ CommandRun add_bench_command(CLI::App& app) {
                                             {"threads", backend.threads()}}.dump().c_str());
       }
       const GlyphTransferFunction morph{{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f};
-      const auto [t1, t1min] = time_runs(3, [&] { build_distance_table(make_circle(n), 512, backend); });
-      const auto [t16, t16min] = time_runs(3, [&] { build_distance_table(morph, 512, 16, backend); });
+      const double t1 = time_runs(3, [&] { build_distance_table(make_circle(n), 512, backend); }).first;
+      const double t16 = time_runs(3, [&] { build_distance_table(morph, 512, 16, backend); }).first;
       std::printf("%s\n", nlohmann::json{{"bench", "distance_table"}, {"size", 512}, {"layers", 1}, {"median_ms", t1 * 1e3}}.dump().c_str());
       std::printf("%s\n", nlohmann::json{{"bench", "distance_table_morph_stack"}, {"size", 512}, {"layers", 16}, {"median_ms", t16 * 1e3}}.dump().c_str());
-      (void)t1min;
-      (void)t16min;
       return 0;
     }
     if (table->parsed()) {
