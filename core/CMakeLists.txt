@@ -2,6 +2,7 @@
 add_library(fc_core STATIC
   bytes.cpp
   colormap.cpp
+  distance_table.cpp
   glyph.cpp
   line_set.cpp
   serialize.cpp

@@ -13,9 +13,11 @@
 namespace fc {
 
 struct MeshRenderer::Gl {
-  GlProgram program;
+  GlProgram program, volumetric;
   GlVertexArray vao;
-  GlBuffer positions, normals, rings, indices, ring_values;
+  GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal;
+  GlTexture distance, layer_of_value;
+  float table_radius = 0.f;
   GlTexture transfer;
   std::string transfer_name;
   // The offscreen target, resized on demand.
@@ -60,6 +62,10 @@ MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
   upload(g.rings, mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
   upload(g.indices, mesh.indices.data(), mesh.indices.size() * 4);
   upload(g.ring_values, mesh.ring_value.data(), mesh.ring_value.size() * 4);
+  upload(g.ring_radius, mesh.ring_radius.data(), mesh.ring_radius.size() * 4);
+  upload(g.ring_center, mesh.ring_center.data(), mesh.ring_center.size() * sizeof(glm::vec3));
+  upload(g.ring_normal, mesh.ring_normal.data(), mesh.ring_normal.size() * sizeof(glm::vec3));
+  upload(g.ring_binormal, mesh.ring_binormal.data(), mesh.ring_binormal.size() * sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 0, g.positions.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 1, g.normals.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 2, g.rings.get(), 0, 4);
@@ -75,6 +81,46 @@ MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
 }
 
 MeshRenderer::~MeshRenderer() = default;
+
+void MeshRenderer::set_distance_table(const DistanceTable& t) {
+  if (t.size < 2 || t.layers < 1 || t.distances.size() != std::size_t(t.layers) * std::size_t(t.size) * std::size_t(t.size)) {
+    throw std::invalid_argument("distance table is empty or inconsistent");
+  }
+  Gl& g = *gl_;
+  if (!g.volumetric) g.volumetric = link_program({"mesh.vert", "mesh_volumetric.frag"});
+  g.distance = GlTexture::create_texture(GL_TEXTURE_3D);
+  glTextureStorage3D(g.distance.get(), 1, GL_R32F, t.size, t.size, t.layers);
+  glTextureSubImage3D(g.distance.get(), 0, 0, 0, 0, t.size, t.size, t.layers, GL_RED, GL_FLOAT, t.distances.data());
+  glTextureParameteri(g.distance.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(g.distance.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(g.distance.get(), GL_TEXTURE_WRAP_S, GL_REPEAT);  // angles are periodic
+  glTextureParameteri(g.distance.get(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glTextureParameteri(g.distance.get(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  // Attribute value -> layer texture coordinate (layer centres), piecewise linear like lookup().
+  constexpr int n = 256;
+  std::vector<float> layer(n);
+  for (int i = 0; i < n; ++i) {
+    const float x = float(i) / float(n - 1);
+    float l = 0.f;
+    if (t.layers > 1 && x > t.layer_values.front()) {
+      if (x >= t.layer_values.back()) {
+        l = float(t.layers - 1);
+      } else {
+        int k = 0;
+        while (k + 2 < t.layers && x >= t.layer_values[std::size_t(k) + 1]) ++k;
+        l = float(k) + (x - t.layer_values[std::size_t(k)]) / (t.layer_values[std::size_t(k) + 1] - t.layer_values[std::size_t(k)]);
+      }
+    }
+    layer[std::size_t(i)] = (l + 0.5f) / float(t.layers);
+  }
+  g.layer_of_value = GlTexture::create_texture(GL_TEXTURE_1D);
+  glTextureStorage1D(g.layer_of_value.get(), 1, GL_R32F, n);
+  glTextureSubImage1D(g.layer_of_value.get(), 0, 0, n, GL_RED, GL_FLOAT, layer.data());
+  glTextureParameteri(g.layer_of_value.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(g.layer_of_value.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(g.layer_of_value.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  g.table_radius = t.radius;
+}
 
 Image MeshRenderer::render(const View& v) {
   draw(v);
@@ -116,19 +162,49 @@ void MeshRenderer::draw(const View& v) {
   const float one = 1.f;
   glClearNamedFramebufferfv(g.fbo.get(), GL_DEPTH, 0, &one);
   if (indices_) {
+    const bool volumetric = v.sigma > 0.f;
+    if (volumetric && !g.distance) throw std::invalid_argument("volumetric opacity needs a distance table (set_distance_table)");
+    const GLuint prog = volumetric ? g.volumetric.get() : g.program.get();
     glEnable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glUseProgram(g.program.get());
+    if (volumetric) {
+      // Each view ray meets a tube's front surface once: that fragment carries the whole chord.
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over
+    } else {
+      glDisable(GL_CULL_FACE);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    }
+    glUseProgram(prog);
     const glm::mat4 vp = v.projection * v.view;
-    glUniformMatrix4fv(glGetUniformLocation(g.program.get(), "u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
-    glUniform3fv(glGetUniformLocation(g.program.get(), "u_eye"), 1, glm::value_ptr(v.eye));
-    glUniform1f(glGetUniformLocation(g.program.get(), "u_roughness"), v.roughness);
+    const glm::vec3 view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
+    const bool orthographic = v.projection[3][3] == 1.f;
+    glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
+    glUniform3fv(glGetUniformLocation(prog, "u_eye"), 1, glm::value_ptr(v.eye));
+    glUniform3fv(glGetUniformLocation(prog, "u_view_dir"), 1, glm::value_ptr(view_dir));
+    glUniform1i(glGetUniformLocation(prog, "u_orthographic"), orthographic);
+    glUniform1f(glGetUniformLocation(prog, "u_roughness"), v.roughness);
     glBindTextureUnit(0, g.transfer.get());
-    glUniform1i(glGetUniformLocation(g.program.get(), "u_transfer"), 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, g.ring_values.get());
+    glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
+    if (volumetric) {
+      glBindTextureUnit(1, g.distance.get());
+      glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
+      glBindTextureUnit(2, g.layer_of_value.get());
+      glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
+      glUniform1f(glGetUniformLocation(prog, "u_table_radius"), g.table_radius);
+      glUniform1f(glGetUniformLocation(prog, "u_sigma"), v.sigma);
+    }
+    const GLuint buffers[] = {g.ring_values.get(), g.ring_radius.get(), g.ring_center.get(), g.ring_normal.get(), g.ring_binormal.get()};
+    for (GLuint i = 0; i < 5; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers[i]);
     glBindVertexArray(g.vao.get());
     glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/distance_table.h"
 #include "core/mesh.h"
 #include "renderer/image.h"
 
@@ -21,6 +22,10 @@ struct View {
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   std::string colormap = "viridis";
   float roughness = 0.45f;
+  // Volumetric opacity (§4.2) with absorption sigma per world unit; 0 draws opaque. Needs a
+  // distance table (MeshRenderer::set_distance_table). Transparent fragments are blended
+  // over in draw order until the MBOIT pass (issue 4) composites them order-independently.
+  float sigma = 0.f;
 };
 
 // A perspective view of the mesh's bounding box from the -y side, slightly above.
@@ -29,6 +34,8 @@ View framing_view(const Mesh& mesh, int width, int height);
 class MeshRenderer {
  public:
   explicit MeshRenderer(const Mesh& mesh);
+  // The traveled-distance table of the mesh's glyphs (one layer, or a morph stack).
+  void set_distance_table(const DistanceTable& table);
   ~MeshRenderer();
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;

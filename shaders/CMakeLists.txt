@@ -1,6 +1,6 @@
 # GLSL sources, embedded into the binary at build time.
 file(GLOB FLOWCAVE_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 string(REPLACE ";" "|" shader_list "${FLOWCAVE_SHADERS}")  # one command-line argument
 add_custom_command(

@@ -1,42 +1,23 @@
 #version 450 core
-// Opaque shading: GGX microfacet specular with a Lambert base (the paper's [Wol18] model),
-// lit by a headlight at the eye; the base colour comes from the transfer function texture.
+// Opaque shading of extruded meshes; the base colour comes from the transfer function texture.
+#include "shading.glsl"
+
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
 
 uniform vec3 u_eye;
+uniform vec3 u_view_dir;      // orthographic views: the one viewing direction
+uniform bool u_orthographic;
 uniform sampler1D u_transfer;
 uniform float u_roughness;
 
 layout(location = 0) out vec4 out_color;
 
-const float PI = 3.14159265358979;
-
-float ggx_distribution(float n_dot_h, float alpha) {
-  float a2 = alpha * alpha;
-  float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
-  return a2 / (PI * d * d);
-}
-
-float smith_g1(float n_dot_x, float alpha) {
-  float k = alpha * 0.5;
-  return n_dot_x / (n_dot_x * (1.0 - k) + k);
-}
-
 void main() {
   vec3 n = normalize(v_normal);
-  vec3 v = normalize(u_eye - v_world);
+  vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)
-  vec3 l = v;                   // headlight
-  vec3 h = normalize(l + v);
-  float n_dot_l = max(dot(n, l), 0.0), n_dot_v = max(dot(n, v), 1e-4), n_dot_h = max(dot(n, h), 0.0);
-  float alpha = u_roughness * u_roughness;
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  vec3 f0 = vec3(0.04);
-  // pow() is undefined below 0, and dot(h, v) can round above 1: clamp first.
-  vec3 fresnel = f0 + (1.0 - f0) * pow(clamp(1.0 - dot(h, v), 0.0, 1.0), 5.0);
-  float spec = ggx_distribution(n_dot_h, alpha) * smith_g1(n_dot_l, alpha) * smith_g1(n_dot_v, alpha) / (4.0 * n_dot_v + 1e-4);
-  vec3 color = (1.0 - fresnel) * base / PI * n_dot_l * PI + fresnel * spec * n_dot_l + 0.08 * base;
-  out_color = vec4(color, 1.0);
+  out_color = vec4(shade_headlight(n, v, base, u_roughness), 1.0);
 }

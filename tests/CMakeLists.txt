@@ -72,3 +72,6 @@ endif()
 add_test(NAME cli.render_no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
          ${fc} render --field tornado --dims 24 --seeds 20 --max-steps 60 --width 64 --height 48 --out ${scratch}/cli_nodisplay)
 set_tests_properties(cli.render_no_display PROPERTIES PASS_REGULAR_EXPRESSION "no display.*rendering headless with EGL")
+add_test(NAME cli.render_volumetric COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60
+         --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --sigma 100 --width 96 --height 72 --out ${scratch}/cli_vol)
+set_tests_properties(cli.render_volumetric PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")

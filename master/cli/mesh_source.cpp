@@ -55,6 +55,7 @@ BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
   BuiltMesh out;
   out.lines = lines.line_count();
   out.line_vertices = lines.vertex_count();
+  out.glyphs = config.params.glyphs;
   out.mesh = config.ribbons ? extrude_ribbons(lines, config.params, backend) : extrude_lines(lines, config.params, backend);
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/glyph.h"
 #include "core/mesh.h"
 #include "gpu/backend/backend.h"
 #include "master/cli/trace_options.h"
@@ -24,6 +25,7 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s);
 struct BuiltMesh {
   std::size_t lines = 0, line_vertices = 0;
   Mesh mesh;
+  GlyphTransferFunction glyphs;  // what the mesh was extruded with (for distance tables)
 };
 // Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend);

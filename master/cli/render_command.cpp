@@ -9,6 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gpu/distance/traveled_distance.h"
 #include "master/cli/commands.h"
 #include "master/cli/mesh_source.h"
 #include "renderer/gl/headless_context.h"
@@ -26,6 +27,7 @@ struct RenderCommand {
   std::string colormap = "viridis";
   std::string window = "auto";
   int device = -1;
+  float sigma = 0.f;
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -58,6 +60,9 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--colormap", cmd->colormap, "transfer function: viridis, magma, coolwarm or grey")->capture_default_str();
   sub->add_option("--window", cmd->window, "auto (a window where there is a display), yes, or no (headless)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
+  sub->add_option("--sigma", cmd->sigma,
+                 "volumetric opacity: absorption per world unit (0: opaque); transparent tubes blend in draw order")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
@@ -79,6 +84,11 @@ CommandRun add_render_command(CLI::App& app) {
     MeshRenderer renderer(b.mesh);
     View base = framing_view(b.mesh, c.width, c.height);
     base.colormap = c.colormap;
+    base.sigma = c.sigma;
+    if (c.sigma > 0.f) {
+      renderer.set_distance_table(b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
+                                                             : build_distance_table(b.glyphs, 256, 8, backend));
+    }
     glm::vec3 center(0.5f);
     if (b.mesh.vertex_count()) {
       glm::vec3 lo = b.mesh.positions[0], hi = lo;
@@ -94,7 +104,8 @@ CommandRun add_render_command(CLI::App& app) {
         window->framebuffer_size(w, h);
         View v = orbit(base, center, 0.004f * float(shown));
         if (w > 0 && h > 0) {
-          v.width = w, v.height = h;
+          v.width = w;
+          v.height = h;
           v.projection = glm::perspective(glm::radians(40.f), float(w) / float(h), 0.01f, 100.f);
           renderer.draw(v);
           renderer.blit_to(0, w, h);

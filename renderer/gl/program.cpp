@@ -35,6 +35,31 @@ GLenum stage_of(std::string_view name) {
   if (name.ends_with(".comp")) return GL_COMPUTE_SHADER;
   throw std::invalid_argument("shader '" + std::string(name) + "': unknown stage (use .vert, .frag or .comp)");
 }
+
+// Replaces each `#include "name"` line with that embedded shader, followed by a #line directive
+// so the driver's line numbers still count lines of the including file.
+std::string expand_includes(const ShaderSource& s) {
+  std::string out;
+  std::size_t line = 1, at = 0;
+  while (at < s.text.size()) {
+    std::size_t end = s.text.find('\n', at);
+    if (end == std::string_view::npos) end = s.text.size();
+    const std::string_view l = s.text.substr(at, end - at);
+    constexpr std::string_view directive = "#include \"";
+    if (l.starts_with(directive) && l.size() > directive.size() && l.back() == '"') {
+      const std::string_view name = l.substr(directive.size(), l.size() - directive.size() - 1);
+      out += embedded_shader(name).text;
+      out += "\n#line " + std::to_string(line + 1) + "\n";
+    } else {
+      out += l;
+      out += '\n';
+    }
+    at = end + 1;
+    ++line;
+  }
+  return out;
+}
+
 }  // namespace
 
 GlProgram link_program(const std::vector<ShaderSource>& stages) {
@@ -42,8 +67,9 @@ GlProgram link_program(const std::vector<ShaderSource>& stages) {
   std::vector<GlShader> shaders;
   for (const ShaderSource& s : stages) {
     GlShader sh = GlShader::create_shader(stage_of(s.name));
-    const GLchar* text = s.text.data();
-    const GLint length = GLint(s.text.size());
+    const std::string source = expand_includes(s);
+    const GLchar* text = source.data();
+    const GLint length = GLint(source.size());
     glShaderSource(sh.get(), 1, &text, &length);
     glCompileShader(sh.get());
     GLint ok = 0;

@@ -138,3 +138,76 @@ TEST(Images, PngRoundTripWithinOneStep) {
 
 }  // namespace
 }  // namespace fc
+
+#include "gpu/attributes/curve_attributes.h"
+#include "gpu/distance/traveled_distance.h"
+#include "gpu/extrude/extrude.h"
+
+namespace fc {
+namespace {
+
+// A straight circular tube of radius 0.2 along x, seen side-on (orthographic, looking down -z)
+// over a transparent black background: each pixel's alpha is Beer's law over the chord.
+TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
+  FC_REQUIRE_GL();
+  const Backend backend = Backend::cpu(1);
+  LineSet line;
+  const glm::vec3 pts[] = {{-2, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  append_line(line, pts, 5);
+  compute_curve_attributes(line, backend);
+  ExtrudeParams p;
+  p.glyphs = {{{0.f, make_circle(128)}}, MorphMode::Continuous, 0.f};
+  p.glyph_attribute = "t";
+  p.radius = 0.2f;
+  MeshRenderer r(extrude_lines(line, p, backend));
+  r.set_distance_table(build_distance_table(make_circle(128), 256, backend));
+  const int size = 129;  // odd: the middle row's centre is on the axis
+  View v = orthographic(size, size);
+  v.background = {0, 0, 0, 0};
+  v.sigma = 2.f;
+  const Image img = r.render(v);
+  const float R = 0.2f;
+  float previous = 2.f;
+  for (int row = size / 2; row >= 0; --row) {
+    const float y = 1.f - 2.f * (float(row) + 0.5f) / float(size);
+    const float a = img.at(size / 2, row).a;
+    if (y >= R) {
+      EXPECT_EQ(a, 0.f) << "outside the tube at y = " << y;
+      continue;
+    }
+    const float expect = 1.f - std::exp(-v.sigma * 2.f * std::sqrt(R * R - y * y));
+    if (y < 0.9f * R) {
+      EXPECT_NEAR(a, expect, 0.01f) << "y = " << y;
+    }
+    EXPECT_LE(a, previous + 1e-4f) << "alpha must fall towards the silhouette, y = " << y;
+    previous = a;
+  }
+  EXPECT_NEAR(img.at(size / 2, size / 2).a, 1.f - std::exp(-2.f * 2.f * R), 2e-3f);  // the centre: chord 2R
+}
+
+TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
+  FC_REQUIRE_GL();
+  const Backend backend = Backend::cpu(1);
+  LineSet line;
+  const glm::vec3 pts[] = {{-3, 0, 0}, {0, 0, 0}, {3, 0, 0}};
+  append_line(line, pts, 3);
+  compute_curve_attributes(line, backend);
+  ExtrudeParams p;
+  p.glyphs = {{{0.f, make_circle(64)}}, MorphMode::Continuous, 0.f};
+  p.glyph_attribute = "t";
+  p.radius = 0.2f;
+  MeshRenderer r(extrude_lines(line, p, backend));
+  r.set_distance_table(build_distance_table(make_circle(64), 256, backend));
+  // Looking at 30 degrees to the tube: the chord through the axis is 2R / sin 30 = 4R.
+  View v = orthographic(65, 65);
+  v.background = {0, 0, 0, 0};
+  v.sigma = 1.f;
+  const glm::vec3 dir = glm::normalize(glm::vec3(std::cos(glm::radians(30.f)), 0.f, -std::sin(glm::radians(30.f))));
+  v.eye = -5.f * dir;
+  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
+  const Image img = r.render(v);
+  EXPECT_NEAR(img.at(32, 32).a, 1.f - std::exp(-1.f * 4.f * 0.2f), 5e-3f);
+}
+
+}  // namespace
+}  // namespace fc

@@ -1,0 +1,27 @@
+// Shared by the mesh fragment shaders: GGX microfacet specular with a Lambert base (the
+// paper's [Wol18] model), lit by a headlight at the eye. Included with #include "shading.glsl".
+const float PI = 3.14159265358979;
+
+float ggx_distribution(float n_dot_h, float alpha) {
+  float a2 = alpha * alpha;
+  float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+  return a2 / (PI * d * d);
+}
+
+float smith_g1(float n_dot_x, float alpha) {
+  float k = alpha * 0.5;
+  return n_dot_x / (n_dot_x * (1.0 - k) + k);
+}
+
+// Headlight shading of base colour `base` at normal n seen along v (both unit, n facing v).
+vec3 shade_headlight(vec3 n, vec3 v, vec3 base, float roughness) {
+  vec3 l = v;
+  vec3 h = normalize(l + v);
+  float n_dot_l = max(dot(n, l), 0.0), n_dot_v = max(dot(n, v), 1e-4), n_dot_h = max(dot(n, h), 0.0);
+  float alpha = roughness * roughness;
+  vec3 f0 = vec3(0.04);
+  // pow() is undefined below 0, and dot(h, v) can round above 1: clamp first.
+  vec3 fresnel = f0 + (1.0 - f0) * pow(clamp(1.0 - dot(h, v), 0.0, 1.0), 5.0);
+  float spec = ggx_distribution(n_dot_h, alpha) * smith_g1(n_dot_l, alpha) * smith_g1(n_dot_v, alpha) / (4.0 * n_dot_v + 1e-4);
+  return (1.0 - fresnel) * base * n_dot_l + fresnel * spec * n_dot_l + 0.08 * base;
+}
