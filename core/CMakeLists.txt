@@ -3,6 +3,7 @@ add_library(fc_core STATIC
   bytes.cpp
   colormap.cpp
   distance_table.cpp
+  moment_oit.cpp
   glyph.cpp
   line_set.cpp
   serialize.cpp

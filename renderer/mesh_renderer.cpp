@@ -13,7 +13,10 @@
 namespace fc {
 
 struct MeshRenderer::Gl {
-  GlProgram program, volumetric;
+  GlProgram program, volumetric, moments, resolve, composite;
+  GlVertexArray empty_vao;  // full-screen triangle
+  GlFramebuffer moment_fbo, accum_fbo;
+  GlTexture b0, b, accum;
   GlVertexArray vao;
   GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal;
   GlTexture distance, layer_of_value;
@@ -87,7 +90,6 @@ void MeshRenderer::set_distance_table(const DistanceTable& t) {
     throw std::invalid_argument("distance table is empty or inconsistent");
   }
   Gl& g = *gl_;
-  if (!g.volumetric) g.volumetric = link_program({"mesh.vert", "mesh_volumetric.frag"});
   g.distance = GlTexture::create_texture(GL_TEXTURE_3D);
   glTextureStorage3D(g.distance.get(), 1, GL_R32F, t.size, t.size, t.layers);
   glTextureSubImage3D(g.distance.get(), 0, 0, 0, 0, t.size, t.size, t.layers, GL_RED, GL_FLOAT, t.distances.data());
@@ -143,6 +145,20 @@ void MeshRenderer::draw(const View& v) {
     if (glCheckNamedFramebufferStatus(g.fbo.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("offscreen framebuffer is incomplete");
     }
+    auto target = [&](GlTexture& t, GLenum format) {
+      t = GlTexture::create_texture(GL_TEXTURE_2D);
+      glTextureStorage2D(t.get(), 1, format, v.width, v.height);
+    };
+    target(g.b0, GL_R32F);
+    target(g.b, GL_RGBA32F);
+    target(g.accum, GL_RGBA32F);
+    g.moment_fbo = GlFramebuffer::create();
+    glNamedFramebufferTexture(g.moment_fbo.get(), GL_COLOR_ATTACHMENT0, g.b0.get(), 0);
+    glNamedFramebufferTexture(g.moment_fbo.get(), GL_COLOR_ATTACHMENT1, g.b.get(), 0);
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(g.moment_fbo.get(), 2, both);
+    g.accum_fbo = GlFramebuffer::create();
+    glNamedFramebufferTexture(g.accum_fbo.get(), GL_COLOR_ATTACHMENT0, g.accum.get(), 0);
     g.width = v.width;
     g.height = v.height;
   }
@@ -161,50 +177,92 @@ void MeshRenderer::draw(const View& v) {
   glClearNamedFramebufferfv(g.fbo.get(), GL_COLOR, 0, &v.background.x);
   const float one = 1.f;
   glClearNamedFramebufferfv(g.fbo.get(), GL_DEPTH, 0, &one);
-  if (indices_) {
-    const bool volumetric = v.sigma > 0.f;
-    if (volumetric && !g.distance) throw std::invalid_argument("volumetric opacity needs a distance table (set_distance_table)");
-    const GLuint prog = volumetric ? g.volumetric.get() : g.program.get();
-    glEnable(GL_DEPTH_TEST);
-    if (volumetric) {
-      // Each view ray meets a tube's front surface once: that fragment carries the whole chord.
-      glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
-      glDepthMask(GL_FALSE);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over
-    } else {
-      glDisable(GL_CULL_FACE);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
-    }
+  const bool transparent = v.transparency != View::Transparency::Opaque;
+  if (transparent && v.sigma > 0.f && !g.distance) {
+    throw std::invalid_argument("volumetric opacity needs a distance table (set_distance_table)");
+  }
+  const glm::vec3 view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
+  const bool orthographic = v.projection[3][3] == 1.f;
+  // Uniforms and buffers every mesh program reads, then the draw.
+  auto draw_mesh = [&](GLuint prog) {
     glUseProgram(prog);
     const glm::mat4 vp = v.projection * v.view;
-    const glm::vec3 view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
-    const bool orthographic = v.projection[3][3] == 1.f;
     glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
     glUniform3fv(glGetUniformLocation(prog, "u_eye"), 1, glm::value_ptr(v.eye));
     glUniform3fv(glGetUniformLocation(prog, "u_view_dir"), 1, glm::value_ptr(view_dir));
     glUniform1i(glGetUniformLocation(prog, "u_orthographic"), orthographic);
     glUniform1f(glGetUniformLocation(prog, "u_roughness"), v.roughness);
+    glUniform1f(glGetUniformLocation(prog, "u_sigma"), v.sigma);
+    glUniform1f(glGetUniformLocation(prog, "u_alpha"), v.alpha);
+    glUniform1f(glGetUniformLocation(prog, "u_table_radius"), g.table_radius);
     glBindTextureUnit(0, g.transfer.get());
     glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
-    if (volumetric) {
+    if (g.distance) {
       glBindTextureUnit(1, g.distance.get());
-      glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
       glBindTextureUnit(2, g.layer_of_value.get());
-      glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
-      glUniform1f(glGetUniformLocation(prog, "u_table_radius"), g.table_radius);
-      glUniform1f(glGetUniformLocation(prog, "u_sigma"), v.sigma);
     }
+    glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
+    glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
     const GLuint buffers[] = {g.ring_values.get(), g.ring_radius.get(), g.ring_center.get(), g.ring_normal.get(), g.ring_binormal.get()};
     for (GLuint i = 0; i < 5; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers[i]);
     glBindVertexArray(g.vao.get());
     glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+  };
+  if (indices_ && !transparent) {
+    glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
+    draw_mesh(g.program.get());
+  } else if (indices_) {
+    // Each view ray meets a tube's front surface once: that fragment carries the whole chord.
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glEnable(GL_BLEND);
+    if (v.transparency == View::Transparency::Blended) {
+      if (!g.volumetric) g.volumetric = link_program({"mesh.vert", "mesh_volumetric.frag"});
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over
+      draw_mesh(g.volumetric.get());
+    } else {
+      if (!g.moments) {
+        g.moments = link_program({"mesh.vert", "mboit_moments.frag"});
+        g.resolve = link_program({"mesh.vert", "mboit_resolve.frag"});
+        g.composite = link_program({"fullscreen.vert", "mboit_composite.frag"});
+        g.empty_vao = GlVertexArray::create();
+      }
+      const float zero[4] = {0, 0, 0, 0};
+      glBlendFunc(GL_ONE, GL_ONE);  // additive
+      glBindFramebuffer(GL_FRAMEBUFFER, g.moment_fbo.get());
+      glClearNamedFramebufferfv(g.moment_fbo.get(), GL_COLOR, 0, zero);
+      glClearNamedFramebufferfv(g.moment_fbo.get(), GL_COLOR, 1, zero);
+      draw_mesh(g.moments.get());
+      glBindFramebuffer(GL_FRAMEBUFFER, g.accum_fbo.get());
+      glClearNamedFramebufferfv(g.accum_fbo.get(), GL_COLOR, 0, zero);
+      glUseProgram(g.resolve.get());
+      glBindTextureUnit(3, g.b0.get());
+      glBindTextureUnit(4, g.b.get());
+      glUniform1i(glGetUniformLocation(g.resolve.get(), "u_b0"), 3);
+      glUniform1i(glGetUniformLocation(g.resolve.get(), "u_b"), 4);
+      draw_mesh(g.resolve.get());
+      // Composite replaces the (background-cleared) colour target.
+      glDisable(GL_BLEND);
+      glDisable(GL_CULL_FACE);
+      glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.get());
+      glUseProgram(g.composite.get());
+      glBindTextureUnit(3, g.b0.get());
+      glBindTextureUnit(5, g.accum.get());
+      glUniform1i(glGetUniformLocation(g.composite.get(), "u_b0"), 3);
+      glUniform1i(glGetUniformLocation(g.composite.get(), "u_accum"), 5);
+      glUniform4fv(glGetUniformLocation(g.composite.get(), "u_background"), 1, &v.background.x);
+      glBindVertexArray(g.empty_vao.get());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+    }
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");

@@ -22,10 +22,14 @@ struct View {
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   std::string colormap = "viridis";
   float roughness = 0.45f;
-  // Volumetric opacity (§4.2) with absorption sigma per world unit; 0 draws opaque. Needs a
-  // distance table (MeshRenderer::set_distance_table). Transparent fragments are blended
-  // over in draw order until the MBOIT pass (issue 4) composites them order-independently.
+  // Transparency: Blended composites fragments "over" in draw order (exact for one layer);
+  // Mboit order-independently with four power moments. Opacity is volumetric (§4.2) with
+  // absorption sigma per world unit (needs set_distance_table), or the constant alpha when
+  // sigma is 0.
+  enum class Transparency { Opaque, Blended, Mboit };
+  Transparency transparency = Transparency::Opaque;
   float sigma = 0.f;
+  float alpha = 1.f;
 };
 
 // A perspective view of the mesh's bounding box from the -y side, slightly above.

@@ -1,58 +1,14 @@
 #version 450 core
-// Volumetric opacity (geometric-flow paper §4.2), per fragment of a tube's front surface: the
-// view ray projected into the glyph plane enters and leaves the glyph's bounding circle at
-// psi_in, psi_out; the traveled-distance table gives the in-plane length inside the glyph,
-// divided by the sine of the angle between ray and tube (1/sin clamped to 5), and Beer's law
-// alpha = 1 - exp(-sigma d). Mirrors core/volumetric_opacity.h line by line.
+// Transparent tubes blended "over" in draw order (premultiplied): the simple mode, and the
+// reference for a single layer. MBOIT (mboit_*.frag) composites any number of layers.
 #include "shading.glsl"
-
-in vec3 v_world;
-in vec3 v_normal;
-in float v_value;
-in vec3 v_center;
-in vec3 v_frame_normal;
-in vec3 v_frame_binormal;
-in float v_radius;
-
-uniform vec3 u_eye;
-uniform vec3 u_view_dir;
-uniform bool u_orthographic;
-uniform sampler1D u_transfer;
-uniform float u_roughness;
-uniform sampler3D u_distance;        // psi_in, psi_out, layer
-uniform sampler1D u_layer_of_value;  // attribute value -> layer texture coordinate
-uniform float u_table_radius;        // bounding circle, glyph units
-uniform float u_sigma;               // absorption coefficient
+#include "volumetric.glsl"
 
 layout(location = 0) out vec4 out_color;
 
-const float MAX_INV_SIN = 5.0;
-
 void main() {
-  vec3 ray = u_orthographic ? u_view_dir : normalize(v_world - u_eye);
-  vec3 nrm = normalize(v_frame_normal);
-  vec3 bin = normalize(v_frame_binormal - dot(v_frame_binormal, nrm) * nrm);
-  vec3 tangent = cross(nrm, bin);
-  vec3 across = ray - dot(ray, tangent) * tangent;
-  float sin_angle = length(across);
-  float inv_sin = sin_angle > 1.0 / MAX_INV_SIN ? 1.0 / sin_angle : MAX_INV_SIN;
-  if (!(sin_angle > 0.0)) discard;
-  vec3 rel = (v_world - v_center) / v_radius;
-  vec2 o = vec2(dot(rel, nrm), dot(rel, bin));
-  vec2 d = normalize(vec2(dot(across, nrm), dot(across, bin)));
-  float b = dot(o, d), c = dot(o, o) - u_table_radius * u_table_radius;
-  float disc = b * b - c;
-  if (!(disc > 0.0)) discard;
-  float s = sqrt(disc);
-  vec2 p_in = o + (-b - s) * d, p_out = o + (-b + s) * d;
-  float psi_in = atan(p_in.y, p_in.x), psi_out = atan(p_out.y, p_out.x);
-  float layer = texture(u_layer_of_value, clamp(v_value, 0.0, 1.0)).r;
-  float in_plane = texture(u_distance, vec3((psi_in + PI) / (2.0 * PI), (psi_out + PI) / (2.0 * PI), layer)).r;
-  float alpha = 1.0 - exp(-u_sigma * in_plane * v_radius * inv_sin);
-
-  vec3 n = normalize(v_normal);
-  vec3 v = -ray;
-  if (dot(n, v) < 0.0) n = -n;
-  vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  out_color = vec4(shade_headlight(n, v, base, u_roughness) * alpha, alpha);  // premultiplied
+  vec3 ray = view_ray();
+  float alpha = fragment_alpha(ray);
+  if (alpha < 0.0) discard;
+  out_color = vec4(fragment_color(ray) * alpha, alpha);
 }

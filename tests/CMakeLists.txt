@@ -4,6 +4,7 @@ add_executable(flowcave_tests
   config/test_glyph_json.cpp
   core/test_glyph.cpp
   core/test_line_set.cpp
+  core/test_moment_oit.cpp
   core/test_serialize.cpp
   core/test_vector_field.cpp
   core/test_volumetric_opacity.cpp

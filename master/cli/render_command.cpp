@@ -61,7 +61,7 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--window", cmd->window, "auto (a window where there is a display), yes, or no (headless)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
   sub->add_option("--sigma", cmd->sigma,
-                 "volumetric opacity: absorption per world unit (0: opaque); transparent tubes blend in draw order")
+                 "volumetric opacity: absorption per world unit (0: opaque), composited with MBOIT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub]() -> int {
@@ -85,6 +85,7 @@ CommandRun add_render_command(CLI::App& app) {
     View base = framing_view(b.mesh, c.width, c.height);
     base.colormap = c.colormap;
     base.sigma = c.sigma;
+    if (c.sigma > 0.f) base.transparency = View::Transparency::Mboit;
     if (c.sigma > 0.f) {
       renderer.set_distance_table(b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
                                                              : build_distance_table(b.glyphs, 256, 8, backend));

@@ -164,6 +164,7 @@ TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
   const int size = 129;  // odd: the middle row's centre is on the axis
   View v = orthographic(size, size);
   v.background = {0, 0, 0, 0};
+  v.transparency = View::Transparency::Blended;
   v.sigma = 2.f;
   const Image img = r.render(v);
   const float R = 0.2f;
@@ -201,12 +202,81 @@ TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
   // Looking at 30 degrees to the tube: the chord through the axis is 2R / sin 30 = 4R.
   View v = orthographic(65, 65);
   v.background = {0, 0, 0, 0};
+  v.transparency = View::Transparency::Blended;
   v.sigma = 1.f;
   const glm::vec3 dir = glm::normalize(glm::vec3(std::cos(glm::radians(30.f)), 0.f, -std::sin(glm::radians(30.f))));
   v.eye = -5.f * dir;
   v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
   const Image img = r.render(v);
   EXPECT_NEAR(img.at(32, 32).a, 1.f - std::exp(-1.f * 4.f * 0.2f), 5e-3f);
+}
+
+}  // namespace
+}  // namespace fc
+
+namespace fc {
+namespace {
+
+// Three parallel squares at z = 0.5 (front), 0 and -0.5, grey values 1, 0.2 and 0.6.
+Mesh stacked_squares(bool reversed) {
+  const float zs[3] = {0.5f, 0.f, -0.5f}, greys[3] = {1.f, 0.2f, 0.6f};
+  Mesh m;
+  for (int k = 0; k < 3; ++k) {
+    const int layer = reversed ? 2 - k : k;
+    const std::uint32_t base = std::uint32_t(m.positions.size());
+    for (glm::vec2 c : {glm::vec2(-0.5f, -0.5f), glm::vec2(0.5f, -0.5f), glm::vec2(0.5f, 0.5f), glm::vec2(-0.5f, 0.5f)}) {
+      m.positions.push_back({c.x, c.y, zs[layer]});
+      m.normals.push_back({0, 0, 1});
+      m.ring_of_vertex.push_back(std::uint32_t(k));
+    }
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+    m.ring_line.push_back(0);
+    m.ring_center.push_back({0, 0, zs[layer]});
+    m.ring_normal.push_back({0, 1, 0});
+    m.ring_binormal.push_back({1, 0, 0});
+    m.ring_t.push_back(0);
+    m.ring_value.push_back(greys[layer]);
+    m.ring_radius.push_back(1);
+    m.ring_opacity.push_back(1);
+    m.ring_ao.push_back(1);
+  }
+  return m;
+}
+
+Mesh single_square(int layer) {
+  Mesh all = stacked_squares(false), m;
+  m = all;
+  m.indices.assign(all.indices.begin() + 6 * layer, all.indices.begin() + 6 * layer + 6);
+  return m;
+}
+
+TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
+  FC_REQUIRE_GL();
+  View v = orthographic(32, 32);
+  v.colormap = "grey";
+  v.background = {0, 0, 0, 0};
+  // Each layer's shaded colour, alone and opaque.
+  glm::vec3 c[3];
+  for (int k = 0; k < 3; ++k) {
+    MeshRenderer one(single_square(k));
+    c[k] = glm::vec3(one.render(v).at(16, 16));
+  }
+  const float alpha = 0.5f;
+  const glm::vec3 exact = alpha * c[0] + alpha * (1 - alpha) * c[1] + alpha * (1 - alpha) * (1 - alpha) * c[2];
+  v.transparency = View::Transparency::Mboit;
+  v.alpha = alpha;
+  MeshRenderer forward(stacked_squares(false)), backward(stacked_squares(true));
+  const glm::vec4 a = forward.render(v).at(16, 16), b = backward.render(v).at(16, 16);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], exact[i], 0.06f) << "channel " << i;
+  EXPECT_NEAR(a.a, 1.f - std::pow(1.f - alpha, 3.f), 1e-4f);  // total coverage is exact
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], 1e-4f) << "draw order changed channel " << i;
+  // Outside the squares: the background, exactly.
+  EXPECT_EQ(forward.render(v).at(2, 2), v.background);
+  // Blended "over" in draw order is exact only when drawn back to front.
+  v.transparency = View::Transparency::Blended;
+  MeshRenderer back_to_front(stacked_squares(true));
+  const glm::vec4 over = back_to_front.render(v).at(16, 16);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(over[i], exact[i], 1e-4f) << "channel " << i;
 }
 
 }  // namespace

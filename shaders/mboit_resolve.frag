@@ -1,0 +1,20 @@
+#version 450 core
+// MBOIT pass 2: each fragment's colour weighted by its alpha and the transmittance the moments
+// reconstruct in front of it (additive into an RGBA32F target: rgb = sum c a T, a = sum a T).
+#include "shading.glsl"
+#include "volumetric.glsl"
+#include "moment_oit.glsl"
+
+uniform sampler2D u_b0;
+uniform sampler2D u_b;
+
+layout(location = 0) out vec4 out_accum;
+
+void main() {
+  vec3 ray = view_ray();
+  float alpha = fragment_alpha(ray);
+  if (alpha <= 0.0) discard;
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  float t = transmittance_at(texelFetch(u_b0, px, 0).r, texelFetch(u_b, px, 0), 2.0 * gl_FragCoord.z - 1.0);
+  out_accum = vec4(fragment_color(ray) * alpha * t, alpha * t);
+}

@@ -1,0 +1,86 @@
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/moment_oit.h"
+
+namespace fc {
+namespace {
+
+struct Layer {
+  float z, alpha;
+};
+
+// Exact transmittance in front of each layer against the moment estimate.
+float worst_error(const std::vector<Layer>& layers) {
+  PowerMoments4 m;
+  for (const Layer& l : layers) add_fragment(m, l.z, l.alpha);
+  float worst = 0.f;
+  for (const Layer& l : layers) {
+    float exact = 1.f;
+    for (const Layer& o : layers)
+      if (o.z < l.z) exact *= 1.f - o.alpha;
+    worst = std::max(worst, std::fabs(transmittance_at(m, l.z) - exact));
+  }
+  return worst;
+}
+
+TEST(MomentOit, SingleLayerIsSeenUnoccludedAndTotalIsExact) {
+  PowerMoments4 m;
+  add_fragment(m, 0.2f, 0.6f);
+  EXPECT_NEAR(total_transmittance(m), 0.4f, 1e-6f);
+  // The layer's own transmittance is between the bounds 1 and 0.4, at the overestimation blend.
+  const float t = transmittance_at(m, 0.2f);
+  EXPECT_NEAR(t, std::exp(-m.b0 * kMomentOverestimation), 1e-3f);
+  EXPECT_NEAR(transmittance_at(m, 0.9f), 0.4f, 1e-3f);  // far behind: everything in front
+  EXPECT_NEAR(transmittance_at(m, -0.9f), 1.f, 1e-3f);  // far in front: nothing
+}
+
+// A grey value per layer composited exactly (sorted "over") and with moments (MBOIT's
+// normalized sum over the reconstructed transmittances, times the exact total coverage).
+std::pair<float, float> composites(const std::vector<Layer>& layers, const std::vector<float>& grey) {
+  PowerMoments4 m;
+  for (const Layer& l : layers) add_fragment(m, l.z, l.alpha);
+  float exact = 0.f, sum = 0.f, weight = 0.f;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    float t = 1.f;
+    for (const Layer& o : layers)
+      if (o.z < layers[i].z) t *= 1.f - o.alpha;
+    exact += grey[i] * layers[i].alpha * t;
+    const float tm = transmittance_at(m, layers[i].z);
+    sum += grey[i] * layers[i].alpha * tm;
+    weight += layers[i].alpha * tm;
+  }
+  return {exact, sum / weight * (1.f - total_transmittance(m))};
+}
+
+TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
+  // Raw transmittances carry MBOIT's deliberate overestimation (each fragment dims itself a
+  // little, 1 - exp(-0.25 a) at most)...
+  EXPECT_LT(worst_error({{-0.6f, 0.5f}, {0.1f, 0.5f}}), 0.2f);
+  EXPECT_LT(worst_error({{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}), 0.2f);
+  // ...which the normalization largely cancels in the composite.
+  for (const auto& [layers, grey] : std::vector<std::pair<std::vector<Layer>, std::vector<float>>>{
+           {{{-0.6f, 0.5f}, {0.1f, 0.5f}}, {1.f, 0.f}},
+           {{{-0.6f, 0.5f}, {0.1f, 0.5f}}, {0.f, 1.f}},
+           {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}}}) {
+    const auto [exact, moments] = composites(layers, grey);
+    EXPECT_NEAR(moments, exact, 0.06f);
+  }
+  // Order does not matter: the same layers added in another order give the same moments.
+  PowerMoments4 a, b;
+  add_fragment(a, -0.3f, 0.4f);
+  add_fragment(a, 0.6f, 0.7f);
+  add_fragment(b, 0.6f, 0.7f);
+  add_fragment(b, -0.3f, 0.4f);
+  EXPECT_NEAR(transmittance_at(a, 0.6f), transmittance_at(b, 0.6f), 1e-6f);
+}
+
+TEST(MomentOit, EmptyPixelIsFullyTransmissive) {
+  EXPECT_EQ(transmittance_at(PowerMoments4{}, 0.f), 1.f);
+  EXPECT_EQ(total_transmittance(PowerMoments4{}), 1.f);
+}
+
+}  // namespace
+}  // namespace fc
