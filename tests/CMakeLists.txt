@@ -76,3 +76,5 @@ set_tests_properties(cli.render_no_display PROPERTIES PASS_REGULAR_EXPRESSION "n
 add_test(NAME cli.render_volumetric COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60
          --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --sigma 100 --width 96 --height 72 --out ${scratch}/cli_vol)
 set_tests_properties(cli.render_volumetric PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
+add_test(NAME cli.bench_render COMMAND ${fc} bench render --width 64 --height 48 --seeds 10 --max-steps 40 --runs 1)
+set_tests_properties(cli.bench_render PROPERTIES PASS_REGULAR_EXPRESSION "\"mode\":\"mboit4\"")

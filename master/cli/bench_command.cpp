@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+
+#include <epoxy/gl.h>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +13,9 @@
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
 #include "master/fields/analytic_fields.h"
+#include "master/io/vtk_legacy.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/mesh_renderer.h"
 #include "gpu/seed/seeding.h"
 #include "gpu/trace/trace.h"
 #include "master/cli/commands.h"
@@ -30,6 +35,14 @@ struct BenchDistanceTable {
   int vertices = 64;
   int runs = 5;
   unsigned threads = 0;
+};
+
+struct BenchRender {
+  int width = 1920, height = 1080;
+  int seeds = 353, max_steps = 500;
+  int runs = 5;
+  float radius = 0.004f;
+  std::string write_mesh;  // also write the benchmark mesh (for the VTK peer)
 };
 
 struct BenchExtrude {
@@ -83,7 +96,51 @@ CommandRun add_bench_command(CLI::App& app) {
   extrude->add_option("--only", ex->only, "run one case: extrude_tornado_circle or extrude_dense_circle_to_ribbon");
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
-  return [cmd, trace, dt, table, ex, extrude]() -> int {
+  auto rb = std::make_shared<BenchRender>();
+  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT-4 and blended");
+  render->add_option("--width", rb->width, "image width")->capture_default_str();
+  render->add_option("--height", rb->height, "image height")->capture_default_str();
+  render->add_option("--seeds", rb->seeds, "tornado streamlines")->capture_default_str();
+  render->add_option("--max-steps", rb->max_steps, "steps per line")->capture_default_str();
+  render->add_option("--runs", rb->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+  render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
+  return [cmd, trace, dt, table, ex, extrude, rb, render]() -> int {
+    if (render->parsed()) {
+      const Backend backend = Backend::cpu(0);
+      const VectorField field = tornado_field(glm::ivec3(64));
+      TraceParams tp;
+      tp.max_steps = rb->max_steps;
+      TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(rb->seeds), 1), tp, backend);
+      compute_curve_attributes(r.lines, backend);
+      compute_field_attributes(r.lines, field, backend);
+      ExtrudeParams p;
+      p.radius = rb->radius;
+      const Mesh mesh = extrude_lines(r.lines, p, backend);
+      if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, mesh, VtkEncoding::Binary);
+      const auto context = HeadlessContext::create();
+      MeshRenderer renderer(mesh);
+      renderer.set_distance_table(build_distance_table(p.glyphs.stops[0].glyph, 256, backend));
+      View v = framing_view(mesh, rb->width, rb->height);
+      struct Mode {
+        const char* name;
+        View::Transparency transparency;
+        float sigma;
+      };
+      for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 0.f}, Mode{"mboit4", View::Transparency::Mboit, 150.f},
+                            Mode{"blended", View::Transparency::Blended, 150.f}}) {
+        v.transparency = m.transparency;
+        v.sigma = m.sigma;
+        // glFinish inside capture-free timing: draw, then wait for the GPU (or llvmpipe) to finish.
+        const auto [med, mn] = time_runs(rb->runs, [&] {
+          renderer.draw(v);
+          glFinish();
+        });
+        std::printf("%s\n", nlohmann::json{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height},
+                                            {"triangles", mesh.triangle_count()}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
+                                            {"renderer", context->info().renderer}}.dump().c_str());
+      }
+      return 0;
+    }
     if (extrude->parsed()) {
       const Backend backend = Backend::cpu(ex->threads);
       const VectorField field = tornado_field(glm::ivec3(64));
