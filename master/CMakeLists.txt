@@ -11,9 +11,10 @@ add_library(fc_master STATIC
   io/vtk_legacy.cpp
   progress_bar.cpp
   extrusion_json.cpp
+  render_json.cpp
   trace_job.cpp
 )
-target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
+target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
 
 add_executable(flowcave
   cli/main.cpp

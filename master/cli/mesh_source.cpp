@@ -23,8 +23,9 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s) {
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
   finish_trace_options(s.trace);
   ExtrusionConfig config;
+  std::string text;
   if (!s.scene.empty()) {
-    const std::string text = read_file(s.scene);
+    text = read_file(s.scene);
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(text);
@@ -56,6 +57,7 @@ BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
   out.lines = lines.line_count();
   out.line_vertices = lines.vertex_count();
   out.glyphs = config.params.glyphs;
+  out.scene_json = text;
   out.mesh = config.ribbons ? extrude_ribbons(lines, config.params, backend) : extrude_lines(lines, config.params, backend);
   return out;
 }

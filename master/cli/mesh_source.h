@@ -26,6 +26,7 @@ struct BuiltMesh {
   std::size_t lines = 0, line_vertices = 0;
   Mesh mesh;
   GlyphTransferFunction glyphs;  // what the mesh was extruded with (for distance tables)
+  std::string scene_json;        // the scene file's text, when there is one
 };
 // Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend);

@@ -12,6 +12,10 @@
 #include "gpu/distance/traveled_distance.h"
 #include "master/cli/commands.h"
 #include "master/cli/mesh_source.h"
+#include "master/io/input_error.h"
+#include "master/render_json.h"
+
+#include <nlohmann/json.hpp>
 #include "renderer/gl/headless_context.h"
 #include "renderer/gl/window_context.h"
 #include "renderer/mesh_renderer.h"
@@ -57,14 +61,14 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--frames", cmd->frames,
                  "headless: frames written, one orbit in all (default 1); window: frames shown (default: until closed)")
       ->check(CLI::Range(1, 100000));
-  sub->add_option("--colormap", cmd->colormap, "transfer function: viridis, magma, coolwarm or grey")->capture_default_str();
+  CLI::Option* colormap = sub->add_option("--colormap", cmd->colormap, "transfer function: viridis, magma, coolwarm or grey (default: the scene's, else viridis)");
   sub->add_option("--window", cmd->window, "auto (a window where there is a display), yes, or no (headless)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
   sub->add_option("--sigma", cmd->sigma,
                  "volumetric opacity: absorption per world unit (0: opaque), composited with MBOIT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
-  return [cmd, sub]() -> int {
+  return [cmd, sub, colormap]() -> int {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
     const Backend backend = Backend::cpu(c.source.trace.threads);
@@ -83,10 +87,22 @@ CommandRun add_render_command(CLI::App& app) {
                  context.info().version.c_str());
     MeshRenderer renderer(b.mesh);
     View base = framing_view(b.mesh, c.width, c.height);
-    base.colormap = c.colormap;
-    base.sigma = c.sigma;
-    if (c.sigma > 0.f) base.transparency = View::Transparency::Mboit;
+    if (!b.scene_json.empty()) {
+      const auto j = nlohmann::json::parse(b.scene_json);  // already parsed once by build_mesh
+      if (j.contains("render")) {
+        try {
+          apply_render_settings(j["render"], "/render", base);
+        } catch (const std::exception& e) {
+          throw InputError(c.source.scene, e.what());
+        }
+      }
+    }
+    if (colormap->count()) base.colormap = c.colormap;  // the command line wins over the scene
     if (c.sigma > 0.f) {
+      base.sigma = c.sigma;
+      base.transparency = View::Transparency::Mboit;
+    }
+    if (base.transparency != View::Transparency::Opaque && base.sigma > 0.f) {
       renderer.set_distance_table(b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
                                                              : build_distance_table(b.glyphs, 256, 8, backend));
     }

@@ -4,6 +4,7 @@
 #include "config/config_error.h"
 #include "master/extrusion_json.h"
 #include "master/io/file_bytes.h"
+#include "master/render_json.h"
 #include "tests/test_paths.h"
 
 namespace fc {
@@ -18,6 +19,37 @@ TEST(ExtrusionJson, ShippedSceneParses) {
   EXPECT_EQ(c.params.radius_kernel.ramps, 4);
   EXPECT_FLOAT_EQ(c.params.radius_kernel.floor, 0.2f);
   EXPECT_FLOAT_EQ(c.params.radius, 0.006f);
+}
+
+TEST(SceneFiles, EveryShippedSceneParses) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/scenes")) {
+    SCOPED_TRACE(e.path().string());
+    const auto j = nlohmann::json::parse(read_file(e.path()));
+    ASSERT_TRUE(j.contains("extrusion"));
+    EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
+    View v;
+    if (j.contains("render")) {
+      EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", v));
+    }
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 4);
+}
+
+TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
+  View v;
+  EXPECT_THROW(apply_render_settings(nlohmann::json::parse(R"({"transparency": "sorted"})"), "/render", v), ConfigError);
+  try {
+    apply_render_settings(nlohmann::json::parse(R"({"colormap": "jet"})"), "/render", v);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path, "/render/colormap");
+  }
+  apply_render_settings(nlohmann::json::parse(R"({"transparency": "mboit", "sigma": 3, "background": [0, 0, 0, 0]})"), "/render", v);
+  EXPECT_EQ(v.transparency, View::Transparency::Mboit);
+  EXPECT_EQ(v.sigma, 3.f);
+  EXPECT_EQ(v.background, glm::vec4(0.f));
 }
 
 void expect_error(const std::string& text, const std::string& path, const std::string& fragment) {
