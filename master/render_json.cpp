@@ -13,7 +13,11 @@ using json_fields::text;
 
 void apply_render_settings(const nlohmann::json& j, const std::string& path, View& v) {
   if (!j.is_object()) throw ConfigError(path, "render settings are an object");
-  allow_keys(j, path, {"transparency", "sigma", "alpha", "colormap", "roughness", "background"});
+  allow_keys(j, path, {"transparency", "sigma", "alpha", "colormap", "roughness", "background", "outlines"});
+  if (j.contains("outlines")) {
+    if (!j["outlines"].is_boolean()) throw ConfigError(path + "/outlines", "must be true or false");
+    v.outlines = j["outlines"].get<bool>();
+  }
   if (j.contains("transparency")) {
     const std::string t = text(j["transparency"], path + "/transparency");
     if (t == "opaque") v.transparency = View::Transparency::Opaque;

@@ -1,6 +1,7 @@
 #include "renderer/mesh_renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,7 +14,7 @@
 namespace fc {
 
 struct MeshRenderer::Gl {
-  GlProgram program, volumetric, moments, resolve, composite;
+  GlProgram program, volumetric, moments, resolve, composite, outline;
   GlVertexArray empty_vao;  // full-screen triangle
   GlFramebuffer moment_fbo, accum_fbo;
   GlTexture b0, b, accum;
@@ -25,8 +26,7 @@ struct MeshRenderer::Gl {
   std::string transfer_name;
   // The offscreen target, resized on demand.
   GlFramebuffer fbo;
-  GlTexture color;
-  GlRenderbuffer depth;
+  GlTexture color, normal, depth;
   int width = 0, height = 0;
 };
 
@@ -137,11 +137,14 @@ void MeshRenderer::draw(const View& v) {
   if (g.width != v.width || g.height != v.height) {
     g.color = GlTexture::create_texture(GL_TEXTURE_2D);
     glTextureStorage2D(g.color.get(), 1, GL_RGBA32F, v.width, v.height);
-    g.depth = GlRenderbuffer::create();
-    glNamedRenderbufferStorage(g.depth.get(), GL_DEPTH_COMPONENT32F, v.width, v.height);
+    g.normal = GlTexture::create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(g.normal.get(), 1, GL_RGBA16F, v.width, v.height);
+    g.depth = GlTexture::create_texture(GL_TEXTURE_2D);  // a texture: the outline pass reads it
+    glTextureStorage2D(g.depth.get(), 1, GL_DEPTH_COMPONENT32F, v.width, v.height);
     g.fbo = GlFramebuffer::create();
     glNamedFramebufferTexture(g.fbo.get(), GL_COLOR_ATTACHMENT0, g.color.get(), 0);
-    glNamedFramebufferRenderbuffer(g.fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth.get());
+    glNamedFramebufferTexture(g.fbo.get(), GL_COLOR_ATTACHMENT1, g.normal.get(), 0);
+    glNamedFramebufferTexture(g.fbo.get(), GL_DEPTH_ATTACHMENT, g.depth.get(), 0);
     if (glCheckNamedFramebufferStatus(g.fbo.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("offscreen framebuffer is incomplete");
     }
@@ -174,6 +177,10 @@ void MeshRenderer::draw(const View& v) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.get());
   glViewport(0, 0, v.width, v.height);
+  const GLenum color_and_normal[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glNamedFramebufferDrawBuffers(g.fbo.get(), 2, color_and_normal);
+  const float no_normal[4] = {0, 0, 0, 0};
+  glClearNamedFramebufferfv(g.fbo.get(), GL_COLOR, 1, no_normal);
   glClearNamedFramebufferfv(g.fbo.get(), GL_COLOR, 0, &v.background.x);
   const float one = 1.f;
   glClearNamedFramebufferfv(g.fbo.get(), GL_DEPTH, 0, &one);
@@ -215,7 +222,36 @@ void MeshRenderer::draw(const View& v) {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     draw_mesh(g.program.get());
+    if (v.outlines) {
+      if (!g.outline) {
+        g.outline = link_program({"fullscreen.vert", "outline.frag"});
+        if (!g.empty_vao) g.empty_vao = GlVertexArray::create();
+      }
+      glNamedFramebufferDrawBuffer(g.fbo.get(), GL_COLOR_ATTACHMENT0);
+      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      glUseProgram(g.outline.get());
+      glBindTextureUnit(6, g.depth.get());
+      glBindTextureUnit(7, g.normal.get());
+      const GLuint o = g.outline.get();
+      glUniform1i(glGetUniformLocation(o, "u_depth"), 6);
+      glUniform1i(glGetUniformLocation(o, "u_normal"), 7);
+      const glm::mat4 inverse_projection = glm::inverse(v.projection);
+      glUniformMatrix4fv(glGetUniformLocation(o, "u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
+      glUniform1f(glGetUniformLocation(o, "u_width"), v.outline_width);
+      glUniform1f(glGetUniformLocation(o, "u_depth_jump"), v.outline_depth_jump);
+      glUniform1f(glGetUniformLocation(o, "u_crease_cos"), std::cos(glm::radians(v.crease_degrees)));
+      glUniform4fv(glGetUniformLocation(o, "u_outline_color"), 1, &v.outline_color.x);
+      glBindVertexArray(g.empty_vao.get());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+    }
   } else if (indices_) {
+    glNamedFramebufferDrawBuffer(g.fbo.get(), GL_COLOR_ATTACHMENT0);
     // Each view ray meets a tube's front surface once: that fragment carries the whole chord.
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
@@ -250,6 +286,7 @@ void MeshRenderer::draw(const View& v) {
       glDisable(GL_BLEND);
       glDisable(GL_CULL_FACE);
       glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.get());
+      glNamedFramebufferDrawBuffer(g.fbo.get(), GL_COLOR_ATTACHMENT0);
       glUseProgram(g.composite.get());
       glBindTextureUnit(3, g.b0.get());
       glBindTextureUnit(5, g.accum.get());

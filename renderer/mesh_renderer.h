@@ -30,6 +30,12 @@ struct View {
   Transparency transparency = Transparency::Opaque;
   float sigma = 0.f;
   float alpha = 1.f;
+  // Silhouette and crease outlines of the opaque geometry (§4.1).
+  bool outlines = false;
+  glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};
+  float outline_width = 1.5f;      // pixels
+  float outline_depth_jump = 0.02f;  // relative depth step that makes a silhouette
+  float crease_degrees = 70.f;
 };
 
 // A perspective view of the mesh's bounding box from the -y side, slightly above.

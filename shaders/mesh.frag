@@ -13,6 +13,7 @@ uniform sampler1D u_transfer;
 uniform float u_roughness;
 
 layout(location = 0) out vec4 out_color;
+layout(location = 1) out vec4 out_normal;  // facing the viewer, for the outline pass
 
 void main() {
   vec3 n = normalize(v_normal);
@@ -20,4 +21,5 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
   out_color = vec4(shade_headlight(n, v, base, u_roughness), 1.0);
+  out_normal = vec4(n, 1.0);
 }

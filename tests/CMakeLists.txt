@@ -78,3 +78,6 @@ add_test(NAME cli.render_volumetric COMMAND ${fc} render --window no --field tor
 set_tests_properties(cli.render_volumetric PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
 add_test(NAME cli.bench_render COMMAND ${fc} bench render --width 64 --height 48 --seeds 10 --max-steps 40 --runs 1)
 set_tests_properties(cli.bench_render PROPERTIES PASS_REGULAR_EXPRESSION "\"mode\":\"mboit4\"")
+add_test(NAME cli.render_outlines COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60
+         --outlines --width 96 --height 72 --out ${scratch}/cli_outlines)
+set_tests_properties(cli.render_outlines PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")

@@ -32,6 +32,7 @@ struct RenderCommand {
   std::string window = "auto";
   int device = -1;
   float sigma = 0.f;
+  bool outlines = false;
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -67,6 +68,7 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--sigma", cmd->sigma,
                  "volumetric opacity: absorption per world unit (0: opaque), composited with MBOIT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_flag("--outlines", cmd->outlines, "silhouette and crease outlines on opaque geometry");
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub, colormap]() -> int {
     if (!sub->parsed()) return -1;
@@ -97,7 +99,8 @@ CommandRun add_render_command(CLI::App& app) {
         }
       }
     }
-    if (colormap->count()) base.colormap = c.colormap;  // the command line wins over the scene
+    if (colormap->count()) base.colormap = c.colormap;
+    if (c.outlines) base.outlines = true;  // the command line wins over the scene
     if (c.sigma > 0.f) {
       base.sigma = c.sigma;
       base.transparency = View::Transparency::Mboit;

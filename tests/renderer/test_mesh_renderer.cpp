@@ -281,3 +281,73 @@ TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(Outlines, SilhouetteRingsTheSquareAndLeavesItsInterior) {
+  FC_REQUIRE_GL();
+  MeshRenderer r(square());
+  View v = orthographic(64, 64);
+  const Image plain = r.render(v);
+  v.outlines = true;
+  v.outline_color = {1.f, 0.f, 0.f, 1.f};
+  const Image lined = r.render(v);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const bool inside = x >= 16 && x < 48 && y >= 16 && y < 48;
+      const bool border = inside && (x == 16 || x == 47 || y == 16 || y == 47);
+      if (border) {
+        ASSERT_EQ(lined.at(x, y), v.outline_color) << "no silhouette at " << x << "," << y;
+      } else {
+        ASSERT_EQ(lined.at(x, y), plain.at(x, y)) << "outline where geometry has none, at " << x << "," << y;
+      }
+    }
+}
+
+TEST(Outlines, CylinderEdgesAndQuadCreases) {
+  FC_REQUIRE_GL();
+  const Backend backend = Backend::cpu(1);
+  LineSet line;
+  const glm::vec3 pts[] = {{-2, 0, 0}, {0, 0, 0}, {2, 0, 0}};
+  append_line(line, pts, 3);
+  compute_curve_attributes(line, backend);
+  ExtrudeParams p;
+  p.glyph_attribute = "t";
+  p.radius = 0.3f;
+  p.glyphs = {{{0.f, make_circle(64)}}, MorphMode::Continuous, 0.f};
+  MeshRenderer tube(extrude_lines(line, p, backend));
+  View v = orthographic(65, 65);
+  v.outlines = true;
+  v.outline_color = {1.f, 0.f, 0.f, 1.f};
+  const Image img = tube.render(v);
+  // Along the tube's middle column: outline at its top and bottom edges, none on the axis.
+  int first = -1, last = -1;
+  for (int row = 0; row < 65; ++row) {
+    if (img.at(32, row) == v.outline_color) {
+      if (first < 0) first = row;
+      last = row;
+    }
+  }
+  ASSERT_GE(first, 0) << "no silhouette on the cylinder";
+  const float top = 1.f - 2.f * (float(first) + 0.5f) / 65.f, bottom = 1.f - 2.f * (float(last) + 0.5f) / 65.f;
+  EXPECT_NEAR(top, 0.3f, 2.f / 65.f);
+  EXPECT_NEAR(bottom, -0.3f, 2.f / 65.f);
+  EXPECT_NE(img.at(32, 32), v.outline_color);
+  // A square cross-section seen corner-on shows a crease along its front edge, where the two
+  // visible faces' normals differ by 90 degrees: the quad glyph's corner (1, 1) lies along the
+  // frame's normal + binormal, so that is where the camera looks from.
+  p.glyphs = {{{0.f, make_quad(4)}}, MorphMode::Continuous, 0.f};
+  MeshRenderer box(extrude_lines(line, p, backend));
+  const LineFrames f = compute_frames(line, FrameSource::RotationMinimizing, backend);
+  const glm::vec3 diagonal = glm::normalize(f.normals[1] + f.binormals[1]);  // towards an edge
+  v.eye = 5.f * diagonal;
+  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::cross(diagonal, glm::vec3(1, 0, 0)));  // the tube runs across the image
+  const Image c = box.render(v);
+  int crease = 0;
+  for (int row = 28; row <= 36; ++row) crease += c.at(32, row) == v.outline_color;
+  EXPECT_GT(crease, 0) << "no crease along the box's front edge";
+}
+
+}  // namespace
+}  // namespace fc
