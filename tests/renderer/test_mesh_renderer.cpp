@@ -146,20 +146,26 @@ TEST(Images, PngRoundTripWithinOneStep) {
 namespace fc {
 namespace {
 
+// A straight tube along x from -half to +half with glyph g, extruded for real.
+Mesh straight_tube(float half, const Glyph& g, float radius) {
+  const Backend backend = Backend::cpu(1);
+  LineSet line;
+  const glm::vec3 pts[] = {{-half, 0, 0}, {-0.5f * half, 0, 0}, {0, 0, 0}, {0.5f * half, 0, 0}, {half, 0, 0}};
+  append_line(line, pts, 5);
+  compute_curve_attributes(line, backend);
+  ExtrudeParams p;
+  p.glyphs = {{{0.f, g}}, MorphMode::Continuous, 0.f};
+  p.glyph_attribute = "t";
+  p.radius = radius;
+  return extrude_lines(line, p, backend);
+}
+
 // A straight circular tube of radius 0.2 along x, seen side-on (orthographic, looking down -z)
 // over a transparent black background: each pixel's alpha is Beer's law over the chord.
 TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  LineSet line;
-  const glm::vec3 pts[] = {{-2, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  append_line(line, pts, 5);
-  compute_curve_attributes(line, backend);
-  ExtrudeParams p;
-  p.glyphs = {{{0.f, make_circle(128)}}, MorphMode::Continuous, 0.f};
-  p.glyph_attribute = "t";
-  p.radius = 0.2f;
-  MeshRenderer r(extrude_lines(line, p, backend));
+  MeshRenderer r(straight_tube(2.f, make_circle(128), 0.2f));
   r.set_distance_table(build_distance_table(make_circle(128), 256, backend));
   const int size = 129;  // odd: the middle row's centre is on the axis
   View v = orthographic(size, size);
@@ -189,15 +195,7 @@ TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
 TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  LineSet line;
-  const glm::vec3 pts[] = {{-3, 0, 0}, {0, 0, 0}, {3, 0, 0}};
-  append_line(line, pts, 3);
-  compute_curve_attributes(line, backend);
-  ExtrudeParams p;
-  p.glyphs = {{{0.f, make_circle(64)}}, MorphMode::Continuous, 0.f};
-  p.glyph_attribute = "t";
-  p.radius = 0.2f;
-  MeshRenderer r(extrude_lines(line, p, backend));
+  MeshRenderer r(straight_tube(3.f, make_circle(64), 0.2f));
   r.set_distance_table(build_distance_table(make_circle(64), 256, backend));
   // Looking at 30 degrees to the tube: the chord through the axis is 2R / sin 30 = 4R.
   View v = orthographic(65, 65);
@@ -308,15 +306,7 @@ TEST(Outlines, SilhouetteRingsTheSquareAndLeavesItsInterior) {
 TEST(Outlines, CylinderEdgesAndQuadCreases) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  LineSet line;
-  const glm::vec3 pts[] = {{-2, 0, 0}, {0, 0, 0}, {2, 0, 0}};
-  append_line(line, pts, 3);
-  compute_curve_attributes(line, backend);
-  ExtrudeParams p;
-  p.glyph_attribute = "t";
-  p.radius = 0.3f;
-  p.glyphs = {{{0.f, make_circle(64)}}, MorphMode::Continuous, 0.f};
-  MeshRenderer tube(extrude_lines(line, p, backend));
+  MeshRenderer tube(straight_tube(2.f, make_circle(64), 0.3f));
   View v = orthographic(65, 65);
   v.outlines = true;
   v.outline_color = {1.f, 0.f, 0.f, 1.f};
@@ -337,9 +327,11 @@ TEST(Outlines, CylinderEdgesAndQuadCreases) {
   // A square cross-section seen corner-on shows a crease along its front edge, where the two
   // visible faces' normals differ by 90 degrees: the quad glyph's corner (1, 1) lies along the
   // frame's normal + binormal, so that is where the camera looks from.
-  p.glyphs = {{{0.f, make_quad(4)}}, MorphMode::Continuous, 0.f};
-  MeshRenderer box(extrude_lines(line, p, backend));
-  const LineFrames f = compute_frames(line, FrameSource::RotationMinimizing, backend);
+  MeshRenderer box(straight_tube(2.f, make_quad(4), 0.3f));
+  LineSet axis;
+  const glm::vec3 ends[] = {{-2, 0, 0}, {2, 0, 0}};
+  append_line(axis, ends, 2);
+  const LineFrames f = compute_frames(axis, FrameSource::RotationMinimizing, backend);
   const glm::vec3 diagonal = glm::normalize(f.normals[1] + f.binormals[1]);  // towards an edge
   v.eye = 5.f * diagonal;
   v.view = glm::lookAt(v.eye, glm::vec3(0), glm::cross(diagonal, glm::vec3(1, 0, 0)));  // the tube runs across the image
