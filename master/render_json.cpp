@@ -23,7 +23,8 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Vie
     if (t == "opaque") v.transparency = View::Transparency::Opaque;
     else if (t == "blended") v.transparency = View::Transparency::Blended;
     else if (t == "mboit") v.transparency = View::Transparency::Mboit;
-    else throw ConfigError(path + "/transparency", "must be \"opaque\", \"blended\" or \"mboit\"");
+    else if (t == "exact") v.transparency = View::Transparency::Exact;
+    else throw ConfigError(path + "/transparency", "must be \"opaque\", \"blended\", \"mboit\" or \"exact\"");
   }
   if (j.contains("sigma")) {
     v.sigma = number(j["sigma"], path + "/sigma");

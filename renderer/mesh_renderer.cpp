@@ -14,10 +14,12 @@
 namespace fc {
 
 struct MeshRenderer::Gl {
-  GlProgram program, volumetric, moments, resolve, composite, outline;
+  GlProgram program, volumetric, moments, resolve, composite, outline, peel, copy;
   GlVertexArray empty_vao;  // full-screen triangle
   GlFramebuffer moment_fbo, accum_fbo;
   GlTexture b0, b, accum;
+  GlFramebuffer peel_fbo;
+  GlTexture peel_color, peel_depth[2];
   GlVertexArray vao;
   GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal;
   GlTexture distance, layer_of_value;
@@ -162,6 +164,10 @@ void MeshRenderer::draw(const View& v) {
     glNamedFramebufferDrawBuffers(g.moment_fbo.get(), 2, both);
     g.accum_fbo = GlFramebuffer::create();
     glNamedFramebufferTexture(g.accum_fbo.get(), GL_COLOR_ATTACHMENT0, g.accum.get(), 0);
+    target(g.peel_color, GL_RGBA32F);
+    for (GlTexture& d : g.peel_depth) target(d, GL_DEPTH_COMPONENT32F);
+    g.peel_fbo = GlFramebuffer::create();
+    glNamedFramebufferTexture(g.peel_fbo.get(), GL_COLOR_ATTACHMENT0, g.peel_color.get(), 0);
     g.width = v.width;
     g.height = v.height;
   }
@@ -257,7 +263,67 @@ void MeshRenderer::draw(const View& v) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glEnable(GL_BLEND);
-    if (v.transparency == View::Transparency::Blended) {
+    if (v.transparency == View::Transparency::Exact) {
+      if (!g.peel) {
+        g.peel = link_program({"mesh.vert", "peel.frag"});
+        g.copy = link_program({"fullscreen.vert", "copy_texture.frag"});
+        if (!g.empty_vao) g.empty_vao = GlVertexArray::create();
+      }
+      // Front to back: accumulate each peeled layer "under" what is in front of it.
+      const float zero[4] = {0, 0, 0, 0};
+      glClearNamedFramebufferfv(g.accum_fbo.get(), GL_COLOR, 0, zero);
+      const float no_depth = 0.f, far_depth = 1.f;
+      glClearTexImage(g.peel_depth[1].get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &no_depth);
+      GLuint query = 0;
+      glGenQueries(1, &query);
+      for (int layer = 0; layer < 256; ++layer) {
+        const GlTexture& previous = g.peel_depth[(layer + 1) % 2];
+        const GlTexture& current = g.peel_depth[layer % 2];
+        glNamedFramebufferTexture(g.peel_fbo.get(), GL_DEPTH_ATTACHMENT, current.get(), 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, g.peel_fbo.get());
+        glClearNamedFramebufferfv(g.peel_fbo.get(), GL_COLOR, 0, zero);
+        glClearNamedFramebufferfv(g.peel_fbo.get(), GL_DEPTH, 0, &far_depth);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        glUseProgram(g.peel.get());
+        glBindTextureUnit(8, previous.get());
+        glUniform1i(glGetUniformLocation(g.peel.get(), "u_previous_depth"), 8);
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
+        draw_mesh(g.peel.get());
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint any = 0;
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &any);
+        if (!any) break;
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // "under"
+        glBindFramebuffer(GL_FRAMEBUFFER, g.accum_fbo.get());
+        glUseProgram(g.copy.get());
+        glBindTextureUnit(9, g.peel_color.get());
+        glUniform1i(glGetUniformLocation(g.copy.get(), "u_source"), 9);
+        glBindVertexArray(g.empty_vao.get());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glEnable(GL_CULL_FACE);
+      }
+      glDeleteQueries(1, &query);
+      // The accumulated layers over the background-cleared target.
+      glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.get());
+      glNamedFramebufferDrawBuffer(g.fbo.get(), GL_COLOR_ATTACHMENT0);
+      glDisable(GL_DEPTH_TEST);
+      glDisable(GL_CULL_FACE);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over
+      glUseProgram(g.copy.get());
+      glBindTextureUnit(9, g.accum.get());
+      glUniform1i(glGetUniformLocation(g.copy.get(), "u_source"), 9);
+      glBindVertexArray(g.empty_vao.get());
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+    } else if (v.transparency == View::Transparency::Blended) {
       if (!g.volumetric) g.volumetric = link_program({"mesh.vert", "mesh_volumetric.frag"});
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over
       draw_mesh(g.volumetric.get());

@@ -23,10 +23,11 @@ struct View {
   std::string colormap = "viridis";
   float roughness = 0.45f;
   // Transparency: Blended composites fragments "over" in draw order (exact for one layer);
-  // Mboit order-independently with four power moments. Opacity is volumetric (§4.2) with
+  // Mboit order-independently with four power moments; Exact by depth peeling to completion
+  // (the reference: as many geometry passes as layers). Opacity is volumetric (§4.2) with
   // absorption sigma per world unit (needs set_distance_table), or the constant alpha when
   // sigma is 0.
-  enum class Transparency { Opaque, Blended, Mboit };
+  enum class Transparency { Opaque, Blended, Mboit, Exact };
   Transparency transparency = Transparency::Opaque;
   float sigma = 0.f;
   float alpha = 1.f;

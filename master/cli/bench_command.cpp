@@ -97,7 +97,7 @@ CommandRun add_bench_command(CLI::App& app) {
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
   auto rb = std::make_shared<BenchRender>();
-  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT-4 and blended");
+  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT-4, blended and exact (depth peeling)");
   render->add_option("--width", rb->width, "image width")->capture_default_str();
   render->add_option("--height", rb->height, "image height")->capture_default_str();
   render->add_option("--seeds", rb->seeds, "tornado streamlines")->capture_default_str();
@@ -127,7 +127,7 @@ CommandRun add_bench_command(CLI::App& app) {
         float sigma;
       };
       for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 0.f}, Mode{"mboit4", View::Transparency::Mboit, 150.f},
-                            Mode{"blended", View::Transparency::Blended, 150.f}}) {
+                            Mode{"blended", View::Transparency::Blended, 150.f}, Mode{"exact", View::Transparency::Exact, 150.f}}) {
         v.transparency = m.transparency;
         v.sigma = m.sigma;
         // glFinish inside capture-free timing: draw, then wait for the GPU (or llvmpipe) to finish.

@@ -33,6 +33,7 @@ struct RenderCommand {
   int device = -1;
   float sigma = 0.f;
   bool outlines = false;
+  std::string transparency;
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -68,6 +69,8 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--sigma", cmd->sigma,
                  "volumetric opacity: absorption per world unit (0: opaque), composited with MBOIT")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--transparency", cmd->transparency, "opaque, blended, mboit or exact (depth peeling); default: the scene's, mboit with --sigma")
+      ->check(CLI::IsMember({"opaque", "blended", "mboit", "exact"}));
   sub->add_flag("--outlines", cmd->outlines, "silhouette and crease outlines on opaque geometry");
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub, colormap]() -> int {
@@ -100,10 +103,16 @@ CommandRun add_render_command(CLI::App& app) {
       }
     }
     if (colormap->count()) base.colormap = c.colormap;
-    if (c.outlines) base.outlines = true;  // the command line wins over the scene
+    if (c.outlines) base.outlines = true;
+    if (!c.transparency.empty()) {
+      base.transparency = c.transparency == "opaque"    ? View::Transparency::Opaque
+                          : c.transparency == "blended" ? View::Transparency::Blended
+                          : c.transparency == "mboit"   ? View::Transparency::Mboit
+                                                        : View::Transparency::Exact;
+    }  // the command line wins over the scene
     if (c.sigma > 0.f) {
       base.sigma = c.sigma;
-      base.transparency = View::Transparency::Mboit;
+      if (c.transparency.empty()) base.transparency = View::Transparency::Mboit;
     }
     if (base.transparency != View::Transparency::Opaque && base.sigma > 0.f) {
       renderer.set_distance_table(b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)

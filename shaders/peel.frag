@@ -1,0 +1,17 @@
+#version 450 core
+// Exact transparency by depth peeling: each pass keeps, per pixel, the nearest transparent
+// fragment behind the previous pass's layer (the depth test picks the nearest of those left).
+#include "shading.glsl"
+#include "volumetric.glsl"
+
+uniform sampler2D u_previous_depth;  // the last peeled layer's depth (0: none yet)
+
+layout(location = 0) out vec4 out_layer;  // premultiplied
+
+void main() {
+  if (gl_FragCoord.z <= texelFetch(u_previous_depth, ivec2(gl_FragCoord.xy), 0).r) discard;
+  vec3 ray = view_ray();
+  float alpha = fragment_alpha(ray);
+  if (alpha < 0.0) discard;
+  out_layer = vec4(fragment_color(ray) * alpha, alpha);
+}
