@@ -13,7 +13,17 @@ using json_fields::text;
 
 void apply_render_settings(const nlohmann::json& j, const std::string& path, View& v) {
   if (!j.is_object()) throw ConfigError(path, "render settings are an object");
-  allow_keys(j, path, {"transparency", "sigma", "alpha", "colormap", "roughness", "background", "outlines"});
+  allow_keys(j, path, {"transparency", "sigma", "alpha", "colormap", "roughness", "background", "outlines", "opacity"});
+  if (j.contains("opacity")) {
+    const auto& o = j["opacity"];
+    if (!o.is_array() || o.size() < 2) throw ConfigError(path + "/opacity", "must be a list of at least 2 opacities over [0, 1]");
+    v.opacity_map.clear();
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      const float a = number(o[i], path + "/opacity/" + std::to_string(i));
+      if (!(a >= 0.f && a <= 1.f)) throw ConfigError(path + "/opacity/" + std::to_string(i), "must be in [0, 1]");
+      v.opacity_map.push_back(a);
+    }
+  }
   if (j.contains("outlines")) {
     if (!j["outlines"].is_boolean()) throw ConfigError(path + "/outlines", "must be true or false");
     v.outlines = j["outlines"].get<bool>();

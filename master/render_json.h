@@ -1,7 +1,8 @@
 #pragma once
 // The "render" part of a scene file:
 //   {"transparency": "opaque" | "blended" | "mboit", "sigma": 150, "alpha": 0.7,
-//    "colormap": "viridis", "roughness": 0.45, "background": [r, g, b, a], "outlines": true}
+//    "colormap": "viridis", "roughness": 0.45, "background": [r, g, b, a], "outlines": true,
+//    "opacity": [0.1, 0.1, 1.0]}  (transfer-function opacity over the value, focus + context)
 // sigma > 0 makes the opacity volumetric (§4.2); else alpha is the constant opacity.
 #include <string>
 

@@ -21,7 +21,9 @@ struct MeshRenderer::Gl {
   GlFramebuffer peel_fbo;
   GlTexture peel_color, peel_depth[2];
   GlVertexArray vao;
-  GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal;
+  GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal, ring_opacity;
+  GlTexture opacity_map;
+  std::vector<float> opacity_values;
   GlTexture distance, layer_of_value;
   float table_radius = 0.f;
   GlTexture transfer;
@@ -71,6 +73,7 @@ MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
   upload(g.ring_center, mesh.ring_center.data(), mesh.ring_center.size() * sizeof(glm::vec3));
   upload(g.ring_normal, mesh.ring_normal.data(), mesh.ring_normal.size() * sizeof(glm::vec3));
   upload(g.ring_binormal, mesh.ring_binormal.data(), mesh.ring_binormal.size() * sizeof(glm::vec3));
+  upload(g.ring_opacity, mesh.ring_opacity.data(), mesh.ring_opacity.size() * 4);
   glVertexArrayVertexBuffer(g.vao.get(), 0, g.positions.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 1, g.normals.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 2, g.rings.get(), 0, 4);
@@ -191,6 +194,16 @@ void MeshRenderer::draw(const View& v) {
   const float one = 1.f;
   glClearNamedFramebufferfv(g.fbo.get(), GL_DEPTH, 0, &one);
   const bool transparent = v.transparency != View::Transparency::Opaque;
+  const std::vector<float> opacity = v.opacity_map.size() >= 2 ? v.opacity_map : std::vector<float>{1.f, 1.f};
+  if (!g.opacity_map || g.opacity_values != opacity) {
+    g.opacity_map = GlTexture::create_texture(GL_TEXTURE_1D);
+    glTextureStorage1D(g.opacity_map.get(), 1, GL_R32F, GLsizei(opacity.size()));
+    glTextureSubImage1D(g.opacity_map.get(), 0, 0, GLsizei(opacity.size()), GL_RED, GL_FLOAT, opacity.data());
+    glTextureParameteri(g.opacity_map.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(g.opacity_map.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(g.opacity_map.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    g.opacity_values = opacity;
+  }
   if (transparent && v.sigma > 0.f && !g.distance) {
     throw std::invalid_argument("volumetric opacity needs a distance table (set_distance_table)");
   }
@@ -216,8 +229,11 @@ void MeshRenderer::draw(const View& v) {
     }
     glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
     glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
-    const GLuint buffers[] = {g.ring_values.get(), g.ring_radius.get(), g.ring_center.get(), g.ring_normal.get(), g.ring_binormal.get()};
-    for (GLuint i = 0; i < 5; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers[i]);
+    glBindTextureUnit(10, g.opacity_map.get());
+    glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
+    const GLuint buffers[] = {g.ring_values.get(), g.ring_radius.get(), g.ring_center.get(), g.ring_normal.get(),
+                              g.ring_binormal.get(), g.ring_opacity.get()};
+    for (GLuint i = 0; i < 6; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers[i]);
     glBindVertexArray(g.vao.get());
     glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);

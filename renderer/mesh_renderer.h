@@ -4,6 +4,7 @@
 // draws it for a view. A HeadlessContext (or window context) must be current.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -31,6 +32,10 @@ struct View {
   Transparency transparency = Transparency::Opaque;
   float sigma = 0.f;
   float alpha = 1.f;
+  // Transfer-function opacity over the attribute value, evenly spaced over [0,1] (at least 2
+  // entries; empty: 1 everywhere). Multiplies the opacity, as does the longitudinal opacity
+  // kernel stored per ring.
+  std::vector<float> opacity_map;
   // Silhouette and crease outlines of the opaque geometry (§4.1).
   bool outlines = false;
   glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};

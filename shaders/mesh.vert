@@ -11,6 +11,7 @@ layout(std430, binding = 1) readonly buffer RingRadius { float ring_radius[]; };
 layout(std430, binding = 2) readonly buffer RingCenter { float ring_center[]; };    // xyz per ring
 layout(std430, binding = 3) readonly buffer RingNormal { float ring_normal[]; };    // xyz per ring
 layout(std430, binding = 4) readonly buffer RingBinormal { float ring_binormal[]; };
+layout(std430, binding = 5) readonly buffer RingOpacity { float ring_opacity[]; };  // longitudinal kernel
 
 uniform mat4 u_view_projection;
 
@@ -21,6 +22,7 @@ out vec3 v_center;
 out vec3 v_frame_normal;
 out vec3 v_frame_binormal;
 out float v_radius;
+out float v_opacity;
 
 vec3 ring_vec3(uint r, int which) {
   uint i = 3u * r;
@@ -34,6 +36,7 @@ void main() {
   v_normal = in_normal;
   v_value = ring_value[in_ring];
   v_radius = ring_radius[in_ring];
+  v_opacity = ring_opacity[in_ring];
   v_center = ring_vec3(in_ring, 0);
   v_frame_normal = ring_vec3(in_ring, 1);
   v_frame_binormal = ring_vec3(in_ring, 2);

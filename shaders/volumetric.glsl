@@ -1,6 +1,7 @@
 // Per-fragment opacity of a transparent tube: the volumetric traveled distance (§4.2, mirrors
-// core/volumetric_opacity.h) when u_sigma > 0, else the constant u_alpha. Needs the mesh.vert
-// outputs and shading.glsl's PI.
+// core/volumetric_opacity.h) when u_sigma > 0, else the constant u_alpha; times the
+// longitudinal opacity kernel (§3.4, per ring) and the transfer function's opacity at the
+// fragment's value (focus + context). Needs the mesh.vert outputs and shading.glsl's PI.
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
@@ -8,6 +9,7 @@ in vec3 v_center;
 in vec3 v_frame_normal;
 in vec3 v_frame_binormal;
 in float v_radius;
+in float v_opacity;
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
@@ -19,14 +21,19 @@ uniform sampler1D u_layer_of_value;  // attribute value -> layer texture coordin
 uniform float u_table_radius;        // bounding circle, glyph units
 uniform float u_sigma;               // absorption coefficient; 0: constant u_alpha
 uniform float u_alpha;
+uniform sampler1D u_opacity_map;     // transfer-function opacity over the value
 
 const float MAX_INV_SIN = 5.0;
 
 vec3 view_ray() { return u_orthographic ? u_view_dir : normalize(v_world - u_eye); }
 
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
+float modulated(float alpha) {
+  return alpha * v_opacity * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
+}
+
 float fragment_alpha(vec3 ray) {
-  if (!(u_sigma > 0.0)) return u_alpha;
+  if (!(u_sigma > 0.0)) return modulated(u_alpha);
   vec3 nrm = normalize(v_frame_normal);
   vec3 bin = normalize(v_frame_binormal - dot(v_frame_binormal, nrm) * nrm);
   vec3 tangent = cross(nrm, bin);
@@ -45,7 +52,7 @@ float fragment_alpha(vec3 ray) {
   float psi_in = atan(p_in.y, p_in.x), psi_out = atan(p_out.y, p_out.x);
   float layer = texture(u_layer_of_value, clamp(v_value, 0.0, 1.0)).r;
   float in_plane = texture(u_distance, vec3((psi_in + PI) / (2.0 * PI), (psi_out + PI) / (2.0 * PI), layer)).r;
-  return 1.0 - exp(-u_sigma * in_plane * v_radius * inv_sin);
+  return modulated(1.0 - exp(-u_sigma * in_plane * v_radius * inv_sin));
 }
 
 vec3 fragment_color(vec3 ray) {

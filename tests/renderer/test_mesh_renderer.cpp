@@ -190,6 +190,9 @@ TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
     previous = a;
   }
   EXPECT_NEAR(img.at(size / 2, size / 2).a, 1.f - std::exp(-2.f * 2.f * R), 2e-3f);  // the centre: chord 2R
+  // The transfer function's opacity multiplies it (focus + context).
+  v.opacity_map = {0.5f, 0.5f};
+  EXPECT_NEAR(r.render(v).at(size / 2, size / 2).a, 0.5f * (1.f - std::exp(-2.f * 2.f * R)), 2e-3f);
 }
 
 TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
