@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 namespace fc {
 
@@ -51,6 +52,88 @@ float transmittance_at(const PowerMoments4& m, float z, float bias, float overes
   if (z2 < z) in_front += w2;
   in_front = std::clamp(in_front, 0.f, 1.f);
   return std::exp(-m.b0 * in_front);
+}
+
+void add_fragment(PowerMoments& m, double z, double alpha) {
+  const double a = -std::log(std::max(1.0 - alpha, 1e-9));
+  double p = 1.0;
+  for (int k = 0; k <= 2 * m.n; ++k, p *= z) m.b[k] += a * p;
+}
+
+namespace {
+
+// Solves A x = y (size n, row-major) by Gaussian elimination with partial pivoting.
+bool solve(double* A, double* y, int n) {
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r * n + c]) > std::fabs(A[pivot * n + c])) pivot = r;
+    if (A[pivot * n + c] == 0.0) return false;
+    for (int k = 0; k < n; ++k) std::swap(A[c * n + k], A[pivot * n + k]);
+    std::swap(y[c], y[pivot]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r * n + c] / A[c * n + c];
+      for (int k = c; k < n; ++k) A[r * n + k] -= f * A[c * n + k];
+      y[r] -= f * y[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    for (int k = c + 1; k < n; ++k) y[c] -= A[c * n + k] * y[k];
+    y[c] /= A[c * n + c];
+  }
+  return true;
+}
+
+// Roots of sum c_k x^k (degree n <= 4) by Durand-Kerner iteration.
+void polynomial_roots(const double* c, int n, std::complex<double>* roots) {
+  std::complex<double> r[4];
+  const std::complex<double> seed(0.4, 0.9);
+  for (int i = 0; i < n; ++i) r[i] = std::pow(seed, i);
+  auto eval = [&](std::complex<double> x) {
+    std::complex<double> v = 0.0;
+    for (int k = n; k >= 0; --k) v = v * x + c[k] / c[n];
+    return v;
+  };
+  for (int iter = 0; iter < 500; ++iter) {
+    for (int i = 0; i < n; ++i) {
+      std::complex<double> den = 1.0;
+      for (int j = 0; j < n; ++j)
+        if (j != i) den *= r[i] - r[j];
+      r[i] -= eval(r[i]) / den;
+    }
+  }
+  for (int i = 0; i < n; ++i) roots[i] = r[i];
+}
+
+}  // namespace
+
+double transmittance_at(const PowerMoments& m, double z, double bias, double overestimation) {
+  if (!(m.b[0] > 0.0)) return 1.0;
+  const int n = m.n, size = n + 1;
+  double mom[9];
+  for (int k = 0; k <= 2 * n; ++k) {
+    const double uniform = k % 2 ? 0.0 : 1.0 / double(k + 1);  // moments of U[-1, 1]
+    mom[k] = (1.0 - bias) * m.b[k] / m.b[0] + bias * uniform;
+  }
+  double H[25], c[5];
+  for (int i = 0; i < size; ++i) {
+    for (int j = 0; j < size; ++j) H[i * size + j] = mom[i + j];
+    c[i] = std::pow(z, i);
+  }
+  if (!solve(H, c, size)) return std::exp(-m.b[0] * overestimation);
+  std::complex<double> roots[4];
+  polynomial_roots(c, n, roots);
+  double x[5] = {z}, V[25], w[5];
+  for (int i = 0; i < n; ++i) x[i + 1] = roots[i].real();
+  for (int k = 0; k < size; ++k) {
+    for (int i = 0; i < size; ++i) V[k * size + i] = std::pow(x[i], k);
+    w[k] = mom[k];
+  }
+  if (!solve(V, w, size)) return std::exp(-m.b[0] * overestimation);
+  double in_front = overestimation * w[0];
+  for (int i = 1; i < size; ++i)
+    if (x[i] < z) in_front += w[i];
+  return std::exp(-m.b[0] * std::clamp(in_front, 0.0, 1.0));
 }
 
 }  // namespace fc

@@ -24,4 +24,17 @@ float transmittance_at(const PowerMoments4& m, float depth, float bias = kMoment
 // Transmittance of all fragments: exp(-b0).
 float total_transmittance(const PowerMoments4& m);
 
+// The same reconstruction for 2n power moments (n = 2, 3, 4: 4, 6 or 8 moments), in double
+// precision on the CPU: the reference the 6- and 8-moment shaders will be held to. Solves
+// H c = (1, z, ..., z^n) for the (n+1)x(n+1) Hankel matrix, takes the n real roots of
+// sum c_k x^k as the other support points, and their Vandermonde weights. Moments are biased
+// by `bias` toward those of the uniform distribution on [-1, 1].
+struct PowerMoments {
+  int n = 2;                  // 2n power moments
+  double b[9] = {0};          // b[k] = sum a z^k, k = 0..2n
+};
+void add_fragment(PowerMoments& m, double depth, double alpha);
+double transmittance_at(const PowerMoments& m, double depth, double bias = 1e-7,
+                        double overestimation = kMomentOverestimation);
+
 }  // namespace fc

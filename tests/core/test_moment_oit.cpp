@@ -77,6 +77,46 @@ TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
   EXPECT_NEAR(transmittance_at(a, 0.6f), transmittance_at(b, 0.6f), 1e-6f);
 }
 
+// The composite error of 4, 6 and 8 moments on stacks of layers: it shrinks as moments grow.
+double composite_error(int n, const std::vector<Layer>& layers, const std::vector<float>& grey) {
+  PowerMoments m;
+  m.n = n;
+  for (const Layer& l : layers) add_fragment(m, l.z, l.alpha);
+  double exact = 0, sum = 0, weight = 0, total = 1;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    double t = 1;
+    for (const Layer& o : layers)
+      if (o.z < layers[i].z) t *= 1 - o.alpha;
+    exact += grey[i] * layers[i].alpha * t;
+    const double tm = transmittance_at(m, layers[i].z);
+    sum += grey[i] * layers[i].alpha * tm;
+    weight += layers[i].alpha * tm;
+    total *= 1 - layers[i].alpha;
+  }
+  return std::fabs(sum / weight * (1 - total) - exact);
+}
+
+TEST(MomentOit, MoreMomentsGiveSmallerErrors) {
+  const std::vector<std::pair<std::vector<Layer>, std::vector<float>>> stacks{
+      {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}},
+      {{{-0.9f, 0.4f}, {-0.5f, 0.4f}, {0.f, 0.4f}, {0.4f, 0.4f}, {0.8f, 0.4f}}, {0.f, 1.f, 0.f, 1.f, 0.f}},
+      {{{-0.7f, 0.6f}, {-0.1f, 0.2f}, {0.3f, 0.5f}, {0.9f, 0.7f}}, {0.3f, 1.f, 0.1f, 0.8f}}};
+  double e[3] = {0, 0, 0};
+  for (const auto& [layers, grey] : stacks)
+    for (int n = 2; n <= 4; ++n) e[n - 2] += composite_error(n, layers, grey);
+  RecordProperty("errors_4_6_8", std::to_string(e[0]) + " " + std::to_string(e[1]) + " " + std::to_string(e[2]));
+  EXPECT_LT(e[1], e[0]) << "6 moments should beat 4";
+  EXPECT_LT(e[2], e[1]) << "8 moments should beat 6";
+  // The double-precision 4-moment path agrees with the float one.
+  PowerMoments d;
+  PowerMoments4 f;
+  for (const Layer& l : stacks[0].first) {
+    add_fragment(d, l.z, l.alpha);
+    add_fragment(f, l.z, l.alpha);
+  }
+  for (float z : {-0.5f, 0.f, 0.6f}) EXPECT_NEAR(transmittance_at(d, z), transmittance_at(f, z), 2e-3) << z;
+}
+
 TEST(MomentOit, EmptyPixelIsFullyTransmissive) {
   EXPECT_EQ(transmittance_at(PowerMoments4{}, 0.f), 1.f);
   EXPECT_EQ(total_transmittance(PowerMoments4{}), 1.f);
