@@ -21,7 +21,7 @@ struct MeshRenderer::Gl {
   GlFramebuffer peel_fbo;
   GlTexture peel_color, peel_depth[2];
   GlVertexArray vao;
-  GlBuffer positions, normals, rings, indices, ring_values, ring_radius, ring_center, ring_normal, ring_binormal, ring_opacity;
+  GlBuffer positions, normals, rings, indices, ring_data;
   GlTexture opacity_map;
   std::vector<float> opacity_values;
   GlTexture distance, layer_of_value;
@@ -68,12 +68,13 @@ MeshRenderer::MeshRenderer(const Mesh& mesh) : gl_(std::make_unique<Gl>()) {
   upload(g.normals, mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
   upload(g.rings, mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
   upload(g.indices, mesh.indices.data(), mesh.indices.size() * 4);
-  upload(g.ring_values, mesh.ring_value.data(), mesh.ring_value.size() * 4);
-  upload(g.ring_radius, mesh.ring_radius.data(), mesh.ring_radius.size() * 4);
-  upload(g.ring_center, mesh.ring_center.data(), mesh.ring_center.size() * sizeof(glm::vec3));
-  upload(g.ring_normal, mesh.ring_normal.data(), mesh.ring_normal.size() * sizeof(glm::vec3));
-  upload(g.ring_binormal, mesh.ring_binormal.data(), mesh.ring_binormal.size() * sizeof(glm::vec3));
-  upload(g.ring_opacity, mesh.ring_opacity.data(), mesh.ring_opacity.size() * 4);
+  std::vector<glm::vec4> packed(3 * mesh.ring_count());  // see mesh.vert
+  for (std::size_t r = 0; r < mesh.ring_count(); ++r) {
+    packed[3 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
+    packed[3 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
+    packed[3 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
+  }
+  upload(g.ring_data, packed.data(), packed.size() * sizeof(glm::vec4));
   glVertexArrayVertexBuffer(g.vao.get(), 0, g.positions.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 1, g.normals.get(), 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(g.vao.get(), 2, g.rings.get(), 0, 4);
@@ -231,9 +232,7 @@ void MeshRenderer::draw(const View& v) {
     glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
     glBindTextureUnit(10, g.opacity_map.get());
     glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
-    const GLuint buffers[] = {g.ring_values.get(), g.ring_radius.get(), g.ring_center.get(), g.ring_normal.get(),
-                              g.ring_binormal.get(), g.ring_opacity.get()};
-    for (GLuint i = 0; i < 6; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, buffers[i]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, g.ring_data.get());
     glBindVertexArray(g.vao.get());
     glDrawElements(GL_TRIANGLES, GLsizei(indices_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);

@@ -6,12 +6,10 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in uint in_ring;
 
-layout(std430, binding = 0) readonly buffer RingValues { float ring_value[]; };
-layout(std430, binding = 1) readonly buffer RingRadius { float ring_radius[]; };
-layout(std430, binding = 2) readonly buffer RingCenter { float ring_center[]; };    // xyz per ring
-layout(std430, binding = 3) readonly buffer RingNormal { float ring_normal[]; };    // xyz per ring
-layout(std430, binding = 4) readonly buffer RingBinormal { float ring_binormal[]; };
-layout(std430, binding = 5) readonly buffer RingOpacity { float ring_opacity[]; };  // longitudinal kernel
+// Per ring, three vec4s: (center, radius), (frame normal, value), (frame binormal, opacity).
+// Packed so a vertex reads its ring with three vector loads (scalar arrays cost llvmpipe most
+// of a frame).
+layout(std430, binding = 0) readonly buffer Rings { vec4 ring[]; };
 
 uniform mat4 u_view_projection;
 
@@ -24,21 +22,15 @@ out vec3 v_frame_binormal;
 out float v_radius;
 out float v_opacity;
 
-vec3 ring_vec3(uint r, int which) {
-  uint i = 3u * r;
-  if (which == 0) return vec3(ring_center[i], ring_center[i + 1u], ring_center[i + 2u]);
-  if (which == 1) return vec3(ring_normal[i], ring_normal[i + 1u], ring_normal[i + 2u]);
-  return vec3(ring_binormal[i], ring_binormal[i + 1u], ring_binormal[i + 2u]);
-}
-
 void main() {
   v_world = in_position;
   v_normal = in_normal;
-  v_value = ring_value[in_ring];
-  v_radius = ring_radius[in_ring];
-  v_opacity = ring_opacity[in_ring];
-  v_center = ring_vec3(in_ring, 0);
-  v_frame_normal = ring_vec3(in_ring, 1);
-  v_frame_binormal = ring_vec3(in_ring, 2);
+  vec4 a = ring[3u * in_ring], b = ring[3u * in_ring + 1u], c = ring[3u * in_ring + 2u];
+  v_center = a.xyz;
+  v_radius = a.w;
+  v_frame_normal = b.xyz;
+  v_value = b.w;
+  v_frame_binormal = c.xyz;
+  v_opacity = c.w;
   gl_Position = u_view_projection * vec4(in_position, 1.0);
 }
