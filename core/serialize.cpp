@@ -76,6 +76,17 @@ std::vector<Attribute> read_attributes(ByteReader& r) {
   return list;
 }
 
+// Runs the object's validate(), reporting a failure as a SerializationError.
+template <class T>
+T validated(T object, const char* what) {
+  try {
+    validate(object);
+  } catch (const std::invalid_argument& e) {
+    throw SerializationError(std::string(what) + ": " + e.what());
+  }
+  return object;
+}
+
 void expect_end(const ByteReader& r, const char* what) {
   if (r.remaining() != 0) {
     throw SerializationError(std::string(what) + ": " + std::to_string(r.remaining()) +
@@ -102,12 +113,7 @@ VectorField deserialize_vector_field(std::span<const std::byte> bytes) {
   f.spacing = r.pod<glm::vec3>("spacing");
   f.samples = r.array<glm::vec3>("samples");
   expect_end(r, "vector field");
-  try {
-    validate(f);
-  } catch (const std::invalid_argument& e) {
-    throw SerializationError(std::string("vector field: ") + e.what());
-  }
-  return f;
+  return validated(std::move(f), "vector field");
 }
 
 std::vector<std::byte> serialize(const LineSet& s) {
@@ -129,12 +135,7 @@ LineSet deserialize_line_set(std::span<const std::byte> bytes) {
   s.vertex_attributes = read_attributes(r);
   s.line_attributes = read_attributes(r);
   expect_end(r, "line set");
-  try {
-    validate(s);
-  } catch (const std::invalid_argument& e) {
-    throw SerializationError(std::string("line set: ") + e.what());
-  }
-  return s;
+  return validated(std::move(s), "line set");
 }
 
 }  // namespace fc

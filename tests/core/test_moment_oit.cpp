@@ -38,21 +38,23 @@ TEST(MomentOit, SingleLayerIsSeenUnoccludedAndTotalIsExact) {
 }
 
 // A grey value per layer composited exactly (sorted "over") and with moments (MBOIT's
-// normalized sum over the reconstructed transmittances, times the exact total coverage).
-std::pair<float, float> composites(const std::vector<Layer>& layers, const std::vector<float>& grey) {
-  PowerMoments4 m;
+// normalized sum over the reconstructed transmittances, times the exact total coverage), for
+// the float 4-moment path (PowerMoments4) or the double 2n-moment one (PowerMoments).
+template <class Moments>
+std::pair<double, double> composites(Moments m, const std::vector<Layer>& layers, const std::vector<float>& grey) {
   for (const Layer& l : layers) add_fragment(m, l.z, l.alpha);
-  float exact = 0.f, sum = 0.f, weight = 0.f;
+  double exact = 0, sum = 0, weight = 0, total = 1;
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    float t = 1.f;
+    double t = 1;
     for (const Layer& o : layers)
-      if (o.z < layers[i].z) t *= 1.f - o.alpha;
+      if (o.z < layers[i].z) t *= 1 - o.alpha;
     exact += grey[i] * layers[i].alpha * t;
-    const float tm = transmittance_at(m, layers[i].z);
+    const double tm = transmittance_at(m, layers[i].z);
     sum += grey[i] * layers[i].alpha * tm;
     weight += layers[i].alpha * tm;
+    total *= 1 - layers[i].alpha;
   }
-  return {exact, sum / weight * (1.f - total_transmittance(m))};
+  return {exact, sum / weight * (1 - total)};
 }
 
 TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
@@ -65,7 +67,7 @@ TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
            {{{-0.6f, 0.5f}, {0.1f, 0.5f}}, {1.f, 0.f}},
            {{{-0.6f, 0.5f}, {0.1f, 0.5f}}, {0.f, 1.f}},
            {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}}}) {
-    const auto [exact, moments] = composites(layers, grey);
+    const auto [exact, moments] = composites(PowerMoments4{}, layers, grey);
     EXPECT_NEAR(moments, exact, 0.06f);
   }
   // Order does not matter: the same layers added in another order give the same moments.
@@ -81,19 +83,8 @@ TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
 double composite_error(int n, const std::vector<Layer>& layers, const std::vector<float>& grey) {
   PowerMoments m;
   m.n = n;
-  for (const Layer& l : layers) add_fragment(m, l.z, l.alpha);
-  double exact = 0, sum = 0, weight = 0, total = 1;
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    double t = 1;
-    for (const Layer& o : layers)
-      if (o.z < layers[i].z) t *= 1 - o.alpha;
-    exact += grey[i] * layers[i].alpha * t;
-    const double tm = transmittance_at(m, layers[i].z);
-    sum += grey[i] * layers[i].alpha * tm;
-    weight += layers[i].alpha * tm;
-    total *= 1 - layers[i].alpha;
-  }
-  return std::fabs(sum / weight * (1 - total) - exact);
+  const auto [exact, moments] = composites(m, layers, grey);
+  return std::fabs(moments - exact);
 }
 
 TEST(MomentOit, MoreMomentsGiveSmallerErrors) {
