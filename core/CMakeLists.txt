@@ -4,6 +4,7 @@ add_library(fc_core STATIC
   colormap.cpp
   distance_table.cpp
   moment_oit.cpp
+  scene.cpp
   glyph.cpp
   line_set.cpp
   serialize.cpp

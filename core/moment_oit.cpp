@@ -137,3 +137,108 @@ double transmittance_at(const PowerMoments& m, double z, double bias, double ove
 }
 
 }  // namespace fc
+
+namespace fc {
+
+double phase_of(double z) {
+  constexpr double pi = 3.14159265358979323846;
+  return -pi + 0.5 * kWrappingZone + 0.5 * (z + 1.0) * (2.0 * pi - kWrappingZone);
+}
+
+void add_fragment(TrigonometricMoments& m, double z, double alpha) {
+  const double a = -std::log(std::max(1.0 - alpha, 1e-9));
+  const double phi = phase_of(z);
+  m.b0 += a;
+  for (int k = 1; k <= m.n; ++k) {
+    m.re[k] += a * std::cos(k * phi);
+    m.im[k] += a * std::sin(k * phi);
+  }
+}
+
+namespace {
+using complex = std::complex<double>;
+
+// T = L D L^H for the Hermitian Toeplitz matrix T[i][j] = c[j - i] (c[-k] = conj(c[k])).
+struct ToeplitzFactor {
+  int size = 0;
+  complex L[5][5] = {};
+  double D[5] = {};
+};
+
+bool factor(const complex* c, int size, ToeplitzFactor& f) {
+  f.size = size;
+  auto T = [&](int i, int j) { return j >= i ? c[j - i] : std::conj(c[i - j]); };
+  for (int i = 0; i < size; ++i) {
+    for (int j = 0; j < i; ++j) {
+      complex s = T(i, j);
+      for (int k = 0; k < j; ++k) s -= f.L[i][k] * std::conj(f.L[j][k]) * f.D[k];
+      f.L[i][j] = s / f.D[j];
+    }
+    double d = T(i, i).real();
+    for (int k = 0; k < i; ++k) d -= std::norm(f.L[i][k]) * f.D[k];
+    if (!(d > 0.0)) return false;
+    f.D[i] = d;
+    f.L[i][i] = 1.0;
+  }
+  return true;
+}
+
+// y = L^-1 conj(e(v)), and K(v, v) = sum |y_k|^2 / D_k.
+double christoffel_kernel(const ToeplitzFactor& f, complex v, complex* y) {
+  complex power = 1.0;
+  double k = 0.0;
+  for (int i = 0; i < f.size; ++i, power *= v) {
+    complex s = std::conj(power);
+    for (int j = 0; j < i; ++j) s -= f.L[i][j] * y[j];
+    y[i] = s;
+    k += std::norm(s) / f.D[i];
+  }
+  return k;
+}
+}  // namespace
+
+double transmittance_at(const TrigonometricMoments& m, double z, double bias, double overestimation) {
+  if (!(m.b0 > 0.0)) return 1.0;
+  const int n = m.n, size = n + 1;
+  complex c[5] = {1.0};
+  for (int k = 1; k <= n; ++k) c[k] = (1.0 - bias) * complex(m.re[k], m.im[k]) / m.b0;
+  ToeplitzFactor f;
+  if (!factor(c, size, f)) return std::exp(-m.b0 * overestimation);
+  const double phi = phase_of(z);
+  const complex u = std::polar(1.0, phi);
+  complex y[5], kappa[5];
+  const double k_uu = christoffel_kernel(f, u, y);
+  for (int i = size - 1; i >= 0; --i) {  // kappa = L^-H D^-1 y
+    complex s = y[i] / f.D[i];
+    for (int j = i + 1; j < size; ++j) s -= std::conj(f.L[j][i]) * kappa[j];
+    kappa[i] = s;
+  }
+  // The other support points: roots of sum kappa_k w^k, by Durand-Kerner from points spread
+  // over the circle.
+  complex roots[4];
+  for (int i = 0; i < n; ++i) roots[i] = std::polar(1.0, 0.4 + 2.0 * 3.14159265358979323846 * i / n);
+  for (int iter = 0; iter < 200; ++iter) {
+    for (int i = 0; i < n; ++i) {
+      complex value = 0.0, den = 1.0;
+      for (int k = n; k >= 0; --k) value = value * roots[i] + kappa[k] / kappa[n];
+      for (int j = 0; j < n; ++j)
+        if (j != i) den *= roots[i] - roots[j];
+      roots[i] -= value / den;
+    }
+  }
+  double in_front = overestimation / k_uu;
+  for (int i = 0; i < n; ++i) {
+    const complex v = roots[i] / std::abs(roots[i]);
+    if (std::arg(v) < phi) in_front += 1.0 / christoffel_kernel(f, v, y);
+  }
+  return std::exp(-m.b0 * std::clamp(in_front, 0.0, 1.0));
+}
+
+float moment_depth(float distance, float near, float far) {
+  near = std::max(near, 1e-6f);
+  far = std::max(far, near * 1.0001f);
+  const float d = std::clamp(distance, near, far);
+  return 2.f * std::log(d / near) / std::log(far / near) - 1.f;
+}
+
+}  // namespace fc

@@ -10,6 +10,14 @@
 namespace fc {
 
 inline constexpr float kMomentBias4 = 5e-7f;        // single precision, 4 power moments (paper)
+// The bias the 32-bit shaders use (shaders/moment_oit.glsl mirrors it): 4 power moments take
+// the paper's 5e-7; 6 and 8 need more, as their Hankel matrices are worse conditioned
+// (8 moments with 2.5e-3 were less accurate than 6 on the tornado; 1e-4 keeps them ahead and
+// float-stable); trigonometric moments are well conditioned and need little.
+constexpr double moment_bias(int count, bool trigonometric) {
+  if (trigonometric) return count == 4 ? 4e-7 : (count == 6 ? 8e-6 : 5e-5);
+  return count == 4 ? 5e-7 : (count == 6 ? 6e-5 : 1e-4);
+}
 inline constexpr float kMomentOverestimation = 0.25f;
 
 struct PowerMoments4 {
@@ -36,5 +44,30 @@ struct PowerMoments {
 void add_fragment(PowerMoments& m, double depth, double alpha);
 double transmittance_at(const PowerMoments& m, double depth, double bias = 1e-7,
                         double overestimation = kMomentOverestimation);
+
+// Trigonometric moments (MBOIT §3.3): depth z in [-1, 1] becomes the angle phase_of(z) on the
+// unit circle, leaving a wrapping zone of pi/10 around +-pi between the farthest and the
+// nearest depth; each fragment adds a * exp(i k phase), k = 1..n (n = 2, 3, 4: the same 4, 6
+// or 8 reals as power moments). The bound comes from the canonical representation with a
+// point at the query angle: its other n points are the roots of the kernel polynomial
+// K(w) = sum kappa_k w^k, T kappa = conj(e(u)) with the Hermitian Toeplitz matrix T of the
+// moments, all on the unit circle; each point's weight is the Christoffel number 1 / K(v, v).
+// Points at angles below the query's (counting from -pi, the middle of the wrapping zone) are
+// in front. Moments are biased toward the uniform distribution on the circle (all zero).
+inline constexpr double kWrappingZone = 3.14159265358979323846 / 10.0;
+double phase_of(double depth);
+struct TrigonometricMoments {
+  int n = 2;
+  double b0 = 0.0;
+  double re[5] = {0}, im[5] = {0};  // index k = 1..n: sum a cos(k phase), sum a sin(k phase)
+};
+void add_fragment(TrigonometricMoments& m, double depth, double alpha);
+double transmittance_at(const TrigonometricMoments& m, double depth, double bias = 1e-7,
+                        double overestimation = kMomentOverestimation);
+
+// The depth the moments see: log of the distance from the eye, mapped from [near, far] to
+// [-1, 1]. The distance (not the projected depth) keeps the mapping the same for every channel
+// and tile that shares an eye, and the log spends the moments' precision evenly.
+float moment_depth(float distance, float near, float far);
 
 }  // namespace fc

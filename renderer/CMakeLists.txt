@@ -8,7 +8,16 @@ add_library(fc_renderer STATIC
   gl/headless_context.cpp
   gl/program.cpp
   gl/window_context.cpp
+  blended_pass.cpp
+  depth_peeling_pass.cpp
+  frame_targets.cpp
+  frame_uniforms.cpp
   image.cpp
-  mesh_renderer.cpp
+  mboit_pass.cpp
+  opaque_pass.cpp
+  outline_pass.cpp
+  renderer.cpp
+  surface_buffers.cpp
+  view.cpp
 )
 target_link_libraries(fc_renderer PUBLIC fc_core fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)

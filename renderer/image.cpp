@@ -6,8 +6,12 @@
 #include <memory>
 #include <stdexcept>
 
-#include <ImfArray.h>
-#include <ImfRgbaFile.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <half.h>
 #include <png.h>
 
 namespace fc {
@@ -30,14 +34,27 @@ float from_srgb(float s) { return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.0
 
 void write_exr(const std::filesystem::path& path, const Image& image) {
   const auto tmp = temp_beside(path);
+  const std::size_t n = image.pixels.size();
+  if (!image.depth.empty() && image.depth.size() != n) throw std::invalid_argument(path.string() + ": depth and colour sizes differ");
   try {
-    std::vector<Imf::Rgba> px(image.pixels.size());
-    for (std::size_t i = 0; i < px.size(); ++i) {
-      const glm::vec4 c = image.pixels[i];
-      px[i] = Imf::Rgba(c.r, c.g, c.b, c.a);
+    std::vector<half> rgba(4 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) rgba[4 * i + std::size_t(c)] = half(image.pixels[i][c]);
+    Imf::Header header(image.width, image.height);
+    Imf::FrameBuffer fb;
+    const char* names[] = {"R", "G", "B", "A"};
+    const std::size_t x_stride = 4 * sizeof(half), y_stride = x_stride * std::size_t(image.width);
+    for (int c = 0; c < 4; ++c) {
+      header.channels().insert(names[c], Imf::Channel(Imf::HALF));
+      fb.insert(names[c], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(rgba.data() + c), x_stride, y_stride));
     }
-    Imf::RgbaOutputFile out(tmp.c_str(), image.width, image.height, Imf::WRITE_RGBA);
-    out.setFrameBuffer(px.data(), 1, std::size_t(image.width));
+    if (!image.depth.empty()) {
+      header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+      fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.depth.data())), sizeof(float),
+                                sizeof(float) * std::size_t(image.width)));
+    }
+    Imf::OutputFile out(tmp.c_str(), header);
+    out.setFrameBuffer(fb);
     out.writePixels(image.height);
   } catch (const std::exception& e) {
     std::filesystem::remove(tmp);
@@ -48,16 +65,31 @@ void write_exr(const std::filesystem::path& path, const Image& image) {
 
 Image read_exr(const std::filesystem::path& path) {
   try {
-    Imf::RgbaInputFile in(path.c_str());
-    const Imath::Box2i dw = in.dataWindow();
+    Imf::InputFile in(path.c_str());
+    const Imath::Box2i dw = in.header().dataWindow();
     Image img;
     img.width = dw.max.x - dw.min.x + 1;
     img.height = dw.max.y - dw.min.y + 1;
-    std::vector<Imf::Rgba> px(std::size_t(img.width) * std::size_t(img.height));
-    in.setFrameBuffer(px.data() - dw.min.x - std::ptrdiff_t(dw.min.y) * img.width, 1, std::size_t(img.width));
+    const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+    std::vector<float> rgba(4 * n);
+    Imf::FrameBuffer fb;
+    const char* names[] = {"R", "G", "B", "A"};
+    const std::size_t x_stride = 4 * sizeof(float), y_stride = x_stride * std::size_t(img.width);
+    char* origin = reinterpret_cast<char*>(rgba.data()) - std::ptrdiff_t(dw.min.x) * std::ptrdiff_t(x_stride) -
+                   std::ptrdiff_t(dw.min.y) * std::ptrdiff_t(y_stride);
+    const float fill[] = {0.f, 0.f, 0.f, 1.f};
+    for (int c = 0; c < 4; ++c) fb.insert(names[c], Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), x_stride, y_stride, 1, 1, fill[c]));
+    const bool has_depth = in.header().channels().findChannel("Z") != nullptr;
+    if (has_depth) {
+      img.depth.resize(n);
+      char* d = reinterpret_cast<char*>(img.depth.data()) - std::ptrdiff_t(dw.min.x) * std::ptrdiff_t(sizeof(float)) -
+                std::ptrdiff_t(dw.min.y) * std::ptrdiff_t(sizeof(float) * std::size_t(img.width));
+      fb.insert("Z", Imf::Slice(Imf::FLOAT, d, sizeof(float), sizeof(float) * std::size_t(img.width)));
+    }
+    in.setFrameBuffer(fb);
     in.readPixels(dw.min.y, dw.max.y);
-    img.pixels.resize(px.size());
-    for (std::size_t i = 0; i < px.size(); ++i) img.pixels[i] = glm::vec4(float(px[i].r), float(px[i].g), float(px[i].b), float(px[i].a));
+    img.pixels.resize(n);
+    for (std::size_t i = 0; i < n; ++i) img.pixels[i] = glm::vec4(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]);
     return img;
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": cannot read EXR: " + e.what());

@@ -1,6 +1,7 @@
 #pragma once
-// A captured image: linear RGBA floats, rows top to bottom. Written as OpenEXR (RGBA half, the
-// linear values) or PNG (8-bit sRGB), both through a temporary file and a rename.
+// A captured image: linear RGBA floats, rows top to bottom, optionally a depth per pixel.
+// Written as OpenEXR (RGBA half, the linear values, plus a float Z channel when there is depth)
+// or PNG (8-bit sRGB), both through a temporary file and a rename.
 #include <filesystem>
 #include <vector>
 
@@ -11,6 +12,7 @@ namespace fc {
 struct Image {
   int width = 0, height = 0;
   std::vector<glm::vec4> pixels;  // width * height, row-major, top row first
+  std::vector<float> depth;       // empty, or per pixel the distance from the eye (EXR "Z")
   glm::vec4 at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 

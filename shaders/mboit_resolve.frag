@@ -7,6 +7,7 @@
 
 uniform sampler2D u_b0;
 uniform sampler2D u_b;
+uniform sampler2D u_b_extra;
 
 layout(location = 0) out vec4 out_accum;
 
@@ -15,6 +16,7 @@ void main() {
   float alpha = fragment_alpha(ray);
   if (alpha <= 0.0) discard;
   ivec2 px = ivec2(gl_FragCoord.xy);
-  float t = transmittance_at(texelFetch(u_b0, px, 0).r, texelFetch(u_b, px, 0), 2.0 * gl_FragCoord.z - 1.0);
+  vec4 b_extra = MOMENT_COUNT > 4 ? texelFetch(u_b_extra, px, 0) : vec4(0.0);
+  float t = transmittance_at(texelFetch(u_b0, px, 0).r, texelFetch(u_b, px, 0), b_extra, moment_depth(moment_distance()));
   out_accum = vec4(fragment_color(ray) * alpha * t, alpha * t);
 }

@@ -5,11 +5,13 @@
 #include "volumetric.glsl"
 
 uniform sampler2D u_previous_depth;  // the last peeled layer's depth (0: none yet)
+uniform sampler2D u_opaque_depth;    // fragments behind opaque surfaces are hidden
 
 layout(location = 0) out vec4 out_layer;  // premultiplied
 
 void main() {
-  if (gl_FragCoord.z <= texelFetch(u_previous_depth, ivec2(gl_FragCoord.xy), 0).r) discard;
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  if (gl_FragCoord.z <= texelFetch(u_previous_depth, px, 0).r || gl_FragCoord.z >= texelFetch(u_opaque_depth, px, 0).r) discard;
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
   if (alpha < 0.0) discard;

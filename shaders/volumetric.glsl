@@ -27,6 +27,9 @@ const float MAX_INV_SIN = 5.0;
 
 vec3 view_ray() { return u_orthographic ? u_view_dir : normalize(v_world - u_eye); }
 
+// Distance from the eye along the view ray (orthographic: along the view direction).
+float moment_distance() { return u_orthographic ? dot(v_world - u_eye, u_view_dir) : length(v_world - u_eye); }
+
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
   return alpha * v_opacity * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;

@@ -20,7 +20,9 @@ add_executable(flowcave_tests
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
   master/test_reader_fuzz.cpp
-  renderer/test_mesh_renderer.cpp
+  renderer/test_renderer.cpp
+  renderer/test_moment_passes.cpp
+  renderer/test_tiles.cpp
 )
 target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE
@@ -81,3 +83,12 @@ set_tests_properties(cli.bench_render PROPERTIES PASS_REGULAR_EXPRESSION "\"mode
 add_test(NAME cli.render_outlines COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60
          --outlines --width 96 --height 72 --out ${scratch}/cli_outlines)
 set_tests_properties(cli.render_outlines PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
+add_test(NAME cli.render_demo_scene COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 30 --max-steps 80
+         --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_demo.json --focus "length>=0.2" --moments 8 --depth
+         --width 96 --height 72 --out ${scratch}/cli_demo)
+set_tests_properties(cli.render_demo_scene PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
+add_test(NAME cli.render_bad_moments COMMAND ${fc} render --window no --moments 5)
+set_tests_properties(cli.render_bad_moments PROPERTIES PASS_REGULAR_EXPRESSION "--moments: 5 not in")
+add_test(NAME cli.render_bad_focus COMMAND ${fc} render --window no --field tornado --dims 16 --seeds 5 --max-steps 20
+         --focus "speed>=1" --out ${scratch}/cli_bad_focus)
+set_tests_properties(cli.render_bad_focus PROPERTIES PASS_REGULAR_EXPRESSION "focus: .*speed")

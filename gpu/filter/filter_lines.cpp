@@ -7,6 +7,17 @@
 
 namespace fc {
 
+LineFilter complement(const LineFilter& f) {
+  LineFilter c = f;
+  switch (f.op) {
+    case Compare::Less: c.op = Compare::GreaterEqual; break;
+    case Compare::LessEqual: c.op = Compare::Greater; break;
+    case Compare::Greater: c.op = Compare::LessEqual; break;
+    case Compare::GreaterEqual: c.op = Compare::Less; break;
+  }
+  return c;
+}
+
 LineFilter parse_line_filter(std::string_view text) {
   const std::size_t at = text.find_first_of("<>");
   auto fail = [&](const std::string& why) {

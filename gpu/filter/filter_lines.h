@@ -24,6 +24,9 @@ struct LineFilter {
 // std::invalid_argument naming the text when it is malformed.
 LineFilter parse_line_filter(std::string_view text);
 
+// The filter that keeps exactly the lines `f` drops.
+LineFilter complement(const LineFilter& f);
+
 struct FilterResult {
   LineSet lines;                    // dense: only the kept lines, all attributes carried
   std::vector<std::uint32_t> kept;  // index in the input of each kept line

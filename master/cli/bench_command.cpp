@@ -15,7 +15,7 @@
 #include "master/fields/analytic_fields.h"
 #include "master/io/vtk_legacy.h"
 #include "renderer/gl/headless_context.h"
-#include "renderer/mesh_renderer.h"
+#include "renderer/renderer.h"
 #include "gpu/seed/seeding.h"
 #include "gpu/trace/trace.h"
 #include "master/cli/commands.h"
@@ -43,6 +43,7 @@ struct BenchRender {
   int runs = 5;
   float radius = 0.004f;
   std::string write_mesh;  // also write the benchmark mesh (for the VTK peer)
+  std::string only;        // just this mode
 };
 
 struct BenchExtrude {
@@ -97,12 +98,13 @@ CommandRun add_bench_command(CLI::App& app) {
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
   auto rb = std::make_shared<BenchRender>();
-  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT-4, blended and exact (depth peeling)");
+  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT with 4/6/8 power and 4 trigonometric moments, blended, exact (depth peeling)");
   render->add_option("--width", rb->width, "image width")->capture_default_str();
   render->add_option("--height", rb->height, "image height")->capture_default_str();
   render->add_option("--seeds", rb->seeds, "tornado streamlines")->capture_default_str();
   render->add_option("--max-steps", rb->max_steps, "steps per line")->capture_default_str();
   render->add_option("--runs", rb->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+  render->add_option("--only", rb->only, "one mode: opaque, mboit4, mboit6, mboit8, mboit4_trigonometric, blended or exact");
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
   return [cmd, trace, dt, table, ex, extrude, rb, render]() -> int {
     if (render->parsed()) {
@@ -115,28 +117,38 @@ CommandRun add_bench_command(CLI::App& app) {
       compute_field_attributes(r.lines, field, backend);
       ExtrudeParams p;
       p.radius = rb->radius;
-      const Mesh mesh = extrude_lines(r.lines, p, backend);
+      Mesh mesh = extrude_lines(r.lines, p, backend);
       if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, mesh, VtkEncoding::Binary);
       const auto context = HeadlessContext::create();
-      MeshRenderer renderer(mesh);
-      renderer.set_distance_table(build_distance_table(p.glyphs.stops[0].glyph, 256, backend));
-      View v = framing_view(mesh, rb->width, rb->height);
+      View v = framing_view(bounds_of(mesh), rb->width, rb->height);
+      const std::size_t triangles = mesh.triangle_count();
+      Material tubes;
+      tubes.transparent = true;
+      tubes.sigma = 150.f;
+      Renderer renderer;
+      renderer.set_scene(std::make_shared<const Scene>(
+          single_surface_scene(std::move(mesh), tubes, build_distance_table(p.glyphs.stops[0].glyph, 256, backend))));
       struct Mode {
         const char* name;
         View::Transparency transparency;
-        float sigma;
+        int moments;
+        bool trigonometric;
       };
-      for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 0.f}, Mode{"mboit4", View::Transparency::Mboit, 150.f},
-                            Mode{"blended", View::Transparency::Blended, 150.f}, Mode{"exact", View::Transparency::Exact, 150.f}}) {
+      for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 4, false}, Mode{"mboit4", View::Transparency::Mboit, 4, false},
+                            Mode{"mboit6", View::Transparency::Mboit, 6, false}, Mode{"mboit8", View::Transparency::Mboit, 8, false},
+                            Mode{"mboit4_trigonometric", View::Transparency::Mboit, 4, true},
+                            Mode{"blended", View::Transparency::Blended, 4, false}, Mode{"exact", View::Transparency::Exact, 4, false}}) {
+        if (!rb->only.empty() && rb->only != m.name) continue;
         v.transparency = m.transparency;
-        v.sigma = m.sigma;
+        v.moments = m.moments;
+        v.trigonometric_moments = m.trigonometric;
         // glFinish inside capture-free timing: draw, then wait for the GPU (or llvmpipe) to finish.
         const auto [med, mn] = time_runs(rb->runs, [&] {
           renderer.draw(v);
           glFinish();
         });
         std::printf("%s\n", nlohmann::json{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height},
-                                            {"triangles", mesh.triangle_count()}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
+                                            {"triangles", triangles}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
                                             {"renderer", context->info().renderer}}.dump().c_str());
       }
       return 0;

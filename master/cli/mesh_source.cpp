@@ -58,7 +58,21 @@ BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
   out.line_vertices = lines.vertex_count();
   out.glyphs = config.params.glyphs;
   out.scene_json = text;
-  out.mesh = config.ribbons ? extrude_ribbons(lines, config.params, backend) : extrude_lines(lines, config.params, backend);
+  auto extrude = [&](const LineSet& l) {
+    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
+  };
+  if (s.focus.empty()) {
+    out.mesh = extrude(lines);
+  } else {
+    LineFilter f;
+    try {
+      f = parse_line_filter(s.focus);
+      out.focus_mesh = extrude(filter_lines(lines, {f}, backend).lines);
+      out.mesh = extrude(filter_lines(lines, {complement(f)}, backend).lines);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.scene.empty() ? "--focus" : s.scene, std::string("focus: ") + e.what());
+    }
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "core/glyph.h"
 #include "core/mesh.h"
 #include "gpu/backend/backend.h"
+#include "gpu/filter/filter_lines.h"
 #include "master/cli/trace_options.h"
 
 namespace fc {
@@ -18,6 +19,8 @@ struct MeshSource {
   std::string glyph = "circle";
   int glyph_vertices = 16;
   float radius = 0.004f;
+  // Focus + context: the lines this keeps are extruded into `focus_mesh`, the rest into `mesh`.
+  std::string focus;
 };
 
 void add_mesh_source_options(CLI::App& app, MeshSource& s);
@@ -25,6 +28,7 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s);
 struct BuiltMesh {
   std::size_t lines = 0, line_vertices = 0;
   Mesh mesh;
+  Mesh focus_mesh;               // empty without a focus filter
   GlyphTransferFunction glyphs;  // what the mesh was extruded with (for distance tables)
   std::string scene_json;        // the scene file's text, when there is one
 };

@@ -12,13 +12,14 @@
 #include "gpu/distance/traveled_distance.h"
 #include "master/cli/commands.h"
 #include "master/cli/mesh_source.h"
+#include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 #include "master/render_json.h"
 
 #include <nlohmann/json.hpp>
 #include "renderer/gl/headless_context.h"
 #include "renderer/gl/window_context.h"
-#include "renderer/mesh_renderer.h"
+#include "renderer/renderer.h"
 
 namespace fc {
 
@@ -34,6 +35,10 @@ struct RenderCommand {
   float sigma = 0.f;
   bool outlines = false;
   std::string transparency;
+  int moments = 0;  // 0: the scene's
+  bool trigonometric = false;
+  bool depth = false;
+  int guard_band = -1;  // -1: the outline width, rounded up
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -49,7 +54,7 @@ void write_frame(const Image& image, const std::filesystem::path& dir, int index
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d", index);
   write_png(dir / (std::string(name) + ".png"), image);
-  write_exr(dir / (std::string(name) + ".exr"), image);
+  write_exr(dir / (std::string(name) + ".exr"), image);  // with a Z channel when captured with depth
 }
 }  // namespace
 
@@ -72,12 +77,30 @@ CommandRun add_render_command(CLI::App& app) {
   sub->add_option("--transparency", cmd->transparency, "opaque, blended, mboit or exact (depth peeling); default: the scene's, mboit with --sigma")
       ->check(CLI::IsMember({"opaque", "blended", "mboit", "exact"}));
   sub->add_flag("--outlines", cmd->outlines, "silhouette and crease outlines on opaque geometry");
+  sub->add_option("--moments", cmd->moments, "MBOIT moments: 4, 6 or 8 (default: the scene's, else 4)")->check(CLI::IsMember({4, 6, 8}));
+  sub->add_option("--focus", cmd->source.focus, "focus + context: lines passing this filter (e.g. \"length>=1.2\") are opaque, the rest as the scene says");
+  sub->add_flag("--trigonometric", cmd->trigonometric, "MBOIT with trigonometric instead of power moments");
+  sub->add_flag("--depth", cmd->depth, "write a float Z channel (distance from the eye) into the EXR images");
+  sub->add_option("--guard-band", cmd->guard_band, "pixels rendered beyond each edge for screen-space passes (default: the outline width)")
+      ->check(CLI::Range(0, 256));
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
   return [cmd, sub, colormap]() -> int {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
     const Backend backend = Backend::cpu(c.source.trace.threads);
-    const BuiltMesh b = build_mesh(c.source, backend);
+    if (!c.source.scene.empty() && c.source.focus.empty()) {
+      const std::string text = read_file(c.source.scene);
+      const auto j = nlohmann::json::parse(text, nullptr, false);  // build_mesh reports bad JSON
+      if (j.is_object() && j.contains("render")) {
+        try {
+          c.source.focus = focus_filter(j["render"], "/render");
+        } catch (const std::exception& e) {
+          throw InputError(c.source.scene, e.what());
+        }
+      }
+    }
+    BuiltMesh b = build_mesh(c.source, backend);
+    const std::size_t triangles = b.mesh.triangle_count() + b.focus_mesh.triangle_count();
     std::unique_ptr<WindowContext> window;
     std::unique_ptr<HeadlessContext> headless;
     if (c.window != "no") {
@@ -90,40 +113,50 @@ CommandRun add_render_command(CLI::App& app) {
     const GlContext& context = window ? static_cast<const GlContext&>(*window) : *headless;
     std::fprintf(stderr, "flowcave: rendering %s on %s (%s)\n", window ? "in a window" : "headless", context.info().renderer.c_str(),
                  context.info().version.c_str());
-    MeshRenderer renderer(b.mesh);
-    View base = framing_view(b.mesh, c.width, c.height);
+    Bounds all = bounds_of(b.mesh);
+    if (const Bounds f = bounds_of(b.focus_mesh); !f.empty) all.add(f.lo), all.add(f.hi);
+    View base = framing_view(all, c.width, c.height);
+    Material material;
     if (!b.scene_json.empty()) {
       const auto j = nlohmann::json::parse(b.scene_json);  // already parsed once by build_mesh
       if (j.contains("render")) {
         try {
-          apply_render_settings(j["render"], "/render", base);
+          apply_render_settings(j["render"], "/render", base, material);
         } catch (const std::exception& e) {
           throw InputError(c.source.scene, e.what());
         }
       }
     }
-    if (colormap->count()) base.colormap = c.colormap;
+    // The command line wins over the scene.
+    if (colormap->count()) material.colormap = c.colormap;
     if (c.outlines) base.outlines = true;
-    if (!c.transparency.empty()) {
-      base.transparency = c.transparency == "opaque"    ? View::Transparency::Opaque
-                          : c.transparency == "blended" ? View::Transparency::Blended
-                          : c.transparency == "mboit"   ? View::Transparency::Mboit
-                                                        : View::Transparency::Exact;
-    }  // the command line wins over the scene
+    if (c.moments) base.moments = c.moments;
+    if (c.trigonometric) base.trigonometric_moments = true;
     if (c.sigma > 0.f) {
-      base.sigma = c.sigma;
-      if (c.transparency.empty()) base.transparency = View::Transparency::Mboit;
+      material.sigma = c.sigma;
+      material.transparent = true;
     }
-    if (base.transparency != View::Transparency::Opaque && base.sigma > 0.f) {
-      renderer.set_distance_table(b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
-                                                             : build_distance_table(b.glyphs, 256, 8, backend));
+    if (!c.transparency.empty()) {
+      material.transparent = c.transparency != "opaque";
+      base.transparency = c.transparency == "blended" ? View::Transparency::Blended
+                          : c.transparency == "exact" ? View::Transparency::Exact
+                                                      : View::Transparency::Mboit;
     }
-    glm::vec3 center(0.5f);
-    if (b.mesh.vertex_count()) {
-      glm::vec3 lo = b.mesh.positions[0], hi = lo;
-      for (const glm::vec3& p : b.mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-      center = 0.5f * (lo + hi);
+    base.guard_band = c.guard_band >= 0 ? c.guard_band : (base.outlines ? int(std::ceil(base.outline_width)) : 0);
+    DistanceTable table;
+    if (material.transparent && material.sigma > 0.f) {
+      table = b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
+                                         : build_distance_table(b.glyphs, 256, 8, backend);
     }
+    const glm::vec3 center = all.empty ? glm::vec3(0.5f) : all.center();
+    Scene scene = single_surface_scene(std::move(b.mesh), material, std::move(table));
+    if (!b.focus_mesh.positions.empty()) {  // focus + context: the focus lines opaque
+      Material focus = material;
+      focus.transparent = false;
+      scene.surfaces.push_back(Surface{std::move(b.focus_mesh), {}, focus});
+    }
+    Renderer renderer;
+    renderer.set_scene(std::make_shared<const Scene>(std::move(scene)));
     std::filesystem::create_directories(c.out);
     const auto t0 = std::chrono::steady_clock::now();
     int shown = 0;
@@ -143,16 +176,16 @@ CommandRun add_render_command(CLI::App& app) {
         window->poll_events();
         ++shown;
       }
-      write_frame(renderer.capture(), c.out, 0);  // the last frame shown
+      write_frame(renderer.capture(c.depth), c.out, 0);  // the last frame shown
     } else {
       const int n = std::max(c.frames, 1);
       for (int i = 0; i < n; ++i) {
-        write_frame(renderer.render(orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n))), c.out, i);
+        write_frame(renderer.render(orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n)), c.depth), c.out, i);
         ++shown;
       }
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", b.mesh.triangle_count(), shown,
+    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", triangles, shown,
                 shown == 1 ? "" : "s", c.width, c.height, window ? "in a window" : "headless", ms, c.out.c_str(),
                 shown > 1 && !window ? " ..." : "");
     return 0;

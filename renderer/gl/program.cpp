@@ -38,7 +38,7 @@ GLenum stage_of(std::string_view name) {
 
 // Replaces each `#include "name"` line with that embedded shader, followed by a #line directive
 // so the driver's line numbers still count lines of the including file.
-std::string expand_includes(const ShaderSource& s) {
+std::string expand_includes(const ShaderSource& s, std::string_view defines) {
   std::string out;
   std::size_t line = 1, at = 0;
   while (at < s.text.size()) {
@@ -53,6 +53,10 @@ std::string expand_includes(const ShaderSource& s) {
     } else {
       out += l;
       out += '\n';
+      if (line == 1 && l.starts_with("#version") && !defines.empty()) {
+        out += defines;
+        out += "\n#line 2\n";
+      }
     }
     at = end + 1;
     ++line;
@@ -62,12 +66,12 @@ std::string expand_includes(const ShaderSource& s) {
 
 }  // namespace
 
-GlProgram link_program(const std::vector<ShaderSource>& stages) {
+GlProgram link_program(const std::vector<ShaderSource>& stages, std::string_view defines) {
   GlProgram program = GlProgram::create();
   std::vector<GlShader> shaders;
   for (const ShaderSource& s : stages) {
     GlShader sh = GlShader::create_shader(stage_of(s.name));
-    const std::string source = expand_includes(s);
+    const std::string source = expand_includes(s, defines);
     const GLchar* text = source.data();
     const GLint length = GLint(source.size());
     glShaderSource(sh.get(), 1, &text, &length);
@@ -99,10 +103,19 @@ GlProgram link_program(const std::vector<ShaderSource>& stages) {
   return program;
 }
 
-GlProgram link_program(std::initializer_list<std::string_view> names) {
+GlProgram link_program(std::initializer_list<std::string_view> names, std::string_view defines) {
   std::vector<ShaderSource> stages;
   for (std::string_view n : names) stages.push_back(embedded_shader(n));
-  return link_program(stages);
+  return link_program(stages, defines);
+}
+
+GLuint ProgramCache::get(std::initializer_list<std::string_view> names, std::string_view defines) {
+  std::string key(defines);
+  for (std::string_view n : names) key += "|" + std::string(n);
+  for (const auto& [k, p] : programs_)
+    if (k == key) return p.get();
+  programs_.emplace_back(key, link_program(names, defines));
+  return programs_.back().second.get();
 }
 
 }  // namespace fc

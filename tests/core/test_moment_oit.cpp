@@ -108,6 +108,47 @@ TEST(MomentOit, MoreMomentsGiveSmallerErrors) {
   for (float z : {-0.5f, 0.f, 0.6f}) EXPECT_NEAR(transmittance_at(d, z), transmittance_at(f, z), 2e-3) << z;
 }
 
+double trigonometric_error(int n, const std::vector<Layer>& layers, const std::vector<float>& grey) {
+  TrigonometricMoments m;
+  m.n = n;
+  const auto [exact, moments] = composites(m, layers, grey);
+  return std::fabs(moments - exact);
+}
+
+TEST(MomentOit, TrigonometricMomentsBoundTheTransmittance) {
+  // One layer: in front of it nothing, behind it all of it, at it the overestimated share.
+  TrigonometricMoments one;
+  add_fragment(one, 0.2, 0.6);
+  EXPECT_NEAR(transmittance_at(one, -0.7), 1.0, 1e-3);
+  EXPECT_NEAR(transmittance_at(one, 0.8), 0.4, 1e-3);
+  EXPECT_NEAR(transmittance_at(one, 0.2), std::exp(-one.b0 * kMomentOverestimation), 1e-3);
+  // The nearest and farthest depths stay apart across the wrapping zone.
+  EXPECT_LT(phase_of(1.0) - phase_of(-1.0), 2.0 * 3.14159265358979 - kWrappingZone + 1e-12);
+  TrigonometricMoments ends;
+  add_fragment(ends, -1.0, 0.5);
+  add_fragment(ends, 1.0, 0.5);
+  EXPECT_NEAR(transmittance_at(ends, 0.0), 0.5, 0.02);
+  // Composite errors are small and shrink from 2 to 3 to 4 trigonometric moments (4, 6, 8 reals).
+  const std::vector<std::pair<std::vector<Layer>, std::vector<float>>> stacks{
+      {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}},
+      {{{-0.9f, 0.4f}, {-0.5f, 0.4f}, {0.f, 0.4f}, {0.4f, 0.4f}, {0.8f, 0.4f}}, {0.f, 1.f, 0.f, 1.f, 0.f}},
+      {{{-0.7f, 0.6f}, {-0.1f, 0.2f}, {0.3f, 0.5f}, {0.9f, 0.7f}}, {0.3f, 1.f, 0.1f, 0.8f}}};
+  double e[3] = {0, 0, 0};
+  for (const auto& [layers, grey] : stacks)
+    for (int n = 2; n <= 4; ++n) e[n - 2] += trigonometric_error(n, layers, grey);
+  RecordProperty("errors_trig_2_3_4", std::to_string(e[0]) + " " + std::to_string(e[1]) + " " + std::to_string(e[2]));
+  EXPECT_LT(e[0], 0.3);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LT(e[2], e[1]);
+}
+
+TEST(MomentOit, MomentDepthIsLogDistanceOverTheRange) {
+  EXPECT_FLOAT_EQ(moment_depth(1.f, 1.f, 100.f), -1.f);
+  EXPECT_FLOAT_EQ(moment_depth(100.f, 1.f, 100.f), 1.f);
+  EXPECT_NEAR(moment_depth(10.f, 1.f, 100.f), 0.f, 1e-6f);
+  EXPECT_FLOAT_EQ(moment_depth(0.5f, 1.f, 100.f), -1.f);  // clamped
+}
+
 TEST(MomentOit, EmptyPixelIsFullyTransmissive) {
   EXPECT_EQ(transmittance_at(PowerMoments4{}, 0.f), 1.f);
   EXPECT_EQ(total_transmittance(PowerMoments4{}), 1.f);

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "gpu/filter/filter_lines.h"
@@ -31,6 +33,21 @@ TEST(FilterLines, KeepsPassingLinesDenseAndInOrder) {
   EXPECT_EQ(r.lines.find_line_attribute("length")->values, (std::vector<float>{4, 2}));
   EXPECT_EQ(r.lines.positions[5], glm::vec3(7, 0, 0));
   EXPECT_NO_THROW(validate(r.lines));
+}
+
+// Focus + context: a filter and its complement split the lines, every line on exactly one side,
+// the boundary value included on one side only.
+TEST(FilterLines, ComplementKeepsExactlyWhatTheFilterDrops) {
+  const Backend b = Backend::cpu(1);
+  const LineSet in = lines_of_lengths({2, 5, 3, 6, 2});  // lengths 1, 4, 2, 5, 1
+  for (const char* text : {"length>=4", "length>4", "length<2", "length<=2"}) {
+    const LineFilter f = parse_line_filter(text);
+    std::vector<std::uint32_t> all = filter_lines(in, {f}, b).kept;
+    const std::vector<std::uint32_t> rest = filter_lines(in, {complement(f)}, b).kept;
+    all.insert(all.end(), rest.begin(), rest.end());
+    std::sort(all.begin(), all.end());
+    EXPECT_EQ(all, (std::vector<std::uint32_t>{0, 1, 2, 3, 4})) << text;
+  }
 }
 
 TEST(FilterLines, ParsesOperatorsAndRejectsNonsense) {

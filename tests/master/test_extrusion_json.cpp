@@ -29,8 +29,9 @@ TEST(SceneFiles, EveryShippedSceneParses) {
     ASSERT_TRUE(j.contains("extrusion"));
     EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
     View v;
+    Material m;
     if (j.contains("render")) {
-      EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", v));
+      EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", v, m));
     }
     ++scenes;
   }
@@ -39,17 +40,31 @@ TEST(SceneFiles, EveryShippedSceneParses) {
 
 TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
   View v;
-  EXPECT_THROW(apply_render_settings(nlohmann::json::parse(R"({"transparency": "sorted"})"), "/render", v), ConfigError);
-  try {
-    apply_render_settings(nlohmann::json::parse(R"({"colormap": "jet"})"), "/render", v);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.path, "/render/colormap");
+  Material m;
+  EXPECT_THROW(apply_render_settings(nlohmann::json::parse(R"({"transparency": "sorted"})"), "/render", v, m), ConfigError);
+  for (const auto& [text, path] : std::vector<std::pair<std::string, std::string>>{{R"({"colormap": "jet"})", "/render/colormap"},
+                                                                                   {R"({"moments": 5})", "/render/moments"},
+                                                                                   {R"({"color": [1, 0]})", "/render/color"},
+                                                                                   {R"({"color": [1, 0, 2]})", "/render/color/2"}}) {
+    try {
+      apply_render_settings(nlohmann::json::parse(text), "/render", v, m);
+      FAIL() << text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path, path);
+    }
   }
-  apply_render_settings(nlohmann::json::parse(R"({"transparency": "mboit", "sigma": 3, "background": [0, 0, 0, 0]})"), "/render", v);
-  EXPECT_EQ(v.transparency, View::Transparency::Mboit);
-  EXPECT_EQ(v.sigma, 3.f);
+  apply_render_settings(nlohmann::json::parse(R"({"transparency": "exact", "sigma": 3, "background": [0, 0, 0, 0], "moments": 8,
+                                                  "trigonometric": true, "color": [1, 0.5, 0]})"),
+                        "/render", v, m);
+  EXPECT_EQ(v.transparency, View::Transparency::Exact);
+  EXPECT_TRUE(m.transparent);
+  EXPECT_EQ(m.sigma, 3.f);
+  EXPECT_EQ(v.moments, 8);
+  EXPECT_TRUE(v.trigonometric_moments);
+  EXPECT_EQ(m.color, glm::vec3(1.f, 0.5f, 0.f));
   EXPECT_EQ(v.background, glm::vec4(0.f));
+  apply_render_settings(nlohmann::json::parse(R"({"transparency": "opaque"})"), "/render", v, m);
+  EXPECT_FALSE(m.transparent);
 }
 
 void expect_error(const std::string& text, const std::string& path, const std::string& fragment) {

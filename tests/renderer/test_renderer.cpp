@@ -3,42 +3,17 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gpu/distance/traveled_distance.h"
+#include "gpu/extrude/frames.h"
 #include "renderer/gl/program.h"
-#include "renderer/mesh_renderer.h"
+#include "renderer/renderer.h"
 #include "tests/renderer/gl_test_context.h"
+#include "tests/renderer/render_fixtures.h"
 #include "tests/test_paths.h"
 
 namespace fc {
 namespace {
-
-// Two triangles covering [-0.5, 0.5]^2 at z = 0, facing +z, one ring with value 1.
-Mesh square() {
-  Mesh m;
-  m.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
-  m.normals.assign(4, {0, 0, 1});
-  m.ring_of_vertex.assign(4, 0);
-  m.indices = {0, 1, 2, 0, 2, 3};
-  m.ring_line = {0};
-  m.ring_center = {{0, 0, 0}};
-  m.ring_normal = {{0, 1, 0}};
-  m.ring_binormal = {{1, 0, 0}};
-  m.ring_t = {0};
-  m.ring_value = {1};
-  m.ring_radius = {1};
-  m.ring_opacity = {1};
-  m.ring_ao = {1};
-  return m;
-}
-
-View orthographic(int w, int h) {
-  View v;
-  v.width = w;
-  v.height = h;
-  v.eye = {0, 0, 5};
-  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
-  v.projection = glm::ortho(-1.f, 1.f, -1.f, 1.f, 0.1f, 10.f);
-  return v;
-}
+using namespace fc::test;
 
 TEST(HeadlessGl, ContextIsOpenGl45Core) {
   FC_REQUIRE_GL();
@@ -47,22 +22,21 @@ TEST(HeadlessGl, ContextIsOpenGl45Core) {
   EXPECT_FALSE(info.renderer.empty());
 }
 
-TEST(MeshRenderer, EmptySceneIsExactlyTheBackground) {
+TEST(Renderer, EmptySceneIsExactlyTheBackground) {
   FC_REQUIRE_GL();
-  MeshRenderer r{Mesh{}};
+  const auto r = renderer_for(Mesh{});
   View v = orthographic(37, 23);
   v.background = {0.25f, 0.5f, 0.125f, 1.f};
-  const Image img = r.render(v);
+  const Image img = r->render(v);
   ASSERT_EQ(img.pixels.size(), 37u * 23u);
   for (const glm::vec4& p : img.pixels) ASSERT_EQ(p, v.background);
 }
 
-TEST(MeshRenderer, SquareCoversExactlyItsPixels) {
+TEST(Renderer, SquareCoversExactlyItsPixels) {
   FC_REQUIRE_GL();
-  MeshRenderer r(square());
+  const auto r = renderer_for(square(), grey());
   View v = orthographic(64, 64);
-  v.colormap = "grey";
-  const Image img = r.render(v);
+  const Image img = r->render(v);
   // [-0.5, 0.5] of [-1, 1] is pixels 16..47 on both axes; pixel centres decide coverage.
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
@@ -79,18 +53,22 @@ TEST(MeshRenderer, SquareCoversExactlyItsPixels) {
     }
 }
 
-TEST(MeshRenderer, ColourFollowsTheTransferFunction) {
+TEST(Renderer, ColourFollowsTheTransferFunction) {
   FC_REQUIRE_GL();
   Mesh m = square();
   m.ring_value = {0};
-  MeshRenderer dark(m);
   View v = orthographic(16, 16);
-  v.colormap = "grey";
-  const float low = dark.render(v).at(8, 8).r;
-  MeshRenderer bright(square());
-  const float high = bright.render(v).at(8, 8).r;
+  const float low = renderer_for(m, grey())->render(v).at(8, 8).r;
+  const float high = renderer_for(square(), grey())->render(v).at(8, 8).r;
   EXPECT_LT(low, 0.1f);  // grey(0) is black: only specular is left
   EXPECT_GT(high, 0.5f);
+  // A constant colour replaces the transfer function.
+  Material orange;
+  orange.color = glm::vec3(1.f, 0.5f, 0.f);
+  const glm::vec4 c = renderer_for(m, orange)->render(v).at(8, 8);
+  EXPECT_GT(c.r, 0.5f);
+  EXPECT_NEAR(c.b, low, 1e-3f);  // blue 0: only the (white) specular that black has too
+  EXPECT_NEAR((c.g - low) / (c.r - low), 0.5f, 0.01f);
 }
 
 TEST(Shaders, CompileErrorsNameTheFileAndLine) {
@@ -136,43 +114,20 @@ TEST(Images, PngRoundTripWithinOneStep) {
   }
 }
 
-}  // namespace
-}  // namespace fc
-
-#include "gpu/attributes/curve_attributes.h"
-#include "gpu/distance/traveled_distance.h"
-#include "gpu/extrude/extrude.h"
-
-namespace fc {
-namespace {
-
-// A straight tube along x from -half to +half with glyph g, extruded for real.
-Mesh straight_tube(float half, const Glyph& g, float radius) {
-  const Backend backend = Backend::cpu(1);
-  LineSet line;
-  const glm::vec3 pts[] = {{-half, 0, 0}, {-0.5f * half, 0, 0}, {0, 0, 0}, {0.5f * half, 0, 0}, {half, 0, 0}};
-  append_line(line, pts, 5);
-  compute_curve_attributes(line, backend);
-  ExtrudeParams p;
-  p.glyphs = {{{0.f, g}}, MorphMode::Continuous, 0.f};
-  p.glyph_attribute = "t";
-  p.radius = radius;
-  return extrude_lines(line, p, backend);
-}
 
 // A straight circular tube of radius 0.2 along x, seen side-on (orthographic, looking down -z)
 // over a transparent black background: each pixel's alpha is Beer's law over the chord.
 TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  MeshRenderer r(straight_tube(2.f, make_circle(128), 0.2f));
-  r.set_distance_table(build_distance_table(make_circle(128), 256, backend));
+  const float sigma = 2.f;
+  const auto r = renderer_for(straight_tube(2.f, make_circle(128), 0.2f), transparent(1.f, sigma),
+                              build_distance_table(make_circle(128), 256, backend));
   const int size = 129;  // odd: the middle row's centre is on the axis
   View v = orthographic(size, size);
   v.background = {0, 0, 0, 0};
   v.transparency = View::Transparency::Blended;
-  v.sigma = 2.f;
-  const Image img = r.render(v);
+  const Image img = r->render(v);
   const float R = 0.2f;
   float previous = 2.f;
   for (int row = size / 2; row >= 0; --row) {
@@ -182,7 +137,7 @@ TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
       EXPECT_EQ(a, 0.f) << "outside the tube at y = " << y;
       continue;
     }
-    const float expect = 1.f - std::exp(-v.sigma * 2.f * std::sqrt(R * R - y * y));
+    const float expect = 1.f - std::exp(-sigma * 2.f * std::sqrt(R * R - y * y));
     if (y < 0.9f * R) {
       EXPECT_NEAR(a, expect, 0.01f) << "y = " << y;
     }
@@ -191,92 +146,50 @@ TEST(VolumetricOpacity, SideOnTubeFollowsBeersLaw) {
   }
   EXPECT_NEAR(img.at(size / 2, size / 2).a, 1.f - std::exp(-2.f * 2.f * R), 2e-3f);  // the centre: chord 2R
   // The transfer function's opacity multiplies it (focus + context).
-  v.opacity_map = {0.5f, 0.5f};
-  EXPECT_NEAR(r.render(v).at(size / 2, size / 2).a, 0.5f * (1.f - std::exp(-2.f * 2.f * R)), 2e-3f);
+  Material half = transparent(1.f, sigma);
+  half.opacity_map = {0.5f, 0.5f};
+  const auto focus = renderer_for(straight_tube(2.f, make_circle(128), 0.2f), half, build_distance_table(make_circle(128), 256, backend));
+  EXPECT_NEAR(focus->render(v).at(size / 2, size / 2).a, 0.5f * (1.f - std::exp(-2.f * 2.f * R)), 2e-3f);
 }
 
 TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  MeshRenderer r(straight_tube(3.f, make_circle(64), 0.2f));
-  r.set_distance_table(build_distance_table(make_circle(64), 256, backend));
+  const auto r = renderer_for(straight_tube(3.f, make_circle(64), 0.2f), transparent(1.f, 1.f),
+                              build_distance_table(make_circle(64), 256, backend));
   // Looking at 30 degrees to the tube: the chord through the axis is 2R / sin 30 = 4R.
   View v = orthographic(65, 65);
   v.background = {0, 0, 0, 0};
   v.transparency = View::Transparency::Blended;
-  v.sigma = 1.f;
   const glm::vec3 dir = glm::normalize(glm::vec3(std::cos(glm::radians(30.f)), 0.f, -std::sin(glm::radians(30.f))));
   v.eye = -5.f * dir;
   v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
-  const Image img = r.render(v);
+  const Image img = r->render(v);
   EXPECT_NEAR(img.at(32, 32).a, 1.f - std::exp(-1.f * 4.f * 0.2f), 5e-3f);
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
-
-// Three parallel squares at z = 0.5 (front), 0 and -0.5, grey values 1, 0.2 and 0.6.
-Mesh stacked_squares(bool reversed) {
-  const float zs[3] = {0.5f, 0.f, -0.5f}, greys[3] = {1.f, 0.2f, 0.6f};
-  Mesh m;
-  for (int k = 0; k < 3; ++k) {
-    const int layer = reversed ? 2 - k : k;
-    const std::uint32_t base = std::uint32_t(m.positions.size());
-    for (glm::vec2 c : {glm::vec2(-0.5f, -0.5f), glm::vec2(0.5f, -0.5f), glm::vec2(0.5f, 0.5f), glm::vec2(-0.5f, 0.5f)}) {
-      m.positions.push_back({c.x, c.y, zs[layer]});
-      m.normals.push_back({0, 0, 1});
-      m.ring_of_vertex.push_back(std::uint32_t(k));
-    }
-    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
-    m.ring_line.push_back(0);
-    m.ring_center.push_back({0, 0, zs[layer]});
-    m.ring_normal.push_back({0, 1, 0});
-    m.ring_binormal.push_back({1, 0, 0});
-    m.ring_t.push_back(0);
-    m.ring_value.push_back(greys[layer]);
-    m.ring_radius.push_back(1);
-    m.ring_opacity.push_back(1);
-    m.ring_ao.push_back(1);
-  }
-  return m;
-}
-
-Mesh single_square(int layer) {
-  Mesh all = stacked_squares(false), m;
-  m = all;
-  m.indices.assign(all.indices.begin() + 6 * layer, all.indices.begin() + 6 * layer + 6);
-  return m;
-}
 
 TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
   FC_REQUIRE_GL();
   View v = orthographic(32, 32);
-  v.colormap = "grey";
   v.background = {0, 0, 0, 0};
   // Each layer's shaded colour, alone and opaque.
   glm::vec3 c[3];
-  for (int k = 0; k < 3; ++k) {
-    MeshRenderer one(single_square(k));
-    c[k] = glm::vec3(one.render(v).at(16, 16));
-  }
+  for (int k = 0; k < 3; ++k) c[k] = glm::vec3(renderer_for(single_square(k), grey())->render(v).at(16, 16));
   const float alpha = 0.5f;
   const glm::vec3 exact = alpha * c[0] + alpha * (1 - alpha) * c[1] + alpha * (1 - alpha) * (1 - alpha) * c[2];
   v.transparency = View::Transparency::Mboit;
-  v.alpha = alpha;
-  MeshRenderer forward(stacked_squares(false)), backward(stacked_squares(true));
-  const glm::vec4 a = forward.render(v).at(16, 16), b = backward.render(v).at(16, 16);
+  const auto forward = renderer_for(stacked_squares(false), transparent(alpha, 0.f, "grey"));
+  const auto backward = renderer_for(stacked_squares(true), transparent(alpha, 0.f, "grey"));
+  const glm::vec4 a = forward->render(v).at(16, 16), b = backward->render(v).at(16, 16);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], exact[i], 0.06f) << "channel " << i;
   EXPECT_NEAR(a.a, 1.f - std::pow(1.f - alpha, 3.f), 1e-4f);  // total coverage is exact
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[i], b[i], 1e-4f) << "draw order changed channel " << i;
   // Outside the squares: the background, exactly.
-  EXPECT_EQ(forward.render(v).at(2, 2), v.background);
+  EXPECT_EQ(forward->render(v).at(2, 2), v.background);
   // Depth peeling is exact whatever the order.
   v.transparency = View::Transparency::Exact;
-  MeshRenderer peel_a(stacked_squares(false)), peel_b(stacked_squares(true));
-  const glm::vec4 pa = peel_a.render(v).at(16, 16), pb = peel_b.render(v).at(16, 16);
+  const glm::vec4 pa = forward->render(v).at(16, 16), pb = backward->render(v).at(16, 16);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(pa[i], exact[i], 1e-4f) << "channel " << i;
     EXPECT_NEAR(pb[i], exact[i], 1e-4f) << "channel " << i;
@@ -284,25 +197,19 @@ TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
   EXPECT_NEAR(pa.a, 1.f - std::pow(1.f - alpha, 3.f), 1e-5f);
   // Blended "over" in draw order is exact only when drawn back to front.
   v.transparency = View::Transparency::Blended;
-  MeshRenderer back_to_front(stacked_squares(true));
-  const glm::vec4 over = back_to_front.render(v).at(16, 16);
+  const glm::vec4 over = backward->render(v).at(16, 16);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(over[i], exact[i], 1e-4f) << "channel " << i;
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(Outlines, SilhouetteRingsTheSquareAndLeavesItsInterior) {
   FC_REQUIRE_GL();
-  MeshRenderer r(square());
+  const auto r = renderer_for(square());
   View v = orthographic(64, 64);
-  const Image plain = r.render(v);
+  const Image plain = r->render(v);
   v.outlines = true;
   v.outline_color = {1.f, 0.f, 0.f, 1.f};
-  const Image lined = r.render(v);
+  const Image lined = r->render(v);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
       const bool inside = x >= 16 && x < 48 && y >= 16 && y < 48;
@@ -318,11 +225,10 @@ TEST(Outlines, SilhouetteRingsTheSquareAndLeavesItsInterior) {
 TEST(Outlines, CylinderEdgesAndQuadCreases) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
-  MeshRenderer tube(straight_tube(2.f, make_circle(64), 0.3f));
   View v = orthographic(65, 65);
   v.outlines = true;
   v.outline_color = {1.f, 0.f, 0.f, 1.f};
-  const Image img = tube.render(v);
+  const Image img = renderer_for(straight_tube(2.f, make_circle(64), 0.3f))->render(v);
   // Along the tube's middle column: outline at its top and bottom edges, none on the axis.
   int first = -1, last = -1;
   for (int row = 0; row < 65; ++row) {
@@ -339,7 +245,7 @@ TEST(Outlines, CylinderEdgesAndQuadCreases) {
   // A square cross-section seen corner-on shows a crease along its front edge, where the two
   // visible faces' normals differ by 90 degrees: the quad glyph's corner (1, 1) lies along the
   // frame's normal + binormal, so that is where the camera looks from.
-  MeshRenderer box(straight_tube(2.f, make_quad(4), 0.3f));
+  const auto box = renderer_for(straight_tube(2.f, make_quad(4), 0.3f));
   LineSet axis;
   const glm::vec3 ends[] = {{-2, 0, 0}, {2, 0, 0}};
   append_line(axis, ends, 2);
@@ -347,17 +253,12 @@ TEST(Outlines, CylinderEdgesAndQuadCreases) {
   const glm::vec3 diagonal = glm::normalize(f.normals[1] + f.binormals[1]);  // towards an edge
   v.eye = 5.f * diagonal;
   v.view = glm::lookAt(v.eye, glm::vec3(0), glm::cross(diagonal, glm::vec3(1, 0, 0)));  // the tube runs across the image
-  const Image c = box.render(v);
+  const Image c = box->render(v);
   int crease = 0;
   for (int row = 28; row <= 36; ++row) crease += c.at(32, row) == v.outline_color;
   EXPECT_GT(crease, 0) << "no crease along the box's front edge";
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 // On many overlapping volumetric tubes (a bundle of crossing lines) MBOIT stays close to the
 // exact depth-peeled result (measured here: mean 0.0013, worst 0.051 per channel).
@@ -375,15 +276,13 @@ TEST(Mboit, CrossingTubesStayCloseToDepthPeeling) {
   p.glyphs = {{{0.f, make_circle(24)}}, MorphMode::Continuous, 0.f};
   p.glyph_attribute = "t";
   p.radius = 0.12f;
-  MeshRenderer r(extrude_lines(lines, p, backend));
-  r.set_distance_table(build_distance_table(make_circle(24), 128, backend));
+  const auto r = renderer_for(extrude_lines(lines, p, backend), transparent(1.f, 6.f), build_distance_table(make_circle(24), 128, backend));
   View v = orthographic(48, 48);
   v.background = {0, 0, 0, 0};
-  v.sigma = 6.f;
   v.transparency = View::Transparency::Exact;
-  const Image exact = r.render(v);
+  const Image exact = r->render(v);
   v.transparency = View::Transparency::Mboit;
-  const Image moments = r.render(v);
+  const Image moments = r->render(v);
   double sum = 0, worst = 0;
   int covered = 0;
   for (std::size_t i = 0; i < exact.pixels.size(); ++i) {
@@ -400,6 +299,81 @@ TEST(Mboit, CrossingTubesStayCloseToDepthPeeling) {
   RecordProperty("worst_error", std::to_string(worst));
   EXPECT_LT(sum / covered, 0.005);
   EXPECT_LT(worst, 0.1);
+}
+
+// A scene is uploaded once per version: the same version again is not re-uploaded, a new one
+// is, and a scene that cannot be uploaded leaves the previous one drawn.
+TEST(Renderer, UploadsOncePerSceneVersion) {
+  FC_REQUIRE_GL();
+  Renderer r;
+  auto one = std::make_shared<const Scene>(single_surface_scene(square(), grey(), {}, 7));
+  r.set_scene(one);
+  r.set_scene(one);
+  r.set_scene(std::make_shared<const Scene>(single_surface_scene(square(), grey(), {}, 7)));
+  View v = orthographic(16, 16);
+  for (int i = 0; i < 3; ++i) r.draw(v);
+  EXPECT_EQ(r.uploads(), 1);
+  EXPECT_EQ(r.scene_version(), 7u);
+  Mesh dark = square();
+  dark.ring_value = {0};
+  r.set_scene(std::make_shared<const Scene>(single_surface_scene(dark, grey(), {}, 8)));
+  EXPECT_EQ(r.uploads(), 2);
+  const float low = r.render(v).at(8, 8).r;
+  EXPECT_LT(low, 0.1f);
+  // Volumetric opacity without a distance table: refused, naming the surface.
+  try {
+    r.set_scene(std::make_shared<const Scene>(single_surface_scene(square(), transparent(1.f, 5.f), {}, 9)));
+    FAIL() << "accepted a volumetric surface without a table";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("surface 0"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(r.scene_version(), 8u);
+  EXPECT_EQ(r.render(v).at(8, 8).r, low);
+}
+
+// An opaque square at z = 0 between two transparent ones (z = 0.5 in front, z = -0.5 behind):
+// every technique shows the front layer over the opaque square and nothing of the one behind.
+TEST(Renderer, OpaqueDepthOccludesTransparentFragments) {
+  FC_REQUIRE_GL();
+  View v = orthographic(32, 32);
+  v.background = {0, 0, 0, 1};
+  const Mesh front = single_square(0), behind = single_square(2), middle = single_square(1);
+  const glm::vec3 c_front = glm::vec3(renderer_for(front, grey())->render(v).at(16, 16));
+  const glm::vec3 c_middle = glm::vec3(renderer_for(middle, grey())->render(v).at(16, 16));
+  const float alpha = 0.4f;
+  const glm::vec3 expect = alpha * c_front + (1.f - alpha) * c_middle;
+  Scene scene;
+  scene.version = 1;
+  scene.surfaces.push_back(Surface{behind, {}, transparent(alpha, 0.f, "grey")});
+  scene.surfaces.push_back(Surface{middle, {}, grey()});
+  scene.surfaces.push_back(Surface{front, {}, transparent(alpha, 0.f, "grey")});
+  Renderer r;
+  r.set_scene(std::make_shared<const Scene>(std::move(scene)));
+  for (View::Transparency t : {View::Transparency::Blended, View::Transparency::Mboit, View::Transparency::Exact}) {
+    v.transparency = t;
+    const Image img = r.render(v);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(img.at(16, 16)[i], expect[i], 2e-3f) << "technique " << int(t) << " channel " << i;
+    EXPECT_NEAR(img.at(16, 16).a, 1.f, 1e-5f);
+    EXPECT_EQ(img.at(2, 2), v.background);
+  }
+}
+
+// Depth capture: the distance from the eye, into the EXR's float Z channel and back.
+TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
+  FC_REQUIRE_GL();
+  View v;
+  v.width = v.height = 33;
+  v.eye = {0, 0, 4};
+  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
+  v.projection = glm::perspective(glm::radians(30.f), 1.f, 0.5f, 20.f);
+  const Image img = renderer_for(square())->render(v, true);
+  ASSERT_EQ(img.depth.size(), img.pixels.size());
+  EXPECT_NEAR(img.depth[16 * 33 + 16], 4.f, 1e-3f);
+  EXPECT_TRUE(std::isinf(img.depth[0]));
+  const auto path = test::scratch_dir() / "depth.exr";
+  write_exr(path, img);
+  const Image back = read_exr(path);
+  EXPECT_EQ(back.depth, img.depth);
 }
 
 }  // namespace

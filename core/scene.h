@@ -1,0 +1,61 @@
+#pragma once
+// A Scene: the immutable, versioned bundle of everything a renderer draws. The master builds
+// one per change of its inputs and gives it a new version; renderers upload a scene once per
+// version and draw it every frame (DESIGN.md). Surfaces are extruded meshes, each with the
+// material that says how it is shaded and whether it is opaque or transparent.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/distance_table.h"
+#include "core/mesh.h"
+
+namespace fc {
+
+struct Material {
+  std::string colormap = "viridis";   // transfer function over the ring value
+  std::optional<glm::vec3> color;     // a constant colour instead of the transfer function
+  float roughness = 0.45f;            // GGX
+  // Opaque surfaces write depth and occlude everything behind them; transparent ones are
+  // composited with the view's transparency technique.
+  bool transparent = false;
+  // Opacity of a transparent surface: volumetric (§4.2) with absorption sigma per world unit
+  // (needs the surface's distance table), or the constant alpha when sigma is 0; times the
+  // transfer-function opacity over the value (evenly spaced over [0, 1], at least 2 entries;
+  // empty: 1) and the longitudinal kernel stored per ring.
+  float sigma = 0.f;
+  float alpha = 1.f;
+  std::vector<float> opacity_map;
+};
+
+struct Surface {
+  Mesh mesh;
+  DistanceTable distance_table;  // empty unless the material is volumetric
+  Material material;
+};
+
+struct Bounds {
+  glm::vec3 lo{0.f}, hi{0.f};
+  bool empty = true;
+  void add(const glm::vec3& p);
+  glm::vec3 center() const { return 0.5f * (lo + hi); }
+  float radius() const;  // of the bounding sphere around center()
+};
+
+struct Scene {
+  std::uint64_t version = 0;
+  std::vector<Surface> surfaces;
+};
+
+Bounds bounds_of(const Mesh& mesh);
+// Of every surface, or of the transparent (or the opaque) ones only.
+Bounds bounds_of(const Scene& scene);
+Bounds bounds_of(const Scene& scene, bool transparent);
+
+// A scene of one surface.
+Scene single_surface_scene(Mesh mesh, Material material = {}, DistanceTable table = {}, std::uint64_t version = 1);
+
+}  // namespace fc

@@ -1,0 +1,69 @@
+// Exact transparency by depth peeling to completion (the reference mode): each pass keeps,
+// per pixel, the nearest transparent fragment behind the last peeled layer and in front of
+// the opaque depth, and puts it "under" the layers already accumulated. An occlusion query
+// ends the loop when a pass peels nothing. The sum then goes "over" the opaque image.
+#include "renderer/passes.h"
+
+namespace fc {
+
+void draw_depth_peeling(const PassInputs& in) {
+  FrameTargets& t = in.targets;
+  t.ensure_peeling();
+  const GLuint peel = in.programs.get({"mesh.vert", "peel.frag"});
+  const GLuint copy = in.programs.get({"fullscreen.vert", "copy_texture.frag"});
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
+  const float no_depth = 0.f, far_depth = 1.f;
+  glClearTexImage(t.peel_depth[1].get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &no_depth);
+  GLuint query = 0;
+  glGenQueries(1, &query);
+  for (int layer = 0; layer < 1024; ++layer) {
+    const GlTexture& previous = t.peel_depth[(layer + 1) % 2];
+    const GlTexture& current = t.peel_depth[layer % 2];
+    glNamedFramebufferTexture(t.peel_fbo.get(), GL_DEPTH_ATTACHMENT, current.get(), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.peel_fbo.get());
+    glClearNamedFramebufferfv(t.peel_fbo.get(), GL_COLOR, 0, zero);
+    glClearNamedFramebufferfv(t.peel_fbo.get(), GL_DEPTH, 0, &far_depth);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    set_frame_uniforms(peel, in.frame);
+    glBindTextureUnit(8, previous.get());
+    glBindTextureUnit(12, t.depth.get());
+    glUniform1i(glGetUniformLocation(peel, "u_previous_depth"), 8);
+    glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), 12);
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
+    for (const SurfaceBuffers* s : in.transparent) s->draw(peel);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    GLuint any = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &any);
+    if (!any) break;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // "under"
+    glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
+    glUseProgram(copy);
+    glBindTextureUnit(9, t.peel_color.get());
+    glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+    draw_fullscreen_triangle(in.fullscreen_vao);
+  }
+  glDeleteQueries(1, &query);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+  glNamedFramebufferDrawBuffer(t.fbo.get(), GL_COLOR_ATTACHMENT0);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
+  glUseProgram(copy);
+  glBindTextureUnit(9, t.accum.get());
+  glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+  draw_fullscreen_triangle(in.fullscreen_vao);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+}
+
+}  // namespace fc

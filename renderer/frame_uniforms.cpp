@@ -1,0 +1,22 @@
+#include <glm/gtc/type_ptr.hpp>
+
+#include "renderer/passes.h"
+
+namespace fc {
+
+void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
+  glUseProgram(prog);
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(f.view_projection));
+  glUniform3fv(glGetUniformLocation(prog, "u_eye"), 1, glm::value_ptr(f.eye));
+  glUniform3fv(glGetUniformLocation(prog, "u_view_dir"), 1, glm::value_ptr(f.view_dir));
+  glUniform1i(glGetUniformLocation(prog, "u_orthographic"), f.orthographic);
+  glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
+}
+
+void draw_fullscreen_triangle(GLuint vao) {
+  glBindVertexArray(vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+}
+
+}  // namespace fc

@@ -1,0 +1,69 @@
+// Moment-based order-independent transparency (Münstermann et al. 2018): (1) every transparent
+// fragment adds its absorbance moments, additively; (2) every fragment adds its colour weighted
+// by alpha and the transmittance the moments reconstruct in front of it; (3) a full-screen
+// pass normalizes that sum and puts it "over" the opaque image, covering 1 - exp(-b0). The
+// opaque depth rejects fragments behind opaque surfaces in (1) and (2).
+#include <string>
+
+#include "renderer/passes.h"
+
+namespace fc {
+
+namespace {
+std::string moment_defines(const View& v) {
+  return "#define MOMENT_COUNT " + std::to_string(v.moments) + "\n#define TRIGONOMETRIC " + (v.trigonometric_moments ? "1" : "0");
+}
+}  // namespace
+
+void draw_mboit_passes(const PassInputs& in) {
+  FrameTargets& t = in.targets;
+  t.ensure_mboit();
+  const std::string defines = moment_defines(in.view);
+  const GLuint moments = in.programs.get({"mesh.vert", "mboit_moments.frag"}, defines);
+  const GLuint resolve = in.programs.get({"mesh.vert", "mboit_resolve.frag"}, defines);
+  const GLuint composite = in.programs.get({"fullscreen.vert", "mboit_composite.frag"});
+  const float zero[4] = {0, 0, 0, 0};
+  // Opaque depth hides what is behind it; with nothing opaque there is nothing to test.
+  if (in.opaque.empty()) glDisable(GL_DEPTH_TEST);
+  else glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_CULL_FACE);  // each view ray meets a tube's front surface once: it carries the chord
+  glCullFace(GL_BACK);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  const bool extra = in.view.moments > 4;
+  const GLenum targets[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glNamedFramebufferDrawBuffers(t.moment_fbo.get(), extra ? 3 : 2, targets);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.moment_fbo.get());
+  for (int i = 0; i < (extra ? 3 : 2); ++i) glClearNamedFramebufferfv(t.moment_fbo.get(), GL_COLOR, i, zero);
+  set_frame_uniforms(moments, in.frame);
+  for (const SurfaceBuffers* s : in.transparent) s->draw(moments);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
+  glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
+  set_frame_uniforms(resolve, in.frame);
+  glBindTextureUnit(3, t.b0.get());
+  glBindTextureUnit(4, t.b.get());
+  glBindTextureUnit(11, t.b_extra.get());
+  glUniform1i(glGetUniformLocation(resolve, "u_b0"), 3);
+  glUniform1i(glGetUniformLocation(resolve, "u_b"), 4);
+  glUniform1i(glGetUniformLocation(resolve, "u_b_extra"), 11);
+  for (const SurfaceBuffers* s : in.transparent) s->draw(resolve);
+
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+  glNamedFramebufferDrawBuffer(t.fbo.get(), GL_COLOR_ATTACHMENT0);
+  glUseProgram(composite);
+  glBindTextureUnit(3, t.b0.get());
+  glBindTextureUnit(5, t.accum.get());
+  glUniform1i(glGetUniformLocation(composite, "u_b0"), 3);
+  glUniform1i(glGetUniformLocation(composite, "u_accum"), 5);
+  draw_fullscreen_triangle(in.fullscreen_vao);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+}
+
+}  // namespace fc

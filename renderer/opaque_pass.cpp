@@ -1,0 +1,22 @@
+// Opaque surfaces: GGX shading into the colour target, viewer-facing normals into the second
+// target (for outlines), depth written (it occludes every transparent fragment behind it).
+#include "renderer/passes.h"
+
+namespace fc {
+
+void draw_opaque_pass(const PassInputs& in) {
+  const GLenum color_and_normal[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glNamedFramebufferDrawBuffers(in.targets.fbo.get(), 2, color_and_normal);
+  glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);  // ribbons and caps are seen from both sides
+  const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"});
+  set_frame_uniforms(prog, in.frame);
+  for (const SurfaceBuffers* s : in.opaque) s->draw(prog);
+  glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
+}
+
+}  // namespace fc

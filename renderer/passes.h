@@ -1,0 +1,46 @@
+#pragma once
+// The render passes of one frame, in order: opaque surfaces (colour, normals, depth), their
+// outlines, then the transparent surfaces by the view's technique, composited over the opaque
+// image. Each pass is a function over the frame's targets and the uploaded surfaces.
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "renderer/frame_targets.h"
+#include "renderer/gl/program.h"
+#include "renderer/surface_buffers.h"
+#include "renderer/view.h"
+
+namespace fc {
+
+// Per-frame uniforms every surface program reads.
+struct FrameUniforms {
+  glm::mat4 view_projection{1.f};
+  glm::mat4 projection{1.f};  // with the guard band
+  glm::vec3 eye{0.f}, view_dir{0.f, 0.f, -1.f};
+  bool orthographic = false;
+  glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans
+};
+
+struct PassInputs {
+  FrameTargets& targets;
+  ProgramCache& programs;
+  const FrameUniforms& frame;
+  const View& view;
+  const std::vector<const SurfaceBuffers*>& opaque;
+  const std::vector<const SurfaceBuffers*>& transparent;
+  GLuint fullscreen_vao;  // empty: full-screen passes make their triangle in the shader
+};
+
+void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
+void draw_fullscreen_triangle(GLuint vao);
+
+void draw_opaque_pass(const PassInputs& in);
+void draw_outline_pass(const PassInputs& in);
+void draw_blended_pass(const PassInputs& in);
+void draw_mboit_passes(const PassInputs& in);
+void draw_depth_peeling(const PassInputs& in);
+
+}  // namespace fc

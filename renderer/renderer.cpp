@@ -1,0 +1,155 @@
+#include "renderer/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "renderer/passes.h"
+
+namespace fc {
+
+struct Renderer::State {
+  std::shared_ptr<const Scene> scene;
+  std::uint64_t version = 0;
+  int uploads = 0;
+  std::vector<SurfaceBuffers> surfaces;
+  Bounds transparent_bounds;
+  ProgramCache programs;
+  FrameTargets targets;
+  GlVertexArray fullscreen_vao;
+  View last;  // the last view drawn, for capture
+  glm::mat4 last_projection{1.f};
+};
+
+Renderer::Renderer() : state_(std::make_unique<State>()) { state_->fullscreen_vao = GlVertexArray::create(); }
+Renderer::~Renderer() = default;
+
+void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
+  State& s = *state_;
+  if (!scene) throw std::invalid_argument("set_scene: no scene");
+  if (s.scene && scene->version == s.version) {
+    s.scene = std::move(scene);
+    return;
+  }
+  std::vector<SurfaceBuffers> uploaded;
+  for (std::size_t i = 0; i < scene->surfaces.size(); ++i) {
+    try {
+      uploaded.push_back(SurfaceBuffers::upload(scene->surfaces[i]));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("scene surface " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
+  s.transparent_bounds = bounds_of(*scene, true);
+  s.version = scene->version;
+  s.scene = std::move(scene);
+  ++s.uploads;
+}
+
+std::uint64_t Renderer::scene_version() const { return state_->version; }
+int Renderer::uploads() const { return state_->uploads; }
+
+
+void Renderer::draw(const View& v) {
+  if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384) {
+    throw std::invalid_argument("render size " + std::to_string(v.width) + "x" + std::to_string(v.height) + " is not in 1..16384");
+  }
+  if (v.guard_band < 0 || v.guard_band > 256) throw std::invalid_argument("guard band " + std::to_string(v.guard_band) + " is not in 0..256");
+  if (v.moments != 4 && v.moments != 6 && v.moments != 8) throw std::invalid_argument("MBOIT moments must be 4, 6 or 8, not " + std::to_string(v.moments));
+  State& s = *state_;
+  const int g = v.guard_band;
+  s.targets.resize(v.width + 2 * g, v.height + 2 * g);
+  s.last = v;
+  s.last_projection = with_guard_band(v.projection, v.width, v.height, g);
+
+  FrameUniforms frame;
+  frame.projection = s.last_projection;
+  frame.view_projection = frame.projection * v.view;
+  frame.eye = v.eye;
+  frame.view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
+  frame.orthographic = v.projection[3][3] == 1.f;
+  frame.moment_range = moment_depth_range(s.transparent_bounds, v.eye, frame.view_dir, frame.orthographic);
+
+  std::vector<const SurfaceBuffers*> opaque, transparent;
+  const bool all_opaque = v.transparency == View::Transparency::Opaque;
+  for (const SurfaceBuffers& b : s.surfaces) {
+    if (!b.index_count) continue;
+    (b.material.transparent && !all_opaque ? transparent : opaque).push_back(&b);
+  }
+
+  FrameTargets& t = s.targets;
+  glViewport(0, 0, t.width, t.height);
+  const float no_normal[4] = {0, 0, 0, 0};
+  const float far_depth = 1.f;
+  glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
+  glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 1, no_normal);
+  glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
+  const PassInputs in{t, s.programs, frame, v, opaque, transparent, s.fullscreen_vao.get()};
+  if (!opaque.empty()) draw_opaque_pass(in);
+  if (!opaque.empty() && v.outlines) draw_outline_pass(in);
+  if (!transparent.empty()) {
+    switch (v.transparency) {
+      case View::Transparency::Blended: draw_blended_pass(in); break;
+      case View::Transparency::Exact: draw_depth_peeling(in); break;
+      default: draw_mboit_passes(in); break;
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+}
+
+Image Renderer::render(const View& v, bool with_depth) {
+  draw(v);
+  return capture(with_depth);
+}
+
+Image Renderer::capture(bool with_depth) const {
+  const State& s = *state_;
+  const FrameTargets& t = s.targets;
+  const int g = s.last.guard_band, w = s.last.width, h = s.last.height;
+  Image img;
+  if (!t.fbo) return img;
+  img.width = w;
+  img.height = h;
+  img.pixels.resize(std::size_t(w) * std::size_t(h));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<glm::vec4> rows(img.pixels.size());
+  glGetTextureSubImage(t.color.get(), 0, g, g, 0, w, h, 1, GL_RGBA, GL_FLOAT, GLsizei(rows.size() * sizeof(glm::vec4)), rows.data());
+  for (int y = 0; y < h; ++y) {  // GL rows start at the bottom
+    std::copy_n(rows.begin() + std::ptrdiff_t(y) * w, w, img.pixels.begin() + std::ptrdiff_t(h - 1 - y) * w);
+  }
+  if (with_depth) {
+    std::vector<float> d(img.pixels.size());
+    glGetTextureSubImage(t.depth.get(), 0, g, g, 0, w, h, 1, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(d.size() * sizeof(float)), d.data());
+    const glm::mat4 inverse = glm::inverse(s.last_projection);
+    img.depth.resize(d.size());
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float z = d[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+        float distance = std::numeric_limits<float>::infinity();
+        if (z < 1.f) {
+          const glm::vec4 ndc(2.f * (float(x + g) + 0.5f) / float(t.width) - 1.f, 2.f * (float(y + g) + 0.5f) / float(t.height) - 1.f,
+                              2.f * z - 1.f, 1.f);
+          const glm::vec4 p = inverse * ndc;
+          distance = glm::length(glm::vec3(p) / p.w);
+        }
+        img.depth[std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x)] = distance;
+      }
+  }
+  return img;
+}
+
+void Renderer::blit_to(unsigned framebuffer, int width, int height) const {
+  const State& s = *state_;
+  const int g = s.last.guard_band;
+  glBlitNamedFramebuffer(s.targets.fbo.get(), framebuffer, g, g, g + s.last.width, g + s.last.height, 0, 0, width, height,
+                         GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+}  // namespace fc

@@ -1,0 +1,130 @@
+#include "renderer/surface_buffers.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "core/colormap.h"
+
+namespace fc {
+
+namespace {
+
+GlBuffer upload_buffer(const void* data, std::size_t bytes) {
+  GlBuffer b = GlBuffer::create();
+  glNamedBufferStorage(b.get(), GLsizeiptr(std::max<std::size_t>(bytes, 4)), bytes ? data : nullptr, 0);
+  return b;
+}
+
+GlTexture linear_1d(GLenum format, GLenum layout, GLsizei n, const void* data) {
+  GlTexture t = GlTexture::create_texture(GL_TEXTURE_1D);
+  glTextureStorage1D(t.get(), 1, format, n);
+  glTextureSubImage1D(t.get(), 0, 0, n, layout, GL_FLOAT, data);
+  glTextureParameteri(t.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+void upload_distance_table(const DistanceTable& t, SurfaceBuffers& s) {
+  if (t.size < 2 || t.layers < 1 || t.distances.size() != std::size_t(t.layers) * std::size_t(t.size) * std::size_t(t.size)) {
+    throw std::invalid_argument("distance table is empty or inconsistent");
+  }
+  s.distance = GlTexture::create_texture(GL_TEXTURE_3D);
+  glTextureStorage3D(s.distance.get(), 1, GL_R32F, t.size, t.size, t.layers);
+  glTextureSubImage3D(s.distance.get(), 0, 0, 0, 0, t.size, t.size, t.layers, GL_RED, GL_FLOAT, t.distances.data());
+  glTextureParameteri(s.distance.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(s.distance.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(s.distance.get(), GL_TEXTURE_WRAP_S, GL_REPEAT);  // angles are periodic
+  glTextureParameteri(s.distance.get(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glTextureParameteri(s.distance.get(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  // Attribute value -> layer texture coordinate (layer centres), piecewise linear like lookup().
+  constexpr int n = 256;
+  std::vector<float> layer(n);
+  for (int i = 0; i < n; ++i) {
+    const float x = float(i) / float(n - 1);
+    float l = 0.f;
+    if (t.layers > 1 && x > t.layer_values.front()) {
+      if (x >= t.layer_values.back()) {
+        l = float(t.layers - 1);
+      } else {
+        int k = 0;
+        while (k + 2 < t.layers && x >= t.layer_values[std::size_t(k) + 1]) ++k;
+        l = float(k) + (x - t.layer_values[std::size_t(k)]) / (t.layer_values[std::size_t(k) + 1] - t.layer_values[std::size_t(k)]);
+      }
+    }
+    layer[std::size_t(i)] = (l + 0.5f) / float(t.layers);
+  }
+  s.layer_of_value = linear_1d(GL_R32F, GL_RED, n, layer.data());
+  s.table_radius = t.radius;
+}
+
+}  // namespace
+
+SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
+  const Mesh& mesh = surface.mesh;
+  SurfaceBuffers s;
+  s.material = surface.material;
+  s.bounds = bounds_of(mesh);
+  if (s.material.transparent && s.material.sigma > 0.f && surface.distance_table.size == 0) {
+    throw std::invalid_argument("a volumetric material (sigma > 0) needs the surface's distance table");
+  }
+  s.vao = GlVertexArray::create();
+  s.positions = upload_buffer(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
+  s.normals = upload_buffer(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
+  s.rings = upload_buffer(mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
+  s.indices = upload_buffer(mesh.indices.data(), mesh.indices.size() * 4);
+  std::vector<glm::vec4> packed(3 * mesh.ring_count());  // see mesh.vert
+  for (std::size_t r = 0; r < mesh.ring_count(); ++r) {
+    packed[3 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
+    packed[3 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
+    packed[3 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
+  }
+  s.ring_data = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
+  const GLuint vao = s.vao.get();
+  glVertexArrayVertexBuffer(vao, 0, s.positions.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(vao, 1, s.normals.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(vao, 2, s.rings.get(), 0, 4);
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribIFormat(vao, 2, 1, GL_UNSIGNED_INT, 0);
+  for (GLuint a = 0; a < 3; ++a) {
+    glVertexArrayAttribBinding(vao, a, a);
+    glEnableVertexArrayAttrib(vao, a);
+  }
+  glVertexArrayElementBuffer(vao, s.indices.get());
+  s.index_count = mesh.indices.size();
+  // A constant colour is a transfer function with one colour.
+  const std::vector<glm::vec3> colors =
+      s.material.color ? std::vector<glm::vec3>{*s.material.color, *s.material.color} : colormap_table(s.material.colormap);
+  s.transfer = linear_1d(GL_RGB32F, GL_RGB, GLsizei(colors.size()), colors.data());
+  const std::vector<float> opacity = s.material.opacity_map.size() >= 2 ? s.material.opacity_map : std::vector<float>{1.f, 1.f};
+  s.opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(opacity.size()), opacity.data());
+  if (surface.distance_table.size) upload_distance_table(surface.distance_table, s);
+  return s;
+}
+
+void SurfaceBuffers::draw(GLuint prog) const {
+  glUniform1f(glGetUniformLocation(prog, "u_roughness"), material.roughness);
+  glUniform1f(glGetUniformLocation(prog, "u_sigma"), material.sigma);
+  glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
+  glUniform1f(glGetUniformLocation(prog, "u_table_radius"), table_radius);
+  glBindTextureUnit(0, transfer.get());
+  glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
+  if (distance) {
+    glBindTextureUnit(1, distance.get());
+    glBindTextureUnit(2, layer_of_value.get());
+  }
+  glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
+  glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
+  glBindTextureUnit(10, opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
+  glBindVertexArray(vao.get());
+  glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+}  // namespace fc

@@ -1,0 +1,54 @@
+#pragma once
+// What one channel draws for one frame: the camera (any projection, off-axis included), the
+// image size and guard band, and how transparent surfaces are composited. Plain data.
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/scene.h"
+
+namespace fc {
+
+struct View {
+  int width = 640, height = 480;
+  glm::mat4 view{1.f}, projection{1.f};
+  glm::vec3 eye{0.f, 0.f, 1.f};
+  // Pixels rendered beyond every edge and cropped away, so screen-space passes (outlines) see
+  // the neighbourhood a larger frustum would: a tile then matches the same region of the
+  // whole wall exactly. At least the outline width.
+  int guard_band = 0;
+  glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
+  // The technique for transparent surfaces: Blended composites "over" in draw order (exact for
+  // one layer); Mboit order-independently from moments; Exact by depth peeling to completion
+  // (the reference: as many geometry passes as layers). Opaque draws them as opaque surfaces.
+  enum class Transparency { Opaque, Blended, Mboit, Exact };
+  Transparency transparency = Transparency::Mboit;
+  // MBOIT: 4, 6 or 8 power moments (32-bit float), or as many reals of trigonometric moments.
+  int moments = 4;
+  bool trigonometric_moments = false;
+  // Silhouette and crease outlines of the opaque geometry (§4.1).
+  bool outlines = false;
+  glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};
+  float outline_width = 1.5f;        // pixels
+  float outline_depth_jump = 0.02f;  // relative depth step that makes a silhouette
+  float crease_degrees = 70.f;
+};
+
+// A perspective view of the box from the -y side, slightly above.
+View framing_view(const Bounds& bounds, int width, int height);
+
+// The eye distances the transparent geometry (bounds) spans, which the moments' log depth
+// covers: the same for every channel and tile that shares the eye.
+glm::vec2 moment_depth_range(const Bounds& transparent, const glm::vec3& eye, const glm::vec3& view_dir, bool orthographic);
+
+// `projection` widened so that a width x height image grows by `guard` pixels on every side
+// with the original image, pixel for pixel, in its middle.
+glm::mat4 with_guard_band(const glm::mat4& projection, int width, int height, int guard);
+
+// The part of `projection` that shows pixels [x0, x0 + w) x [y0, y0 + h) of a full image of
+// full_width x full_height (y from the bottom, as GL counts): how a tile of a larger frustum
+// is rendered.
+glm::mat4 sub_projection(const glm::mat4& projection, int full_width, int full_height, int x0, int y0, int w, int h);
+
+}  // namespace fc

@@ -1,0 +1,114 @@
+// A frame split into tiles, each rendered with its part of the frustum (sub_projection) and
+// the guard band, stitches into exactly the image of the whole frustum: opaque shading,
+// outlines and MBOIT alike. Without the guard band the outlines along tile borders differ,
+// which is what the guard band is for.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gpu/distance/traveled_distance.h"
+#include "tests/renderer/gl_test_context.h"
+#include "tests/renderer/render_fixtures.h"
+
+namespace fc {
+namespace {
+using namespace fc::test;
+
+// Crossing tubes: the first half opaque (with outlines), the rest transparent (volumetric).
+std::shared_ptr<const Scene> crossing_tubes() {
+  const Backend backend = Backend::cpu(1);
+  Scene scene;
+  scene.version = 1;
+  for (int part = 0; part < 2; ++part) {
+    LineSet lines;
+    for (int k = 0; k < 6; ++k) {
+      const float a = 0.5f * float(k) + 0.2f * float(part), z = -0.4f + 0.16f * float(k) + 0.05f * float(part);
+      const glm::vec3 pts[] = {{-std::cos(a), -std::sin(a), z}, {0, 0, z + 0.1f}, {std::cos(a), std::sin(a), z}};
+      append_line(lines, pts, 3);
+    }
+    compute_curve_attributes(lines, backend);
+    ExtrudeParams p;
+    p.glyphs = {{{0.f, make_circle(16)}}, MorphMode::Continuous, 0.f};
+    p.glyph_attribute = "t";
+    p.radius = 0.09f;
+    Surface s{extrude_lines(lines, p, backend), {}, {}};
+    if (part == 1) {
+      s.material = transparent(1.f, 5.f);
+      s.distance_table = build_distance_table(make_circle(16), 128, backend);
+    }
+    scene.surfaces.push_back(std::move(s));
+  }
+  return std::make_shared<const Scene>(std::move(scene));
+}
+
+struct Comparison {
+  float max_abs_diff = 0.f;
+  int mismatched = 0;
+};
+
+// Renders `whole` in cols x rows tiles with `guard` pixels of guard band and compares the
+// stitched image with the single render.
+Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows, int guard) {
+  const Image reference = r.render(whole);
+  Comparison c;
+  const int tw = whole.width / cols, th = whole.height / rows;
+  for (int ty = 0; ty < rows; ++ty)
+    for (int tx = 0; tx < cols; ++tx) {
+      View tile = whole;
+      tile.width = tw;
+      tile.height = th;
+      tile.guard_band = guard;
+      // GL counts rows from the bottom; image rows (and ty) from the top.
+      tile.projection = sub_projection(whole.projection, whole.width, whole.height, tx * tw, whole.height - (ty + 1) * th, tw, th);
+      const Image img = r.render(tile);
+      for (int y = 0; y < th; ++y)
+        for (int x = 0; x < tw; ++x) {
+          const glm::vec4 d = glm::abs(img.at(x, y) - reference.at(tx * tw + x, ty * th + y));
+          const float m = std::max(std::max(d.r, d.g), std::max(d.b, d.a));
+          c.max_abs_diff = std::max(c.max_abs_diff, m);
+          c.mismatched += m > 1.f / 255.f;
+        }
+    }
+  return c;
+}
+
+TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
+  FC_REQUIRE_GL();
+  Renderer r;
+  r.set_scene(crossing_tubes());
+  View whole;
+  whole.width = 96;
+  whole.height = 64;
+  whole.eye = {0.3f, -2.6f, 1.4f};
+  whole.view = glm::lookAt(whole.eye, glm::vec3(0), glm::vec3(0, 0, 1));
+  whole.projection = glm::perspective(glm::radians(45.f), 1.5f, 0.5f, 10.f);
+  whole.outlines = true;
+  whole.outline_width = 2.f;
+  for (View::Transparency t : {View::Transparency::Opaque, View::Transparency::Mboit, View::Transparency::Exact}) {
+    whole.transparency = t;
+    const Comparison c = split_and_compare(r, whole, 3, 2, 2);
+    EXPECT_LE(c.max_abs_diff, 1.f / 255.f) << "technique " << int(t) << ", " << c.mismatched << " pixels differ";
+  }
+  // The outline pass looks up to two pixels away: without a guard band, tile borders change it.
+  whole.transparency = View::Transparency::Opaque;
+  const Comparison bare = split_and_compare(r, whole, 3, 2, 0);
+  EXPECT_GT(bare.mismatched, 0) << "the scene does not test the guard band";
+}
+
+TEST(Tiles, GuardBandKeepsTheImageWhereItWas) {
+  FC_REQUIRE_GL();
+  const auto r = renderer_for(square());
+  View v = orthographic(40, 30);
+  const Image plain = r->render(v);
+  v.guard_band = 7;
+  const Image guarded = r->render(v);
+  ASSERT_EQ(guarded.width, 40);
+  ASSERT_EQ(guarded.height, 30);
+  float worst = 0.f;
+  for (std::size_t i = 0; i < plain.pixels.size(); ++i) worst = std::max(worst, glm::length(plain.pixels[i] - guarded.pixels[i]));
+  EXPECT_LE(worst, 1e-5f);
+}
+
+}  // namespace
+}  // namespace fc
