@@ -24,6 +24,7 @@ struct Mesh {
   std::vector<glm::vec3> ring_binormal;   // frame: glyph z axis (tangent = normal x binormal)
   std::vector<float> ring_t;              // normalized parameter along the line
   std::vector<float> ring_value;          // the glyph transfer function's attribute, in [0,1]
+  std::vector<float> ring_color;          // the colour attribute, in [0,1]; empty: ring_value
   std::vector<float> ring_radius;         // world scale of the glyph
   std::vector<float> ring_opacity;        // longitudinal opacity kernel factor
   std::vector<float> ring_ao;             // ambient occlusion, 1 = open (filled by line AO)

@@ -31,6 +31,19 @@ struct Material {
   std::vector<float> opacity_map;
 };
 
+// World-space point lights (physically based: intensity over squared distance) and the
+// headlight, a light at each channel's eye. Headlight only by default.
+struct PointLight {
+  glm::vec3 position{0.f};
+  glm::vec3 color{1.f};
+  float intensity = 1.f;
+};
+struct Lighting {
+  std::vector<PointLight> lights;  // at most kMaxPointLights
+  bool headlight = true;
+};
+inline constexpr int kMaxPointLights = 8;
+
 struct Surface {
   Mesh mesh;
   DistanceTable distance_table;  // empty unless the material is volumetric
@@ -48,6 +61,7 @@ struct Bounds {
 struct Scene {
   std::uint64_t version = 0;
   std::vector<Surface> surfaces;
+  Lighting lighting;
 };
 
 Bounds bounds_of(const Mesh& mesh);

@@ -45,12 +45,13 @@ LongitudinalKernel parse_longitudinal_kernel(const nlohmann::json& j, const std:
 
 ExtrusionConfig parse_extrusion(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "extrusion settings are an object");
-  allow_keys(j, path, {"glyphs", "glyph_attribute", "radius", "radius_kernel", "kernel_attribute", "opacity_kernel",
+  allow_keys(j, path, {"glyphs", "glyph_attribute", "color_attribute", "radius", "radius_kernel", "kernel_attribute", "opacity_kernel",
                        "radius_attribute", "radius_scale", "frames", "ribbons"});
   ExtrusionConfig c;
   ExtrudeParams& p = c.params;
   if (j.contains("glyphs")) p.glyphs = parse_glyph_transfer_function(j["glyphs"], path + "/glyphs");
   if (j.contains("glyph_attribute")) p.glyph_attribute = text(j["glyph_attribute"], path + "/glyph_attribute");
+  if (j.contains("color_attribute")) p.color_attribute = text(j["color_attribute"], path + "/color_attribute");
   if (j.contains("radius")) {
     p.radius = number(j["radius"], path + "/radius");
     if (!(p.radius > 0.f)) throw ConfigError(path + "/radius", "must be positive");

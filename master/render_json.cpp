@@ -12,11 +12,63 @@ using json_fields::allow_keys;
 using json_fields::number;
 using json_fields::text;
 
-void apply_render_settings(const nlohmann::json& j, const std::string& path, View& v, Material& m) {
+namespace {
+glm::vec3 rgb_of(const nlohmann::json& c, const std::string& path) {
+  if (!c.is_array() || c.size() != 3) throw ConfigError(path, "must be [r, g, b]");
+  glm::vec3 rgb;
+  for (int k = 0; k < 3; ++k) {
+    rgb[k] = number(c[std::size_t(k)], path + "/" + std::to_string(k));
+    if (!(rgb[k] >= 0.f && rgb[k] <= 1.f)) throw ConfigError(path + "/" + std::to_string(k), "must be in [0, 1]");
+  }
+  return rgb;
+}
+
+void parse_lights(const nlohmann::json& j, const std::string& path, Lighting& lighting) {
+  if (j.contains("headlight")) {
+    if (!j["headlight"].is_boolean()) throw ConfigError(path + "/headlight", "must be true or false");
+    lighting.headlight = j["headlight"].get<bool>();
+  }
+  if (!j.contains("lights")) return;
+  const auto& list = j["lights"];
+  if (!list.is_array()) throw ConfigError(path + "/lights", "must be a list of point lights");
+  if (list.size() > std::size_t(kMaxPointLights)) throw ConfigError(path + "/lights", "at most " + std::to_string(kMaxPointLights) + " lights");
+  lighting.lights.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = path + "/lights/" + std::to_string(i);
+    const auto& l = list[i];
+    if (!l.is_object()) throw ConfigError(at, "must be an object with \"position\"");
+    allow_keys(l, at, {"position", "color", "intensity"});
+    if (!l.contains("position")) throw ConfigError(at + "/position", "missing");
+    const auto& p = l["position"];
+    if (!p.is_array() || p.size() != 3) throw ConfigError(at + "/position", "must be [x, y, z]");
+    PointLight light;
+    for (int k = 0; k < 3; ++k) light.position[k] = number(p[std::size_t(k)], at + "/position/" + std::to_string(k));
+    if (l.contains("color")) light.color = rgb_of(l["color"], at + "/color");
+    if (l.contains("intensity")) {
+      light.intensity = number(l["intensity"], at + "/intensity");
+      if (!(light.intensity >= 0.f)) throw ConfigError(at + "/intensity", "must not be negative");
+    }
+    lighting.lights.push_back(light);
+  }
+}
+}  // namespace
+
+void apply_render_settings(const nlohmann::json& j, const std::string& path, RenderSettings& settings) {
   if (!j.is_object()) throw ConfigError(path, "render settings are an object");
+  View& v = settings.view;
+  Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus"});
-  focus_filter(j, path);
+                       "outlines", "opacity", "focus", "headlight", "lights"});
+  parse_lights(j, path, settings.lighting);
+  if (j.contains("focus")) {
+    const std::string f = text(j["focus"], path + "/focus");
+    try {
+      parse_line_filter(f);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(path + "/focus", e.what());
+    }
+    settings.focus = f;
+  }
   if (j.contains("opacity")) {
     const auto& o = j["opacity"];
     if (!o.is_array() || o.size() < 2) throw ConfigError(path + "/opacity", "must be a list of at least 2 opacities over [0, 1]");
@@ -49,16 +101,7 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Vie
     if (!j["trigonometric"].is_boolean()) throw ConfigError(path + "/trigonometric", "must be true or false");
     v.trigonometric_moments = j["trigonometric"].get<bool>();
   }
-  if (j.contains("color")) {
-    const auto& c = j["color"];
-    if (!c.is_array() || c.size() != 3) throw ConfigError(path + "/color", "must be [r, g, b]");
-    glm::vec3 rgb;
-    for (int k = 0; k < 3; ++k) {
-      rgb[k] = number(c[std::size_t(k)], path + "/color/" + std::to_string(k));
-      if (!(rgb[k] >= 0.f && rgb[k] <= 1.f)) throw ConfigError(path + "/color/" + std::to_string(k), "must be in [0, 1]");
-    }
-    m.color = rgb;
-  }
+  if (j.contains("color")) m.color = rgb_of(j["color"], path + "/color");
   if (j.contains("sigma")) {
     m.sigma = number(j["sigma"], path + "/sigma");
     if (m.sigma < 0.f) throw ConfigError(path + "/sigma", "must not be negative");
@@ -84,17 +127,6 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Vie
     if (!b.is_array() || b.size() != 4) throw ConfigError(path + "/background", "must be [r, g, b, a]");
     for (int k = 0; k < 4; ++k) v.background[k] = number(b[std::size_t(k)], path + "/background/" + std::to_string(k));
   }
-}
-
-std::string focus_filter(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_object() || !j.contains("focus")) return {};
-  const std::string f = text(j["focus"], path + "/focus");
-  try {
-    parse_line_filter(f);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(path + "/focus", e.what());
-  }
-  return f;
 }
 
 }  // namespace fc

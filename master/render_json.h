@@ -5,8 +5,9 @@
 //    "color": [r, g, b] (a constant instead of the colormap), "roughness": 0.45,
 //    "background": [r, g, b, a], "outlines": true,
 //    "opacity": [0.1, 0.1, 1.0],  (transfer-function opacity over the value, focus + context)
-//    "focus": "length>=1.2"}      (lines that pass are drawn opaque, with outlines; the rest are
+//    "focus": "length>=1.2",      (lines that pass are drawn opaque, with outlines; the rest are
 //                                  the context, drawn as the other keys say)
+//    "headlight": true, "lights": [{"position": [x, y, z], "color": [r, g, b], "intensity": 1}]}
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0
 // makes their opacity volumetric (§4.2), else alpha is the constant opacity.
 #include <string>
@@ -18,10 +19,14 @@
 
 namespace fc {
 
-// Applies the settings onto `view` (technique, background, outlines) and `material` (the
-// tubes' look); keys left out keep their values. Throws ConfigError with the JSON path.
-void apply_render_settings(const nlohmann::json& j, const std::string& path, View& view, Material& material);
-// The "focus" line filter of the render settings ("" when there is none), checked.
-std::string focus_filter(const nlohmann::json& j, const std::string& path);
+struct RenderSettings {
+  View view;          // technique, moments, background, outlines
+  Material material;  // the tubes' look
+  Lighting lighting;
+  std::string focus;  // a line filter, checked; empty: no focus
+};
+
+// Applies the settings (keys left out keep their values). Throws ConfigError with the JSON path.
+void apply_render_settings(const nlohmann::json& j, const std::string& path, RenderSettings& settings);
 
 }  // namespace fc

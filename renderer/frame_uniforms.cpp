@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <string>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "renderer/passes.h"
@@ -11,6 +14,16 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform3fv(glGetUniformLocation(prog, "u_view_dir"), 1, glm::value_ptr(f.view_dir));
   glUniform1i(glGetUniformLocation(prog, "u_orthographic"), f.orthographic);
   glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
+  glUniform1i(glGetUniformLocation(prog, "u_headlight"), f.lighting.headlight);
+  const int n = std::min(int(f.lighting.lights.size()), kMaxPointLights);
+  glUniform1i(glGetUniformLocation(prog, "u_light_count"), n);
+  for (int i = 0; i < n; ++i) {
+    const PointLight& l = f.lighting.lights[std::size_t(i)];
+    const glm::vec3 radiance = l.color * l.intensity;
+    const std::string at = "[" + std::to_string(i) + "]";
+    glUniform3fv(glGetUniformLocation(prog, ("u_light_position" + at).c_str()), 1, glm::value_ptr(l.position));
+    glUniform3fv(glGetUniformLocation(prog, ("u_light_radiance" + at).c_str()), 1, glm::value_ptr(radiance));
+  }
 }
 
 void draw_fullscreen_triangle(GLuint vao) {

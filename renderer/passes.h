@@ -22,6 +22,7 @@ struct FrameUniforms {
   glm::vec3 eye{0.f}, view_dir{0.f, 0.f, -1.f};
   bool orthographic = false;
   glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans
+  Lighting lighting;
 };
 
 struct PassInputs {

@@ -20,6 +20,7 @@ struct Renderer::State {
   int uploads = 0;
   std::vector<SurfaceBuffers> surfaces;
   Bounds transparent_bounds;
+  Lighting lighting;
   ProgramCache programs;
   FrameTargets targets;
   GlVertexArray fullscreen_vao;
@@ -37,6 +38,10 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
     s.scene = std::move(scene);
     return;
   }
+  if (scene->lighting.lights.size() > std::size_t(kMaxPointLights)) {
+    throw std::invalid_argument("scene has " + std::to_string(scene->lighting.lights.size()) + " point lights; at most " +
+                                std::to_string(kMaxPointLights));
+  }
   std::vector<SurfaceBuffers> uploaded;
   for (std::size_t i = 0; i < scene->surfaces.size(); ++i) {
     try {
@@ -47,6 +52,7 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   }
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
   s.transparent_bounds = bounds_of(*scene, true);
+  s.lighting = scene->lighting;
   s.version = scene->version;
   s.scene = std::move(scene);
   ++s.uploads;
@@ -74,6 +80,7 @@ void Renderer::draw(const View& v) {
   frame.eye = v.eye;
   frame.view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
   frame.orthographic = v.projection[3][3] == 1.f;
+  frame.lighting = s.lighting;
   frame.moment_range = moment_depth_range(s.transparent_bounds, v.eye, frame.view_dir, frame.orthographic);
 
   std::vector<const SurfaceBuffers*> opaque, transparent;

@@ -76,11 +76,14 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   s.normals = upload_buffer(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
   s.rings = upload_buffer(mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
   s.indices = upload_buffer(mesh.indices.data(), mesh.indices.size() * 4);
-  std::vector<glm::vec4> packed(3 * mesh.ring_count());  // see mesh.vert
+  std::vector<glm::vec4> packed(4 * mesh.ring_count());  // see mesh.vert
+  const bool own_color = mesh.ring_color.size() == mesh.ring_count();
   for (std::size_t r = 0; r < mesh.ring_count(); ++r) {
-    packed[3 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
-    packed[3 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
-    packed[3 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
+    packed[4 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
+    packed[4 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
+    packed[4 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
+    packed[4 * r + 3] = glm::vec4(own_color ? mesh.ring_color[r] : mesh.ring_value[r], r < mesh.ring_ao.size() ? mesh.ring_ao[r] : 1.f,
+                                  r < mesh.ring_t.size() ? mesh.ring_t[r] : 0.f, 0.f);
   }
   s.ring_data = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
   const GLuint vao = s.vao.get();

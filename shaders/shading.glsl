@@ -1,5 +1,6 @@
 // Shared by the mesh fragment shaders: GGX microfacet specular with a Lambert base (the
-// paper's [Wol18] model), lit by a headlight at the eye. Included with #include "shading.glsl".
+// paper's [Wol18] model), lit by a headlight at the eye and point lights. Included with
+// #include "shading.glsl".
 const float PI = 3.14159265358979;
 
 float ggx_distribution(float n_dot_h, float alpha) {
@@ -13,9 +14,8 @@ float smith_g1(float n_dot_x, float alpha) {
   return n_dot_x / (n_dot_x * (1.0 - k) + k);
 }
 
-// Headlight shading of base colour `base` at normal n seen along v (both unit, n facing v).
-vec3 shade_headlight(vec3 n, vec3 v, vec3 base, float roughness) {
-  vec3 l = v;
+// GGX with a Lambert base for one light from direction l (unit) at normal n seen along v.
+vec3 ggx_light(vec3 n, vec3 v, vec3 l, vec3 base, float roughness) {
   vec3 h = normalize(l + v);
   float n_dot_l = max(dot(n, l), 0.0), n_dot_v = max(dot(n, v), 1e-4), n_dot_h = max(dot(n, h), 0.0);
   float alpha = roughness * roughness;
@@ -23,5 +23,24 @@ vec3 shade_headlight(vec3 n, vec3 v, vec3 base, float roughness) {
   // pow() is undefined below 0, and dot(h, v) can round above 1: clamp first.
   vec3 fresnel = f0 + (1.0 - f0) * pow(clamp(1.0 - dot(h, v), 0.0, 1.0), 5.0);
   float spec = ggx_distribution(n_dot_h, alpha) * smith_g1(n_dot_l, alpha) * smith_g1(n_dot_v, alpha) / (4.0 * n_dot_v + 1e-4);
-  return (1.0 - fresnel) * base * n_dot_l + fresnel * spec * n_dot_l + 0.08 * base;
+  return (1.0 - fresnel) * base * n_dot_l + fresnel * spec * n_dot_l;
+}
+
+// The scene's lighting (core/scene.h Lighting): the headlight at the eye, point lights with
+// intensity over squared distance, and a little ambient.
+const int MAX_POINT_LIGHTS = 8;
+uniform bool u_headlight;
+uniform int u_light_count;
+uniform vec3 u_light_position[MAX_POINT_LIGHTS];
+uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
+
+vec3 shade_surface(vec3 n, vec3 v, vec3 world, vec3 base, float roughness) {
+  vec3 c = 0.08 * base;
+  if (u_headlight) c += ggx_light(n, v, v, base, roughness);
+  for (int i = 0; i < u_light_count; ++i) {
+    vec3 to_light = u_light_position[i] - world;
+    float d2 = max(dot(to_light, to_light), 1e-8);
+    c += ggx_light(n, v, to_light * inversesqrt(d2), base, roughness) * u_light_radiance[i] / d2;
+  }
+  return c;
 }

@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+in float v_glyph_value;
 in vec3 v_center;
 in vec3 v_frame_normal;
 in vec3 v_frame_binormal;
@@ -53,7 +54,7 @@ float fragment_alpha(vec3 ray) {
   float s = sqrt(disc);
   vec2 p_in = o + (-b - s) * d, p_out = o + (-b + s) * d;
   float psi_in = atan(p_in.y, p_in.x), psi_out = atan(p_out.y, p_out.x);
-  float layer = texture(u_layer_of_value, clamp(v_value, 0.0, 1.0)).r;
+  float layer = texture(u_layer_of_value, clamp(v_glyph_value, 0.0, 1.0)).r;
   float in_plane = texture(u_distance, vec3((psi_in + PI) / (2.0 * PI), (psi_out + PI) / (2.0 * PI), layer)).r;
   return modulated(1.0 - exp(-u_sigma * in_plane * v_radius * inv_sin));
 }
@@ -63,5 +64,5 @@ vec3 fragment_color(vec3 ray) {
   vec3 v = -ray;
   if (dot(n, v) < 0.0) n = -n;
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  return shade_headlight(n, v, base, u_roughness);
+  return shade_surface(n, v, v_world, base, u_roughness);
 }

@@ -86,7 +86,7 @@ float sample_table(const std::vector<float>& table, float x) {
 
 // Per line vertex: glyph value, kernel parameter, radius and opacity, all in [0,1] or world.
 struct VertexInputs {
-  std::vector<float> value, param, radius, opacity;
+  std::vector<float> value, param, radius, opacity, color;  // color: empty when it is the value
 };
 
 VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
@@ -95,8 +95,11 @@ VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const B
   const Attribute& kernel_attr = require_attribute(lines, p.kernel_attribute, "kernel");
   const Attribute* radius_attr = p.radius_attribute.empty() ? nullptr : &require_attribute(lines, p.radius_attribute, "radius");
   const std::vector<float> rk = sample_kernel(p.radius_kernel), ok = sample_kernel(p.opacity_kernel);
+  const Attribute* color_attr =
+      p.color_attribute.empty() || p.color_attribute == p.glyph_attribute ? nullptr : &require_attribute(lines, p.color_attribute, "colour");
   const std::size_t nv = lines.vertex_count();
-  VertexInputs in{std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv)};
+  VertexInputs in{std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv),
+                  std::vector<float>(color_attr ? nv : 0)};
   parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t i) {
     const float x = glyph_attr.normalized(std::size_t(i)), k = kernel_attr.normalized(std::size_t(i));
     float scale = 1.f;
@@ -105,6 +108,10 @@ VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const B
     in.param[i] = std::isfinite(k) ? k : 0.f;
     in.radius[i] = p.radius * sample_table(rk, in.param[i]) * (std::isfinite(scale) ? scale : 1.f);
     in.opacity[i] = sample_table(ok, in.param[i]);
+    if (color_attr) {
+      const float c = color_attr->normalized(std::size_t(i));
+      in.color[i] = std::isfinite(c) ? c : 0.f;
+    }
   });
   return in;
 }
@@ -115,7 +122,7 @@ std::unique_ptr<T[]> scratch_array(std::size_t n) {
   return std::make_unique_for_overwrite<T[]>(n);
 }
 
-void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings) {
+void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings, bool color) {
   m.positions.resize(vertices);
   m.normals.resize(vertices);
   m.ring_of_vertex.resize(vertices);
@@ -126,6 +133,7 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
   m.ring_binormal.resize(rings);
   m.ring_t.resize(rings);
   m.ring_value.resize(rings);
+  m.ring_color.resize(color ? rings : 0);
   m.ring_radius.resize(rings);
   m.ring_opacity.resize(rings);
   m.ring_ao.assign(rings, 1.f);
@@ -178,7 +186,7 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
     std::unique_ptr<std::uint32_t[]> vertices, indices, rings;
   } o{scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1)};
   resize(mesh, exclusive_scan(cv.get(), nv, o.vertices.get()), exclusive_scan(ci.get(), nv, o.indices.get()),
-         exclusive_scan(cr.get(), nv, o.rings.get()));
+         exclusive_scan(cr.get(), nv, o.rings.get()), !in.color.empty());
   // Emit.
   parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) {
     const std::uint32_t l = line[v], b = offsets[l];
@@ -194,6 +202,7 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
       mesh.ring_binormal[ring] = f.binormal;
       mesh.ring_t[ring] = in.param[v];
       mesh.ring_value[ring] = x[v];
+      if (!in.color.empty()) mesh.ring_color[ring] = in.color[v];
       mesh.ring_radius[ring] = f.radius;
       mesh.ring_opacity[ring] = in.opacity[v];
       const std::uint32_t base = vert;
@@ -261,7 +270,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
   std::size_t segments = 0;
   for (std::size_t l = 0; l < lines.line_count(); ++l) segments += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;
   Mesh mesh;
-  resize(mesh, 2 * nv, 6 * segments, nv);
+  resize(mesh, 2 * nv, 6 * segments, nv, !in.color.empty());
   // Segment s of line l starts at vertex offsets[l] + k; its triangles follow those of the
   // lines before (each line of n vertices has n - 1 segments).
   std::vector<std::uint32_t> first_segment(lines.line_count());
@@ -282,6 +291,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
     mesh.ring_binormal[v] = frames.binormals[v];
     mesh.ring_t[v] = in.param[v];
     mesh.ring_value[v] = in.value[v];
+    if (!in.color.empty()) mesh.ring_color[v] = in.color[v];
     mesh.ring_radius[v] = in.radius[v];
     mesh.ring_opacity[v] = in.opacity[v];
     if (i + 1 < lines.line_size(l)) {

@@ -18,6 +18,7 @@ namespace fc {
 struct ExtrudeParams {
   GlyphTransferFunction glyphs{{{0.f, make_circle(16)}}, MorphMode::Continuous, 0.f};
   std::string glyph_attribute = "velocity_magnitude";  // normalized by its range; "t" works too
+  std::string color_attribute;                         // colour transfer function input; empty: glyph_attribute
   float radius = 0.01f;                                // world units at kernel value 1
   LongitudinalKernel radius_kernel;                    // shape along the line
   std::string kernel_attribute = "t";                  // what the kernels are sampled by

@@ -88,17 +88,18 @@ CommandRun add_render_command(CLI::App& app) {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
     const Backend backend = Backend::cpu(c.source.trace.threads);
-    if (!c.source.scene.empty() && c.source.focus.empty()) {
-      const std::string text = read_file(c.source.scene);
-      const auto j = nlohmann::json::parse(text, nullptr, false);  // build_mesh reports bad JSON
+    RenderSettings settings;
+    if (!c.source.scene.empty()) {
+      const auto j = nlohmann::json::parse(read_file(c.source.scene), nullptr, false);  // build_mesh reports bad JSON
       if (j.is_object() && j.contains("render")) {
         try {
-          c.source.focus = focus_filter(j["render"], "/render");
+          apply_render_settings(j["render"], "/render", settings);
         } catch (const std::exception& e) {
           throw InputError(c.source.scene, e.what());
         }
       }
     }
+    if (c.source.focus.empty()) c.source.focus = settings.focus;
     BuiltMesh b = build_mesh(c.source, backend);
     const std::size_t triangles = b.mesh.triangle_count() + b.focus_mesh.triangle_count();
     std::unique_ptr<WindowContext> window;
@@ -115,18 +116,13 @@ CommandRun add_render_command(CLI::App& app) {
                  context.info().version.c_str());
     Bounds all = bounds_of(b.mesh);
     if (const Bounds f = bounds_of(b.focus_mesh); !f.empty) all.add(f.lo), all.add(f.hi);
-    View base = framing_view(all, c.width, c.height);
-    Material material;
-    if (!b.scene_json.empty()) {
-      const auto j = nlohmann::json::parse(b.scene_json);  // already parsed once by build_mesh
-      if (j.contains("render")) {
-        try {
-          apply_render_settings(j["render"], "/render", base, material);
-        } catch (const std::exception& e) {
-          throw InputError(c.source.scene, e.what());
-        }
-      }
+    View base = settings.view;
+    {
+      const View framed = framing_view(all, c.width, c.height);
+      base.width = framed.width, base.height = framed.height;
+      base.eye = framed.eye, base.view = framed.view, base.projection = framed.projection;
     }
+    Material material = settings.material;
     // The command line wins over the scene.
     if (colormap->count()) material.colormap = c.colormap;
     if (c.outlines) base.outlines = true;
@@ -150,6 +146,7 @@ CommandRun add_render_command(CLI::App& app) {
     }
     const glm::vec3 center = all.empty ? glm::vec3(0.5f) : all.center();
     Scene scene = single_surface_scene(std::move(b.mesh), material, std::move(table));
+    scene.lighting = settings.lighting;
     if (!b.focus_mesh.positions.empty()) {  // focus + context: the focus lines opaque
       Material focus = material;
       focus.transparent = false;

@@ -637,6 +637,7 @@ void write_vtk_mesh(const std::filesystem::path& path, const Mesh& m, VtkEncodin
     };
     per_point("t", [&](std::uint32_t r) { return m.ring_t[r]; });
     per_point("value", [&](std::uint32_t r) { return m.ring_value[r]; });
+    if (!m.ring_color.empty()) per_point("color_value", [&](std::uint32_t r) { return m.ring_color[r]; });
     per_point("radius", [&](std::uint32_t r) { return m.ring_radius[r]; });
     per_point("opacity", [&](std::uint32_t r) { return m.ring_opacity[r]; });
     per_point("ao", [&](std::uint32_t r) { return m.ring_ao[r]; });

@@ -205,3 +205,32 @@ TEST(Extrude, RadiusFollowsKernelAndAttribute) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+// A colour attribute other than the glyph attribute fills ring_color with its normalized value
+// at each ring's line vertex; by default (or the same attribute) ring_color stays empty.
+TEST(Extrude, ColourAttributeGoesToItsOwnRingValue) {
+  LineSet s = with_attributes({{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}});
+  s.set_vertex_attribute("pressure", {10.f, 40.f, 20.f, 30.f});
+  ExtrudeParams p;
+  p.radius = 0.1f;
+  EXPECT_TRUE(extrude_lines(s, p, cpu()).ring_color.empty());
+  p.color_attribute = "velocity_magnitude";
+  EXPECT_TRUE(extrude_lines(s, p, cpu()).ring_color.empty());
+  p.color_attribute = "pressure";
+  const Mesh m = extrude_lines(s, p, cpu());
+  ASSERT_EQ(m.ring_color.size(), m.ring_count());
+  for (std::size_t r = 0; r < m.ring_count(); ++r) {
+    // Ring centres sit on the line's vertices x = 0..3: pressure (10, 40, 20, 30) over [10, 40].
+    const int vertex = int(std::lround(m.ring_center[r].x));
+    const float expect = (std::vector<float>{0.f, 1.f, 1.f / 3.f, 2.f / 3.f})[std::size_t(vertex)];
+    EXPECT_NEAR(m.ring_color[r], expect, 1e-6f) << "ring " << r;
+  }
+  p.color_attribute = "nope";
+  EXPECT_THROW(extrude_lines(s, p, cpu()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace fc

@@ -28,10 +28,9 @@ TEST(SceneFiles, EveryShippedSceneParses) {
     const auto j = nlohmann::json::parse(read_file(e.path()));
     ASSERT_TRUE(j.contains("extrusion"));
     EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
-    View v;
-    Material m;
+    RenderSettings settings;
     if (j.contains("render")) {
-      EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", v, m));
+      EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", settings));
     }
     ++scenes;
   }
@@ -39,23 +38,29 @@ TEST(SceneFiles, EveryShippedSceneParses) {
 }
 
 TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
-  View v;
-  Material m;
-  EXPECT_THROW(apply_render_settings(nlohmann::json::parse(R"({"transparency": "sorted"})"), "/render", v, m), ConfigError);
+  RenderSettings settings;
+  const View& v = settings.view;
+  const Material& m = settings.material;
+  EXPECT_THROW(apply_render_settings(nlohmann::json::parse(R"({"transparency": "sorted"})"), "/render", settings), ConfigError);
   for (const auto& [text, path] : std::vector<std::pair<std::string, std::string>>{{R"({"colormap": "jet"})", "/render/colormap"},
                                                                                    {R"({"moments": 5})", "/render/moments"},
                                                                                    {R"({"color": [1, 0]})", "/render/color"},
-                                                                                   {R"({"color": [1, 0, 2]})", "/render/color/2"}}) {
+                                                                                   {R"({"color": [1, 0, 2]})", "/render/color/2"},
+                                                                                   {R"({"focus": "length=2"})", "/render/focus"},
+                                                                                   {R"({"lights": [{"color": [1, 1, 1]}]})", "/render/lights/0/position"},
+                                                                                   {R"({"lights": [{"position": [0, "a", 0]}]})", "/render/lights/0/position/1"},
+                                                                                   {R"({"headlight": 1})", "/render/headlight"}}) {
     try {
-      apply_render_settings(nlohmann::json::parse(text), "/render", v, m);
+      apply_render_settings(nlohmann::json::parse(text), "/render", settings);
       FAIL() << text;
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.path, path);
     }
   }
   apply_render_settings(nlohmann::json::parse(R"({"transparency": "exact", "sigma": 3, "background": [0, 0, 0, 0], "moments": 8,
-                                                  "trigonometric": true, "color": [1, 0.5, 0]})"),
-                        "/render", v, m);
+                                                  "trigonometric": true, "color": [1, 0.5, 0], "focus": "length>=1",
+                                                  "headlight": false, "lights": [{"position": [1, 2, 3], "intensity": 4}]})"),
+                        "/render", settings);
   EXPECT_EQ(v.transparency, View::Transparency::Exact);
   EXPECT_TRUE(m.transparent);
   EXPECT_EQ(m.sigma, 3.f);
@@ -63,7 +68,12 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
   EXPECT_TRUE(v.trigonometric_moments);
   EXPECT_EQ(m.color, glm::vec3(1.f, 0.5f, 0.f));
   EXPECT_EQ(v.background, glm::vec4(0.f));
-  apply_render_settings(nlohmann::json::parse(R"({"transparency": "opaque"})"), "/render", v, m);
+  EXPECT_EQ(settings.focus, "length>=1");
+  EXPECT_FALSE(settings.lighting.headlight);
+  ASSERT_EQ(settings.lighting.lights.size(), 1u);
+  EXPECT_EQ(settings.lighting.lights[0].position, glm::vec3(1, 2, 3));
+  EXPECT_EQ(settings.lighting.lights[0].intensity, 4.f);
+  apply_render_settings(nlohmann::json::parse(R"({"transparency": "opaque"})"), "/render", settings);
   EXPECT_FALSE(m.transparent);
 }
 

@@ -62,6 +62,10 @@ TEST(Renderer, ColourFollowsTheTransferFunction) {
   const float high = renderer_for(square(), grey())->render(v).at(8, 8).r;
   EXPECT_LT(low, 0.1f);  // grey(0) is black: only specular is left
   EXPECT_GT(high, 0.5f);
+  // A colour attribute of its own (ring_color) decides the colour, not the glyph value.
+  Mesh own = square();
+  own.ring_color = {0.f};
+  EXPECT_NEAR(renderer_for(own, grey())->render(v).at(8, 8).r, low, 1e-6f);
   // A constant colour replaces the transfer function.
   Material orange;
   orange.color = glm::vec3(1.f, 0.5f, 0.f);
@@ -356,6 +360,34 @@ TEST(Renderer, OpaqueDepthOccludesTransparentFragments) {
     EXPECT_NEAR(img.at(16, 16).a, 1.f, 1e-5f);
     EXPECT_EQ(img.at(2, 2), v.background);
   }
+}
+
+// A point light above the square (headlight off): ambient alone without it; with it, the
+// diffuse part falls off as cos(theta) / d^2 from the point under the light.
+TEST(Renderer, PointLightsFollowTheInverseSquareLaw) {
+  FC_REQUIRE_GL();
+  View v = orthographic(64, 64);
+  Material rough = grey();
+  rough.roughness = 1.f;
+  Scene scene = single_surface_scene(square(), rough);
+  scene.lighting.headlight = false;
+  const auto dark = std::make_unique<Renderer>();
+  dark->set_scene(std::make_shared<const Scene>(scene));
+  const float ambient = dark->render(v).at(32, 32).r;
+  EXPECT_NEAR(ambient, 0.08f, 1e-4f);  // grey(1) = white times the ambient share
+  scene.lighting.lights.push_back(PointLight{{0.f, 0.f, 1.f}, glm::vec3(1.f), 1.f});
+  scene.version = 2;
+  const auto lit = std::make_unique<Renderer>();
+  lit->set_scene(std::make_shared<const Scene>(scene));
+  const Image img = lit->render(v);
+  // Pixel (32, 32) is centred at x = y = 1/64; pixel (44, 32) at x = 25/64.
+  auto expected = [](float x, float y) {
+    const float d2 = x * x + y * y + 1.f;
+    return 1.f / std::sqrt(d2) / d2;  // cos(theta) / d^2
+  };
+  const float centre = img.at(32, 31).r - ambient, side = img.at(44, 31).r - ambient;
+  EXPECT_GT(centre, 0.5f);
+  EXPECT_NEAR(side / centre, expected(25.f / 64.f, 1.f / 64.f) / expected(1.f / 64.f, 1.f / 64.f), 0.03f);
 }
 
 // Depth capture: the distance from the eye, into the EXR's float Z channel and back.
