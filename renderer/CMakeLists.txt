@@ -11,7 +11,7 @@ add_library(fc_renderer STATIC
   blended_pass.cpp
   depth_peeling_pass.cpp
   frame_targets.cpp
-  frame_uniforms.cpp
+  pass_state.cpp
   image.cpp
   mboit_pass.cpp
   opaque_pass.cpp

@@ -7,13 +7,7 @@ namespace fc {
 void draw_blended_pass(const PassInputs& in) {
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
-  // Opaque depth hides what is behind it; with nothing opaque there is nothing to test.
-  if (in.opaque.empty()) glDisable(GL_DEPTH_TEST);
-  else glEnable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_CULL_FACE);  // each view ray meets a tube's front surface once: it carries the chord
-  glCullFace(GL_BACK);
-  glEnable(GL_BLEND);
+  begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"});
   set_frame_uniforms(prog, in.frame);

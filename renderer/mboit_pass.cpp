@@ -23,13 +23,7 @@ void draw_mboit_passes(const PassInputs& in) {
   const GLuint resolve = in.programs.get({"mesh.vert", "mboit_resolve.frag"}, defines);
   const GLuint composite = in.programs.get({"fullscreen.vert", "mboit_composite.frag"});
   const float zero[4] = {0, 0, 0, 0};
-  // Opaque depth hides what is behind it; with nothing opaque there is nothing to test.
-  if (in.opaque.empty()) glDisable(GL_DEPTH_TEST);
-  else glEnable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_CULL_FACE);  // each view ray meets a tube's front surface once: it carries the chord
-  glCullFace(GL_BACK);
-  glEnable(GL_BLEND);
+  begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE);
   const bool extra = in.view.moments > 4;
   const GLenum targets[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};

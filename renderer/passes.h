@@ -36,6 +36,10 @@ struct PassInputs {
 };
 
 void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
+// State for drawing transparent surfaces: depth-tested against the opaque depth (when there is
+// anything opaque), no depth writes, back faces culled (each view ray meets a tube's front
+// surface once, and that fragment carries the whole chord), blending on.
+void begin_transparent_geometry(const PassInputs& in);
 void draw_fullscreen_triangle(GLuint vao);
 
 void draw_opaque_pass(const PassInputs& in);

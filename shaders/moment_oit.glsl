@@ -80,8 +80,8 @@ float reconstruct_in_front(vec4 bn, vec4 unused, float z) {
 // or quartic), each weighted by its Christoffel number 1 / K(x, x).
 const int S = MOMENT_PAIRS + 1;
 
-float kernel_at(float L[25], float D[5], float x) {
-  float y[5];
+// K(x, x) = sum y^2 / D with y = L^-1 e(x).
+float kernel_at(float L[25], float D[5], float x, out float y[5]) {
   float power = 1.0, k = 0.0;
   for (int i = 0; i < S; ++i, power *= x) {
     float s = power;
@@ -166,15 +166,9 @@ float reconstruct_in_front(vec4 b, vec4 b_extra, float z) {
     if (!(d > 0.0)) return MOMENT_OVERESTIMATION;
     D[i] = d;
   }
-  // y = L^-1 e(z), K(z, z) = sum y^2 / D, c = L^-T D^-1 y.
+  // c = L^-T D^-1 y with y = L^-1 e(z).
   float y[5];
-  float power = 1.0, kzz = 0.0;
-  for (int i = 0; i < S; ++i, power *= z) {
-    float s = power;
-    for (int j = 0; j < i; ++j) s -= L[i * 5 + j] * y[j];
-    y[i] = s;
-    kzz += s * s / D[i];
-  }
+  float kzz = kernel_at(L, D, z, y);
   float c[5];
   for (int i = S - 1; i >= 0; --i) {
     float s = y[i] / D[i];
@@ -186,7 +180,7 @@ float reconstruct_in_front(vec4 b, vec4 b_extra, float z) {
   polynomial_roots(c, roots);
   float in_front = MOMENT_OVERESTIMATION / kzz;
   for (int i = 0; i < MOMENT_PAIRS; ++i)
-    if (roots[i] < z) in_front += 1.0 / kernel_at(L, D, roots[i]);
+    if (roots[i] < z) in_front += 1.0 / kernel_at(L, D, roots[i], y);
   return in_front;
 }
 #else

@@ -79,19 +79,23 @@ TEST(MomentOit, LayerStacksStayCloseToTheExactTransmittance) {
   EXPECT_NEAR(transmittance_at(a, 0.6f), transmittance_at(b, 0.6f), 1e-6f);
 }
 
-// The composite error of 4, 6 and 8 moments on stacks of layers: it shrinks as moments grow.
+// Stacks of layers (depth, alpha) with a grey value each.
+const std::vector<std::pair<std::vector<Layer>, std::vector<float>>> kStacks{
+    {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}},
+    {{{-0.9f, 0.4f}, {-0.5f, 0.4f}, {0.f, 0.4f}, {0.4f, 0.4f}, {0.8f, 0.4f}}, {0.f, 1.f, 0.f, 1.f, 0.f}},
+    {{{-0.7f, 0.6f}, {-0.1f, 0.2f}, {0.3f, 0.5f}, {0.9f, 0.7f}}, {0.3f, 1.f, 0.1f, 0.8f}}};
+
+// The composite error of 2n power (or trigonometric) moments on stacks of layers.
+template <class Moments = PowerMoments>
 double composite_error(int n, const std::vector<Layer>& layers, const std::vector<float>& grey) {
-  PowerMoments m;
+  Moments m;
   m.n = n;
   const auto [exact, moments] = composites(m, layers, grey);
   return std::fabs(moments - exact);
 }
 
 TEST(MomentOit, MoreMomentsGiveSmallerErrors) {
-  const std::vector<std::pair<std::vector<Layer>, std::vector<float>>> stacks{
-      {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}},
-      {{{-0.9f, 0.4f}, {-0.5f, 0.4f}, {0.f, 0.4f}, {0.4f, 0.4f}, {0.8f, 0.4f}}, {0.f, 1.f, 0.f, 1.f, 0.f}},
-      {{{-0.7f, 0.6f}, {-0.1f, 0.2f}, {0.3f, 0.5f}, {0.9f, 0.7f}}, {0.3f, 1.f, 0.1f, 0.8f}}};
+  const auto& stacks = kStacks;
   double e[3] = {0, 0, 0};
   for (const auto& [layers, grey] : stacks)
     for (int n = 2; n <= 4; ++n) e[n - 2] += composite_error(n, layers, grey);
@@ -108,13 +112,6 @@ TEST(MomentOit, MoreMomentsGiveSmallerErrors) {
   for (float z : {-0.5f, 0.f, 0.6f}) EXPECT_NEAR(transmittance_at(d, z), transmittance_at(f, z), 2e-3) << z;
 }
 
-double trigonometric_error(int n, const std::vector<Layer>& layers, const std::vector<float>& grey) {
-  TrigonometricMoments m;
-  m.n = n;
-  const auto [exact, moments] = composites(m, layers, grey);
-  return std::fabs(moments - exact);
-}
-
 TEST(MomentOit, TrigonometricMomentsBoundTheTransmittance) {
   // One layer: in front of it nothing, behind it all of it, at it the overestimated share.
   TrigonometricMoments one;
@@ -129,13 +126,9 @@ TEST(MomentOit, TrigonometricMomentsBoundTheTransmittance) {
   add_fragment(ends, 1.0, 0.5);
   EXPECT_NEAR(transmittance_at(ends, 0.0), 0.5, 0.02);
   // Composite errors are small and shrink from 2 to 3 to 4 trigonometric moments (4, 6, 8 reals).
-  const std::vector<std::pair<std::vector<Layer>, std::vector<float>>> stacks{
-      {{{-0.8f, 0.3f}, {-0.2f, 0.4f}, {0.5f, 0.6f}}, {1.f, 0.2f, 0.6f}},
-      {{{-0.9f, 0.4f}, {-0.5f, 0.4f}, {0.f, 0.4f}, {0.4f, 0.4f}, {0.8f, 0.4f}}, {0.f, 1.f, 0.f, 1.f, 0.f}},
-      {{{-0.7f, 0.6f}, {-0.1f, 0.2f}, {0.3f, 0.5f}, {0.9f, 0.7f}}, {0.3f, 1.f, 0.1f, 0.8f}}};
   double e[3] = {0, 0, 0};
-  for (const auto& [layers, grey] : stacks)
-    for (int n = 2; n <= 4; ++n) e[n - 2] += trigonometric_error(n, layers, grey);
+  for (const auto& [layers, grey] : kStacks)
+    for (int n = 2; n <= 4; ++n) e[n - 2] += composite_error<TrigonometricMoments>(n, layers, grey);
   RecordProperty("errors_trig_2_3_4", std::to_string(e[0]) + " " + std::to_string(e[1]) + " " + std::to_string(e[2]));
   EXPECT_LT(e[0], 0.3);
   EXPECT_LT(e[1], e[0]);

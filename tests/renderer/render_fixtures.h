@@ -65,18 +65,23 @@ inline Material transparent(float alpha, float sigma = 0.f, std::string colormap
   return m;
 }
 
-// A straight tube along x from -half to +half with glyph g, extruded for real.
-inline Mesh straight_tube(float half, const Glyph& g, float radius) {
+// The lines extruded for real with glyph g (morphed by t, which every line has).
+inline Mesh tubes(LineSet lines, const Glyph& g, float radius) {
   const Backend backend = Backend::cpu(1);
-  LineSet line;
-  const glm::vec3 pts[] = {{-half, 0, 0}, {-0.5f * half, 0, 0}, {0, 0, 0}, {0.5f * half, 0, 0}, {half, 0, 0}};
-  append_line(line, pts, 5);
-  compute_curve_attributes(line, backend);
+  compute_curve_attributes(lines, backend);
   ExtrudeParams p;
   p.glyphs = {{{0.f, g}}, MorphMode::Continuous, 0.f};
   p.glyph_attribute = "t";
   p.radius = radius;
-  return extrude_lines(line, p, backend);
+  return extrude_lines(lines, p, backend);
+}
+
+// A straight tube along x from -half to +half with glyph g.
+inline Mesh straight_tube(float half, const Glyph& g, float radius) {
+  LineSet line;
+  const glm::vec3 pts[] = {{-half, 0, 0}, {-0.5f * half, 0, 0}, {0, 0, 0}, {0.5f * half, 0, 0}, {half, 0, 0}};
+  append_line(line, pts, 5);
+  return tubes(std::move(line), g, radius);
 }
 
 // Three parallel squares at z = 0.5 (front), 0 and -0.5, grey values 1, 0.2 and 0.6.

@@ -263,7 +263,6 @@ TEST(Outlines, CylinderEdgesAndQuadCreases) {
   EXPECT_GT(crease, 0) << "no crease along the box's front edge";
 }
 
-
 // On many overlapping volumetric tubes (a bundle of crossing lines) MBOIT stays close to the
 // exact depth-peeled result (measured here: mean 0.0013, worst 0.051 per channel).
 TEST(Mboit, CrossingTubesStayCloseToDepthPeeling) {
@@ -275,12 +274,8 @@ TEST(Mboit, CrossingTubesStayCloseToDepthPeeling) {
     const glm::vec3 pts[] = {{-std::cos(a), -std::sin(a), z}, {0, 0, z}, {std::cos(a), std::sin(a), z}};
     append_line(lines, pts, 3);
   }
-  compute_curve_attributes(lines, backend);
-  ExtrudeParams p;
-  p.glyphs = {{{0.f, make_circle(24)}}, MorphMode::Continuous, 0.f};
-  p.glyph_attribute = "t";
-  p.radius = 0.12f;
-  const auto r = renderer_for(extrude_lines(lines, p, backend), transparent(1.f, 6.f), build_distance_table(make_circle(24), 128, backend));
+  const auto r = renderer_for(tubes(std::move(lines), make_circle(24), 0.12f), transparent(1.f, 6.f),
+                              build_distance_table(make_circle(24), 128, backend));
   View v = orthographic(48, 48);
   v.background = {0, 0, 0, 0};
   v.transparency = View::Transparency::Exact;

@@ -27,12 +27,7 @@ std::shared_ptr<const Scene> crossing_tubes() {
       const glm::vec3 pts[] = {{-std::cos(a), -std::sin(a), z}, {0, 0, z + 0.1f}, {std::cos(a), std::sin(a), z}};
       append_line(lines, pts, 3);
     }
-    compute_curve_attributes(lines, backend);
-    ExtrudeParams p;
-    p.glyphs = {{{0.f, make_circle(16)}}, MorphMode::Continuous, 0.f};
-    p.glyph_attribute = "t";
-    p.radius = 0.09f;
-    Surface s{extrude_lines(lines, p, backend), {}, {}};
+    Surface s{tubes(std::move(lines), make_circle(16), 0.09f), {}, {}};
     if (part == 1) {
       s.material = transparent(1.f, 5.f);
       s.distance_table = build_distance_table(make_circle(16), 128, backend);

@@ -1,3 +1,5 @@
+// What every pass shares: the per-frame uniforms, the transparent-geometry state, the
+// full-screen triangle.
 #include <algorithm>
 #include <string>
 
@@ -24,6 +26,15 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
     glUniform3fv(glGetUniformLocation(prog, ("u_light_position" + at).c_str()), 1, glm::value_ptr(l.position));
     glUniform3fv(glGetUniformLocation(prog, ("u_light_radiance" + at).c_str()), 1, glm::value_ptr(radiance));
   }
+}
+
+void begin_transparent_geometry(const PassInputs& in) {
+  if (in.opaque.empty()) glDisable(GL_DEPTH_TEST);
+  else glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glEnable(GL_BLEND);
 }
 
 void draw_fullscreen_triangle(GLuint vao) {
