@@ -1,5 +1,6 @@
 # The scene and display models: parsing and validation of configuration files (plain data out).
 add_library(fc_config STATIC
+  display.cpp
   glyph_json.cpp
 )
 target_link_libraries(fc_config PUBLIC fc_core nlohmann_json::nlohmann_json)

@@ -9,8 +9,9 @@ namespace fc {
 struct ConfigError : std::runtime_error {
   ConfigError(const std::string& json_path, const std::string& message, const std::string& file = {})
       : std::runtime_error((file.empty() ? "" : file + ": ") + (json_path.empty() ? "/" : json_path) + ": " + message),
-        path(json_path) {}
+        path(json_path), message(message) {}
   std::string path;
+  std::string message;  // without file and path
 };
 
 }  // namespace fc

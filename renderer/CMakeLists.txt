@@ -9,7 +9,9 @@ add_library(fc_renderer STATIC
   gl/program.cpp
   gl/window_context.cpp
   blended_pass.cpp
+  channel_frustum.cpp
   depth_peeling_pass.cpp
+  display_frame.cpp
   frame_targets.cpp
   pass_state.cpp
   image.cpp
@@ -20,4 +22,4 @@ add_library(fc_renderer STATIC
   surface_buffers.cpp
   view.cpp
 )
-target_link_libraries(fc_renderer PUBLIC fc_core fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)
+target_link_libraries(fc_renderer PUBLIC fc_core fc_config fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)

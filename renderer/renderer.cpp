@@ -22,7 +22,10 @@ struct Renderer::State {
   Bounds transparent_bounds;
   Lighting lighting;
   ProgramCache programs;
-  FrameTargets targets;
+  // Targets per image size, so channels of different sizes (a window's viewports, a tile and
+  // the whole wall) do not reallocate every frame; the last drawn is captured.
+  std::vector<std::unique_ptr<FrameTargets>> targets;
+  FrameTargets* current = nullptr;
   GlVertexArray fullscreen_vao;
   View last;  // the last view drawn, for capture
   glm::mat4 last_projection{1.f};
@@ -70,7 +73,16 @@ void Renderer::draw(const View& v) {
   if (v.moments != 4 && v.moments != 6 && v.moments != 8) throw std::invalid_argument("MBOIT moments must be 4, 6 or 8, not " + std::to_string(v.moments));
   State& s = *state_;
   const int g = v.guard_band;
-  s.targets.resize(v.width + 2 * g, v.height + 2 * g);
+  const int tw = v.width + 2 * g, th = v.height + 2 * g;
+  s.current = nullptr;
+  for (auto& t : s.targets)
+    if (t->width == tw && t->height == th) s.current = t.get();
+  if (!s.current) {
+    if (s.targets.size() >= 4) s.targets.erase(s.targets.begin());  // the oldest size
+    s.targets.push_back(std::make_unique<FrameTargets>());
+    s.current = s.targets.back().get();
+    s.current->resize(tw, th);
+  }
   s.last = v;
   s.last_projection = with_guard_band(v.projection, v.width, v.height, g);
 
@@ -90,7 +102,7 @@ void Renderer::draw(const View& v) {
     (b.material.transparent && !all_opaque ? transparent : opaque).push_back(&b);
   }
 
-  FrameTargets& t = s.targets;
+  FrameTargets& t = *s.current;
   glViewport(0, 0, t.width, t.height);
   const float no_normal[4] = {0, 0, 0, 0};
   const float far_depth = 1.f;
@@ -118,10 +130,10 @@ Image Renderer::render(const View& v, bool with_depth) {
 
 Image Renderer::capture(bool with_depth) const {
   const State& s = *state_;
-  const FrameTargets& t = s.targets;
-  const int g = s.last.guard_band, w = s.last.width, h = s.last.height;
   Image img;
-  if (!t.fbo) return img;
+  if (!s.current) return img;
+  const FrameTargets& t = *s.current;
+  const int g = s.last.guard_band, w = s.last.width, h = s.last.height;
   img.width = w;
   img.height = h;
   img.pixels.resize(std::size_t(w) * std::size_t(h));
@@ -154,8 +166,9 @@ Image Renderer::capture(bool with_depth) const {
 
 void Renderer::blit_to(unsigned framebuffer, int width, int height) const {
   const State& s = *state_;
+  if (!s.current) return;
   const int g = s.last.guard_band;
-  glBlitNamedFramebuffer(s.targets.fbo.get(), framebuffer, g, g, g + s.last.width, g + s.last.height, 0, 0, width, height,
+  glBlitNamedFramebuffer(s.current->fbo.get(), framebuffer, g, g, g + s.last.width, g + s.last.height, 0, 0, width, height,
                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 

@@ -1,7 +1,10 @@
 include(GoogleTest)
 
 add_executable(flowcave_tests
+  config/test_display.cpp
   config/test_glyph_json.cpp
+  renderer/test_channel_frustum.cpp
+  renderer/test_stereo.cpp
   core/test_glyph.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp

@@ -1,0 +1,281 @@
+#include "config/display.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "config/json_fields.h"
+
+namespace fc {
+
+using json_fields::allow_keys;
+using json_fields::number;
+using json_fields::text;
+
+glm::vec3 Screen::right() const { return glm::normalize(bottom_right - bottom_left); }
+glm::vec3 Screen::up() const { return glm::normalize(top_left - bottom_left); }
+glm::vec3 Screen::normal() const { return glm::normalize(glm::cross(right(), up())); }
+float Screen::width() const { return glm::length(bottom_right - bottom_left); }
+float Screen::height() const { return glm::length(top_left - bottom_left); }
+
+void validate_screen(const Screen& s, const std::string& path) {
+  for (const glm::vec3* p : {&s.bottom_left, &s.bottom_right, &s.top_left})
+    if (!std::isfinite(p->x) || !std::isfinite(p->y) || !std::isfinite(p->z)) throw ConfigError(path, "corners must be finite");
+  const glm::vec3 r = s.bottom_right - s.bottom_left, u = s.top_left - s.bottom_left;
+  if (!(glm::length(r) > 1e-6f)) throw ConfigError(path + "/bottom_right", "coincides with bottom_left: the screen has no width");
+  if (!(glm::length(u) > 1e-6f)) throw ConfigError(path + "/top_left", "coincides with bottom_left: the screen has no height");
+  const float cosine = glm::dot(r, u) / (glm::length(r) * glm::length(u));
+  if (std::fabs(cosine) > 1e-3f) {
+    throw ConfigError(path, "edges bottom_left->bottom_right and bottom_left->top_left are not orthogonal (angle " +
+                                std::to_string(std::acos(std::fabs(cosine)) * 180.0 / 3.14159265358979) + " degrees off 90 by " +
+                                std::to_string(90.0 - std::acos(std::fabs(cosine)) * 180.0 / 3.14159265358979) + ")");
+  }
+}
+
+namespace {
+
+glm::vec3 vec3_of(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 3) throw ConfigError(path, "expected 3 numbers");
+  return {number(j[0], path + "/0"), number(j[1], path + "/1"), number(j[2], path + "/2")};
+}
+
+glm::vec2 vec2_of(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 2) throw ConfigError(path, "expected 2 numbers");
+  return {number(j[0], path + "/0"), number(j[1], path + "/1")};
+}
+
+int integer(const nlohmann::json& j, const std::string& path, int lo, int hi) {
+  if (!j.is_number_integer()) throw ConfigError(path, "must be an integer");
+  const long long v = j.get<long long>();
+  if (v < lo || v > hi) throw ConfigError(path, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return int(v);
+}
+
+bool boolean(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_boolean()) throw ConfigError(path, "must be true or false");
+  return j.get<bool>();
+}
+
+glm::ivec2 size_of(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 2) throw ConfigError(path, "expected [width, height] in pixels");
+  return {integer(j[0], path + "/0", 1, 16384), integer(j[1], path + "/1", 1, 16384)};
+}
+
+Screen parse_screen(const std::string& name, const nlohmann::json& j, const std::string& path) {
+  if (!j.is_object()) throw ConfigError(path, "a screen is {\"bottom_left\", \"bottom_right\", \"top_left\"}");
+  allow_keys(j, path, {"bottom_left", "bottom_right", "top_left"});
+  Screen s;
+  s.name = name;
+  for (const char* k : {"bottom_left", "bottom_right", "top_left"})
+    if (!j.contains(k)) throw ConfigError(path + "/" + k, "missing");
+  s.bottom_left = vec3_of(j["bottom_left"], path + "/bottom_left");
+  s.bottom_right = vec3_of(j["bottom_right"], path + "/bottom_right");
+  s.top_left = vec3_of(j["top_left"], path + "/top_left");
+  validate_screen(s, path);
+  return s;
+}
+
+WallLayout parse_wall(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_object()) throw ConfigError(path, "a wall is an object");
+  allow_keys(j, path, {"rows", "columns", "tile_size", "bezel", "tile_resolution", "origin", "right", "up", "bezel_compensation", "nodes"});
+  WallLayout w;
+  if (j.contains("rows")) w.rows = integer(j["rows"], path + "/rows", 1, 64);
+  if (j.contains("columns")) w.columns = integer(j["columns"], path + "/columns", 1, 64);
+  if (j.contains("tile_size")) w.tile_size = vec2_of(j["tile_size"], path + "/tile_size");
+  if (!(w.tile_size.x > 0.f && w.tile_size.y > 0.f)) throw ConfigError(path + "/tile_size", "must be positive");
+  if (j.contains("bezel")) {
+    const auto& b = j["bezel"];
+    if (b.is_number()) {
+      w.bezel = glm::vec4(number(b, path + "/bezel"));
+    } else if (b.is_array() && b.size() == 4) {
+      for (int k = 0; k < 4; ++k) w.bezel[k] = number(b[std::size_t(k)], path + "/bezel/" + std::to_string(k));
+    } else {
+      throw ConfigError(path + "/bezel", "a width in metres, or [left, right, bottom, top]");
+    }
+    for (int k = 0; k < 4; ++k)
+      if (!(w.bezel[k] >= 0.f)) throw ConfigError(path + "/bezel", "must not be negative");
+  }
+  if (j.contains("tile_resolution")) w.tile_resolution = size_of(j["tile_resolution"], path + "/tile_resolution");
+  if (j.contains("origin")) w.origin = vec3_of(j["origin"], path + "/origin");
+  if (j.contains("right")) w.right_dir = vec3_of(j["right"], path + "/right");
+  if (j.contains("up")) w.up_dir = vec3_of(j["up"], path + "/up");
+  if (!(glm::length(w.right_dir) > 1e-6f)) throw ConfigError(path + "/right", "must not be zero");
+  if (!(glm::length(w.up_dir) > 1e-6f)) throw ConfigError(path + "/up", "must not be zero");
+  w.right_dir = glm::normalize(w.right_dir);
+  w.up_dir = glm::normalize(w.up_dir);
+  if (std::fabs(glm::dot(w.right_dir, w.up_dir)) > 1e-3f) throw ConfigError(path + "/up", "must be orthogonal to \"right\"");
+  if (j.contains("bezel_compensation")) w.bezel_compensation = boolean(j["bezel_compensation"], path + "/bezel_compensation");
+  return w;
+}
+
+Eye parse_eye(const nlohmann::json& j, const std::string& path) {
+  const std::string e = text(j, path);
+  if (e == "mono") return Eye::Mono;
+  if (e == "left") return Eye::Left;
+  if (e == "right") return Eye::Right;
+  throw ConfigError(path, "must be \"mono\", \"left\" or \"right\"");
+}
+
+Window parse_window(const nlohmann::json& j, const std::string& path, const std::vector<Screen>& screens) {
+  if (!j.is_object()) throw ConfigError(path, "a window is an object");
+  allow_keys(j, path, {"name", "node", "gpu", "position", "size", "fullscreen", "monitor", "channels"});
+  Window w;
+  if (j.contains("name")) w.name = text(j["name"], path + "/name");
+  if (j.contains("node")) w.node = integer(j["node"], path + "/node", 0, 4095);
+  if (j.contains("gpu")) w.gpu = integer(j["gpu"], path + "/gpu", -1, 63);
+  if (j.contains("position")) {
+    const glm::vec2 p = vec2_of(j["position"], path + "/position");
+    w.position = glm::ivec2(p);
+  }
+  if (j.contains("size")) w.size = size_of(j["size"], path + "/size");
+  if (j.contains("fullscreen")) w.fullscreen = boolean(j["fullscreen"], path + "/fullscreen");
+  if (j.contains("monitor")) w.monitor = integer(j["monitor"], path + "/monitor", 0, 63);
+  if (!j.contains("channels") || !j["channels"].is_array() || j["channels"].empty()) {
+    throw ConfigError(path + "/channels", "a window needs a list of at least one channel");
+  }
+  for (std::size_t i = 0; i < j["channels"].size(); ++i) {
+    const std::string at = path + "/channels/" + std::to_string(i);
+    const auto& c = j["channels"][i];
+    if (!c.is_object()) throw ConfigError(at, "a channel is {\"screen\", \"viewport\", \"eye\"}");
+    allow_keys(c, at, {"screen", "viewport", "eye"});
+    Channel ch;
+    if (!c.contains("screen")) throw ConfigError(at + "/screen", "missing");
+    const std::string name = text(c["screen"], at + "/screen");
+    ch.screen = -1;
+    for (std::size_t s = 0; s < screens.size(); ++s)
+      if (screens[s].name == name) ch.screen = int(s);
+    if (ch.screen < 0) {
+      std::string known;
+      for (const Screen& s : screens) known += (known.empty() ? "" : ", ") + s.name;
+      throw ConfigError(at + "/screen", "no screen '" + name + "' (have: " + known + ")");
+    }
+    ch.viewport = glm::ivec4(0, 0, w.size.x, w.size.y);
+    if (c.contains("viewport")) {
+      const auto& v = c["viewport"];
+      if (!v.is_array() || v.size() != 4) throw ConfigError(at + "/viewport", "expected [x, y, width, height] in pixels");
+      for (int k = 0; k < 4; ++k) ch.viewport[k] = integer(v[std::size_t(k)], at + "/viewport/" + std::to_string(k), 0, 16384);
+      if (ch.viewport[2] < 1 || ch.viewport[3] < 1 || ch.viewport.x + ch.viewport[2] > w.size.x || ch.viewport.y + ch.viewport[3] > w.size.y) {
+        throw ConfigError(at + "/viewport", "must be non-empty and inside the " + std::to_string(w.size.x) + "x" + std::to_string(w.size.y) + " window");
+      }
+    }
+    if (c.contains("eye")) ch.eye = parse_eye(c["eye"], at + "/eye");
+    w.channels.push_back(ch);
+  }
+  return w;
+}
+
+}  // namespace
+
+std::vector<Screen> wall_screens(const WallLayout& w) {
+  std::vector<Screen> out;
+  const glm::vec2 pitch = w.bezel_compensation ? w.tile_size + glm::vec2(w.bezel.x + w.bezel.y, w.bezel.z + w.bezel.w) : w.tile_size;
+  const glm::vec2 inset = w.bezel_compensation ? glm::vec2(w.bezel.x, w.bezel.z) : glm::vec2(0.f);
+  for (int r = 0; r < w.rows; ++r)
+    for (int c = 0; c < w.columns; ++c) {
+      Screen s;
+      s.name = "tile_" + std::to_string(r) + "_" + std::to_string(c);
+      s.bottom_left = w.origin + w.right_dir * (float(c) * pitch.x + inset.x) + w.up_dir * (float(r) * pitch.y + inset.y);
+      s.bottom_right = s.bottom_left + w.right_dir * w.tile_size.x;
+      s.top_left = s.bottom_left + w.up_dir * w.tile_size.y;
+      out.push_back(s);
+    }
+  return out;
+}
+
+Display parse_display(const nlohmann::json& j) {
+  if (!j.is_object()) throw ConfigError("", "a display file is a JSON object");
+  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head"});
+  Display d;
+  if (j.contains("screens")) {
+    if (!j["screens"].is_object()) throw ConfigError("/screens", "an object of named screens");
+    for (const auto& [name, s] : j["screens"].items()) d.screens.push_back(parse_screen(name, s, "/screens/" + name));
+  }
+  int nodes = 1;
+  if (j.contains("wall")) {
+    WallLayout w = parse_wall(j["wall"], "/wall");
+    if (j["wall"].contains("nodes")) nodes = integer(j["wall"]["nodes"], "/wall/nodes", 1, w.rows * w.columns);
+    w.first_screen = int(d.screens.size());
+    for (Screen& s : wall_screens(w)) d.screens.push_back(std::move(s));
+    d.wall = w;
+  }
+  if (d.screens.empty()) throw ConfigError("/screens", "no screens: give \"screens\" or a \"wall\"");
+  if (j.contains("windows")) {
+    if (!j["windows"].is_array() || j["windows"].empty()) throw ConfigError("/windows", "a list of at least one window");
+    for (std::size_t i = 0; i < j["windows"].size(); ++i)
+      d.windows.push_back(parse_window(j["windows"][i], "/windows/" + std::to_string(i), d.screens));
+  } else if (d.wall) {  // one window per tile, laid out as the tiles are
+    const WallLayout& w = *d.wall;
+    const int tiles = w.rows * w.columns;
+    for (int r = 0; r < w.rows; ++r)
+      for (int c = 0; c < w.columns; ++c) {
+        const int index = r * w.columns + c;
+        Window win;
+        win.name = "tile_" + std::to_string(r) + "_" + std::to_string(c);
+        win.node = index * nodes / tiles;
+        win.size = w.tile_resolution;
+        win.position = {c * w.tile_resolution.x, (w.rows - 1 - r) * w.tile_resolution.y};
+        win.channels.push_back(Channel{w.first_screen + index, glm::ivec4(0, 0, w.tile_resolution.x, w.tile_resolution.y), Eye::Mono});
+        d.windows.push_back(win);
+      }
+  } else {
+    throw ConfigError("/windows", "missing: which window shows which screen");
+  }
+  if (j.contains("stereo")) {
+    const auto& s = j["stereo"];
+    if (!s.is_object()) throw ConfigError("/stereo", "an object {\"mode\", \"eye_separation\"}");
+    allow_keys(s, "/stereo", {"mode", "eye_separation"});
+    if (s.contains("mode")) {
+      const std::string m = text(s["mode"], "/stereo/mode");
+      if (m == "mono") d.stereo.mode = StereoMode::Mono;
+      else if (m == "quad") d.stereo.mode = StereoMode::QuadBuffer;
+      else if (m == "side_by_side") d.stereo.mode = StereoMode::SideBySide;
+      else if (m == "top_bottom") d.stereo.mode = StereoMode::TopBottom;
+      else if (m == "anaglyph") d.stereo.mode = StereoMode::Anaglyph;
+      else throw ConfigError("/stereo/mode", "must be \"mono\", \"quad\", \"side_by_side\", \"top_bottom\" or \"anaglyph\"");
+    }
+    if (s.contains("eye_separation")) {
+      d.stereo.eye_separation = number(s["eye_separation"], "/stereo/eye_separation");
+      if (!(d.stereo.eye_separation >= 0.f && d.stereo.eye_separation < 0.5f)) {
+        throw ConfigError("/stereo/eye_separation", "must be in [0, 0.5) metres");
+      }
+    }
+  }
+  if (j.contains("head")) {
+    const auto& h = j["head"];
+    if (!h.is_object()) throw ConfigError("/head", "an object {\"position\", \"orientation\"}");
+    allow_keys(h, "/head", {"position", "orientation"});
+    if (h.contains("position")) d.head.position = vec3_of(h["position"], "/head/position");
+    if (h.contains("orientation")) {
+      const auto& q = h["orientation"];
+      if (!q.is_array() || q.size() != 4) throw ConfigError("/head/orientation", "expected a quaternion [w, x, y, z]");
+      glm::quat o(number(q[0], "/head/orientation/0"), number(q[1], "/head/orientation/1"), number(q[2], "/head/orientation/2"),
+                  number(q[3], "/head/orientation/3"));
+      if (!(glm::length(o) > 1e-6f)) throw ConfigError("/head/orientation", "must not be zero");
+      d.head.orientation = glm::normalize(o);
+    }
+  }
+  return d;
+}
+
+Display load_display(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("", "cannot open the display file", path);
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError("", std::string("invalid JSON: ") + e.what(), path);
+  }
+  try {
+    return parse_display(j);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.path, e.message, path);
+  }
+}
+
+}  // namespace fc

@@ -1,0 +1,93 @@
+#pragma once
+// The display model as plain data (SGCT-style: configuration is data, validated at the edge).
+// Room coordinates are metres, y up, the user facing -z. A screen is a rectangle given by three
+// corners; a window (on a node, i.e. an MPI rank, and a GPU) holds channels, each a screen seen
+// by one eye in a viewport of the window. A tiled wall is generated from rows, columns, tile
+// size, bezels and resolution. Parsing names the JSON path of every error.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace fc {
+
+struct Screen {
+  std::string name;
+  glm::vec3 bottom_left{0.f}, bottom_right{0.f}, top_left{0.f};
+
+  glm::vec3 right() const;   // unit, along the bottom edge
+  glm::vec3 up() const;      // unit, along the left edge
+  glm::vec3 normal() const;  // unit, towards the viewer (right x up)
+  glm::vec3 top_right() const { return bottom_right + (top_left - bottom_left); }
+  float width() const;
+  float height() const;
+};
+
+enum class Eye { Mono, Left, Right };
+enum class StereoMode { Mono, QuadBuffer, SideBySide, TopBottom, Anaglyph };
+
+struct Channel {
+  int screen = 0;          // index into Display::screens
+  glm::ivec4 viewport{0};  // x, y (from the bottom left), width, height in window pixels
+  // Mono, or the one eye this channel shows. With a stereo mode other than Mono, a Mono
+  // channel shows both eyes as the mode lays them out.
+  Eye eye = Eye::Mono;
+};
+
+struct Window {
+  std::string name;
+  int node = 0;   // MPI rank that drives it
+  int gpu = -1;   // EGL device index; -1: the first that works
+  glm::ivec2 position{0}, size{1280, 720};
+  bool fullscreen = false;
+  int monitor = 0;
+  std::vector<Channel> channels;
+};
+
+struct Stereo {
+  StereoMode mode = StereoMode::Mono;
+  float eye_separation = 0.064f;  // metres
+};
+
+struct HeadPose {
+  glm::vec3 position{0.f, 1.7f, 0.f};
+  glm::quat orientation{1.f, 0.f, 0.f, 0.f};  // identity: right +x, up +y, looking down -z
+};
+
+// How a generated wall was laid out (check-frustum renders it whole and in tiles).
+struct WallLayout {
+  int rows = 1, columns = 1;
+  glm::vec2 tile_size{1.f};          // visible area of one tile, metres
+  glm::vec4 bezel{0.f};              // left, right, bottom, top, metres
+  glm::ivec2 tile_resolution{1920, 1080};
+  glm::vec3 origin{0.f}, right_dir{1.f, 0.f, 0.f}, up_dir{0.f, 1.f, 0.f};
+  bool bezel_compensation = true;    // the image skips what the bezels hide
+  int first_screen = 0;              // screens[first_screen + row * columns + column]
+};
+
+struct Display {
+  std::vector<Screen> screens;
+  std::vector<Window> windows;
+  Stereo stereo;
+  HeadPose head;  // the default head; a tracked pose replaces it per frame
+  std::optional<WallLayout> wall;
+};
+
+// Parses and validates a display file's JSON; throws ConfigError naming the JSON path.
+Display parse_display(const nlohmann::json& j);
+// Reads, parses and validates; errors name the file too.
+Display load_display(const std::string& path);
+
+// Screens of a wall: tile (row, column) with row 0 at the bottom, column 0 at the left.
+std::vector<Screen> wall_screens(const WallLayout& wall);
+// Checks a screen: corners finite, edges non-degenerate and orthogonal within 1e-3 (cosine).
+// Throws ConfigError at `path`.
+void validate_screen(const Screen& s, const std::string& path);
+
+}  // namespace fc

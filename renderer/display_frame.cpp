@@ -1,0 +1,95 @@
+#include "renderer/display_frame.h"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+namespace fc {
+
+std::vector<EyeView> eye_views(const Window& w, const Stereo& stereo) {
+  std::vector<EyeView> out;
+  for (std::size_t c = 0; c < w.channels.size(); ++c) {
+    const Channel& ch = w.channels[c];
+    const glm::ivec4 vp = ch.viewport;
+    if (ch.eye != Eye::Mono || stereo.mode == StereoMode::Mono) {
+      out.push_back({int(c), ch.eye, vp, StereoBuffer::Back});
+      continue;
+    }
+    switch (stereo.mode) {
+      case StereoMode::SideBySide: {
+        const int half = vp[2] / 2;
+        out.push_back({int(c), Eye::Left, {vp.x, vp.y, half, vp[3]}, StereoBuffer::Back});
+        out.push_back({int(c), Eye::Right, {vp.x + half, vp.y, vp[2] - half, vp[3]}, StereoBuffer::Back});
+        break;
+      }
+      case StereoMode::TopBottom: {  // left eye on top
+        const int half = vp[3] / 2;
+        out.push_back({int(c), Eye::Left, {vp.x, vp.y + vp[3] - half, vp[2], half}, StereoBuffer::Back});
+        out.push_back({int(c), Eye::Right, {vp.x, vp.y, vp[2], vp[3] - half}, StereoBuffer::Back});
+        break;
+      }
+      default:  // quad-buffered and anaglyph: both eyes over the whole viewport
+        out.push_back({int(c), Eye::Left, vp, StereoBuffer::BackLeft});
+        out.push_back({int(c), Eye::Right, vp, StereoBuffer::BackRight});
+        break;
+    }
+  }
+  return out;
+}
+
+ChannelFrustum eye_view_frustum(const Display& d, const Window& w, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
+                                const Bounds& world_bounds) {
+  const Screen& screen = d.screens[std::size_t(w.channels[std::size_t(v.channel)].screen)];
+  const glm::vec3 eye = eye_position(head, v.eye, d.stereo.eye_separation);
+  const glm::vec3 center = world_bounds.empty ? glm::vec3(0.f) : glm::vec3(room_from_world * glm::vec4(world_bounds.center(), 1.f));
+  const float radius = (world_bounds.empty ? 1.f : world_bounds.radius()) * glm::length(glm::vec3(room_from_world[0]));
+  const glm::vec2 range = depth_range(screen, eye, center, radius);
+  return off_axis_frustum(screen, eye, range.x, range.y);
+}
+
+namespace {
+// Copies `src` into `dst` at viewport (x, y from the bottom left), rows top first in both.
+void paste(Image& dst, const Image& src, const glm::ivec4& vp, int channel_mask) {
+  for (int y = 0; y < src.height; ++y) {
+    const int row = dst.height - (vp.y + src.height) + y;
+    for (int x = 0; x < src.width; ++x) {
+      glm::vec4& to = dst.pixels[std::size_t(row) * std::size_t(dst.width) + std::size_t(vp.x + x)];
+      const glm::vec4 from = src.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        if (channel_mask & (1 << c)) to[c] = from[c];
+      to.a = std::max(channel_mask == 7 ? 0.f : to.a, from.a);
+    }
+  }
+}
+}  // namespace
+
+WindowFrame render_window(Renderer& renderer, const Display& d, int index, const HeadPose& head, const glm::mat4& room_from_world,
+                          const Bounds& world_bounds, const View& style) {
+  const Window& w = d.windows[std::size_t(index)];
+  WindowFrame f;
+  auto blank = [&] {
+    Image img;
+    img.width = w.size.x;
+    img.height = w.size.y;
+    img.pixels.assign(std::size_t(w.size.x) * std::size_t(w.size.y), style.background);
+    return img;
+  };
+  f.image = blank();
+  const bool quad = d.stereo.mode == StereoMode::QuadBuffer, anaglyph = d.stereo.mode == StereoMode::Anaglyph;
+  if (quad) f.right = blank();
+  for (const EyeView& v : eye_views(w, d.stereo)) {
+    const ChannelFrustum frustum = eye_view_frustum(d, w, v, head, room_from_world, world_bounds);
+    const Image img = renderer.render(channel_view(frustum, room_from_world, v.viewport[2], v.viewport[3], style));
+    if (quad && v.buffer == StereoBuffer::BackRight) {
+      paste(f.right, img, v.viewport, 7);
+    } else if (anaglyph && v.buffer != StereoBuffer::Back) {
+      paste(f.image, img, v.viewport, v.buffer == StereoBuffer::BackLeft ? 1 : 6);  // red | green + blue
+    } else {
+      paste(f.image, img, v.viewport, 7);
+    }
+    f.eye_images.push_back(img);
+  }
+  return f;
+}
+
+}  // namespace fc
