@@ -185,6 +185,32 @@ std::vector<Screen> wall_screens(const WallLayout& w) {
   return out;
 }
 
+std::optional<WallPlane> wall_plane(const WallLayout& w) {
+  const glm::vec2 per_metre = glm::vec2(w.tile_resolution) / w.tile_size;
+  const glm::vec2 bezels = w.bezel_compensation ? glm::vec2(w.bezel.x + w.bezel.y, w.bezel.z + w.bezel.w) : glm::vec2(0.f);
+  const glm::vec2 inset = w.bezel_compensation ? glm::vec2(w.bezel.x, w.bezel.z) : glm::vec2(0.f);
+  auto whole_pixels = [&](glm::vec2 metres, glm::ivec2& out) {
+    const glm::vec2 px = metres * per_metre;
+    out = glm::ivec2(glm::round(px));
+    return std::fabs(px.x - float(out.x)) < 1e-2f && std::fabs(px.y - float(out.y)) < 1e-2f;
+  };
+  const glm::vec2 pitch = w.tile_size + bezels;
+  WallPlane plane;
+  if (!whole_pixels(pitch * glm::vec2(float(w.columns), float(w.rows)), plane.full_size)) return std::nullopt;
+  for (int r = 0; r < w.rows; ++r)
+    for (int c = 0; c < w.columns; ++c) {
+      glm::ivec2 offset;
+      if (!whole_pixels(glm::vec2(float(c), float(r)) * pitch + inset, offset)) return std::nullopt;
+      plane.tile_offsets.push_back(offset);
+    }
+  const glm::vec2 size = pitch * glm::vec2(float(w.columns), float(w.rows));
+  plane.screen.name = "wall";
+  plane.screen.bottom_left = w.origin;
+  plane.screen.bottom_right = w.origin + w.right_dir * size.x;
+  plane.screen.top_left = w.origin + w.up_dir * size.y;
+  return plane;
+}
+
 Display parse_display(const nlohmann::json& j) {
   if (!j.is_object()) throw ConfigError("", "a display file is a JSON object");
   allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head"});

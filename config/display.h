@@ -79,6 +79,17 @@ struct Display {
   std::optional<WallLayout> wall;
 };
 
+// A wall as one virtual screen (outer bezels included when compensated) of full_size pixels
+// at the tiles' pixel density, and where each tile's image sits in it (pixels from the bottom
+// left). Only when every offset is a whole number of pixels (always without bezels): tiles
+// then render as windows of one image and rasterize exactly as it would.
+struct WallPlane {
+  Screen screen;
+  glm::ivec2 full_size{0};
+  std::vector<glm::ivec2> tile_offsets;  // per tile, row-major from the bottom left
+};
+std::optional<WallPlane> wall_plane(const WallLayout& wall);
+
 // Parses and validates a display file's JSON; throws ConfigError naming the JSON path.
 Display parse_display(const nlohmann::json& j);
 // Reads, parses and validates; errors name the file too.

@@ -13,6 +13,7 @@ add_library(fc_renderer STATIC
   depth_peeling_pass.cpp
   display_frame.cpp
   frame_targets.cpp
+  frustum_split.cpp
   pass_state.cpp
   image.cpp
   mboit_pass.cpp

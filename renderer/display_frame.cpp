@@ -1,6 +1,7 @@
 #include "renderer/display_frame.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -37,14 +38,36 @@ std::vector<EyeView> eye_views(const Window& w, const Stereo& stereo) {
   return out;
 }
 
-ChannelFrustum eye_view_frustum(const Display& d, const Window& w, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
-                                const Bounds& world_bounds) {
-  const Screen& screen = d.screens[std::size_t(w.channels[std::size_t(v.channel)].screen)];
+namespace {
+ChannelFrustum frustum_through(const Screen& screen, const Display& d, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
+                               const Bounds& world_bounds) {
   const glm::vec3 eye = eye_position(head, v.eye, d.stereo.eye_separation);
   const glm::vec3 center = world_bounds.empty ? glm::vec3(0.f) : glm::vec3(room_from_world * glm::vec4(world_bounds.center(), 1.f));
   const float radius = (world_bounds.empty ? 1.f : world_bounds.radius()) * glm::length(glm::vec3(room_from_world[0]));
   const glm::vec2 range = depth_range(screen, eye, center, radius);
   return off_axis_frustum(screen, eye, range.x, range.y);
+}
+}  // namespace
+
+ChannelFrustum eye_view_frustum(const Display& d, const Window& w, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
+                                const Bounds& world_bounds) {
+  return frustum_through(d.screens[std::size_t(w.channels[std::size_t(v.channel)].screen)], d, v, head, room_from_world, world_bounds);
+}
+
+View eye_view(const Display& d, const Window& w, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
+              const Bounds& world_bounds, const View& style) {
+  const int screen = w.channels[std::size_t(v.channel)].screen;
+  if (d.wall && screen >= d.wall->first_screen && screen < d.wall->first_screen + d.wall->rows * d.wall->columns &&
+      glm::ivec2(v.viewport[2], v.viewport[3]) == d.wall->tile_resolution) {
+    if (const std::optional<WallPlane> plane = wall_plane(*d.wall)) {
+      View tile = channel_view(frustum_through(plane->screen, d, v, head, room_from_world, world_bounds), room_from_world, v.viewport[2],
+                               v.viewport[3], style);
+      tile.full_size = plane->full_size;
+      tile.image_offset = plane->tile_offsets[std::size_t(screen - d.wall->first_screen)];
+      return tile;
+    }
+  }
+  return channel_view(eye_view_frustum(d, w, v, head, room_from_world, world_bounds), room_from_world, v.viewport[2], v.viewport[3], style);
 }
 
 namespace {
@@ -78,8 +101,7 @@ WindowFrame render_window(Renderer& renderer, const Display& d, int index, const
   const bool quad = d.stereo.mode == StereoMode::QuadBuffer, anaglyph = d.stereo.mode == StereoMode::Anaglyph;
   if (quad) f.right = blank();
   for (const EyeView& v : eye_views(w, d.stereo)) {
-    const ChannelFrustum frustum = eye_view_frustum(d, w, v, head, room_from_world, world_bounds);
-    const Image img = renderer.render(channel_view(frustum, room_from_world, v.viewport[2], v.viewport[3], style));
+    const Image img = renderer.render(eye_view(d, w, v, head, room_from_world, world_bounds, style));
     if (quad && v.buffer == StereoBuffer::BackRight) {
       paste(f.right, img, v.viewport, 7);
     } else if (anaglyph && v.buffer != StereoBuffer::Back) {

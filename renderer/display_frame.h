@@ -31,6 +31,13 @@ std::vector<EyeView> eye_views(const Window& window, const Stereo& stereo);
 ChannelFrustum eye_view_frustum(const Display& display, const Window& window, const EyeView& view, const HeadPose& head,
                                 const glm::mat4& room_from_world, const Bounds& world_bounds);
 
+// The renderer's View of one eye view. A tile of a wall whose tiles sit whole pixels apart
+// (config/display.h wall_plane) is drawn as its window of the whole wall's image, through the
+// wall's frustum, so that tiles rasterize exactly as the whole wall does; any other channel
+// through its own screen's frustum.
+View eye_view(const Display& display, const Window& window, const EyeView& view, const HeadPose& head, const glm::mat4& room_from_world,
+              const Bounds& world_bounds, const View& style);
+
 struct WindowFrame {
   Image image;                     // the window (the left eye with quad-buffered stereo)
   Image right;                     // quad-buffered stereo: the right eye

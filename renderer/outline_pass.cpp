@@ -25,6 +25,7 @@ void draw_outline_pass(const PassInputs& in) {
   glUniform1i(glGetUniformLocation(o, "u_normal"), 7);
   const glm::mat4 inverse_projection = glm::inverse(in.frame.projection);
   glUniformMatrix4fv(glGetUniformLocation(o, "u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
+  glUniform4fv(glGetUniformLocation(o, "u_pixel_to_ndc"), 1, glm::value_ptr(in.frame.pixel_to_ndc));
   glUniform1f(glGetUniformLocation(o, "u_width"), v.outline_width);
   glUniform1f(glGetUniformLocation(o, "u_depth_jump"), v.outline_depth_jump);
   glUniform1f(glGetUniformLocation(o, "u_crease_cos"), std::cos(glm::radians(v.crease_degrees)));

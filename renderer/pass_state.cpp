@@ -16,6 +16,7 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform3fv(glGetUniformLocation(prog, "u_view_dir"), 1, glm::value_ptr(f.view_dir));
   glUniform1i(glGetUniformLocation(prog, "u_orthographic"), f.orthographic);
   glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
+  glUniform2fv(glGetUniformLocation(prog, "u_viewport_size"), 1, glm::value_ptr(f.viewport_size));
   glUniform1i(glGetUniformLocation(prog, "u_headlight"), f.lighting.headlight);
   const int n = std::min(int(f.lighting.lights.size()), kMaxPointLights);
   glUniform1i(glGetUniformLocation(prog, "u_light_count"), n);

@@ -19,6 +19,8 @@ namespace fc {
 struct FrameUniforms {
   glm::mat4 view_projection{1.f};
   glm::mat4 projection{1.f};  // with the guard band
+  glm::vec4 pixel_to_ndc{0.f};  // target pixel -> NDC: (pixel + 0.5) * xy + zw
+  glm::vec2 viewport_size{1.f};  // the whole image's, guard band included
   glm::vec3 eye{0.f}, view_dir{0.f, 0.f, -1.f};
   bool orthographic = false;
   glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans

@@ -29,6 +29,7 @@ struct Renderer::State {
   GlVertexArray fullscreen_vao;
   View last;  // the last view drawn, for capture
   glm::mat4 last_projection{1.f};
+  glm::vec4 pixel_to_ndc{0.f};  // ndc = (pixel + 0.5) * xy + zw
 };
 
 Renderer::Renderer() : state_(std::make_unique<State>()) { state_->fullscreen_vao = GlVertexArray::create(); }
@@ -84,10 +85,19 @@ void Renderer::draw(const View& v) {
     s.current->resize(tw, th);
   }
   s.last = v;
-  s.last_projection = with_guard_band(v.projection, v.width, v.height, g);
+  const glm::ivec2 full = v.full_size.x > 0 ? v.full_size : glm::ivec2(v.width, v.height);
+  if (v.full_size.x > 0 && (v.image_offset.x < 0 || v.image_offset.y < 0 || v.image_offset.x + v.width > full.x || v.image_offset.y + v.height > full.y)) {
+    throw std::invalid_argument("view tile is not inside its full image");
+  }
+  s.last_projection = with_guard_band(v.projection, full.x, full.y, g);
+  // Target pixel i is pixel i + image_offset of the full image with its guard band.
+  s.pixel_to_ndc = glm::vec4(2.f / float(full.x + 2 * g), 2.f / float(full.y + 2 * g), 2.f * float(v.image_offset.x) / float(full.x + 2 * g) - 1.f,
+                             2.f * float(v.image_offset.y) / float(full.y + 2 * g) - 1.f);
 
   FrameUniforms frame;
   frame.projection = s.last_projection;
+  frame.pixel_to_ndc = s.pixel_to_ndc;
+  frame.viewport_size = glm::vec2(full.x + 2 * g, full.y + 2 * g);
   frame.view_projection = frame.projection * v.view;
   frame.eye = v.eye;
   frame.view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
@@ -103,7 +113,7 @@ void Renderer::draw(const View& v) {
   }
 
   FrameTargets& t = *s.current;
-  glViewport(0, 0, t.width, t.height);
+  glViewport(-v.image_offset.x, -v.image_offset.y, full.x + 2 * g, full.y + 2 * g);
   const float no_normal[4] = {0, 0, 0, 0};
   const float far_depth = 1.f;
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
@@ -153,8 +163,8 @@ Image Renderer::capture(bool with_depth) const {
         const float z = d[std::size_t(y) * std::size_t(w) + std::size_t(x)];
         float distance = std::numeric_limits<float>::infinity();
         if (z < 1.f) {
-          const glm::vec4 ndc(2.f * (float(x + g) + 0.5f) / float(t.width) - 1.f, 2.f * (float(y + g) + 0.5f) / float(t.height) - 1.f,
-                              2.f * z - 1.f, 1.f);
+          const glm::vec4 ndc((float(x + g) + 0.5f) * s.pixel_to_ndc.x + s.pixel_to_ndc.z,
+                              (float(y + g) + 0.5f) * s.pixel_to_ndc.y + s.pixel_to_ndc.w, 2.f * z - 1.f, 1.f);
           const glm::vec4 p = inverse * ndc;
           distance = glm::length(glm::vec3(p) / p.w);
         }

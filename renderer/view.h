@@ -18,6 +18,10 @@ struct View {
   // the neighbourhood a larger frustum would: a tile then matches the same region of the
   // whole wall exactly. At least the outline width.
   int guard_band = 0;
+  // A tile of a larger image: this view's pixels are [image_offset, image_offset + size) of a
+  // full_size image drawn with `projection` (zero: the view is the whole image). Tiles drawn so
+  // share the whole image's viewport transform, so they rasterize exactly as it does.
+  glm::ivec2 image_offset{0}, full_size{0};
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   // The technique for transparent surfaces: Blended composites "over" in draw order (exact for
   // one layer); Mboit order-independently from moments; Exact by depth peeling to completion

@@ -12,12 +12,13 @@ layout(location = 2) in uint in_ring;
 layout(std430, binding = 0) readonly buffer Rings { vec4 ring[]; };
 
 uniform mat4 u_view_projection;
+uniform vec2 u_viewport_size;  // of the whole image (guard band included) this draw is part of
 
 out vec3 v_world;
 out vec3 v_normal;
 out float v_value;        // colour attribute: transfer function colour and opacity
 out float v_glyph_value;  // glyph attribute: the distance table layer
-out vec3 v_center;
+out vec3 v_glyph_position;  // (position - centre) / radius: interpolated directly, it keeps its precision
 out vec3 v_frame_normal;
 out vec3 v_frame_binormal;
 out float v_radius;
@@ -28,12 +29,21 @@ void main() {
   v_normal = in_normal;
   uint at = 4u * in_ring;
   vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u];
-  v_center = a.xyz;
+  v_glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
   v_radius = a.w;
   v_frame_normal = b.xyz;
   v_glyph_value = b.w;
   v_value = d.x;
   v_frame_binormal = c.xyz;
   v_opacity = c.w;
-  gl_Position = u_view_projection * vec4(in_position, 1.0);
+  // Vertices snap to 1/64 pixel of the whole image, in the whole image's window coordinates:
+  // a tile (its window of that image) then rasterizes exactly as the whole does, whatever
+  // rounding its own viewport transform adds.
+  vec4 clip = u_view_projection * vec4(in_position, 1.0);
+  if (clip.w > 0.0) {
+    vec2 window = (clip.xy / clip.w * 0.5 + 0.5) * u_viewport_size;
+    window = round(window * 64.0) / 64.0;
+    clip.xy = (window / u_viewport_size * 2.0 - 1.0) * clip.w;
+  }
+  gl_Position = clip;
 }

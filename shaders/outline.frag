@@ -7,6 +7,7 @@
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform mat4 u_inverse_projection;
+uniform vec4 u_pixel_to_ndc;    // NDC of a target pixel: (pixel + 0.5) * xy + zw
 uniform float u_width;          // pixels
 uniform float u_depth_jump;     // relative depth difference that counts as a silhouette
 uniform float u_crease_cos;     // cosine of the crease angle
@@ -17,7 +18,7 @@ layout(location = 0) out vec4 out_color;
 float view_distance(ivec2 px) {
   float d = texelFetch(u_depth, px, 0).r;
   if (d >= 1.0) return 1e30;  // background
-  vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(u_depth, 0)) * 2.0 - 1.0;
+  vec2 ndc = (vec2(px) + 0.5) * u_pixel_to_ndc.xy + u_pixel_to_ndc.zw;
   vec4 p = u_inverse_projection * vec4(ndc, 2.0 * d - 1.0, 1.0);
   return -p.z / p.w;
 }

@@ -6,7 +6,7 @@ in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
 in float v_glyph_value;
-in vec3 v_center;
+in vec3 v_glyph_position;
 in vec3 v_frame_normal;
 in vec3 v_frame_binormal;
 in float v_radius;
@@ -45,7 +45,7 @@ float fragment_alpha(vec3 ray) {
   float sin_angle = length(across);
   float inv_sin = sin_angle > 1.0 / MAX_INV_SIN ? 1.0 / sin_angle : MAX_INV_SIN;
   if (!(sin_angle > 0.0)) return -1.0;
-  vec3 rel = (v_world - v_center) / v_radius;
+  vec3 rel = v_glyph_position;  // centre and position are close: their difference, not each, is interpolated
   vec2 o = vec2(dot(rel, nrm), dot(rel, bin));
   vec2 d = normalize(vec2(dot(across, nrm), dot(across, bin)));
   float b = dot(o, d), c = dot(o, o) - u_table_radius * u_table_radius;

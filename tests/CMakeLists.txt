@@ -95,3 +95,21 @@ set_tests_properties(cli.render_bad_moments PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.render_bad_focus COMMAND ${fc} render --window no --field tornado --dims 16 --seeds 5 --max-steps 20
          --focus "speed>=1" --out ${scratch}/cli_bad_focus)
 set_tests_properties(cli.render_bad_focus PROPERTIES PASS_REGULAR_EXPRESSION "focus: .*speed")
+# Frustum-split consistency on the 3x2 wall: opaque with outlines, MBOIT and exact transparency
+# over opaque focus lines; without the guard band the outlines at tile borders differ and the
+# check fails (so it can fail).
+set(check_scene --field tornado --dims 32 --seeds 120 --max-steps 150 --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json
+    --tile-resolution 160x90)
+add_test(NAME cli.check_frustum_outlines COMMAND ${fc} check-frustum ${check_scene} --outlines)
+add_test(NAME cli.check_frustum_mboit COMMAND ${fc} check-frustum ${check_scene} --outlines --sigma 60 --focus "length>=0.3")
+add_test(NAME cli.check_frustum_exact COMMAND ${fc} check-frustum ${check_scene} --outlines --sigma 60 --focus "length>=0.3" --transparency exact)
+set_tests_properties(cli.check_frustum_outlines cli.check_frustum_mboit cli.check_frustum_exact PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"passes\":true")
+add_test(NAME cli.check_frustum_without_guard_band_fails COMMAND ${fc} check-frustum ${check_scene} --outlines --no-guard-band)
+set_tests_properties(cli.check_frustum_without_guard_band_fails PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.check_frustum_without_guard_band_says_so COMMAND ${fc} check-frustum ${check_scene} --outlines --no-guard-band)
+set_tests_properties(cli.check_frustum_without_guard_band_says_so PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":false")
+add_test(NAME cli.check_frustum_needs_a_wall COMMAND ${fc} check-frustum --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json)
+set_tests_properties(cli.check_frustum_needs_a_wall PROPERTIES PASS_REGULAR_EXPRESSION "needs a display with a \"wall\"")
+add_test(NAME cli.check_frustum_bad_display COMMAND ${fc} check-frustum --display ${scratch}/no_such_display.json)
+set_tests_properties(cli.check_frustum_bad_display PROPERTIES PASS_REGULAR_EXPRESSION "no_such_display.json: /: cannot open")

@@ -13,5 +13,6 @@ CommandRun add_trace_command(CLI::App& app);
 CommandRun add_bench_command(CLI::App& app);
 CommandRun add_extrude_command(CLI::App& app);
 CommandRun add_render_command(CLI::App& app);
+CommandRun add_check_frustum_command(CLI::App& app);
 
 }  // namespace fc

@@ -11,7 +11,7 @@
 
 #include "gpu/distance/traveled_distance.h"
 #include "master/cli/commands.h"
-#include "master/cli/mesh_source.h"
+#include "master/cli/scene_source.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 #include "master/render_json.h"
@@ -25,20 +25,13 @@ namespace fc {
 
 namespace {
 struct RenderCommand {
-  MeshSource source;
+  SceneSource source;
   std::string out = "out";
   int width = 1280, height = 720;
   int frames = -1;  // window: until closed; headless: one
-  std::string colormap = "viridis";
   std::string window = "auto";
   int device = -1;
-  float sigma = 0.f;
-  bool outlines = false;
-  std::string transparency;
-  int moments = 0;  // 0: the scene's
-  bool trigonometric = false;
   bool depth = false;
-  int guard_band = -1;  // -1: the outline width, rounded up
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -61,47 +54,22 @@ void write_frame(const Image& image, const std::filesystem::path& dir, int index
 CommandRun add_render_command(CLI::App& app) {
   auto cmd = std::make_shared<RenderCommand>();
   CLI::App* sub = app.add_subcommand("render", "Render the scene in a window, or headless (EGL) to PNG and OpenEXR images");
-  add_mesh_source_options(*sub, cmd->source);
+  add_scene_source_options(*sub, cmd->source);
   sub->add_option("--out", cmd->out, "output folder for frame_NNNN.png and .exr")->capture_default_str();
   sub->add_option("--width", cmd->width, "image width")->capture_default_str()->check(CLI::Range(1, 16384));
   sub->add_option("--height", cmd->height, "image height")->capture_default_str()->check(CLI::Range(1, 16384));
   sub->add_option("--frames", cmd->frames,
                  "headless: frames written, one orbit in all (default 1); window: frames shown (default: until closed)")
       ->check(CLI::Range(1, 100000));
-  CLI::Option* colormap = sub->add_option("--colormap", cmd->colormap, "transfer function: viridis, magma, coolwarm or grey (default: the scene's, else viridis)");
   sub->add_option("--window", cmd->window, "auto (a window where there is a display), yes, or no (headless)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
-  sub->add_option("--sigma", cmd->sigma,
-                 "volumetric opacity: absorption per world unit (0: opaque), composited with MBOIT")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub->add_option("--transparency", cmd->transparency, "opaque, blended, mboit or exact (depth peeling); default: the scene's, mboit with --sigma")
-      ->check(CLI::IsMember({"opaque", "blended", "mboit", "exact"}));
-  sub->add_flag("--outlines", cmd->outlines, "silhouette and crease outlines on opaque geometry");
-  sub->add_option("--moments", cmd->moments, "MBOIT moments: 4, 6 or 8 (default: the scene's, else 4)")->check(CLI::IsMember({4, 6, 8}));
-  sub->add_option("--focus", cmd->source.focus, "focus + context: lines passing this filter (e.g. \"length>=1.2\") are opaque, the rest as the scene says");
-  sub->add_flag("--trigonometric", cmd->trigonometric, "MBOIT with trigonometric instead of power moments");
   sub->add_flag("--depth", cmd->depth, "write a float Z channel (distance from the eye) into the EXR images");
-  sub->add_option("--guard-band", cmd->guard_band, "pixels rendered beyond each edge for screen-space passes (default: the outline width)")
-      ->check(CLI::Range(0, 256));
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
-  return [cmd, sub, colormap]() -> int {
+  return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
-    const Backend backend = Backend::cpu(c.source.trace.threads);
-    RenderSettings settings;
-    if (!c.source.scene.empty()) {
-      const auto j = nlohmann::json::parse(read_file(c.source.scene), nullptr, false);  // build_mesh reports bad JSON
-      if (j.is_object() && j.contains("render")) {
-        try {
-          apply_render_settings(j["render"], "/render", settings);
-        } catch (const std::exception& e) {
-          throw InputError(c.source.scene, e.what());
-        }
-      }
-    }
-    if (c.source.focus.empty()) c.source.focus = settings.focus;
-    BuiltMesh b = build_mesh(c.source, backend);
-    const std::size_t triangles = b.mesh.triangle_count() + b.focus_mesh.triangle_count();
+    const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
+    const BuiltScene built = build_scene(c.source, backend);
     std::unique_ptr<WindowContext> window;
     std::unique_ptr<HeadlessContext> headless;
     if (c.window != "no") {
@@ -114,46 +82,15 @@ CommandRun add_render_command(CLI::App& app) {
     const GlContext& context = window ? static_cast<const GlContext&>(*window) : *headless;
     std::fprintf(stderr, "flowcave: rendering %s on %s (%s)\n", window ? "in a window" : "headless", context.info().renderer.c_str(),
                  context.info().version.c_str());
-    Bounds all = bounds_of(b.mesh);
-    if (const Bounds f = bounds_of(b.focus_mesh); !f.empty) all.add(f.lo), all.add(f.hi);
-    View base = settings.view;
+    View base = built.style;
     {
-      const View framed = framing_view(all, c.width, c.height);
+      const View framed = framing_view(built.bounds, c.width, c.height);
       base.width = framed.width, base.height = framed.height;
       base.eye = framed.eye, base.view = framed.view, base.projection = framed.projection;
     }
-    Material material = settings.material;
-    // The command line wins over the scene.
-    if (colormap->count()) material.colormap = c.colormap;
-    if (c.outlines) base.outlines = true;
-    if (c.moments) base.moments = c.moments;
-    if (c.trigonometric) base.trigonometric_moments = true;
-    if (c.sigma > 0.f) {
-      material.sigma = c.sigma;
-      material.transparent = true;
-    }
-    if (!c.transparency.empty()) {
-      material.transparent = c.transparency != "opaque";
-      base.transparency = c.transparency == "blended" ? View::Transparency::Blended
-                          : c.transparency == "exact" ? View::Transparency::Exact
-                                                      : View::Transparency::Mboit;
-    }
-    base.guard_band = c.guard_band >= 0 ? c.guard_band : (base.outlines ? int(std::ceil(base.outline_width)) : 0);
-    DistanceTable table;
-    if (material.transparent && material.sigma > 0.f) {
-      table = b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
-                                         : build_distance_table(b.glyphs, 256, 8, backend);
-    }
-    const glm::vec3 center = all.empty ? glm::vec3(0.5f) : all.center();
-    Scene scene = single_surface_scene(std::move(b.mesh), material, std::move(table));
-    scene.lighting = settings.lighting;
-    if (!b.focus_mesh.positions.empty()) {  // focus + context: the focus lines opaque
-      Material focus = material;
-      focus.transparent = false;
-      scene.surfaces.push_back(Surface{std::move(b.focus_mesh), {}, focus});
-    }
+    const glm::vec3 center = built.bounds.empty ? glm::vec3(0.5f) : built.bounds.center();
     Renderer renderer;
-    renderer.set_scene(std::make_shared<const Scene>(std::move(scene)));
+    renderer.set_scene(built.scene);
     std::filesystem::create_directories(c.out);
     const auto t0 = std::chrono::steady_clock::now();
     int shown = 0;
@@ -182,7 +119,7 @@ CommandRun add_render_command(CLI::App& app) {
       }
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", triangles, shown,
+    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", built.triangles, shown,
                 shown == 1 ? "" : "s", c.width, c.height, window ? "in a window" : "headless", ms, c.out.c_str(),
                 shown > 1 && !window ? " ..." : "");
     return 0;

@@ -1,6 +1,6 @@
-// A frame split into tiles, each rendered with its part of the frustum (sub_projection) and
-// the guard band, stitches into exactly the image of the whole frustum: opaque shading,
-// outlines and MBOIT alike. Without the guard band the outlines along tile borders differ,
+// A frame split into tiles, each rendered as its window of the whole image (View::full_size
+// and image_offset) with the guard band, stitches into exactly the image of the whole frustum:
+// opaque shading, outlines and MBOIT alike. Without the guard band the outlines along tile borders differ,
 // which is what the guard band is for.
 #include <algorithm>
 #include <cmath>
@@ -55,7 +55,8 @@ Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows,
       tile.height = th;
       tile.guard_band = guard;
       // GL counts rows from the bottom; image rows (and ty) from the top.
-      tile.projection = sub_projection(whole.projection, whole.width, whole.height, tx * tw, whole.height - (ty + 1) * th, tw, th);
+      tile.full_size = {whole.width, whole.height};
+      tile.image_offset = {tx * tw, whole.height - (ty + 1) * th};
       const Image img = r.render(tile);
       for (int y = 0; y < th; ++y)
         for (int x = 0; x < tw; ++x) {
@@ -89,6 +90,24 @@ TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
   whole.transparency = View::Transparency::Opaque;
   const Comparison bare = split_and_compare(r, whole, 3, 2, 0);
   EXPECT_GT(bare.mismatched, 0) << "the scene does not test the guard band";
+}
+
+// A tile's own sub-frustum (sub_projection) shows the same region as its window of the whole
+// image; only the rasterizer's rounding may differ, at a few edge pixels.
+TEST(Tiles, SubProjectionShowsTheSameRegion) {
+  FC_REQUIRE_GL();
+  const auto r = renderer_for(square());
+  View whole = orthographic(64, 48);
+  const Image reference = r->render(whole);
+  View tile = whole;
+  tile.width = 32;
+  tile.height = 16;
+  tile.projection = sub_projection(whole.projection, 64, 48, 16, 8, 32, 16);
+  const Image img = r->render(tile);
+  int differ = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) differ += glm::length(img.at(x, y) - reference.at(16 + x, 48 - 8 - 16 + y)) > 1e-3f;
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(Tiles, GuardBandKeepsTheImageWhereItWas) {

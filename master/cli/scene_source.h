@@ -1,0 +1,41 @@
+#pragma once
+// Where `flowcave render`, `run` and `check-frustum` get their Scene: the mesh source (lines
+// traced or read, extruded by the scene file), the scene file's "render" settings, and the
+// command line's overrides of them, assembled into one immutable Scene (focus + context gives
+// two surfaces) with the distance table volumetric opacity needs.
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/scene.h"
+#include "gpu/backend/backend.h"
+#include "master/cli/mesh_source.h"
+#include "master/render_json.h"
+
+namespace fc {
+
+struct SceneSource {
+  MeshSource mesh;
+  std::string colormap;  // empty: the scene's
+  std::string transparency;
+  float sigma = 0.f;
+  bool outlines = false;
+  int moments = 0;  // 0: the scene's
+  bool trigonometric = false;
+  int guard_band = -1;  // -1: the outline width, rounded up
+};
+
+void add_scene_source_options(CLI::App& app, SceneSource& s);
+
+struct BuiltScene {
+  std::shared_ptr<const Scene> scene;
+  View style;  // technique, moments, background, outlines and guard band; no camera yet
+  Bounds bounds;
+  std::size_t triangles = 0;
+};
+
+// Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
+BuiltScene build_scene(SceneSource& s, const Backend& backend);
+
+}  // namespace fc
