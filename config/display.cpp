@@ -1,6 +1,8 @@
 #include "config/display.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <fstream>
 #include <sstream>
 
@@ -283,6 +285,25 @@ Display parse_display(const nlohmann::json& j) {
       d.head.orientation = glm::normalize(o);
     }
   }
+  return d;
+}
+
+Display scaled_display(Display d, float factor) {
+  if (!(factor > 0.f)) throw std::invalid_argument("display scale must be positive");
+  auto scale = [&](int v) { return std::max(1, int(std::lround(float(v) * factor))); };
+  for (Window& w : d.windows) {
+    const glm::ivec2 old = w.size;
+    w.size = {scale(old.x), scale(old.y)};
+    w.position = glm::ivec2(glm::round(glm::vec2(w.position) * factor));
+    for (Channel& c : w.channels) {
+      // Edges scale, so viewports that tiled the window still do.
+      const int x0 = int(std::lround(float(c.viewport.x) * factor)), y0 = int(std::lround(float(c.viewport.y) * factor));
+      const int x1 = c.viewport.x + c.viewport[2] == old.x ? w.size.x : int(std::lround(float(c.viewport.x + c.viewport[2]) * factor));
+      const int y1 = c.viewport.y + c.viewport[3] == old.y ? w.size.y : int(std::lround(float(c.viewport.y + c.viewport[3]) * factor));
+      c.viewport = {x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)};
+    }
+  }
+  if (d.wall) d.wall->tile_resolution = {scale(d.wall->tile_resolution.x), scale(d.wall->tile_resolution.y)};
   return d;
 }
 

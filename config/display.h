@@ -90,6 +90,10 @@ struct WallPlane {
 };
 std::optional<WallPlane> wall_plane(const WallLayout& wall);
 
+// The display with every window (size, position, channel viewports, a wall's tile resolution)
+// scaled by `factor` (> 0), for previews and tests at a fraction of the pixels.
+Display scaled_display(Display display, float factor);
+
 // Parses and validates a display file's JSON; throws ConfigError naming the JSON path.
 Display parse_display(const nlohmann::json& j);
 // Reads, parses and validates; errors name the file too.

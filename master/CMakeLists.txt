@@ -19,11 +19,13 @@ target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nloh
 add_executable(flowcave
   cli/main.cpp
   cli/bench_command.cpp
+  cli/bench_channels.cpp
   cli/check_frustum_command.cpp
   cli/extrude_command.cpp
   cli/mesh_source.cpp
   cli/scene_source.cpp
   cli/render_command.cpp
+  cli/run_command.cpp
   cli/trace_command.cpp
   cli/trace_options.cpp
 )

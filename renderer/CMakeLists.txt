@@ -12,6 +12,7 @@ add_library(fc_renderer STATIC
   channel_frustum.cpp
   depth_peeling_pass.cpp
   display_frame.cpp
+  display_threads.cpp
   frame_targets.cpp
   frustum_split.cpp
   pass_state.cpp

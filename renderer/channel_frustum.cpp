@@ -55,7 +55,9 @@ glm::mat4 fit_scene_to_room(const Bounds& world, const Display& display) {
   const float target = 0.35f * std::max({extent.x, extent.y, extent.z});
   const float radius = world.empty ? 1.f : std::max(world.radius(), 1e-6f);
   const glm::vec3 c = world.empty ? glm::vec3(0.f) : world.center();
-  return glm::translate(glm::mat4(1.f), room.center()) * glm::scale(glm::mat4(1.f), glm::vec3(target / radius)) *
+  // World z up (the data's convention, as in VTK and ParaView) becomes room y up.
+  const glm::mat4 z_up_to_y_up = glm::rotate(glm::mat4(1.f), -0.5f * 3.14159265358979f, glm::vec3(1.f, 0.f, 0.f));
+  return glm::translate(glm::mat4(1.f), room.center()) * glm::scale(glm::mat4(1.f), glm::vec3(target / radius)) * z_up_to_y_up *
          glm::translate(glm::mat4(1.f), -c);
 }
 

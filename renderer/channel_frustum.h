@@ -32,7 +32,8 @@ ChannelFrustum off_axis_frustum(const Screen& screen, const glm::vec3& eye, floa
 glm::vec2 depth_range(const Screen& screen, const glm::vec3& eye, const glm::vec3& center, float radius);
 
 // The default navigation (room from world): the scene's bounding sphere centred in the box
-// around all screens, its radius 0.35 of the box's largest extent.
+// around all screens, its radius 0.35 of the box's largest extent, world z up turned to room y
+// up.
 glm::mat4 fit_scene_to_room(const Bounds& world, const Display& display);
 
 // The renderer's View for a channel: frustum in world coordinates through `room_from_world`,

@@ -25,6 +25,7 @@ struct EyeView {
 
 // What a window draws per frame, in order.
 std::vector<EyeView> eye_views(const Window& window, const Stereo& stereo);
+inline std::vector<EyeView> eye_views_of(const Display& d, int window) { return eye_views(d.windows[std::size_t(window)], d.stereo); }
 
 // The frustum of one eye view (room coordinates), near and far fitted to the scene's bounding
 // sphere carried into the room by `room_from_world`.

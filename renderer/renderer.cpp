@@ -174,6 +174,27 @@ Image Renderer::capture(bool with_depth) const {
   return img;
 }
 
+void Renderer::present(unsigned framebuffer, unsigned draw_buffer, const glm::ivec4& vp, const glm::bvec3& mask) const {
+  const State& s = *state_;
+  if (!s.current) return;
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  if (framebuffer == 0) glDrawBuffer(draw_buffer);
+  glViewport(vp.x, vp.y, vp[2], vp[3]);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glColorMask(mask.r, mask.g, mask.b, GL_TRUE);
+  const GLuint copy = state_->programs.get({"fullscreen.vert", "copy_texture.frag"});
+  glUseProgram(copy);
+  glBindTextureUnit(9, s.current->color.get());
+  glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+  glUniform2i(glGetUniformLocation(copy, "u_source_offset"), s.last.guard_band - vp.x, s.last.guard_band - vp.y);
+  draw_fullscreen_triangle(s.fullscreen_vao.get());
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void Renderer::blit_to(unsigned framebuffer, int width, int height) const {
   const State& s = *state_;
   if (!s.current) return;

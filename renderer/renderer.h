@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <memory>
 
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
 #include "core/scene.h"
 #include "renderer/image.h"
 #include "renderer/view.h"
@@ -32,6 +35,10 @@ class Renderer {
   Image capture(bool with_depth = false) const;
   // The last draw (without guard band) copied into `framebuffer` (0: a window's), scaled.
   void blit_to(unsigned framebuffer, int width, int height) const;
+  // The last draw (without guard band) drawn 1:1 into `viewport` (x, y from the bottom left,
+  // the draw's size) of `framebuffer` and its draw buffer (GL_BACK, GL_BACK_LEFT, ...),
+  // writing only the colour channels in `mask` (anaglyph stereo).
+  void present(unsigned framebuffer, unsigned draw_buffer, const glm::ivec4& viewport, const glm::bvec3& mask = glm::bvec3(true)) const;
   Image render(const View& view, bool with_depth = false);
 
  private:

@@ -5,6 +5,7 @@ add_executable(flowcave_tests
   config/test_glyph_json.cpp
   renderer/test_channel_frustum.cpp
   renderer/test_stereo.cpp
+  renderer/test_display_threads.cpp
   core/test_glyph.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp
@@ -113,3 +114,22 @@ add_test(NAME cli.check_frustum_needs_a_wall COMMAND ${fc} check-frustum --displ
 set_tests_properties(cli.check_frustum_needs_a_wall PROPERTIES PASS_REGULAR_EXPRESSION "needs a display with a \"wall\"")
 add_test(NAME cli.check_frustum_bad_display COMMAND ${fc} check-frustum --display ${scratch}/no_such_display.json)
 set_tests_properties(cli.check_frustum_bad_display PROPERTIES PASS_REGULAR_EXPRESSION "no_such_display.json: /: cannot open")
+# flowcave run: a CAVE headless (4 windows, quad-buffered stereo: 8 eye views) and in windows
+# under Xvfb (one thread and one context per window, swapping together).
+set(run_scene --field tornado --dims 24 --seeds 40 --max-steps 80 --scale 0.0625)
+add_test(NAME cli.run_cave_headless COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene}
+         --window no --frames 2 --channels --out ${scratch}/cli_run_cave --swap-log ${scratch}/cli_run_cave/swaps.jsonl)
+set_tests_properties(cli.run_cave_headless PROPERTIES PASS_REGULAR_EXPRESSION "4 windows, 8 eye views, 2 frames headless")
+add_test(NAME cli.run_node_filter COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json ${run_scene}
+         --window no --node 2 --out ${scratch}/cli_run_node)
+set_tests_properties(cli.run_node_filter PROPERTIES PASS_REGULAR_EXPRESSION "2 windows, 2 eye views, 1 frame headless")
+add_test(NAME cli.run_bad_display COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/scenes/tornado_demo.json)
+set_tests_properties(cli.run_bad_display PROPERTIES PASS_REGULAR_EXPRESSION "tornado_demo.json: /extrusion: unknown key")
+if(XVFB_RUN)
+  add_test(NAME cli.run_cave_windows COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${fc} run
+           --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene} --window yes --frames 3)
+  set_tests_properties(cli.run_cave_windows PROPERTIES PASS_REGULAR_EXPRESSION "4 windows, 8 eye views, 3 frames in windows")
+endif()
+add_test(NAME cli.bench_channels COMMAND ${fc} bench channels --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json
+         --dims 24 --seeds 20 --max-steps 60 --scale 0.03125 --runs 1)
+set_tests_properties(cli.bench_channels PROPERTIES PASS_REGULAR_EXPRESSION "\"channels\":8,")

@@ -18,6 +18,7 @@
 #include "renderer/renderer.h"
 #include "gpu/seed/seeding.h"
 #include "gpu/trace/trace.h"
+#include "master/cli/bench_timing.h"
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
 
@@ -58,21 +59,6 @@ std::size_t mesh_bytes(const Mesh& m) {
          m.ring_count() * (4 + 3 * 12 + 5 * 4);
 }
 
-// Median seconds of `runs` calls of f after one warm-up call.
-template <class F>
-std::pair<double, double> time_runs(int runs, F&& f) {
-  f();
-  std::vector<double> secs;
-  for (int i = 0; i < runs; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  const double min = *std::min_element(secs.begin(), secs.end());
-  std::sort(secs.begin(), secs.end());
-  const std::size_t n = secs.size();
-  return {n % 2 ? secs[n / 2] : 0.5 * (secs[n / 2 - 1] + secs[n / 2]), min};
-}
 
 }  // namespace
 
@@ -106,7 +92,9 @@ CommandRun add_bench_command(CLI::App& app) {
   render->add_option("--runs", rb->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   render->add_option("--only", rb->only, "one mode: opaque, mboit4, mboit6, mboit8, mboit4_trigonometric, blended or exact");
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
-  return [cmd, trace, dt, table, ex, extrude, rb, render]() -> int {
+  const CommandRun channels = add_bench_channels_command(*bench);
+  return [cmd, trace, dt, table, ex, extrude, rb, render, channels]() -> int {
+    if (const int rc = channels(); rc >= 0) return rc;
     if (render->parsed()) {
       const Backend backend = Backend::cpu(0);
       const VectorField field = tornado_field(glm::ivec3(64));

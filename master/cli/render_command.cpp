@@ -70,11 +70,15 @@ CommandRun add_render_command(CLI::App& app) {
     RenderCommand& c = *cmd;
     const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
     const BuiltScene built = build_scene(c.source, backend);
+    std::unique_ptr<GlfwSession> glfw;
     std::unique_ptr<WindowContext> window;
     std::unique_ptr<HeadlessContext> headless;
     if (c.window != "no") {
       std::string why;
-      window = WindowContext::create(c.width, c.height, "flowcave", &why);
+      glfw = GlfwSession::start(&why);
+      WindowOptions options;
+      options.size = {c.width, c.height};
+      if (glfw) window = WindowContext::create(*glfw, options, &why);
       if (!window && c.window == "yes") throw std::runtime_error("cannot open a window: " + why);
       if (!window) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
@@ -107,7 +111,7 @@ CommandRun add_render_command(CLI::App& app) {
           renderer.blit_to(0, w, h);
         }
         window->swap_buffers();
-        window->poll_events();
+        glfw->poll_events();
         ++shown;
       }
       write_frame(renderer.capture(c.depth), c.out, 0);  // the last frame shown

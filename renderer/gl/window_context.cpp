@@ -16,25 +16,46 @@ std::string glfw_error() {
 }
 }  // namespace
 
-std::unique_ptr<WindowContext> WindowContext::create(int width, int height, const std::string& title, std::string* why_not) {
+std::unique_ptr<GlfwSession> GlfwSession::start(std::string* why_not) {
   auto fail = [&](const std::string& why) {
     if (why_not) *why_not = why;
-    return std::unique_ptr<WindowContext>();
+    return std::unique_ptr<GlfwSession>();
   };
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return fail("no display (DISPLAY and WAYLAND_DISPLAY are unset)");
   if (!glfwInit()) return fail("GLFW could not start: " + glfw_error());
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  return std::unique_ptr<GlfwSession>(new GlfwSession);
+}
+
+GlfwSession::~GlfwSession() { glfwTerminate(); }
+void GlfwSession::poll_events() { glfwPollEvents(); }
+
+std::unique_ptr<WindowContext> WindowContext::create(GlfwSession&, const WindowOptions& o, std::string* why_not) {
+  auto make = [&](bool stereo) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_STEREO, stereo ? GLFW_TRUE : GLFW_FALSE);
+    GLFWmonitor* monitor = nullptr;
+    if (o.fullscreen) {
+      int count = 0;
+      GLFWmonitor** monitors = glfwGetMonitors(&count);
+      if (count > 0) monitor = monitors[o.monitor < count ? o.monitor : 0];
+    }
+    return glfwCreateWindow(o.size.x, o.size.y, o.title.c_str(), monitor, nullptr);
+  };
+  GLFWwindow* w = o.stereo ? make(true) : nullptr;
+  const bool stereo = w != nullptr;
+  if (!w) w = make(false);
   if (!w) {
-    const std::string why = "no OpenGL 4.5 core window: " + glfw_error();
-    glfwTerminate();
-    return fail(why);
+    if (why_not) *why_not = "no OpenGL 4.5 core window: " + glfw_error();
+    return nullptr;
   }
+  if (o.position.x >= 0 && o.position.y >= 0 && !o.fullscreen) glfwSetWindowPos(w, o.position.x, o.position.y);
   std::unique_ptr<WindowContext> c(new WindowContext);
   c->window_ = w;
+  c->stereo_ = stereo;
   glfwMakeContextCurrent(w);
   glfwSwapInterval(1);
   c->info_ = current_gl_info("window");
@@ -42,15 +63,12 @@ std::unique_ptr<WindowContext> WindowContext::create(int width, int height, cons
 }
 
 WindowContext::~WindowContext() {
-  if (window_) {
-    glfwDestroyWindow(window_);
-    glfwTerminate();
-  }
+  if (window_) glfwDestroyWindow(window_);
 }
 
 void WindowContext::make_current() const { glfwMakeContextCurrent(window_); }
+void WindowContext::release_current() const { glfwMakeContextCurrent(nullptr); }
 bool WindowContext::should_close() const { return glfwWindowShouldClose(window_) || glfwGetKey(window_, GLFW_KEY_ESCAPE) == GLFW_PRESS; }
-void WindowContext::poll_events() { glfwPollEvents(); }
 void WindowContext::swap_buffers() { glfwSwapBuffers(window_); }
 void WindowContext::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 

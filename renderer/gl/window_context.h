@@ -1,8 +1,12 @@
 #pragma once
-// An OpenGL 4.5 core context in a desktop window (GLFW). One window at a time: GLFW's library
-// state lives as long as the window.
+// OpenGL 4.5 core contexts in desktop windows (GLFW). A GlfwSession holds GLFW's library state
+// for as long as any window lives; windows are made and their events polled on the thread
+// that made the session, while each window's context may be current on a render thread of
+// its own.
 #include <memory>
 #include <string>
+
+#include <glm/vec2.hpp>
 
 #include "renderer/gl/gl_context.h"
 
@@ -10,26 +14,49 @@ struct GLFWwindow;
 
 namespace fc {
 
+class GlfwSession {
+ public:
+  // Null, with the reason in *why_not, when there is no display or GLFW cannot start.
+  static std::unique_ptr<GlfwSession> start(std::string* why_not);
+  ~GlfwSession();
+  GlfwSession(const GlfwSession&) = delete;
+  GlfwSession& operator=(const GlfwSession&) = delete;
+  void poll_events();
+
+ private:
+  GlfwSession() = default;
+};
+
+struct WindowOptions {
+  std::string title = "flowcave";
+  glm::ivec2 position{-1}, size{1280, 720};  // position -1: where the window system puts it
+  bool fullscreen = false;
+  int monitor = 0;
+  bool stereo = false;  // quad-buffered; without support the window is made without it
+};
+
 class WindowContext : public GlContext {
  public:
-  // Null, with the reason in *why_not, when there is no display or no 4.5 core context.
-  static std::unique_ptr<WindowContext> create(int width, int height, const std::string& title, std::string* why_not);
+  // Null, with the reason in *why_not, when no 4.5 core window can be made.
+  static std::unique_ptr<WindowContext> create(GlfwSession& session, const WindowOptions& options, std::string* why_not);
   ~WindowContext() override;
   WindowContext(const WindowContext&) = delete;
   WindowContext& operator=(const WindowContext&) = delete;
 
   void make_current() const override;
+  void release_current() const;  // so another thread can make it current
   const GlInfo& info() const override { return info_; }
 
   bool should_close() const;   // closed by the user, or Escape pressed
-  void poll_events();
   void swap_buffers();
   void framebuffer_size(int& width, int& height) const;
+  bool stereo() const { return stereo_; }  // quad-buffered stereo was granted
 
  private:
   WindowContext() = default;
   GLFWwindow* window_ = nullptr;
   GlInfo info_;
+  bool stereo_ = false;
 };
 
 }  // namespace fc

@@ -1,0 +1,23 @@
+#pragma once
+// What every renderer needs per frame, from the master's clock and input (DESIGN.md: "Frames
+// must agree"): the frame number, time and animation phase, the head pose in the room, and the
+// navigation (room from world). Renderers never use a clock of their own.
+#include <cstdint>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace fc {
+
+struct FrameState {
+  std::uint64_t frame = 0;
+  double time = 0.0;   // seconds since the start
+  float phase = 0.f;   // animation phase in [0, 1)
+  glm::vec3 head_position{0.f, 1.7f, 0.f};
+  glm::quat head_orientation{1.f, 0.f, 0.f, 0.f};
+  glm::mat4 room_from_world{1.f};
+  std::uint64_t scene_version = 0;  // the scene this frame draws
+};
+
+}  // namespace fc

@@ -1,0 +1,75 @@
+// flowcave bench channels: frame time of a display as its eye views grow: 1 (one wall, mono),
+// 2 (one wall, stereo), 4 (two walls) and 8 (the 4-sided CAVE in stereo), headless, one
+// thread per window. Per-channel cost staying flat means the cost grows linearly in N.
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "master/cli/bench_timing.h"
+#include "master/cli/commands.h"
+#include "master/cli/scene_source.h"
+#include "renderer/channel_frustum.h"
+#include "renderer/display_threads.h"
+#include "renderer/gl/headless_context.h"
+
+namespace fc {
+
+namespace {
+struct BenchChannels {
+  std::string display = "config/displays/cave4.json";
+  SceneSource source;
+  float scale = 0.5f;
+  int runs = 5;
+};
+}  // namespace
+
+CommandRun add_bench_channels_command(CLI::App& bench) {
+  auto cmd = std::make_shared<BenchChannels>();
+  CLI::App* sub = bench.add_subcommand("channels", "Time a CAVE's frame (headless) with 1, 2, 4 and 8 eye views");
+  sub->add_option("--display", cmd->display, "display with at least two windows (a CAVE)")->capture_default_str();
+  add_scene_source_options(*sub, cmd->source);
+  sub->add_option("--scale", cmd->scale, "window scale (0.5: 512x512 CAVE walls)")->capture_default_str()->check(CLI::Range(0.01, 4.0));
+  sub->add_option("--runs", cmd->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    BenchChannels& c = *cmd;
+    Display display = scaled_display(load_display(c.display), c.scale);
+    if (display.windows.size() < 2) throw std::runtime_error(c.display + ": bench channels needs a display of at least two windows");
+    const BuiltScene built = build_scene(c.source, Backend::cpu(c.source.mesh.trace.threads));
+    const StereoMode stereo = display.stereo.mode == StereoMode::Mono ? StereoMode::QuadBuffer : display.stereo.mode;
+    struct Case {
+      std::vector<int> windows;
+      StereoMode stereo;
+    };
+    std::vector<int> all;
+    for (std::size_t i = 0; i < display.windows.size(); ++i) all.push_back(int(i));
+    double first_per_channel = 0.0;
+    for (const Case& k : {Case{{0}, StereoMode::Mono}, Case{{0}, stereo}, Case{{0, 1}, stereo}, Case{all, stereo}}) {
+      display.stereo.mode = k.stereo;
+      DisplayThreads threads(display, k.windows, built.style);
+      int channels = 0;
+      for (int w : k.windows) channels += int(eye_views_of(display, w).size());
+      FrameState f;
+      f.head_position = display.head.position;
+      f.head_orientation = display.head.orientation;
+      f.room_from_world = fit_scene_to_room(built.bounds, display);
+      f.scene_version = built.scene->version;
+      const double median = time_runs(c.runs, [&] {
+                              threads.draw_frame(f, built.scene);
+                              ++f.frame;
+                            }).first * 1e3;
+      const double per_channel = median / channels;
+      if (first_per_channel == 0.0) first_per_channel = per_channel;
+      std::printf("%s\n", nlohmann::json{{"bench", "channels"}, {"display", c.display}, {"channels", channels}, {"windows", k.windows.size()},
+                                         {"window_size", {display.windows[0].size.x, display.windows[0].size.y}},
+                                         {"triangles", built.triangles}, {"median_frame_ms", median}, {"per_channel_ms", per_channel},
+                                         {"per_channel_over_one", per_channel / first_per_channel}}
+                              .dump()
+                              .c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace fc

@@ -1,0 +1,137 @@
+// flowcave run: the scene on a display (desktop, CAVE, wall): one render thread per window,
+// all swapping together. In windows where there is a display, else headless with EGL, writing
+// every window's image per frame (and with --channels every eye view's).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "master/cli/commands.h"
+#include "master/cli/scene_source.h"
+#include "renderer/channel_frustum.h"
+#include "renderer/display_threads.h"
+
+namespace fc {
+
+namespace {
+struct RunCommand {
+  std::string display;
+  SceneSource source;
+  std::string out = "out";
+  int frames = -1;  // window: until closed; headless: one
+  std::string window = "auto";
+  int node = -1;    // -1: every window
+  bool channels = false;
+  double timestep = 1.0 / 60.0;
+  double period = 10.0;  // seconds per animation cycle and per turn of the default navigation
+  std::string swap_log;
+  float scale = 1.f;
+};
+
+std::string file_name(const std::string& name) {
+  std::string s;
+  for (char ch : name) s += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  return s;
+}
+
+void write_image(const Image& img, const std::filesystem::path& dir, const std::string& stem, std::uint64_t frame) {
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, "_frame_%04llu", static_cast<unsigned long long>(frame));
+  write_png(dir / (stem + suffix + ".png"), img);
+  write_exr(dir / (stem + suffix + ".exr"), img);
+}
+}  // namespace
+
+CommandRun add_run_command(CLI::App& app) {
+  auto cmd = std::make_shared<RunCommand>();
+  CLI::App* sub = app.add_subcommand("run", "Show the scene on a display: desktop, CAVE or tiled wall, one thread per window");
+  sub->add_option("--display", cmd->display, "display file (config/displays/)")->required();
+  add_scene_source_options(*sub, cmd->source);
+  sub->add_option("--out", cmd->out, "headless: folder for WINDOW_frame_NNNN.png and .exr")->capture_default_str();
+  sub->add_option("--frames", cmd->frames, "frames to draw (headless default 1; windows: until closed)")->check(CLI::Range(1, 1000000));
+  sub->add_option("--window", cmd->window, "auto (windows where there is a display), yes, or no (headless)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
+  sub->add_option("--node", cmd->node, "drive only the windows of this node (MPI rank); default: all")->check(CLI::Range(0, 4095));
+  sub->add_flag("--channels", cmd->channels, "headless: also write every eye view's image");
+  sub->add_option("--timestep", cmd->timestep, "seconds per frame of the fixed-timestep clock")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--scale", cmd->scale, "scale every window and viewport (0.25: a quarter of the pixels per side)")
+      ->capture_default_str()->check(CLI::Range(0.01, 4.0));
+  sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version)");
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    RunCommand& c = *cmd;
+    const Display display = scaled_display(load_display(c.display), c.scale);
+    std::vector<int> windows;
+    for (std::size_t i = 0; i < display.windows.size(); ++i)
+      if (c.node < 0 || display.windows[i].node == c.node) windows.push_back(int(i));
+    if (windows.empty()) throw std::runtime_error(c.display + ": no window belongs to node " + std::to_string(c.node));
+    const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
+    const BuiltScene built = build_scene(c.source, backend);
+    std::unique_ptr<GlfwSession> glfw;
+    if (c.window != "no") {
+      std::string why;
+      glfw = GlfwSession::start(&why);
+      if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
+      if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
+    }
+    DisplayThreads threads(display, windows, built.style, glfw.get());
+    const glm::mat4 fitted = fit_scene_to_room(built.bounds, display);
+    const glm::vec3 pivot = glm::vec3(fitted * glm::vec4(built.bounds.empty ? glm::vec3(0.f) : built.bounds.center(), 1.f));
+    const int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
+    if (!glfw) std::filesystem::create_directories(c.out);
+    std::ofstream log;
+    if (!c.swap_log.empty()) log.open(c.swap_log);
+    int eye_views = 0;
+    for (int w : windows) eye_views += int(eye_views_of(display, w).size());
+    const auto t0 = std::chrono::steady_clock::now();
+    std::uint64_t frame = 0;
+    std::size_t logged = 0;
+    for (; frames < 0 || frame < std::uint64_t(frames); ++frame) {
+      if (threads.should_close()) break;
+      FrameState f;
+      f.frame = frame;
+      f.time = double(frame) * c.timestep;
+      f.phase = float(std::fmod(f.time / c.period, 1.0));
+      f.head_position = display.head.position;
+      f.head_orientation = display.head.orientation;
+      // The default navigation: the scene fitted into the room, turning about the vertical.
+      const float turn = glfw ? 2.f * std::numbers::pi_v<float> * f.phase
+                              : 2.f * std::numbers::pi_v<float> * float(frame) / float(std::max(frames, 1));
+      f.room_from_world = glm::translate(glm::mat4(1.f), pivot) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
+                          glm::translate(glm::mat4(1.f), -pivot) * fitted;
+      f.scene_version = built.scene->version;
+      threads.draw_frame(f, built.scene);
+      if (!glfw) {
+        const std::vector<WindowFrame> images = threads.last_frames();
+        for (std::size_t k = 0; k < windows.size(); ++k) {
+          const Window& w = display.windows[std::size_t(windows[k])];
+          const std::string stem = file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
+          write_image(images[k].image, c.out, stem, frame);
+          if (!images[k].right.pixels.empty()) write_image(images[k].right, c.out, stem + "_right", frame);
+          if (c.channels)
+            for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), frame);
+        }
+      }
+      if (log.is_open()) {
+        const std::vector<SwapRecord> swaps = threads.swaps();
+        for (; logged < swaps.size(); ++logged) {
+          const SwapRecord& s = swaps[logged];
+          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}}.dump() << "\n";
+        }
+      }
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("ran %s: %zu window%s, %d eye view%s, %llu frame%s %s in %.1f ms (%.1f ms per frame)%s%s\n", c.display.c_str(), windows.size(),
+                windows.size() == 1 ? "" : "s", eye_views, eye_views == 1 ? "" : "s", static_cast<unsigned long long>(frame), frame == 1 ? "" : "s",
+                glfw ? "in windows" : "headless", ms, frame ? ms / double(frame) : 0.0, glfw ? "" : "; wrote ", glfw ? "" : c.out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace fc

@@ -1,0 +1,180 @@
+#include "renderer/display_threads.h"
+
+#include <barrier>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <epoxy/gl.h>
+
+#include "renderer/gl/headless_context.h"
+
+namespace fc {
+
+struct DisplayThreads::Shared {
+  Display display;
+  View style;
+  GlfwSession* glfw = nullptr;
+  std::vector<std::unique_ptr<WindowContext>> contexts;  // window mode, one per driven window
+  // Published by draw_frame before the `go` barrier, read by the threads after it.
+  FrameState state;
+  std::shared_ptr<const Scene> scene;
+  bool stop = false;
+  std::barrier<> go, rendered, done;
+  mutable std::mutex mutex;  // guards the records below
+  std::vector<WindowFrame> frames;
+  std::vector<SwapRecord> swaps;
+  std::exception_ptr error;
+  std::atomic<bool> closed{false};
+  std::vector<std::thread> threads;
+
+  explicit Shared(std::ptrdiff_t n) : go(n + 1), rendered(n), done(n + 1) {}
+};
+
+namespace {
+
+// Draws one window's eye views into its back buffer(s).
+void present_window(Renderer& r, const Display& d, const Window& w, const WindowContext& context, const FrameState& f, const Bounds& bounds,
+                    const View& style) {
+  HeadPose head{f.head_position, f.head_orientation};
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDrawBuffer(context.stereo() ? GL_BACK_LEFT : GL_BACK);
+  glClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (context.stereo()) {
+    glDrawBuffer(GL_BACK_RIGHT);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  for (const EyeView& v : eye_views(w, d.stereo)) {
+    r.draw(eye_view(d, w, v, head, f.room_from_world, bounds, style));
+    if (d.stereo.mode == StereoMode::Anaglyph && v.buffer != StereoBuffer::Back) {
+      r.present(0, GL_BACK, v.viewport, v.buffer == StereoBuffer::BackLeft ? glm::bvec3(true, false, false) : glm::bvec3(false, true, true));
+    } else if (v.buffer == StereoBuffer::Back) {
+      r.present(0, GL_BACK, v.viewport);
+    } else if (context.stereo()) {
+      r.present(0, v.buffer == StereoBuffer::BackLeft ? GL_BACK_LEFT : GL_BACK_RIGHT, v.viewport);
+    } else if (v.buffer == StereoBuffer::BackLeft) {
+      r.present(0, GL_BACK, v.viewport);  // no quad-buffered visual: the left eye only
+    }
+  }
+}
+
+}  // namespace
+
+DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw)
+    : windows_(std::move(windows)), shared_(std::make_unique<Shared>(std::ptrdiff_t(windows_.size()))) {
+  Shared& s = *shared_;
+  s.display = display;
+  s.style = style;
+  s.glfw = glfw;
+  s.frames.resize(windows_.size());
+  for (int w : windows_)
+    if (w < 0 || w >= int(display.windows.size())) throw std::invalid_argument("no window " + std::to_string(w) + " in the display");
+  if (glfw) {
+    for (int w : windows_) {
+      const Window& win = display.windows[std::size_t(w)];
+      WindowOptions o;
+      o.title = "flowcave: " + (win.name.empty() ? "window " + std::to_string(w) : win.name);
+      o.position = win.position;
+      o.size = win.size;
+      o.fullscreen = win.fullscreen;
+      o.monitor = win.monitor;
+      o.stereo = display.stereo.mode == StereoMode::QuadBuffer;
+      std::string why;
+      auto c = WindowContext::create(*glfw, o, &why);
+      if (!c) throw std::runtime_error("window '" + win.name + "': " + why);
+      if (o.stereo && !c->stereo()) std::fprintf(stderr, "flowcave: window '%s': no quad-buffered stereo here; showing the left eye\n", win.name.c_str());
+      c->release_current();
+      s.contexts.push_back(std::move(c));
+    }
+  }
+  for (std::size_t i = 0; i < windows_.size(); ++i) {
+    s.threads.emplace_back([&s, i, index = windows_[i]] {
+      std::unique_ptr<HeadlessContext> headless;
+      std::unique_ptr<Renderer> renderer;
+      bool failed = false;
+      auto fail = [&] {
+        std::lock_guard lock(s.mutex);
+        if (!s.error) s.error = std::current_exception();
+        failed = true;
+      };
+      try {
+        if (s.contexts.empty()) headless = HeadlessContext::create(s.display.windows[std::size_t(index)].gpu);
+        else s.contexts[i]->make_current();
+        renderer = std::make_unique<Renderer>();
+      } catch (...) {
+        fail();
+      }
+      Bounds bounds;  // of the current scene, computed once per version
+      for (;;) {
+        s.go.arrive_and_wait();
+        if (s.stop) break;
+        if (!failed) {
+          try {
+            if (s.scene && (renderer->uploads() == 0 || s.scene->version != renderer->scene_version())) {
+              renderer->set_scene(s.scene);
+              bounds = bounds_of(*s.scene);
+            }
+            const Window& w = s.display.windows[std::size_t(index)];
+            if (s.contexts.empty()) {
+              WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
+                                            s.state.room_from_world, bounds, s.style);
+              std::lock_guard lock(s.mutex);
+              s.frames[i] = std::move(f);
+            } else {
+              present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, s.style);
+              glFlush();
+            }
+          } catch (...) {
+            fail();
+          }
+        }
+        s.rendered.arrive_and_wait();  // every window has drawn this frame: swap together
+        if (!failed && !s.contexts.empty()) {
+          s.contexts[i]->swap_buffers();
+          if (s.contexts[i]->should_close()) s.closed = true;
+        }
+        {
+          std::lock_guard lock(s.mutex);
+          s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0});
+        }
+        s.done.arrive_and_wait();
+      }
+      renderer.reset();  // GL objects go while the context is current
+      if (!s.contexts.empty()) s.contexts[i]->release_current();
+    });
+  }
+}
+
+DisplayThreads::~DisplayThreads() {
+  Shared& s = *shared_;
+  s.stop = true;
+  s.go.arrive_and_wait();
+  for (std::thread& t : s.threads) t.join();
+}
+
+void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene) {
+  Shared& s = *shared_;
+  s.state = state;
+  s.scene = std::move(scene);
+  s.go.arrive_and_wait();
+  s.done.arrive_and_wait();
+  if (s.glfw) s.glfw->poll_events();
+  std::lock_guard lock(s.mutex);
+  if (s.error) std::rethrow_exception(s.error);
+}
+
+std::vector<WindowFrame> DisplayThreads::last_frames() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->frames;
+}
+
+std::vector<SwapRecord> DisplayThreads::swaps() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->swaps;
+}
+
+bool DisplayThreads::should_close() const { return shared_->closed; }
+
+}  // namespace fc

@@ -1,0 +1,57 @@
+#pragma once
+// The local transport's renderer side: one thread per display window, each with a GL context
+// of its own (a GLFW window, or headless EGL on the window's GPU) and a Renderer. Every
+// window draws the FrameState it is given and all of them swap on one software barrier, so
+// every window shows the same frame. The scene is shared by pointer, never copied; a new
+// version is uploaded by each thread before the first frame that uses it.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/display.h"
+#include "core/frame_state.h"
+#include "core/scene.h"
+#include "renderer/display_frame.h"
+#include "renderer/gl/window_context.h"
+#include "renderer/view.h"
+
+namespace fc {
+
+// What a window showed at one swap.
+struct SwapRecord {
+  int window = 0;
+  std::uint64_t frame = 0;
+  float phase = 0.f;
+  std::uint64_t scene_version = 0;
+};
+
+class DisplayThreads {
+ public:
+  // Drives `windows` (indices into display.windows: the ones this process's node owns). With
+  // `glfw` the windows open on screen (made here, on the calling thread); without, they
+  // render headless and keep their images. Throws when a window or context cannot be made.
+  DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw = nullptr);
+  ~DisplayThreads();
+  DisplayThreads(const DisplayThreads&) = delete;
+  DisplayThreads& operator=(const DisplayThreads&) = delete;
+
+  // Every window renders `state` with `scene` and swaps; returns once all have. A scene whose
+  // version differs from the last one is uploaded first, on every thread. Throws what a
+  // render thread threw.
+  void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene);
+
+  // Headless: each driven window's images of the last frame (in `windows` order).
+  std::vector<WindowFrame> last_frames() const;
+  std::vector<SwapRecord> swaps() const;  // every swap so far, in order
+  bool should_close() const;              // a window was closed (or Escape pressed)
+  const std::vector<int>& windows() const { return windows_; }
+
+ private:
+  struct Shared;
+  std::vector<int> windows_;
+  std::unique_ptr<Shared> shared_;
+};
+
+}  // namespace fc

@@ -1,0 +1,69 @@
+// One render thread per window, all swapping together: every window shows the same frame,
+// phase and scene version at every swap; the threads draw exactly what one thread would; a
+// new scene version reaches every window before the frame that uses it.
+#include <gtest/gtest.h>
+
+#include "renderer/display_threads.h"
+#include "tests/renderer/gl_test_context.h"
+#include "tests/renderer/render_fixtures.h"
+#include "tests/test_paths.h"
+
+namespace fc {
+namespace {
+using namespace fc::test;
+
+TEST(DisplayThreads, EveryWindowSwapsTheSameFrameAndMatchesOneThread) {
+  FC_REQUIRE_GL();
+  const Display cave = scaled_display(load_display((std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/displays/cave4.json").string()),
+                                      1.f / 16.f);
+  ASSERT_EQ(cave.windows[0].size, glm::ivec2(64, 64));
+  Mesh lit = straight_tube(1.f, make_circle(12), 0.3f), dark = lit;
+  for (float& v : dark.ring_value) v = 0.f;
+  auto v1 = std::make_shared<const Scene>(single_surface_scene(lit, grey(), {}, 1));
+  auto v2 = std::make_shared<const Scene>(single_surface_scene(dark, grey(), {}, 2));
+  View style;
+  const std::vector<int> windows{0, 1, 2, 3};
+  std::vector<std::vector<WindowFrame>> frames;
+  std::vector<FrameState> states;
+  {
+    DisplayThreads threads(cave, windows, style);
+    for (std::uint64_t f = 0; f < 3; ++f) {
+      FrameState s;
+      s.frame = f;
+      s.phase = 0.25f * float(f);
+      s.head_position = cave.head.position + glm::vec3(0.1f * float(f), 0.f, 0.f);  // the head moves every frame
+      s.room_from_world = fit_scene_to_room(bounds_of(lit), cave);
+      threads.draw_frame(s, f < 2 ? v1 : v2);
+      frames.push_back(threads.last_frames());
+      states.push_back(s);
+    }
+    const std::vector<SwapRecord> swaps = threads.swaps();
+    ASSERT_EQ(swaps.size(), 12u);
+    for (std::size_t i = 0; i < swaps.size(); ++i) {
+      const std::uint64_t f = i / 4;  // all four swaps of a frame come before any of the next
+      EXPECT_EQ(swaps[i].frame, f);
+      EXPECT_EQ(swaps[i].phase, 0.25f * float(f));
+      EXPECT_EQ(swaps[i].scene_version, f < 2 ? 1u : 2u);
+    }
+  }
+  // The same frames drawn by one thread, window after window.
+  Renderer one;
+  for (std::size_t f = 0; f < 3; ++f) {
+    one.set_scene(f < 2 ? v1 : v2);
+    const HeadPose head{states[f].head_position, states[f].head_orientation};
+    for (int w : windows) {
+      const WindowFrame expect = render_window(one, cave, w, head, states[f].room_from_world, bounds_of(lit), style);
+      EXPECT_EQ(frames[f][std::size_t(w)].image.pixels, expect.image.pixels) << "frame " << f << " window " << w;
+      EXPECT_EQ(frames[f][std::size_t(w)].right.pixels, expect.right.pixels) << "frame " << f << " window " << w;
+    }
+  }
+  // The head moved: frames differ; the darker scene version shows from frame 2 on.
+  EXPECT_NE(frames[0][0].image.pixels, frames[1][0].image.pixels);
+  float bright1 = 0, bright2 = 0;
+  for (const glm::vec4& p : frames[1][0].image.pixels) bright1 += p.r;
+  for (const glm::vec4& p : frames[2][0].image.pixels) bright2 += p.r;
+  EXPECT_LT(bright2, bright1);
+}
+
+}  // namespace
+}  // namespace fc
