@@ -195,6 +195,13 @@ void Renderer::present(unsigned framebuffer, unsigned draw_buffer, const glm::iv
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void Renderer::copy_color_to(unsigned texture) const {
+  const State& s = *state_;
+  if (!s.current) return;
+  const int g = s.last.guard_band;
+  glCopyImageSubData(s.current->color.get(), GL_TEXTURE_2D, 0, g, g, 0, texture, GL_TEXTURE_2D, 0, 0, 0, 0, s.last.width, s.last.height, 1);
+}
+
 void Renderer::blit_to(unsigned framebuffer, int width, int height) const {
   const State& s = *state_;
   if (!s.current) return;

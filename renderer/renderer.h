@@ -40,6 +40,8 @@ class Renderer {
   // writing only the colour channels in `mask` (anaglyph stereo).
   void present(unsigned framebuffer, unsigned draw_buffer, const glm::ivec4& viewport, const glm::bvec3& mask = glm::bvec3(true)) const;
   Image render(const View& view, bool with_depth = false);
+  // The last draw (without guard band) copied into `texture`, an RGBA32F 2D texture of its size.
+  void copy_color_to(unsigned texture) const;
 
  private:
   struct State;

@@ -133,3 +133,11 @@ endif()
 add_test(NAME cli.bench_channels COMMAND ${fc} bench channels --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json
          --dims 24 --seeds 20 --max-steps 60 --scale 0.03125 --runs 1)
 set_tests_properties(cli.bench_channels PROPERTIES PASS_REGULAR_EXPRESSION "\"channels\":8,")
+add_test(NAME cli.run_simulate_headless COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave5.json --simulate
+         --window no --dims 24 --seeds 30 --max-steps 60 --simulator-size 320x180 --out ${scratch}/cli_sim)
+set_tests_properties(cli.run_simulate_headless PROPERTIES PASS_REGULAR_EXPRESSION "simulated .*cave5.json: 5 screens, 1 frame headless")
+if(XVFB_RUN)
+  add_test(NAME cli.run_simulate_window COMMAND ${XVFB_RUN} -a ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json
+           --simulate --dims 24 --seeds 30 --max-steps 60 --simulator-size 320x180 --frames 3)
+  set_tests_properties(cli.run_simulate_window PROPERTIES PASS_REGULAR_EXPRESSION "6 screens, 3 frames in a window")
+endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <numbers>
 
@@ -16,6 +17,11 @@
 #include "master/cli/scene_source.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/simulator_view.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 
 namespace fc {
 
@@ -32,6 +38,46 @@ struct RunCommand {
   double period = 10.0;  // seconds per animation cycle and per turn of the default navigation
   std::string swap_log;
   float scale = 1.f;
+  bool simulate = false;
+  std::string simulator_size = "1280x720";
+};
+
+// The simulated head and the outside camera, moved by the keyboard and mouse.
+struct SimulatorInput {
+  HeadPose head;
+  SimulatorCamera camera;
+  glm::dvec2 last_cursor{0.0};
+  bool dragging = false;
+
+  // W/S forward and back, A/D sideways, Q/E down and up, left/right arrows turn the head;
+  // dragging with the left button orbits the outside camera, Z/X zoom it.
+  void update(const WindowContext& w, float dt) {
+    const float speed = 1.0f * dt, turn = 1.2f * dt;
+    const glm::vec3 forward = head.orientation * glm::vec3(0, 0, -1), side = head.orientation * glm::vec3(1, 0, 0);
+    const glm::vec3 flat_forward = glm::normalize(glm::vec3(forward.x, 0.f, forward.z) + glm::vec3(0, 0, 1e-6f));
+    const glm::vec3 flat_side = glm::normalize(glm::vec3(side.x, 0.f, side.z) + glm::vec3(1e-6f, 0, 0));
+    if (w.key_down(GLFW_KEY_W)) head.position += speed * flat_forward;
+    if (w.key_down(GLFW_KEY_S)) head.position -= speed * flat_forward;
+    if (w.key_down(GLFW_KEY_D)) head.position += speed * flat_side;
+    if (w.key_down(GLFW_KEY_A)) head.position -= speed * flat_side;
+    if (w.key_down(GLFW_KEY_E)) head.position.y += speed;
+    if (w.key_down(GLFW_KEY_Q)) head.position.y -= speed;
+    if (w.key_down(GLFW_KEY_LEFT)) head.orientation = glm::angleAxis(turn, glm::vec3(0, 1, 0)) * head.orientation;
+    if (w.key_down(GLFW_KEY_RIGHT)) head.orientation = glm::angleAxis(-turn, glm::vec3(0, 1, 0)) * head.orientation;
+    if (w.key_down(GLFW_KEY_Z)) camera.distance = std::max(0.3f, (camera.distance > 0.f ? camera.distance : 8.f) * (1.f - dt));
+    if (w.key_down(GLFW_KEY_X)) camera.distance = (camera.distance > 0.f ? camera.distance : 8.f) * (1.f + dt);
+    const glm::dvec2 c = w.cursor();
+    if (w.mouse_down(GLFW_MOUSE_BUTTON_LEFT)) {
+      if (dragging) {
+        camera.yaw -= 0.01f * float(c.x - last_cursor.x);
+        camera.pitch = std::clamp(camera.pitch + 0.01f * float(c.y - last_cursor.y), -1.5f, 1.5f);
+      }
+      dragging = true;
+    } else {
+      dragging = false;
+    }
+    last_cursor = c;
+  }
 };
 
 std::string file_name(const std::string& name) {
@@ -45,6 +91,60 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
   std::snprintf(suffix, sizeof suffix, "_frame_%04llu", static_cast<unsigned long long>(frame));
   write_png(dir / (stem + suffix + ".png"), img);
   write_exr(dir / (stem + suffix + ".exr"), img);
+}
+
+int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames,
+             const std::function<glm::mat4(std::uint64_t, float)>& navigation) {
+  int w = 0, h = 0;
+  char x = 0;
+  if (std::sscanf(c.simulator_size.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 || h > 8192) {
+    throw std::runtime_error("--simulator-size: expected WxH, e.g. 1280x720, not '" + c.simulator_size + "'");
+  }
+  std::unique_ptr<WindowContext> window;
+  std::unique_ptr<HeadlessContext> headless;
+  if (glfw) {
+    WindowOptions o;
+    o.title = "flowcave simulator: " + c.display;
+    o.size = {w, h};
+    std::string why;
+    window = WindowContext::create(*glfw, o, &why);
+    if (!window) throw std::runtime_error("cannot open the simulator window: " + why);
+  } else {
+    headless = HeadlessContext::create();
+    std::filesystem::create_directories(c.out);
+  }
+  Renderer renderer;
+  renderer.set_scene(built.scene);
+  SimulatorView view(display, std::min(1.f, 512.f / float(std::max(display.windows[0].size.x, display.windows[0].size.y))));
+  SimulatorInput input;
+  input.head = display.head;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t frame = 0;
+  for (; frames < 0 || frame < std::uint64_t(frames); ++frame) {
+    if (window && window->should_close()) break;
+    FrameState f;
+    f.frame = frame;
+    f.time = double(frame) * c.timestep;
+    f.phase = float(std::fmod(f.time / c.period, 1.0));
+    if (window) input.update(*window, float(c.timestep));
+    f.head_position = input.head.position;
+    f.head_orientation = input.head.orientation;
+    f.room_from_world = navigation(frame, f.phase);
+    if (window) {
+      int fw = 0, fh = 0;
+      window->framebuffer_size(fw, fh);
+      if (fw > 0 && fh > 0) view.draw(renderer, f, built.bounds, built.style, input.camera, 0, fw, fh);
+      window->swap_buffers();
+      glfw->poll_events();
+    } else {
+      write_image(view.render(renderer, f, built.bounds, built.style, input.camera, w, h), c.out, "simulator", frame);
+    }
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("simulated %s: %zu screens, %llu frame%s %s in %.1f ms%s%s\n", c.display.c_str(), display.screens.size(),
+              static_cast<unsigned long long>(frame), frame == 1 ? "" : "s", window ? "in a window" : "headless", ms, window ? "" : "; wrote ",
+              window ? "" : (c.out + "/simulator_frame_0000.png").c_str());
+  return 0;
 }
 }  // namespace
 
@@ -62,6 +162,8 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--timestep", cmd->timestep, "seconds per frame of the fixed-timestep clock")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--scale", cmd->scale, "scale every window and viewport (0.25: a quarter of the pixels per side)")
       ->capture_default_str()->check(CLI::Range(0.01, 4.0));
+  sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
+  sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
   sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version)");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
@@ -80,10 +182,16 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
       if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
-    DisplayThreads threads(display, windows, built.style, glfw.get());
     const glm::mat4 fitted = fit_scene_to_room(built.bounds, display);
     const glm::vec3 pivot = glm::vec3(fitted * glm::vec4(built.bounds.empty ? glm::vec3(0.f) : built.bounds.center(), 1.f));
     const int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
+    auto navigation = [&](std::uint64_t frame, float phase) {  // the scene fitted into the room, turning about the vertical
+      const float turn = glfw ? 2.f * std::numbers::pi_v<float> * phase : 2.f * std::numbers::pi_v<float> * float(frame) / float(std::max(frames, 1));
+      return glm::translate(glm::mat4(1.f), pivot) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) * glm::translate(glm::mat4(1.f), -pivot) *
+             fitted;
+    };
+    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, navigation);
+    DisplayThreads threads(display, windows, built.style, glfw.get());
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
     if (!c.swap_log.empty()) log.open(c.swap_log);
@@ -100,11 +208,7 @@ CommandRun add_run_command(CLI::App& app) {
       f.phase = float(std::fmod(f.time / c.period, 1.0));
       f.head_position = display.head.position;
       f.head_orientation = display.head.orientation;
-      // The default navigation: the scene fitted into the room, turning about the vertical.
-      const float turn = glfw ? 2.f * std::numbers::pi_v<float> * f.phase
-                              : 2.f * std::numbers::pi_v<float> * float(frame) / float(std::max(frames, 1));
-      f.room_from_world = glm::translate(glm::mat4(1.f), pivot) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
-                          glm::translate(glm::mat4(1.f), -pivot) * fitted;
+      f.room_from_world = navigation(frame, f.phase);
       f.scene_version = built.scene->version;
       threads.draw_frame(f, built.scene);
       if (!glfw) {

@@ -70,6 +70,14 @@ void WindowContext::make_current() const { glfwMakeContextCurrent(window_); }
 void WindowContext::release_current() const { glfwMakeContextCurrent(nullptr); }
 bool WindowContext::should_close() const { return glfwWindowShouldClose(window_) || glfwGetKey(window_, GLFW_KEY_ESCAPE) == GLFW_PRESS; }
 void WindowContext::swap_buffers() { glfwSwapBuffers(window_); }
+bool WindowContext::key_down(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+bool WindowContext::mouse_down(int button) const { return glfwGetMouseButton(window_, button) == GLFW_PRESS; }
+glm::dvec2 WindowContext::cursor() const {
+  glm::dvec2 p;
+  glfwGetCursorPos(window_, &p.x, &p.y);
+  return p;
+}
+
 void WindowContext::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 
 }  // namespace fc

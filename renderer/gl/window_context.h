@@ -51,6 +51,10 @@ class WindowContext : public GlContext {
   void swap_buffers();
   void framebuffer_size(int& width, int& height) const;
   bool stereo() const { return stereo_; }  // quad-buffered stereo was granted
+  // Input, polled (GLFW key and mouse button codes).
+  bool key_down(int glfw_key) const;
+  bool mouse_down(int glfw_button) const;
+  glm::dvec2 cursor() const;
 
  private:
   WindowContext() = default;
