@@ -106,5 +106,42 @@ TEST(Stereo, LayoutsPutEachEyeWhereTheModeSays) {
   EXPECT_NE(quad.image.pixels, quad.right.pixels);
 }
 
+// Two channels in one window, each a screen in its own viewport: each half of the window shows
+// its channel, and a square straddling the two screens is cut exactly at the seam.
+TEST(Stereo, SeveralViewportsInOneWindow) {
+  FC_REQUIRE_GL();
+  Display d;
+  d.screens = {Screen{"a", {-0.2f, 1.f, -1.f}, {0.f, 1.f, -1.f}, {-0.2f, 1.2f, -1.f}},
+               Screen{"b", {0.f, 1.f, -1.f}, {0.2f, 1.f, -1.f}, {0.f, 1.2f, -1.f}}};
+  Window w;
+  w.size = {128, 64};
+  w.channels = {Channel{0, {0, 0, 64, 64}, Eye::Mono}, Channel{1, {64, 0, 64, 64}, Eye::Mono}};
+  d.windows = {w};
+  d.head.position = {0.f, 1.1f, 0.f};
+  Mesh m = square();  // 0.1 m wide, centred on the seam, half-way to the screens
+  for (glm::vec3& p : m.positions) p = glm::vec3(0.1f * p.x, 1.1f + 0.1f * p.y, -0.5f);
+  const auto r = renderer_for(m, grey());
+  View style;
+  style.background = {0, 0, 0, 1};
+  const WindowFrame f = render_window(*r, d, 0, d.head, glm::mat4(1.f), bounds_of(m), style);
+  ASSERT_EQ(f.eye_images.size(), 2u);
+  int covered_left = 0, covered_right = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      ASSERT_EQ(f.image.at(x, y), f.eye_images[0].at(x, y));
+      ASSERT_EQ(f.image.at(64 + x, y), f.eye_images[1].at(x, y));
+      covered_left += f.image.at(x, y) != style.background;
+      covered_right += f.image.at(64 + x, y) != style.background;
+    }
+  // The square, 0.1 m at 0.5 m from the eye, covers 0.2 m of the screens 1 m away: 32 columns on
+  // each side of the seam and all 64 rows.
+  EXPECT_EQ(covered_left, 32 * 64);
+  EXPECT_EQ(covered_right, 32 * 64);
+  for (int y = 0; y < 64; ++y) {
+    EXPECT_NE(f.image.at(63, y), style.background);
+    EXPECT_NE(f.image.at(64, y), style.background);
+  }
+}
+
 }  // namespace
 }  // namespace fc
