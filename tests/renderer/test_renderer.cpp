@@ -264,7 +264,7 @@ TEST(Outlines, CylinderEdgesAndQuadCreases) {
 }
 
 // On many overlapping volumetric tubes (a bundle of crossing lines) MBOIT stays close to the
-// exact depth-peeled result (measured here: mean 0.0013, worst 0.051 per channel).
+// exact depth-peeled result (measured here: mean 0.0008, worst 0.039 per channel).
 TEST(Mboit, CrossingTubesStayCloseToDepthPeeling) {
   FC_REQUIRE_GL();
   const Backend backend = Backend::cpu(1);
