@@ -7,6 +7,7 @@ add_library(fc_core STATIC
   scene.cpp
   glyph.cpp
   line_set.cpp
+  mesh.cpp
   serialize.cpp
   vector_field.cpp
 )

@@ -15,6 +15,7 @@ struct DistanceTable {
   // Entry centres: angle(i) = -pi + (i + 0.5) * 2pi / size, so texture coordinate
   // (psi + pi) / 2pi samples them as a GL_REPEAT texture would.
   float angle(int i) const;
+  bool operator==(const DistanceTable&) const = default;
   float at(int layer, int i_in, int j_out) const {
     return distances[(std::size_t(layer) * std::size_t(size) + std::size_t(j_out)) * std::size_t(size) + std::size_t(i_in)];
   }

@@ -35,4 +35,8 @@ struct Mesh {
   bool operator==(const Mesh&) const = default;
 };
 
+// Throws std::invalid_argument naming the first inconsistency: per-vertex or per-ring arrays of
+// different lengths, indices or ring references out of range, a non-finite position.
+void validate(const Mesh& mesh);
+
 }  // namespace fc

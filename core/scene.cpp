@@ -1,5 +1,8 @@
 #include "core/scene.h"
 
+#include <stdexcept>
+#include <string>
+
 #include <glm/geometric.hpp>
 
 namespace fc {
@@ -39,6 +42,29 @@ Bounds bounds_where(const Scene& scene, int transparent) {
 
 Bounds bounds_of(const Scene& scene) { return bounds_where(scene, -1); }
 Bounds bounds_of(const Scene& scene, bool transparent) { return bounds_where(scene, transparent ? 1 : 0); }
+
+void validate(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const Surface& s = scene.surfaces[i];
+    const std::string at = "scene surface " + std::to_string(i) + ": ";
+    try {
+      validate(s.mesh);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(at + e.what());
+    }
+    const DistanceTable& t = s.distance_table;
+    if (t.size != 0 && (t.size < 2 || t.layers < 1 || t.layer_values.size() != std::size_t(t.layers) ||
+                        t.distances.size() != std::size_t(t.layers) * std::size_t(t.size) * std::size_t(t.size))) {
+      throw std::invalid_argument(at + "distance table sizes disagree");
+    }
+    const Material& m = s.material;
+    if (!(m.sigma >= 0.f) || !(m.alpha >= 0.f && m.alpha <= 1.f) || !(m.roughness > 0.f && m.roughness <= 1.f)) {
+      throw std::invalid_argument(at + "material sigma, alpha or roughness out of range");
+    }
+    if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+  }
+  if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
+}
 
 Scene single_surface_scene(Mesh mesh, Material material, DistanceTable table, std::uint64_t version) {
   Scene s;

@@ -29,6 +29,7 @@ struct Material {
   float sigma = 0.f;
   float alpha = 1.f;
   std::vector<float> opacity_map;
+  bool operator==(const Material&) const = default;
 };
 
 // World-space point lights (physically based: intensity over squared distance) and the
@@ -37,10 +38,12 @@ struct PointLight {
   glm::vec3 position{0.f};
   glm::vec3 color{1.f};
   float intensity = 1.f;
+  bool operator==(const PointLight&) const = default;
 };
 struct Lighting {
   std::vector<PointLight> lights;  // at most kMaxPointLights
   bool headlight = true;
+  bool operator==(const Lighting&) const = default;
 };
 inline constexpr int kMaxPointLights = 8;
 
@@ -48,6 +51,7 @@ struct Surface {
   Mesh mesh;
   DistanceTable distance_table;  // empty unless the material is volumetric
   Material material;
+  bool operator==(const Surface&) const = default;
 };
 
 struct Bounds {
@@ -62,12 +66,16 @@ struct Scene {
   std::uint64_t version = 0;
   std::vector<Surface> surfaces;
   Lighting lighting;
+  bool operator==(const Scene&) const = default;
 };
 
 Bounds bounds_of(const Mesh& mesh);
 // Of every surface, or of the transparent (or the opaque) ones only.
 Bounds bounds_of(const Scene& scene);
 Bounds bounds_of(const Scene& scene, bool transparent);
+
+// Throws std::invalid_argument naming the surface and what is wrong (mesh, table, material).
+void validate(const Scene& scene);
 
 // A scene of one surface.
 Scene single_surface_scene(Mesh mesh, Material material = {}, DistanceTable table = {}, std::uint64_t version = 1);

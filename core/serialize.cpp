@@ -7,6 +7,7 @@ namespace {
 
 constexpr char kFieldMagic[4] = {'F', 'C', 'V', 'F'};
 constexpr char kLinesMagic[4] = {'F', 'C', 'L', 'S'};
+constexpr char kSceneMagic[4] = {'F', 'C', 'S', 'C'};
 constexpr std::size_t kHeaderSize = 4 + 4 + 8 + 8;
 
 std::vector<std::byte> frame(const char (&magic)[4], std::vector<std::byte> payload) {
@@ -136,6 +137,106 @@ LineSet deserialize_line_set(std::span<const std::byte> bytes) {
   s.line_attributes = read_attributes(r);
   expect_end(r, "line set");
   return validated(std::move(s), "line set");
+}
+
+namespace {
+
+void write_mesh(ByteWriter& w, const Mesh& m) {
+  w.array(m.positions);
+  w.array(m.normals);
+  w.array(m.ring_of_vertex);
+  w.array(m.indices);
+  w.array(m.ring_line);
+  w.array(m.ring_center);
+  w.array(m.ring_normal);
+  w.array(m.ring_binormal);
+  w.array(m.ring_t);
+  w.array(m.ring_value);
+  w.array(m.ring_color);
+  w.array(m.ring_radius);
+  w.array(m.ring_opacity);
+  w.array(m.ring_ao);
+}
+
+Mesh read_mesh(ByteReader& r) {
+  Mesh m;
+  m.positions = r.array<glm::vec3>("positions");
+  m.normals = r.array<glm::vec3>("normals");
+  m.ring_of_vertex = r.array<std::uint32_t>("ring_of_vertex");
+  m.indices = r.array<std::uint32_t>("indices");
+  m.ring_line = r.array<std::uint32_t>("ring_line");
+  m.ring_center = r.array<glm::vec3>("ring_center");
+  m.ring_normal = r.array<glm::vec3>("ring_normal");
+  m.ring_binormal = r.array<glm::vec3>("ring_binormal");
+  m.ring_t = r.array<float>("ring_t");
+  m.ring_value = r.array<float>("ring_value");
+  m.ring_color = r.array<float>("ring_color");
+  m.ring_radius = r.array<float>("ring_radius");
+  m.ring_opacity = r.array<float>("ring_opacity");
+  m.ring_ao = r.array<float>("ring_ao");
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::byte> serialize(const Scene& scene) {
+  ByteWriter w;
+  w.u64(scene.version);
+  w.u32(std::uint32_t(scene.surfaces.size()));
+  for (const Surface& s : scene.surfaces) {
+    write_mesh(w, s.mesh);
+    const DistanceTable& t = s.distance_table;
+    w.u32(std::uint32_t(t.size));
+    w.u32(std::uint32_t(t.layers));
+    w.f32(t.radius);
+    w.array(t.layer_values);
+    w.array(t.distances);
+    const Material& m = s.material;
+    w.string(m.colormap);
+    w.u32(m.color ? 1u : 0u);
+    w.pod(m.color.value_or(glm::vec3(0.f)));
+    w.f32(m.roughness);
+    w.u32(m.transparent ? 1u : 0u);
+    w.f32(m.sigma);
+    w.f32(m.alpha);
+    w.array(m.opacity_map);
+  }
+  w.u32(scene.lighting.headlight ? 1u : 0u);
+  w.array(scene.lighting.lights);
+  return frame(kSceneMagic, std::move(w.buffer()));
+}
+
+Scene deserialize_scene(std::span<const std::byte> bytes) {
+  ByteReader r(unframe(kSceneMagic, bytes, "scene"));
+  Scene scene;
+  scene.version = r.u64("version");
+  const std::uint32_t n = r.u32("surface count");
+  if (n > r.remaining()) throw SerializationError("scene: surface count " + std::to_string(n) + " is absurd");
+  for (std::uint32_t i = 0; i < n; ++i) {
+    Surface s;
+    s.mesh = read_mesh(r);
+    DistanceTable& t = s.distance_table;
+    t.size = int(r.u32("table size"));
+    t.layers = int(r.u32("table layers"));
+    t.radius = r.f32("table radius");
+    t.layer_values = r.array<float>("table layer values");
+    t.distances = r.array<float>("table distances");
+    Material& m = s.material;
+    m.colormap = r.string("colormap");
+    const bool has_color = r.u32("colour flag") != 0;
+    const glm::vec3 color = r.pod<glm::vec3>("colour");
+    if (has_color) m.color = color;
+    m.roughness = r.f32("roughness");
+    m.transparent = r.u32("transparent") != 0;
+    m.sigma = r.f32("sigma");
+    m.alpha = r.f32("alpha");
+    m.opacity_map = r.array<float>("opacity map");
+    scene.surfaces.push_back(std::move(s));
+  }
+  scene.lighting.headlight = r.u32("headlight") != 0;
+  scene.lighting.lights = r.array<PointLight>("lights");
+  expect_end(r, "scene");
+  return validated(std::move(scene), "scene");
 }
 
 }  // namespace fc

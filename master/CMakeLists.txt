@@ -12,6 +12,7 @@ add_library(fc_master STATIC
   progress_bar.cpp
   extrusion_json.cpp
   render_json.cpp
+  scene_cache.cpp
   trace_job.cpp
 )
 target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)

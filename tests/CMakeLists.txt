@@ -20,6 +20,7 @@ add_executable(flowcave_tests
   gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
   master/test_extrusion_json.cpp
+  master/test_scene_cache.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
@@ -141,3 +142,8 @@ if(XVFB_RUN)
            --simulate --dims 24 --seeds 30 --max-steps 60 --simulator-size 320x180 --frames 3)
   set_tests_properties(cli.run_simulate_window PROPERTIES PASS_REGULAR_EXPRESSION "6 screens, 3 frames in a window")
 endif()
+# The geometry cache: a second run with the same inputs loads; a damaged cache file is reported
+# and recomputed.
+add_test(NAME cli.cache_second_run_loads COMMAND bash -c
+         "rm -rf '${scratch}/cli_cache' && for i in 1 2; do '$<TARGET_FILE:flowcave>' render --window no --dims 24 --seeds 20 --max-steps 60 --width 32 --height 24 --cache '${scratch}/cli_cache' --out '${scratch}/cli_cache_out' 2>&1; done")
+set_tests_properties(cli.cache_second_run_loads PROPERTIES PASS_REGULAR_EXPRESSION "cached the scene in.*loaded the scene from the cache")

@@ -1,16 +1,24 @@
 #include "master/cli/scene_source.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
 #include "gpu/distance/traveled_distance.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
+#include "master/scene_cache.h"
+#include "core/serialize.h"
 
 namespace fc {
 
 void add_scene_source_options(CLI::App& app, SceneSource& s) {
+  const std::vector<CLI::Option*> before = app.get_options();
   add_mesh_source_options(app, s.mesh);
   app.add_option("--colormap", s.colormap, "transfer function: viridis, magma, coolwarm or grey (default: the scene's, else viridis)")
       ->check(CLI::IsMember({"viridis", "magma", "coolwarm", "grey"}));
@@ -24,7 +32,52 @@ void add_scene_source_options(CLI::App& app, SceneSource& s) {
   app.add_option("--focus", s.mesh.focus, "focus + context: lines passing this filter (e.g. \"length>=1.2\") are opaque, the rest as the scene says");
   app.add_option("--guard-band", s.guard_band, "pixels rendered beyond each edge for screen-space passes (default: the outline width)")
       ->check(CLI::Range(0, 256));
+  for (const CLI::Option* o : app.get_options())
+    if (std::find(before.begin(), before.end(), o) == before.end() && o->get_name() != "--threads") s.key_options.push_back(o);
+  app.add_option("--cache", s.cache, "geometry cache folder (default: $XDG_CACHE_HOME/flowcave or ~/.cache/flowcave; none: off)");
 }
+
+std::uint64_t scene_key(const SceneSource& s) {
+  std::string text = "flowcave scene cache, format " + std::to_string(kSerializationVersion) + "\n";
+  auto file_hash = [&](const std::string& path) {
+    std::error_code ec;
+    if (path.empty() || !std::filesystem::is_regular_file(path, ec)) return;
+    const std::string bytes = read_file(path);
+    text += "file " + path + " " + std::to_string(bytes.size()) + " " + std::to_string(checksum64(std::as_bytes(std::span(bytes.data(), bytes.size())))) + "\n";
+  };
+  // The binary itself: any change to the code that builds scenes makes a new key.
+  file_hash("/proc/self/exe");
+  for (const CLI::Option* o : s.key_options) {
+    text += o->get_name() + "=";
+    if (o->count()) {
+      for (const std::string& r : o->results()) text += r + ",";
+    } else {
+      text += "(default)";
+    }
+    text += "\n";
+  }
+  file_hash(s.mesh.trace.field.name_or_path);
+  file_hash(s.mesh.trace.seeds.file);
+  file_hash(s.mesh.lines_file);
+  file_hash(s.mesh.scene);
+  return checksum64(std::as_bytes(std::span(text.data(), text.size())));
+}
+
+namespace {
+// The view settings of the scene file with the command line's overrides.
+View finish_style(View style, const SceneSource& s) {
+  if (s.outlines) style.outlines = true;
+  if (s.moments) style.moments = s.moments;
+  if (s.trigonometric) style.trigonometric_moments = true;
+  if (!s.transparency.empty()) {
+    style.transparency = s.transparency == "blended" ? View::Transparency::Blended
+                         : s.transparency == "exact" ? View::Transparency::Exact
+                                                     : View::Transparency::Mboit;
+  }
+  style.guard_band = s.guard_band >= 0 ? s.guard_band : (style.outlines ? int(std::ceil(style.outline_width)) : 0);
+  return style;
+}
+}  // namespace
 
 BuiltScene build_scene(SceneSource& s, const Backend& backend) {
   RenderSettings settings;
@@ -38,31 +91,37 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
       }
     }
   }
+  BuiltScene out;
+  std::optional<SceneCache> cache;
+  if (s.cache != "none") cache.emplace(s.cache.empty() ? default_cache_dir() : std::filesystem::path(s.cache));
+  if (cache) {
+    out.cache_key = scene_key(s);
+    CacheLookup hit = cache->load(out.cache_key);
+    if (!hit.problem.empty()) std::fprintf(stderr, "flowcave: cache: %s; recomputing\n", hit.problem.c_str());
+    if (hit.scene) {
+      std::fprintf(stderr, "flowcave: loaded the scene from the cache (%s)\n", cache->file_for(out.cache_key).c_str());
+      out.scene = std::make_shared<const Scene>(std::move(*hit.scene));
+      out.from_cache = true;
+      out.bounds = bounds_of(*out.scene);
+      for (const Surface& surface : out.scene->surfaces) out.triangles += surface.mesh.triangle_count();
+      out.style = finish_style(settings.view, s);
+      return out;
+    }
+  }
   if (s.mesh.focus.empty()) s.mesh.focus = settings.focus;
   BuiltMesh b = build_mesh(s.mesh, backend);
-  BuiltScene out;
   out.triangles = b.mesh.triangle_count() + b.focus_mesh.triangle_count();
   out.bounds = bounds_of(b.mesh);
   if (const Bounds f = bounds_of(b.focus_mesh); !f.empty) out.bounds.add(f.lo), out.bounds.add(f.hi);
-  View& style = out.style;
-  style = settings.view;
+  out.style = finish_style(settings.view, s);
   Material material = settings.material;
   // The command line wins over the scene.
   if (!s.colormap.empty()) material.colormap = s.colormap;
-  if (s.outlines) style.outlines = true;
-  if (s.moments) style.moments = s.moments;
-  if (s.trigonometric) style.trigonometric_moments = true;
   if (s.sigma > 0.f) {
     material.sigma = s.sigma;
     material.transparent = true;
   }
-  if (!s.transparency.empty()) {
-    material.transparent = s.transparency != "opaque";
-    style.transparency = s.transparency == "blended" ? View::Transparency::Blended
-                         : s.transparency == "exact" ? View::Transparency::Exact
-                                                     : View::Transparency::Mboit;
-  }
-  style.guard_band = s.guard_band >= 0 ? s.guard_band : (style.outlines ? int(std::ceil(style.outline_width)) : 0);
+  if (!s.transparency.empty()) material.transparent = s.transparency != "opaque";
   DistanceTable table;
   if (material.transparent && material.sigma > 0.f) {
     table = b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
@@ -76,6 +135,14 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
     scene.surfaces.push_back(Surface{std::move(b.focus_mesh), {}, focus});
   }
   out.scene = std::make_shared<const Scene>(std::move(scene));
+  if (cache) {
+    try {
+      cache->store(out.cache_key, *out.scene);
+      std::fprintf(stderr, "flowcave: cached the scene in %s\n", cache->file_for(out.cache_key).c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "flowcave: cache: %s; going on without it\n", e.what());
+    }
+  }
   return out;
 }
 

@@ -4,7 +4,9 @@
 // command line's overrides of them, assembled into one immutable Scene (focus + context gives
 // two surfaces) with the distance table volumetric opacity needs.
 #include <memory>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +26,8 @@ struct SceneSource {
   int moments = 0;  // 0: the scene's
   bool trigonometric = false;
   int guard_band = -1;  // -1: the outline width, rounded up
+  std::string cache;    // geometry cache folder; "": the default (master/scene_cache.h), "none": off
+  std::vector<const CLI::Option*> key_options;  // the options the scene depends on (the cache key)
 };
 
 void add_scene_source_options(CLI::App& app, SceneSource& s);
@@ -33,7 +37,13 @@ struct BuiltScene {
   View style;  // technique, moments, background, outlines and guard band; no camera yet
   Bounds bounds;
   std::size_t triangles = 0;
+  bool from_cache = false;
+  std::uint64_t cache_key = 0;
 };
+
+// The content hash of everything the scene is built from: this flowcave binary, the options
+// that shape the scene, and the bytes of the files they name.
+std::uint64_t scene_key(const SceneSource& s);
 
 // Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
 BuiltScene build_scene(SceneSource& s, const Backend& backend);

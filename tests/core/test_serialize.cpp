@@ -63,3 +63,61 @@ TEST(Serialize, ChecksumDependsOnEveryByte) {
 
 }  // namespace
 }  // namespace fc
+
+#include "gpu/attributes/curve_attributes.h"
+#include "gpu/distance/traveled_distance.h"
+#include "gpu/extrude/extrude.h"
+
+namespace fc {
+namespace {
+
+// Two surfaces (opaque and volumetric with its table), a constant colour, lights.
+Scene sample_scene() {
+  const Backend backend = Backend::cpu(1);
+  LineSet lines;
+  const glm::vec3 a[] = {{0, 0, 0}, {0.5f, 0.1f, 0}, {1, 0, 0.2f}}, b[] = {{0, 1, 0}, {0.3f, 1.2f, 0.1f}};
+  append_line(lines, a, 3);
+  append_line(lines, b, 2);
+  compute_curve_attributes(lines, backend);
+  ExtrudeParams p;
+  p.glyph_attribute = "t";
+  p.color_attribute = "curvature";
+  p.radius = 0.05f;
+  Scene s;
+  s.version = 42;
+  Material focus;
+  focus.color = glm::vec3(1.f, 0.5f, 0.f);
+  s.surfaces.push_back(Surface{extrude_lines(lines, p, backend), {}, focus});
+  Material context;
+  context.transparent = true;
+  context.sigma = 30.f;
+  context.opacity_map = {0.2f, 1.f};
+  context.colormap = "magma";
+  s.surfaces.push_back(Surface{extrude_lines(lines, p, backend), build_distance_table(make_circle(16), 32, backend), context});
+  s.lighting.headlight = false;
+  s.lighting.lights.push_back(PointLight{{1, 2, 3}, {1, 0.9f, 0.8f}, 5.f});
+  return s;
+}
+
+TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
+  const Scene s = sample_scene();
+  const std::vector<std::byte> bytes = serialize(s);
+  EXPECT_EQ(deserialize_scene(bytes), s);
+  std::vector<std::byte> flipped = bytes;
+  flipped[flipped.size() / 2] ^= std::byte{0x10};
+  EXPECT_THROW(deserialize_scene(flipped), SerializationError);
+  EXPECT_THROW(deserialize_scene(std::span(bytes).first(bytes.size() - 3)), SerializationError);
+  EXPECT_THROW(deserialize_scene(serialize(LineSet{})), SerializationError);  // another kind of image
+  // Contents that pass the checksum but not validation: an index past the vertices.
+  Scene bad = s;
+  bad.surfaces[0].mesh.indices[0] = 1u << 30;
+  try {
+    deserialize_scene(serialize(bad));
+    FAIL();
+  } catch (const SerializationError& e) {
+    EXPECT_NE(std::string(e.what()).find("surface 0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fc
