@@ -14,14 +14,21 @@ add_library(fc_master STATIC
   render_json.cpp
   scene_cache.cpp
   trace_job.cpp
+  transport/mpi_session.cpp
 )
-target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
+                      MPI::MPI_CXX PkgConfig::LZ4)
 
 add_executable(flowcave
   cli/main.cpp
   cli/bench_command.cpp
   cli/bench_channels.cpp
+  cli/bench_broadcast.cpp
   cli/check_frustum_command.cpp
+  cli/compare_command.cpp
   cli/extrude_command.cpp
   cli/mesh_source.cpp
   cli/scene_source.cpp

@@ -1,5 +1,6 @@
 #include "renderer/display_threads.h"
 
+#include <algorithm>
 #include <barrier>
 #include <exception>
 #include <mutex>
@@ -12,7 +13,18 @@
 
 namespace fc {
 
+namespace {
+// Runs the before-swap hook as the `rendered` barrier completes, on one thread.
+struct BeforeSwap {
+  const std::function<void()>* hook;
+  void operator()() noexcept {
+    if (*hook) (*hook)();
+  }
+};
+}  // namespace
+
 struct DisplayThreads::Shared {
+  std::function<void()> before_swap;
   Display display;
   View style;
   GlfwSession* glfw = nullptr;
@@ -21,7 +33,8 @@ struct DisplayThreads::Shared {
   FrameState state;
   std::shared_ptr<const Scene> scene;
   bool stop = false;
-  std::barrier<> go, rendered, done;
+  std::barrier<> go, done;
+  std::barrier<BeforeSwap> rendered;
   mutable std::mutex mutex;  // guards the records below
   std::vector<WindowFrame> frames;
   std::vector<SwapRecord> swaps;
@@ -29,7 +42,8 @@ struct DisplayThreads::Shared {
   std::atomic<bool> closed{false};
   std::vector<std::thread> threads;
 
-  explicit Shared(std::ptrdiff_t n) : go(n + 1), rendered(n), done(n + 1) {}
+  Shared(std::ptrdiff_t n, std::function<void()> hook)
+      : before_swap(std::move(hook)), go(n + 1), done(n + 1), rendered(std::max<std::ptrdiff_t>(n, 1), BeforeSwap{&before_swap}) {}
 };
 
 namespace {
@@ -62,8 +76,9 @@ void present_window(Renderer& r, const Display& d, const Window& w, const Window
 
 }  // namespace
 
-DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw)
-    : windows_(std::move(windows)), shared_(std::make_unique<Shared>(std::ptrdiff_t(windows_.size()))) {
+DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw,
+                               std::function<void()> before_swap)
+    : windows_(std::move(windows)), shared_(std::make_unique<Shared>(std::ptrdiff_t(windows_.size()), std::move(before_swap))) {
   Shared& s = *shared_;
   s.display = display;
   s.style = style;
@@ -159,6 +174,7 @@ void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const S
   s.state = state;
   s.scene = std::move(scene);
   s.go.arrive_and_wait();
+  if (windows_.empty() && s.before_swap) s.before_swap();  // no window here: still keep step with the others
   s.done.arrive_and_wait();
   if (s.glfw) s.glfw->poll_events();
   std::lock_guard lock(s.mutex);

@@ -6,6 +6,7 @@
 // version is uploaded by each thread before the first frame that uses it.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +33,10 @@ class DisplayThreads {
   // Drives `windows` (indices into display.windows: the ones this process's node owns). With
   // `glfw` the windows open on screen (made here, on the calling thread); without, they
   // render headless and keep their images. Throws when a window or context cannot be made.
-  DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw = nullptr);
+  // `before_swap` runs once per frame, after every window has drawn and before any swaps (the
+  // MPI transport puts its barrier there, so windows on every rank swap together).
+  DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw = nullptr,
+                 std::function<void()> before_swap = {});
   ~DisplayThreads();
   DisplayThreads(const DisplayThreads&) = delete;
   DisplayThreads& operator=(const DisplayThreads&) = delete;

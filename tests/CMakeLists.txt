@@ -147,3 +147,18 @@ endif()
 add_test(NAME cli.cache_second_run_loads COMMAND bash -c
          "rm -rf '${scratch}/cli_cache' && for i in 1 2; do '$<TARGET_FILE:flowcave>' render --window no --dims 24 --seeds 20 --max-steps 60 --width 32 --height 24 --cache '${scratch}/cli_cache' --out '${scratch}/cli_cache_out' 2>&1; done")
 set_tests_properties(cli.cache_second_run_loads PROPERTIES PASS_REGULAR_EXPRESSION "cached the scene in.*loaded the scene from the cache")
+# MPI on one machine (oversubscribed): the wall over 3 ranks equals one process's wall.
+add_test(NAME mpi.wall_over_three_ranks COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/wall_over_ranks.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_wall)
+set_tests_properties(mpi.wall_over_three_ranks PROPERTIES PASS_REGULAR_EXPRESSION "every tile matches" TIMEOUT 300)
+add_test(NAME mpi.killed_renderer_ends_the_job COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/killed_rank.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_killed_renderer 1)
+set_tests_properties(mpi.killed_renderer_ends_the_job PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 1 was killed" TIMEOUT 120)
+add_test(NAME mpi.killed_master_ends_the_renderers COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/killed_rank.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_killed_master 0)
+set_tests_properties(mpi.killed_master_ends_the_renderers PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 0 was killed" TIMEOUT 120)
+add_test(NAME mpi.bench_broadcast COMMAND bash -c "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun --oversubscribe -np 2 '$<TARGET_FILE:flowcave>' bench broadcast --sizes 1 --runs 1")
+set_tests_properties(mpi.bench_broadcast PROPERTIES PASS_REGULAR_EXPRESSION "\"frame_state_us\"" TIMEOUT 120)
+add_test(NAME mpi.mixed_builds_refuse COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/mixed_builds.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json)
+set_tests_properties(mpi.mixed_builds_refuse PROPERTIES PASS_REGULAR_EXPRESSION "rank 1 runs .*tag other.*do not start together" TIMEOUT 120)

@@ -9,12 +9,15 @@
 #include <functional>
 #include <memory>
 #include <numbers>
+#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
+#include "core/serialize.h"
+#include "master/transport/mpi_session.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
 #include "renderer/gl/headless_context.h"
@@ -40,7 +43,25 @@ struct RunCommand {
   float scale = 1.f;
   bool simulate = false;
   std::string simulator_size = "1280x720";
+  int recolor_at = -1;  // a new scene version (another colormap) from this frame on
+  bool compress = false;
 };
+
+// What rank 0 broadcasts before every frame.
+struct FrameMessage {
+  FrameState state;
+  std::uint32_t stop = 0;       // 1: no more frames
+  std::uint32_t new_scene = 0;  // 1: a scene image follows, the one this frame draws
+};
+static_assert(std::is_trivially_copyable_v<FrameMessage> && std::is_trivially_copyable_v<View>);
+
+// The scene as a new version with another colormap on every surface (the mid-session update).
+std::shared_ptr<const Scene> recolored(const Scene& scene) {
+  Scene next = scene;
+  ++next.version;
+  for (Surface& s : next.surfaces) s.material.colormap = s.material.colormap == "magma" ? "viridis" : "magma";
+  return std::make_shared<const Scene>(std::move(next));
+}
 
 // The simulated head and the outside camera, moved by the keyboard and mouse.
 struct SimulatorInput {
@@ -164,17 +185,46 @@ CommandRun add_run_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0.01, 4.0));
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
   sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
-  sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version)");
+  sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version); under MPI one file per rank, FILE.rankN");
+  sub->add_option("--recolor-at", cmd->recolor_at, "publish a new scene version (another colormap) at this frame: a scene update mid-session")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--compress", cmd->compress, "MPI: LZ4-compress the scene broadcast");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RunCommand& c = *cmd;
+    // Under mpirun: rank 0 is the master, every rank drives the windows of its node.
+    const std::unique_ptr<MpiSession> mpi = MpiSession::start_if_launched();
+    if (mpi) {
+      mpi->check_same_build(flowcave_identity());
+      c.node = mpi->rank();
+      if (c.simulate) mpi->abort("--simulate runs in one process, not under mpirun");
+      if (!c.swap_log.empty()) c.swap_log += ".rank" + std::to_string(mpi->rank());
+    }
     const Display display = scaled_display(load_display(c.display), c.scale);
     std::vector<int> windows;
     for (std::size_t i = 0; i < display.windows.size(); ++i)
       if (c.node < 0 || display.windows[i].node == c.node) windows.push_back(int(i));
-    if (windows.empty()) throw std::runtime_error(c.display + ": no window belongs to node " + std::to_string(c.node));
+    if (windows.empty() && !mpi) throw std::runtime_error(c.display + ": no window belongs to node " + std::to_string(c.node));
     const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
-    const BuiltScene built = build_scene(c.source, backend);
+    BuiltScene built;
+    if (!mpi || mpi->rank() == 0) built = build_scene(c.source, backend);
+    if (mpi) {  // the scene, its style and bounds, serialized once and broadcast
+      std::vector<std::byte> bytes;
+      if (mpi->rank() == 0) bytes = serialize(*built.scene);
+      const auto t_scene = std::chrono::steady_clock::now();
+      mpi->broadcast(bytes, c.compress);
+      mpi->broadcast_raw(&built.style, sizeof built.style);
+      if (mpi->rank() != 0) {
+        built.scene = std::make_shared<const Scene>(deserialize_scene(bytes));
+        built.bounds = bounds_of(*built.scene);
+        for (const Surface& surface : built.scene->surfaces) built.triangles += surface.mesh.triangle_count();
+      }
+      if (mpi->rank() == 0) {
+        std::fprintf(stderr, "flowcave: broadcast the scene (%.1f MB%s) to %d ranks in %.1f ms\n", double(bytes.size()) / 1e6,
+                     c.compress ? ", LZ4" : "", mpi->size(),
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_scene).count());
+      }
+    }
     std::unique_ptr<GlfwSession> glfw;
     if (c.window != "no") {
       std::string why;
@@ -191,7 +241,10 @@ CommandRun add_run_command(CLI::App& app) {
              fitted;
     };
     if (c.simulate) return simulate(c, display, built, glfw.get(), frames, navigation);
-    DisplayThreads threads(display, windows, built.style, glfw.get());
+    std::function<void()> before_swap;
+    if (mpi) before_swap = [&mpi] { mpi->barrier(); };  // every rank's windows swap together
+    DisplayThreads threads(display, windows, built.style, glfw.get(), before_swap);
+    std::shared_ptr<const Scene> scene = built.scene;
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
     if (!c.swap_log.empty()) log.open(c.swap_log);
@@ -200,17 +253,38 @@ CommandRun add_run_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     std::uint64_t frame = 0;
     std::size_t logged = 0;
-    for (; frames < 0 || frame < std::uint64_t(frames); ++frame) {
-      if (threads.should_close()) break;
-      FrameState f;
-      f.frame = frame;
-      f.time = double(frame) * c.timestep;
-      f.phase = float(std::fmod(f.time / c.period, 1.0));
-      f.head_position = display.head.position;
-      f.head_orientation = display.head.orientation;
-      f.room_from_world = navigation(frame, f.phase);
-      f.scene_version = built.scene->version;
-      threads.draw_frame(f, built.scene);
+    for (;; ++frame) {
+      // The master's clock, head and navigation make the frame; under MPI it reaches every rank.
+      FrameMessage m;
+      if (!mpi || mpi->rank() == 0) {
+        m.stop = (frames >= 0 && frame >= std::uint64_t(frames)) || threads.should_close();
+        FrameState& f = m.state;
+        f.frame = frame;
+        f.time = double(frame) * c.timestep;
+        f.phase = float(std::fmod(f.time / c.period, 1.0));
+        f.head_position = display.head.position;
+        f.head_orientation = display.head.orientation;
+        f.room_from_world = navigation(frame, f.phase);
+        if (c.recolor_at >= 0 && frame == std::uint64_t(c.recolor_at)) {
+          scene = recolored(*scene);
+          m.new_scene = 1;
+        }
+        f.scene_version = scene->version;
+      }
+      if (mpi) {
+        mpi->broadcast_raw(&m, sizeof m);
+        if (m.new_scene) {  // before the frame that uses it
+          std::vector<std::byte> bytes;
+          if (mpi->rank() == 0) bytes = serialize(*scene);
+          mpi->broadcast(bytes, c.compress);
+          if (mpi->rank() != 0) scene = std::make_shared<const Scene>(deserialize_scene(bytes));
+        }
+      }
+      if (m.stop) break;
+      if (scene->version != m.state.scene_version) throw std::runtime_error("frame " + std::to_string(frame) + " names scene version " +
+                                                                            std::to_string(m.state.scene_version) + ", this rank has " +
+                                                                            std::to_string(scene->version));
+      threads.draw_frame(m.state, scene);
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
         for (std::size_t k = 0; k < windows.size(); ++k) {
@@ -231,6 +305,7 @@ CommandRun add_run_command(CLI::App& app) {
       }
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (mpi) std::printf("rank %d of %d: ", mpi->rank(), mpi->size());
     std::printf("ran %s: %zu window%s, %d eye view%s, %llu frame%s %s in %.1f ms (%.1f ms per frame)%s%s\n", c.display.c_str(), windows.size(),
                 windows.size() == 1 ? "" : "s", eye_views, eye_views == 1 ? "" : "s", static_cast<unsigned long long>(frame), frame == 1 ? "" : "s",
                 glfw ? "in windows" : "headless", ms, frame ? ms / double(frame) : 0.0, glfw ? "" : "; wrote ", glfw ? "" : c.out.c_str());

@@ -1,0 +1,147 @@
+#include "master/transport/mpi_session.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+#include <lz4.h>
+#include <mpi.h>
+
+#include "core/bytes.h"
+#include "core/serialize.h"
+
+namespace fc {
+
+namespace {
+// Waits for a request by testing it: for the first 200 microseconds without pause (a frame's
+// state and barrier take about that long), then sleeping a little longer each time, up to
+// 2 ms, so that a rank waiting for the next frame or scene uses almost no CPU.
+std::chrono::nanoseconds wait_sleeping(MPI_Request& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int done = 0;
+  auto pause = std::chrono::microseconds(50);
+  for (;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    if (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(200)) continue;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(2000));
+  }
+  return std::chrono::steady_clock::now() - t0;
+}
+
+// A chunk of a transfer that has begun: blocking, so MPI progresses it at full speed (progress
+// on a non-blocking collective happens only inside MPI calls).
+void broadcast_chunk(void* data, std::size_t size) { MPI_Bcast(data, int(size), MPI_BYTE, 0, MPI_COMM_WORLD); }
+}  // namespace
+
+std::unique_ptr<MpiSession> MpiSession::start_if_launched() {
+  const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (!world) world = std::getenv("PMI_SIZE");
+  if (!world || std::atoi(world) < 2) return nullptr;
+  int provided = 0;
+  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS) {
+    throw std::runtime_error("MPI could not start");
+  }
+  std::unique_ptr<MpiSession> s(new MpiSession);
+  MPI_Comm_rank(MPI_COMM_WORLD, &s->rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &s->size_);
+  if (provided < MPI_THREAD_SERIALIZED) {
+    s->abort("this MPI gives thread level " + std::to_string(provided) + "; flowcave needs MPI_THREAD_SERIALIZED");
+  }
+  return s;
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::broadcast_raw(void* data, std::size_t size) const {
+  MPI_Request r;
+  MPI_Ibcast(data, int(size), MPI_BYTE, 0, MPI_COMM_WORLD, &r);
+  waited_ += wait_sleeping(r);
+}
+
+void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::size_t chunk) const {
+  std::uint64_t header[3] = {bytes.size(), compress ? 1u : 0u, chunk};
+  broadcast_raw(header, sizeof header);
+  const std::uint64_t total = header[0];
+  compress = header[1] != 0;
+  chunk = std::size_t(header[2]);
+  if (rank_ != 0) bytes.resize(total);
+  std::vector<char> packed(static_cast<std::size_t>(LZ4_compressBound(int(chunk))));
+  for (std::uint64_t at = 0; at < total; at += chunk) {
+    const std::size_t n = std::size_t(std::min<std::uint64_t>(chunk, total - at));
+    if (!compress) {
+      broadcast_chunk(bytes.data() + at, n);
+      continue;
+    }
+    std::uint64_t packed_size = 0;
+    if (rank_ == 0) {
+      packed_size = std::uint64_t(LZ4_compress_default(reinterpret_cast<const char*>(bytes.data() + at), packed.data(), int(n), int(packed.size())));
+    }
+    broadcast_chunk(&packed_size, sizeof packed_size);
+    broadcast_chunk(packed.data(), std::size_t(packed_size));
+    if (rank_ != 0) {
+      const int got = LZ4_decompress_safe(packed.data(), reinterpret_cast<char*>(bytes.data() + at), int(packed_size), int(n));
+      if (got != int(n)) abort("rank " + std::to_string(rank_) + ": a compressed broadcast chunk is damaged");
+    }
+  }
+}
+
+void MpiSession::barrier() const {
+  MPI_Request r;
+  MPI_Ibarrier(MPI_COMM_WORLD, &r);
+  waited_ += wait_sleeping(r);
+}
+
+std::vector<std::string> MpiSession::gather(const std::string& text) const {
+  int n = int(text.size());
+  std::vector<int> sizes(static_cast<std::size_t>(size_));
+  MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<int> offsets(static_cast<std::size_t>(size_), 0);
+  int total = 0;
+  for (int i = 0; i < size_; ++i) offsets[std::size_t(i)] = total, total += sizes[std::size_t(i)];
+  std::vector<char> all(static_cast<std::size_t>(std::max(total, 1)));
+  MPI_Gatherv(text.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  std::vector<std::string> out;
+  if (rank_ == 0)
+    for (int i = 0; i < size_; ++i) out.emplace_back(all.data() + offsets[std::size_t(i)], std::size_t(sizes[std::size_t(i)]));
+  return out;
+}
+
+void MpiSession::abort(const std::string& why) const {
+  std::fprintf(stderr, "flowcave: rank %d: %s\n", rank_, why.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();
+}
+
+void MpiSession::check_same_build(const std::string& identity) const {
+  const std::vector<std::string> all = gather(identity);
+  int ok = 1;
+  std::string why;
+  if (rank_ == 0) {
+    for (int i = 1; i < size_; ++i)
+      if (all[std::size_t(i)] != all[0]) {
+        ok = 0;
+        why = "rank " + std::to_string(i) + " runs '" + all[std::size_t(i)] + "', rank 0 runs '" + all[0] + "': ranks with different flowcave builds or scene formats do not start together";
+        break;
+      }
+  }
+  broadcast_raw(&ok, sizeof ok);
+  if (!ok) {
+    if (rank_ == 0) abort(why);
+    barrier();  // rank 0 aborts the job
+  }
+}
+
+std::string flowcave_identity() {
+  std::string id = "flowcave built " __DATE__ " " __TIME__ ", scene format " + std::to_string(kSerializationVersion);
+  // A tag of the build's own (packagers; the test that mixed builds refuse to start together).
+  if (const char* tag = std::getenv("FLOWCAVE_BUILD_TAG"); tag && *tag) id += ", tag " + std::string(tag);
+  return id;
+}
+
+}  // namespace fc
