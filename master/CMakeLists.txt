@@ -14,6 +14,7 @@ add_library(fc_master STATIC
   render_json.cpp
   scene_cache.cpp
   trace_job.cpp
+  transport/frame_transport.cpp
   transport/mpi_session.cpp
 )
 find_package(MPI REQUIRED COMPONENTS CXX)

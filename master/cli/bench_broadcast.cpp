@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/frame_state.h"
 #include "core/serialize.h"
 #include "master/cli/bench_timing.h"
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
+#include "master/transport/frame_transport.h"
 #include "master/transport/mpi_session.h"
 
 namespace fc {
@@ -84,10 +84,7 @@ CommandRun add_bench_broadcast_command(CLI::App& bench) {
       }
     }
     // The per-frame state and the swap barrier.
-    struct {
-      FrameState state;
-      std::uint32_t stop = 0, new_scene = 0;
-    } message;
+    FrameMessage message;
     std::vector<double> us;
     for (int i = 0; i < 400; ++i) {
       const auto t0 = std::chrono::steady_clock::now();

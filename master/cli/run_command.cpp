@@ -17,6 +17,7 @@
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
 #include "core/serialize.h"
+#include "master/transport/frame_transport.h"
 #include "master/transport/mpi_session.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
@@ -47,13 +48,7 @@ struct RunCommand {
   bool compress = false;
 };
 
-// What rank 0 broadcasts before every frame.
-struct FrameMessage {
-  FrameState state;
-  std::uint32_t stop = 0;       // 1: no more frames
-  std::uint32_t new_scene = 0;  // 1: a scene image follows, the one this frame draws
-};
-static_assert(std::is_trivially_copyable_v<FrameMessage> && std::is_trivially_copyable_v<View>);
+
 
 // The scene as a new version with another colormap on every surface (the mid-session update).
 std::shared_ptr<const Scene> recolored(const Scene& scene) {
@@ -205,25 +200,16 @@ CommandRun add_run_command(CLI::App& app) {
     for (std::size_t i = 0; i < display.windows.size(); ++i)
       if (c.node < 0 || display.windows[i].node == c.node) windows.push_back(int(i));
     if (windows.empty() && !mpi) throw std::runtime_error(c.display + ": no window belongs to node " + std::to_string(c.node));
+    std::unique_ptr<FrameTransport> transport;
+    if (mpi) transport = std::make_unique<MpiTransport>(*mpi, c.compress);
+    else transport = std::make_unique<LocalTransport>();
     const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
     BuiltScene built;
-    if (!mpi || mpi->rank() == 0) built = build_scene(c.source, backend);
-    if (mpi) {  // the scene, its style and bounds, serialized once and broadcast
-      std::vector<std::byte> bytes;
-      if (mpi->rank() == 0) bytes = serialize(*built.scene);
-      const auto t_scene = std::chrono::steady_clock::now();
-      mpi->broadcast(bytes, c.compress);
-      mpi->broadcast_raw(&built.style, sizeof built.style);
-      if (mpi->rank() != 0) {
-        built.scene = std::make_shared<const Scene>(deserialize_scene(bytes));
-        built.bounds = bounds_of(*built.scene);
-        for (const Surface& surface : built.scene->surfaces) built.triangles += surface.mesh.triangle_count();
-      }
-      if (mpi->rank() == 0) {
-        std::fprintf(stderr, "flowcave: broadcast the scene (%.1f MB%s) to %d ranks in %.1f ms\n", double(bytes.size()) / 1e6,
-                     c.compress ? ", LZ4" : "", mpi->size(),
-                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_scene).count());
-      }
+    if (transport->is_master()) built = build_scene(c.source, backend);
+    transport->share_scene(built.scene, built.style);
+    if (!transport->is_master()) {
+      built.bounds = bounds_of(*built.scene);
+      for (const Surface& surface : built.scene->surfaces) built.triangles += surface.mesh.triangle_count();
     }
     std::unique_ptr<GlfwSession> glfw;
     if (c.window != "no") {
@@ -241,9 +227,7 @@ CommandRun add_run_command(CLI::App& app) {
              fitted;
     };
     if (c.simulate) return simulate(c, display, built, glfw.get(), frames, navigation);
-    std::function<void()> before_swap;
-    if (mpi) before_swap = [&mpi] { mpi->barrier(); };  // every rank's windows swap together
-    DisplayThreads threads(display, windows, built.style, glfw.get(), before_swap);
+    DisplayThreads threads(display, windows, built.style, glfw.get(), transport->before_swap());
     std::shared_ptr<const Scene> scene = built.scene;
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
@@ -256,7 +240,7 @@ CommandRun add_run_command(CLI::App& app) {
     for (;; ++frame) {
       // The master's clock, head and navigation make the frame; under MPI it reaches every rank.
       FrameMessage m;
-      if (!mpi || mpi->rank() == 0) {
+      if (transport->is_master()) {
         m.stop = (frames >= 0 && frame >= std::uint64_t(frames)) || threads.should_close();
         FrameState& f = m.state;
         f.frame = frame;
@@ -271,15 +255,7 @@ CommandRun add_run_command(CLI::App& app) {
         }
         f.scene_version = scene->version;
       }
-      if (mpi) {
-        mpi->broadcast_raw(&m, sizeof m);
-        if (m.new_scene) {  // before the frame that uses it
-          std::vector<std::byte> bytes;
-          if (mpi->rank() == 0) bytes = serialize(*scene);
-          mpi->broadcast(bytes, c.compress);
-          if (mpi->rank() != 0) scene = std::make_shared<const Scene>(deserialize_scene(bytes));
-        }
-      }
+      transport->share_frame(m, scene);
       if (m.stop) break;
       if (scene->version != m.state.scene_version) throw std::runtime_error("frame " + std::to_string(frame) + " names scene version " +
                                                                             std::to_string(m.state.scene_version) + ", this rank has " +

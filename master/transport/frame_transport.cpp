@@ -1,0 +1,41 @@
+#include "master/transport/frame_transport.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/serialize.h"
+#include "master/transport/mpi_session.h"
+
+namespace fc {
+
+bool MpiTransport::is_master() const { return mpi_.rank() == 0; }
+
+void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene) {
+  std::vector<std::byte> bytes;
+  if (is_master()) bytes = serialize(*scene);
+  const auto t0 = std::chrono::steady_clock::now();
+  mpi_.broadcast(bytes, compress_);
+  if (!is_master()) {
+    scene = std::make_shared<const Scene>(deserialize_scene(bytes));  // checked: a garbled image is an error, not a scene
+  } else {
+    std::fprintf(stderr, "flowcave: broadcast scene version %llu (%.1f MB%s) to %d ranks in %.1f ms\n",
+                 static_cast<unsigned long long>(scene->version), double(bytes.size()) / 1e6, compress_ ? ", LZ4" : "", mpi_.size(),
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+void MpiTransport::share_scene(std::shared_ptr<const Scene>& scene, View& style) {
+  broadcast_scene(scene);
+  mpi_.broadcast_raw(&style, sizeof style);
+}
+
+void MpiTransport::share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) {
+  mpi_.broadcast_raw(&message, sizeof message);
+  if (message.new_scene) broadcast_scene(scene);
+}
+
+std::function<void()> MpiTransport::before_swap() {
+  return [this] { mpi_.barrier(); };
+}
+
+}  // namespace fc

@@ -1,0 +1,65 @@
+#pragma once
+// Two transports, one interface (DESIGN.md): how the master's scene and per-frame state reach
+// the renderers. Local: the renderer threads are in this process and share the Scene by
+// pointer, nothing is copied. MPI: rank 0 serializes a new scene version once and broadcasts
+// it, then the frame state every frame; every rank swaps after one barrier.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <type_traits>
+
+#include "core/frame_state.h"
+#include "core/scene.h"
+#include "renderer/view.h"
+
+namespace fc {
+
+class MpiSession;
+
+// What the master sends before every frame.
+struct FrameMessage {
+  FrameState state;
+  std::uint32_t stop = 0;       // 1: no more frames
+  std::uint32_t new_scene = 0;  // 1: `scene` is a new version, the one this frame draws
+};
+static_assert(std::is_trivially_copyable_v<FrameMessage> && std::is_trivially_copyable_v<View>);
+
+class FrameTransport {
+ public:
+  virtual ~FrameTransport() = default;
+  virtual bool is_master() const = 0;
+  // The master's scene and style reach every renderer (the master's arguments are read, the
+  // others' filled in).
+  virtual void share_scene(std::shared_ptr<const Scene>& scene, View& style) = 0;
+  // The master's message (and with new_scene its new scene) reach every renderer, before the
+  // frame that uses them.
+  virtual void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) = 0;
+  // Runs after this process's windows have drawn and before they swap.
+  virtual std::function<void()> before_swap() = 0;
+};
+
+// Renderer threads in this process: nothing to send.
+class LocalTransport final : public FrameTransport {
+ public:
+  bool is_master() const override { return true; }
+  void share_scene(std::shared_ptr<const Scene>&, View&) override {}
+  void share_frame(FrameMessage&, std::shared_ptr<const Scene>&) override {}
+  std::function<void()> before_swap() override { return {}; }
+};
+
+// Ranks of an MPI job; `compress` LZ4-compresses scene broadcasts.
+class MpiTransport final : public FrameTransport {
+ public:
+  MpiTransport(const MpiSession& mpi, bool compress) : mpi_(mpi), compress_(compress) {}
+  bool is_master() const override;
+  void share_scene(std::shared_ptr<const Scene>& scene, View& style) override;
+  void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) override;
+  std::function<void()> before_swap() override;
+
+ private:
+  void broadcast_scene(std::shared_ptr<const Scene>& scene);
+  const MpiSession& mpi_;
+  bool compress_;
+};
+
+}  // namespace fc
