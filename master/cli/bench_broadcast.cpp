@@ -67,7 +67,7 @@ CommandRun add_bench_broadcast_command(CLI::App& bench) {
         }
         std::vector<double> secs;
         for (int r = 0; r < cmd->runs; ++r) {
-          std::vector<std::byte> copy = master ? bytes : std::vector<std::byte>{};
+          std::vector<std::byte> copy = master ? bytes : std::vector<std::byte>(std::size_t(mb) << 20);  // receivers' memory ready, as a renderer's would be after the first scene
           mpi->barrier();
           const auto t0 = std::chrono::steady_clock::now();
           mpi->broadcast(copy, compress);

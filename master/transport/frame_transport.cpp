@@ -11,7 +11,7 @@ namespace fc {
 bool MpiTransport::is_master() const { return mpi_.rank() == 0; }
 
 void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene) {
-  std::vector<std::byte> bytes;
+  std::vector<std::byte>& bytes = buffer_;
   if (is_master()) bytes = serialize(*scene);
   const auto t0 = std::chrono::steady_clock::now();
   mpi_.broadcast(bytes, compress_);

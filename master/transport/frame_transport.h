@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <type_traits>
+#include <vector>
 
 #include "core/frame_state.h"
 #include "core/scene.h"
@@ -60,6 +61,7 @@ class MpiTransport final : public FrameTransport {
   void broadcast_scene(std::shared_ptr<const Scene>& scene);
   const MpiSession& mpi_;
   bool compress_;
+  std::vector<std::byte> buffer_;  // kept: the next scene version lands in memory already mapped
 };
 
 }  // namespace fc
