@@ -16,6 +16,7 @@
 
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
+#include "master/frame_clock.h"
 #include "core/serialize.h"
 #include "master/transport/frame_transport.h"
 #include "master/transport/mpi_session.h"
@@ -38,7 +39,7 @@ struct RunCommand {
   std::string window = "auto";
   int node = -1;    // -1: every window
   bool channels = false;
-  double timestep = 1.0 / 60.0;
+  double timestep = 0.0;  // 0: real time in windows, 1/60 s headless
   double period = 10.0;  // seconds per animation cycle and per turn of the default navigation
   std::string swap_log;
   float scale = 1.f;
@@ -109,7 +110,7 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
   write_exr(dir / (stem + suffix + ".exr"), img);
 }
 
-int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames,
+int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames, const FrameClock& clock,
              const std::function<glm::mat4(std::uint64_t, float)>& navigation) {
   int w = 0, h = 0;
   char x = 0;
@@ -134,15 +135,17 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
   SimulatorView view(display, std::min(1.f, 512.f / float(std::max(display.windows[0].size.x, display.windows[0].size.y))));
   SimulatorInput input;
   input.head = display.head;
+  double last_time = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t frame = 0;
   for (; frames < 0 || frame < std::uint64_t(frames); ++frame) {
     if (window && window->should_close()) break;
     FrameState f;
     f.frame = frame;
-    f.time = double(frame) * c.timestep;
-    f.phase = float(std::fmod(f.time / c.period, 1.0));
-    if (window) input.update(*window, float(c.timestep));
+    f.time = clock.time(frame);
+    f.phase = clock.phase(f.time);
+    if (window) input.update(*window, float(f.time - last_time));
+    last_time = f.time;
     f.head_position = input.head.position;
     f.head_orientation = input.head.orientation;
     f.room_from_world = navigation(frame, f.phase);
@@ -175,7 +178,8 @@ CommandRun add_run_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
   sub->add_option("--node", cmd->node, "drive only the windows of this node (MPI rank); default: all")->check(CLI::Range(0, 4095));
   sub->add_flag("--channels", cmd->channels, "headless: also write every eye view's image");
-  sub->add_option("--timestep", cmd->timestep, "seconds per frame of the fixed-timestep clock")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--timestep", cmd->timestep, "a fixed-timestep clock: seconds per frame (default: real time in windows, 1/60 headless)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--scale", cmd->scale, "scale every window and viewport (0.25: a quarter of the pixels per side)")
       ->capture_default_str()->check(CLI::Range(0.01, 4.0));
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
@@ -221,12 +225,14 @@ CommandRun add_run_command(CLI::App& app) {
     const glm::mat4 fitted = fit_scene_to_room(built.bounds, display);
     const glm::vec3 pivot = glm::vec3(fitted * glm::vec4(built.bounds.empty ? glm::vec3(0.f) : built.bounds.center(), 1.f));
     const int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
+    const FrameClock clock(c.timestep > 0.0 ? std::optional<double>(c.timestep) : (glfw ? std::nullopt : std::optional<double>(1.0 / 60.0)),
+                           c.period);
     auto navigation = [&](std::uint64_t frame, float phase) {  // the scene fitted into the room, turning about the vertical
       const float turn = glfw ? 2.f * std::numbers::pi_v<float> * phase : 2.f * std::numbers::pi_v<float> * float(frame) / float(std::max(frames, 1));
       return glm::translate(glm::mat4(1.f), pivot) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) * glm::translate(glm::mat4(1.f), -pivot) *
              fitted;
     };
-    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, navigation);
+    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, clock, navigation);
     DisplayThreads threads(display, windows, built.style, glfw.get(), transport->before_swap());
     std::shared_ptr<const Scene> scene = built.scene;
     if (!glfw) std::filesystem::create_directories(c.out);
@@ -244,8 +250,8 @@ CommandRun add_run_command(CLI::App& app) {
         m.stop = (frames >= 0 && frame >= std::uint64_t(frames)) || threads.should_close();
         FrameState& f = m.state;
         f.frame = frame;
-        f.time = double(frame) * c.timestep;
-        f.phase = float(std::fmod(f.time / c.period, 1.0));
+        f.time = clock.time(frame);
+        f.phase = clock.phase(f.time);
         f.head_position = display.head.position;
         f.head_orientation = display.head.orientation;
         f.room_from_world = navigation(frame, f.phase);
