@@ -13,6 +13,7 @@ add_library(fc_master STATIC
   extrusion_json.cpp
   render_json.cpp
   scene_cache.cpp
+  scene_pipeline.cpp
   trace_job.cpp
   transport/frame_transport.cpp
   transport/mpi_session.cpp

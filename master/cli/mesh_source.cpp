@@ -1,5 +1,8 @@
 #include "master/cli/mesh_source.h"
 
+#include <filesystem>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "config/glyph_json.h"
@@ -20,9 +23,40 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s) {
   app.add_option("--radius", s.radius, "glyph radius in world units without --scene")->capture_default_str();
 }
 
-BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
+namespace {
+// Canonical text of what the traced (or read) lines depend on.
+std::string lines_key(const MeshSource& s) {
+  std::ostringstream k;
+  k.precision(9);
+  if (!s.lines_file.empty()) {
+    k << "lines file " << s.lines_file << " " << std::filesystem::file_size(s.lines_file) << " "
+      << std::filesystem::last_write_time(s.lines_file).time_since_epoch().count();
+    return k.str();
+  }
+  const TraceOptions& t = s.trace;
+  const FieldSource& f = t.field;
+  k << "field " << f.name_or_path << " " << f.dims.x << "x" << f.dims.y << "x" << f.dims.z << " time " << f.time << " array " << f.read.array << "\n";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(f.name_or_path, ec)) {
+    k << "field file " << std::filesystem::file_size(f.name_or_path) << " " << std::filesystem::last_write_time(f.name_or_path).time_since_epoch().count() << "\n";
+  }
+  const SeedSpec& d = t.seeds;
+  k << "seeds " << int(d.placement) << " " << d.count << " " << d.random_seed << " box " << (d.box ? 1 : 0);
+  if (d.box) k << " " << d.box->lower.x << " " << d.box->lower.y << " " << d.box->lower.z << " " << d.box->upper.x << " " << d.box->upper.y << " " << d.box->upper.z;
+  for (const glm::vec3& v : {d.rake_from, d.rake_to, d.plane_origin, d.plane_u, d.plane_v}) k << " " << v.x << "," << v.y << "," << v.z;
+  k << " " << d.plane_resolution.x << "x" << d.plane_resolution.y << " file " << d.file.string() << "\n";
+  const TraceParams& p = t.trace;
+  k << "trace " << int(p.integrator) << " " << int(p.direction) << " " << int(p.step_unit) << " " << p.step << " " << p.min_step << " "
+    << p.max_step << " " << p.tolerance << " " << p.max_steps << " " << p.max_length << " " << p.min_speed << " " << int(p.frame) << " "
+    << p.frame_offset << "\n";
+  for (const LineFilter& l : t.filters) k << "filter " << l.attribute << " " << int(l.op) << " " << l.value << "\n";
+  return k.str();
+}
+}  // namespace
+
+SceneRecipe mesh_recipe(MeshSource& s) {
   finish_trace_options(s.trace);
-  ExtrusionConfig config;
+  SceneRecipe r;
   std::string text;
   if (!s.scene.empty()) {
     text = read_file(s.scene);
@@ -34,45 +68,53 @@ BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
     }
     if (!j.is_object() || !j.contains("extrusion")) throw InputError(s.scene, "/extrusion: missing");
     try {
-      config = parse_extrusion(j["extrusion"], "/extrusion");
+      r.extrusion = parse_extrusion(j["extrusion"], "/extrusion");
     } catch (const std::exception& e) {
       throw InputError(s.scene, e.what());
     }
+    r.extrusion_key = "extrusion " + j["extrusion"].dump();
   } else {
-    config.params.radius = s.radius;
-    config.params.glyphs.stops[0].glyph = parse_glyph(nlohmann::json{{"shape", s.glyph}, {"vertices", s.glyph_vertices}}, "--glyph");
+    r.extrusion.params.radius = s.radius;
+    r.extrusion.params.glyphs.stops[0].glyph = parse_glyph(nlohmann::json{{"shape", s.glyph}, {"vertices", s.glyph_vertices}}, "--glyph");
+    r.extrusion_key = "glyph " + s.glyph + " " + std::to_string(s.glyph_vertices) + " radius " + std::to_string(s.radius);
   }
-  LineSet lines;
-  if (!s.lines_file.empty()) {
-    lines = read_line_file(s.lines_file);
-    compute_curve_attributes(lines, backend);
-    // A line file without the field: morph by t unless the file carries the attribute.
-    if (!lines.find_vertex_attribute(config.params.glyph_attribute)) config.params.glyph_attribute = "t";
-  } else {
-    if (config.params.frames == FrameSource::Traced && s.trace.trace.frame == FrameMode::None) s.trace.trace.frame = FrameMode::Linearized;
-    const VectorField field = load_field(s.trace.field);
-    lines = trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;
-  }
-  BuiltMesh out;
-  out.lines = lines.line_count();
-  out.line_vertices = lines.vertex_count();
-  out.glyphs = config.params.glyphs;
-  out.scene_json = text;
-  auto extrude = [&](const LineSet& l) {
-    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
-  };
-  if (s.focus.empty()) {
-    out.mesh = extrude(lines);
-  } else {
-    LineFilter f;
+  if (!s.focus.empty()) {
     try {
-      f = parse_line_filter(s.focus);
-      out.focus_mesh = extrude(filter_lines(lines, {f}, backend).lines);
-      out.mesh = extrude(filter_lines(lines, {complement(f)}, backend).lines);
+      parse_line_filter(s.focus);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.scene.empty() ? "--focus" : s.scene, std::string("focus: ") + e.what());
     }
   }
+  r.focus = s.focus;
+  r.lines_from_file = !s.lines_file.empty();
+  if (!r.lines_from_file && r.extrusion.params.frames == FrameSource::Traced && s.trace.trace.frame == FrameMode::None) {
+    s.trace.trace.frame = FrameMode::Linearized;
+  }
+  r.lines_key = lines_key(s);
+  r.make_lines = [s](const Backend& backend) {
+    if (!s.lines_file.empty()) {
+      LineSet lines = read_line_file(s.lines_file);
+      compute_curve_attributes(lines, backend);
+      return lines;
+    }
+    const VectorField field = load_field(s.trace.field);
+    return trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;
+  };
+  return r;
+}
+
+BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {
+  const SceneRecipe r = mesh_recipe(s);
+  const LineSet lines = r.make_lines(backend);
+  ExtrusionConfig config = r.extrusion;
+  if (r.lines_from_file && !lines.find_vertex_attribute(config.params.glyph_attribute)) config.params.glyph_attribute = "t";
+  BuiltMesh out;
+  out.lines = lines.line_count();
+  out.line_vertices = lines.vertex_count();
+  out.glyphs = config.params.glyphs;
+  ExtrudedLines e = extrude_with_focus(lines, config, r.focus, backend);
+  out.mesh = std::move(e.mesh);
+  out.focus_mesh = std::move(e.focus_mesh);
   return out;
 }
 

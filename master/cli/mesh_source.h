@@ -10,6 +10,7 @@
 #include "gpu/backend/backend.h"
 #include "gpu/filter/filter_lines.h"
 #include "master/cli/trace_options.h"
+#include "master/scene_pipeline.h"
 
 namespace fc {
 
@@ -30,9 +31,13 @@ struct BuiltMesh {
   Mesh mesh;
   Mesh focus_mesh;               // empty without a focus filter
   GlyphTransferFunction glyphs;  // what the mesh was extruded with (for distance tables)
-  std::string scene_json;        // the scene file's text, when there is one
 };
+// The lines and extrusion stages of the scene pipeline (master/scene_pipeline.h) for this
+// source, keyed by the canonical text of their inputs; materials and lighting left default.
 // Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
+SceneRecipe mesh_recipe(MeshSource& s);
+
+// The recipe's lines extruded (flowcave extrude); throws as mesh_recipe does.
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend);
 
 }  // namespace fc

@@ -256,7 +256,12 @@ CommandRun add_run_command(CLI::App& app) {
         f.head_orientation = display.head.orientation;
         f.room_from_world = navigation(frame, f.phase);
         if (c.recolor_at >= 0 && frame == std::uint64_t(c.recolor_at)) {
-          scene = recolored(*scene);
+          if (built.pipeline) {  // only the last stage reruns: the meshes and tables stay
+            built.recipe.material.colormap = built.recipe.material.colormap == "magma" ? "viridis" : "magma";
+            scene = built.pipeline->build(built.recipe, backend);
+          } else {
+            scene = recolored(*scene);
+          }
           m.new_scene = 1;
         }
         f.scene_version = scene->version;

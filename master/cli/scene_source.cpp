@@ -9,7 +9,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gpu/distance/traveled_distance.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 #include "master/scene_cache.h"
@@ -109,12 +108,10 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
     }
   }
   if (s.mesh.focus.empty()) s.mesh.focus = settings.focus;
-  BuiltMesh b = build_mesh(s.mesh, backend);
-  out.triangles = b.mesh.triangle_count() + b.focus_mesh.triangle_count();
-  out.bounds = bounds_of(b.mesh);
-  if (const Bounds f = bounds_of(b.focus_mesh); !f.empty) out.bounds.add(f.lo), out.bounds.add(f.hi);
+  out.recipe = mesh_recipe(s.mesh);
   out.style = finish_style(settings.view, s);
-  Material material = settings.material;
+  Material& material = out.recipe.material;
+  material = settings.material;
   // The command line wins over the scene.
   if (!s.colormap.empty()) material.colormap = s.colormap;
   if (s.sigma > 0.f) {
@@ -122,19 +119,11 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
     material.transparent = true;
   }
   if (!s.transparency.empty()) material.transparent = s.transparency != "opaque";
-  DistanceTable table;
-  if (material.transparent && material.sigma > 0.f) {
-    table = b.glyphs.stops.size() == 1 ? build_distance_table(b.glyphs.stops[0].glyph, 256, backend)
-                                       : build_distance_table(b.glyphs, 256, 8, backend);
-  }
-  Scene scene = single_surface_scene(std::move(b.mesh), material, std::move(table));
-  scene.lighting = settings.lighting;
-  if (!b.focus_mesh.positions.empty()) {  // focus + context: the focus lines opaque
-    Material focus = material;
-    focus.transparent = false;
-    scene.surfaces.push_back(Surface{std::move(b.focus_mesh), {}, focus});
-  }
-  out.scene = std::make_shared<const Scene>(std::move(scene));
+  out.recipe.lighting = settings.lighting;
+  out.pipeline = std::make_shared<ScenePipeline>();
+  out.scene = out.pipeline->build(out.recipe, backend);
+  out.bounds = bounds_of(*out.scene);
+  for (const Surface& surface : out.scene->surfaces) out.triangles += surface.mesh.triangle_count();
   if (cache) {
     try {
       cache->store(out.cache_key, *out.scene);

@@ -14,6 +14,7 @@
 #include "gpu/backend/backend.h"
 #include "master/cli/mesh_source.h"
 #include "master/render_json.h"
+#include "master/scene_pipeline.h"
 
 namespace fc {
 
@@ -39,6 +40,10 @@ struct BuiltScene {
   std::size_t triangles = 0;
   bool from_cache = false;
   std::uint64_t cache_key = 0;
+  // The stages that built it and their recipe (empty when loaded from the cache): a changed
+  // recipe rebuilds only the stages whose inputs changed.
+  std::shared_ptr<ScenePipeline> pipeline;
+  SceneRecipe recipe;
 };
 
 // The content hash of everything the scene is built from: this flowcave binary, the options

@@ -1,0 +1,73 @@
+#include "master/scene_pipeline.h"
+
+#include <stdexcept>
+
+#include "gpu/distance/traveled_distance.h"
+#include "gpu/extrude/extrude.h"
+#include "gpu/filter/filter_lines.h"
+
+namespace fc {
+
+ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& config, const std::string& focus, const Backend& backend) {
+  auto extrude = [&](const LineSet& l) {
+    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
+  };
+  ExtrudedLines out;
+  if (focus.empty()) {
+    out.mesh = extrude(lines);
+    return out;
+  }
+  try {
+    const LineFilter f = parse_line_filter(focus);
+    out.focus_mesh = extrude(filter_lines(lines, {f}, backend).lines);
+    out.mesh = extrude(filter_lines(lines, {complement(f)}, backend).lines);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("focus: ") + e.what());
+  }
+  return out;
+}
+
+std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Backend& backend) {
+  bool changed = false;
+  if (!scene_ || r.lines_key != lines_key_) {
+    lines_ = r.make_lines(backend);
+    lines_key_ = r.lines_key;
+    ++runs_.lines;
+    changed = true;
+  }
+  ExtrusionConfig config = r.extrusion;
+  if (r.lines_from_file && !lines_.find_vertex_attribute(config.params.glyph_attribute)) config.params.glyph_attribute = "t";
+  const std::string mesh_key = lines_key_ + "\n" + r.extrusion_key + "\nfocus " + r.focus;
+  if (changed || mesh_key != mesh_key_) {
+    ExtrudedLines e = extrude_with_focus(lines_, config, r.focus, backend);
+    mesh_ = std::move(e.mesh);
+    focus_mesh_ = std::move(e.focus_mesh);
+    mesh_key_ = mesh_key;
+    ++runs_.meshes;
+    changed = true;
+  }
+  const bool volumetric = r.material.transparent && r.material.sigma > 0.f;
+  const std::string table_key = volumetric ? r.extrusion_key : std::string();
+  if (table_key != table_key_) {
+    const GlyphTransferFunction& glyphs = config.params.glyphs;
+    table_ = !volumetric ? DistanceTable{}
+             : glyphs.stops.size() == 1 ? build_distance_table(glyphs.stops[0].glyph, 256, backend)
+                                        : build_distance_table(glyphs, 256, 8, backend);
+    table_key_ = table_key;
+    if (volumetric) ++runs_.tables;
+    changed = true;
+  }
+  if (!changed && scene_->surfaces[0].material == r.material && scene_->lighting == r.lighting) return scene_;
+  Scene scene = single_surface_scene(mesh_, r.material, table_, ++version_);
+  scene.lighting = r.lighting;
+  if (!focus_mesh_.positions.empty()) {
+    Material focus = r.material;
+    focus.transparent = false;
+    scene.surfaces.push_back(Surface{focus_mesh_, {}, focus});
+  }
+  ++runs_.scenes;
+  scene_ = std::make_shared<const Scene>(std::move(scene));
+  return scene_;
+}
+
+}  // namespace fc
