@@ -65,21 +65,33 @@ CommandRun add_bench_broadcast_command(CLI::App& bench) {
           for (std::size_t at = 0; at < bytes.size(); at += pattern.size())
             std::memcpy(bytes.data() + at, pattern.data(), std::min(pattern.size(), bytes.size() - at));
         }
-        std::vector<double> secs;
+        // As the scene travels (broadcast_view: readable on every rank, what the renderers
+        // deserialize from), and copied into each rank's own memory (broadcast).
+        std::vector<double> secs, copied;
+        std::uint64_t sum = 0;
         for (int r = 0; r < cmd->runs; ++r) {
-          std::vector<std::byte> copy = master ? bytes : std::vector<std::byte>(std::size_t(mb) << 20);  // receivers' memory ready, as a renderer's would be after the first scene
           mpi->barrier();
-          const auto t0 = std::chrono::steady_clock::now();
-          mpi->broadcast(copy, compress);
-          mpi->barrier();  // every rank has it
+          auto t0 = std::chrono::steady_clock::now();
+          const std::span<const std::byte> view = mpi->broadcast_view(bytes, compress);
+          mpi->barrier();  // every rank can read it
           secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-          if (!master && copy.size() != (std::size_t(mb) << 20)) mpi->abort("broadcast arrived with the wrong size");
+          if (view.size() != (std::size_t(mb) << 20)) mpi->abort("broadcast arrived with the wrong size");
+          sum += std::uint64_t(view[view.size() / 2]);
+          std::vector<std::byte> copy = master ? bytes : std::vector<std::byte>(std::size_t(mb) << 20);  // mapped, as after a first scene
+          mpi->barrier();
+          t0 = std::chrono::steady_clock::now();
+          mpi->broadcast(copy, compress);
+          mpi->barrier();
+          copied.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
         std::sort(secs.begin(), secs.end());
-        const double s = secs[secs.size() / 2];
+        std::sort(copied.begin(), copied.end());
+        const double s = secs[secs.size() / 2], c = copied[copied.size() / 2];
         if (master) {
           std::printf("%s\n", nlohmann::json{{"bench", "broadcast"}, {"ranks", mpi->size()}, {"scene_mb", mb}, {"compressed", compress},
-                                             {"seconds", s}, {"mb_per_s", double(std::size_t(mb) << 20) / 1e6 / s}}.dump().c_str());
+                                             {"seconds", s}, {"mb_per_s", double(std::size_t(mb) << 20) / 1e6 / s},
+                                             {"seconds_copied_out", c}, {"mb_per_s_copied_out", double(std::size_t(mb) << 20) / 1e6 / c},
+                                             {"checksum_byte", sum}}.dump().c_str());
         }
       }
     }

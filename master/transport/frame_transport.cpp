@@ -11,12 +11,12 @@ namespace fc {
 bool MpiTransport::is_master() const { return mpi_.rank() == 0; }
 
 void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene) {
-  std::vector<std::byte>& bytes = buffer_;
+  std::vector<std::byte> bytes;
   if (is_master()) bytes = serialize(*scene);
   const auto t0 = std::chrono::steady_clock::now();
-  mpi_.broadcast(bytes, compress_);
+  const std::span<const std::byte> view = mpi_.broadcast_view(bytes, compress_);
   if (!is_master()) {
-    scene = std::make_shared<const Scene>(deserialize_scene(bytes));  // checked: a garbled image is an error, not a scene
+    scene = std::make_shared<const Scene>(deserialize_scene(view));  // checked: a garbled image is an error, not a scene
   } else {
     std::fprintf(stderr, "flowcave: broadcast scene version %llu (%.1f MB%s) to %d ranks in %.1f ms\n",
                  static_cast<unsigned long long>(scene->version), double(bytes.size()) / 1e6, compress_ ? ", LZ4" : "", mpi_.size(),

@@ -61,7 +61,6 @@ class MpiTransport final : public FrameTransport {
   void broadcast_scene(std::shared_ptr<const Scene>& scene);
   const MpiSession& mpi_;
   bool compress_;
-  std::vector<std::byte> buffer_;  // kept: the next scene version lands in memory already mapped
 };
 
 }  // namespace fc

@@ -38,6 +38,18 @@ std::chrono::nanoseconds wait_sleeping(MPI_Request& request) {
 void broadcast_chunk(void* data, std::size_t size) { MPI_Bcast(data, int(size), MPI_BYTE, 0, MPI_COMM_WORLD); }
 }  // namespace
 
+// A shared-memory window on this machine, kept and grown as payloads need.
+struct MpiSession::SharedWindow {
+  MPI_Comm node = MPI_COMM_NULL;
+  MPI_Win window = MPI_WIN_NULL;
+  std::size_t capacity = 0;
+  std::byte* base = nullptr;  // rank 0's segment, as every rank maps it
+  ~SharedWindow() {
+    if (window != MPI_WIN_NULL) MPI_Win_free(&window);
+    if (node != MPI_COMM_NULL) MPI_Comm_free(&node);
+  }
+};
+
 std::unique_ptr<MpiSession> MpiSession::start_if_launched() {
   const char* world = std::getenv("OMPI_COMM_WORLD_SIZE");
   if (!world) world = std::getenv("PMI_SIZE");
@@ -52,10 +64,51 @@ std::unique_ptr<MpiSession> MpiSession::start_if_launched() {
   if (provided < MPI_THREAD_SERIALIZED) {
     s->abort("this MPI gives thread level " + std::to_string(provided) + "; flowcave needs MPI_THREAD_SERIALIZED");
   }
+  s->window_ = std::make_unique<SharedWindow>();
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, s->rank_, MPI_INFO_NULL, &s->window_->node);
+  int node_size = 0;
+  MPI_Comm_size(s->window_->node, &node_size);
+  int all_here = node_size == s->size_ ? 1 : 0;  // the same answer on every rank: a collective decides
+  MPI_Allreduce(MPI_IN_PLACE, &all_here, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  s->one_machine_ = all_here != 0;
   return s;
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  window_.reset();
+  MPI_Finalize();
+}
+
+std::span<const std::byte> MpiSession::share_on_machine(const std::byte* data, std::size_t size) const {
+  SharedWindow& w = *window_;
+  barrier();  // nobody still reads the window's last contents
+  if (size > w.capacity) {  // every rank knows the size: growing is collective
+    if (w.window != MPI_WIN_NULL) MPI_Win_free(&w.window);
+    const std::size_t capacity = std::max(size, w.capacity * 2);
+    void* mine = nullptr;
+    // Rank 0 of the world is rank 0 of its machine's communicator (split keyed by world rank).
+    MPI_Win_allocate_shared(MPI_Aint(rank_ == 0 ? capacity : 0), 1, MPI_INFO_NULL, w.node, &mine, &w.window);
+    MPI_Aint segment = 0;
+    int unit = 0;
+    void* base = nullptr;
+    MPI_Win_shared_query(w.window, 0, &segment, &unit, &base);
+    w.base = static_cast<std::byte*>(base);
+    w.capacity = capacity;
+  }
+  if (rank_ == 0 && size) std::memcpy(w.base, data, size);
+  barrier();  // written
+  return {w.base, size};
+}
+
+std::span<const std::byte> MpiSession::broadcast_view(const std::vector<std::byte>& bytes, bool compress) const {
+  std::uint64_t size = bytes.size();
+  broadcast_raw(&size, sizeof size);
+  if (one_machine_ && size >= (std::uint64_t(1) << 20)) return share_on_machine(bytes.data(), std::size_t(size));
+  // Rank 0 only reads its bytes: broadcast() changes the vector on the other ranks alone.
+  std::vector<std::byte>& buffer = rank_ == 0 ? const_cast<std::vector<std::byte>&>(bytes) : inbox_;
+  broadcast(buffer, compress);
+  return {buffer.data(), buffer.size()};
+}
 
 void MpiSession::broadcast_raw(void* data, std::size_t size) const {
   MPI_Request r;
@@ -69,6 +122,11 @@ void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::si
   const std::uint64_t total = header[0];
   compress = header[1] != 0;
   chunk = std::size_t(header[2]);
+  if (one_machine_ && total >= (std::uint64_t(1) << 20)) {
+    const std::span<const std::byte> view = share_on_machine(bytes.data(), std::size_t(total));
+    if (rank_ != 0) bytes.assign(view.begin(), view.end());
+    return;
+  }
   if (rank_ != 0) bytes.resize(total);
   std::vector<char> packed(static_cast<std::size_t>(LZ4_compressBound(int(chunk))));
   for (std::uint64_t at = 0; at < total; at += chunk) {

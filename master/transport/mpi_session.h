@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,14 @@ class MpiSession {
   int rank() const { return rank_; }
   int size() const { return size_; }
 
-  // Broadcasts from rank 0; on the others `bytes` is replaced. Large payloads go in chunks;
-  // with `compress` each chunk is LZ4-compressed first (the header says so).
+  // Broadcasts from rank 0; on the others `bytes` is replaced. When every rank shares rank 0's
+  // machine, large payloads go through one shared-memory window (one copy in, one copy out per
+  // rank); otherwise in chunks of MPI_Bcast, with `compress` each LZ4-compressed first.
   void broadcast(std::vector<std::byte>& bytes, bool compress = false, std::size_t chunk = std::size_t(32) << 20) const;
+  // The same, but every rank gets a view of the bytes, valid until the next broadcast: on one
+  // machine the shared window itself (rank 0 copies in once, nobody copies out), else a buffer
+  // this session keeps. What a renderer deserializes the scene from.
+  std::span<const std::byte> broadcast_view(const std::vector<std::byte>& bytes_on_rank0, bool compress = false) const;
   void broadcast_raw(void* data, std::size_t size) const;  // a fixed-size block, no header
   void barrier() const;
   // Every rank's text gathered on rank 0 (empty elsewhere).
@@ -44,8 +50,14 @@ class MpiSession {
 
  private:
   MpiSession() = default;
+  // Rank 0's bytes into the machine's shared window; returns the window's view of them.
+  std::span<const std::byte> share_on_machine(const std::byte* data, std::size_t size) const;
+  mutable std::vector<std::byte> inbox_;  // broadcast_view's buffer across machines
   int rank_ = 0, size_ = 1;
+  bool one_machine_ = false;  // every rank on rank 0's machine
   mutable std::chrono::nanoseconds waited_{0};
+  struct SharedWindow;
+  std::unique_ptr<SharedWindow> window_;
 };
 
 // The flowcave build and format identity ranks compare at start.
