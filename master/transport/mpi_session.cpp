@@ -70,7 +70,9 @@ std::unique_ptr<MpiSession> MpiSession::start_if_launched() {
   MPI_Comm_size(s->window_->node, &node_size);
   int all_here = node_size == s->size_ ? 1 : 0;  // the same answer on every rank: a collective decides
   MPI_Allreduce(MPI_IN_PLACE, &all_here, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  s->one_machine_ = all_here != 0;
+  // FLOWCAVE_MPI_SHARED_MEMORY=0 sends everything through MPI_Bcast, as between machines (tests).
+  const char* shared = std::getenv("FLOWCAVE_MPI_SHARED_MEMORY");
+  s->one_machine_ = all_here != 0 && !(shared && std::string(shared) == "0");
   return s;
 }
 

@@ -9,9 +9,14 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 rm -rf "$out" && mkdir -p "$out"
 scene=(--dims 24 --seeds 40 --max-steps 80 --sigma 40 --focus "length>=0.3" --outlines --cache none --window no --frames 3 --recolor-at 1)
 timeout 120 mpirun --oversubscribe -np 3 "$fc" run --display "$display" "${scene[@]}" --out "$out/mpi" --swap-log "$out/swaps.jsonl"
+# As between machines: chunked MPI_Bcast with LZ4, no shared-memory window.
+FLOWCAVE_MPI_SHARED_MEMORY=0 timeout 120 mpirun --oversubscribe -x FLOWCAVE_MPI_SHARED_MEMORY -np 3 "$fc" run --display "$display" \
+  "${scene[@]}" --compress --out "$out/mpi_lz4"
 "$fc" run --display "$display" "${scene[@]}" --out "$out/single"
 for f in "$out"/single/*.png; do
-  "$fc" compare "$f" "$out/mpi/$(basename "$f")" > /dev/null || { echo "differs: $(basename "$f")"; exit 1; }
+  for run in mpi mpi_lz4; do
+    "$fc" compare "$f" "$out/$run/$(basename "$f")" > /dev/null || { echo "$run differs: $(basename "$f")"; exit 1; }
+  done
 done
 for r in 0 1 2; do
   log="$out/swaps.jsonl.rank$r"
@@ -21,4 +26,4 @@ for r in 0 1 2; do
     grep -q "\"frame\":$f,.*\"scene_version\":2" "$log" || { echo "rank $r: frame $f not on version 2"; exit 1; }
   done
 done
-echo "3 ranks: every tile matches the single-process wall; every rank swapped frames 0-2 on the same scene versions"
+echo "3 ranks (shared memory, and chunked LZ4 broadcasts): every tile matches the single-process wall; every rank swapped frames 0-2 on the same scene versions"
