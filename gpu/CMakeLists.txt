@@ -12,5 +12,6 @@ add_library(fc_gpu STATIC
   extrude/extrude.cpp
   extrude/frames.cpp
   extrude/longitudinal_kernel.cpp
+  ao/line_ao.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)

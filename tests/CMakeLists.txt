@@ -14,6 +14,7 @@ add_executable(flowcave_tests
   core/test_volumetric_opacity.cpp
   gpu/test_curve_attributes.cpp
   gpu/test_extrude.cpp
+  gpu/test_line_ao.cpp
   gpu/test_filter_lines.cpp
   gpu/test_seeding.cpp
   gpu/test_thread_pool.cpp
@@ -164,3 +165,6 @@ set_tests_properties(mpi.bench_broadcast PROPERTIES PASS_REGULAR_EXPRESSION "\"f
 add_test(NAME mpi.mixed_builds_refuse COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/mixed_builds.sh $<TARGET_FILE:flowcave>
          ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json)
 set_tests_properties(mpi.mixed_builds_refuse PROPERTIES PASS_REGULAR_EXPRESSION "rank 1 runs .*tag other.*do not start together" TIMEOUT 120)
+add_test(NAME cli.trace_ao COMMAND ${fc} trace --field tornado --dims 24 --seeds 30 --max-steps 60 --ao --ao-voxels 32 --ao-distance 6
+         --ao-subdivisions 1 -q -o ${scratch}/cli_ao.vtk)
+set_tests_properties(cli.trace_ao PROPERTIES PASS_REGULAR_EXPRESSION "ambient occlusion of [0-9]+ voxels \\(32\\^3, r 6, 1 subdivisions\\)")

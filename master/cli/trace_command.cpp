@@ -1,8 +1,10 @@
+#include <chrono>
 // flowcave trace: trace lines through a field, compute their attributes, write them to a VTK
 // file, print a one-line summary.
 #include <cstdio>
 #include <memory>
 
+#include "gpu/ao/line_ao.h"
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
 #include "master/io/field_file.h"
@@ -19,6 +21,8 @@ struct TraceCommand {
   bool ascii = false;
   bool quiet = false;
   std::string write_field, write_seeds;
+  bool ao = false;
+  LineAoParams ao_params;
 };
 }  // namespace
 
@@ -31,6 +35,11 @@ CommandRun add_trace_command(CLI::App& app) {
   sub->add_option("--write-field", cmd->write_field, "also write the sampled field (.vtk, .vti or .json)");
   sub->add_option("--write-seeds", cmd->write_seeds, "also write the seeds (text)");
   sub->add_flag("-q,--quiet", cmd->quiet, "no progress bar");
+  sub->add_flag("--ao", cmd->ao, "line ambient occlusion (dense-lines paper 6.3): six per-vertex attributes ao_px, ao_nx, ao_py, ao_ny, ao_pz, ao_nz");
+  sub->add_option("--ao-voxels", cmd->ao_params.voxels, "AO grid resolution per axis")->capture_default_str()->check(CLI::Range(2, 1024));
+  sub->add_option("--ao-distance", cmd->ao_params.max_distance, "AO maximum distance r, in voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
+  sub->add_option("--ao-subdivisions", cmd->ao_params.subdivisions, "AO hemisphere subdivisions (ray bins: 4 x 4^s)")
+      ->capture_default_str()->check(CLI::Range(0, 5));
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     TraceCommand& c = *cmd;
@@ -48,9 +57,25 @@ CommandRun add_trace_command(CLI::App& app) {
       trace_bar.finish();
       attribute_bar.update(d, t);
     };
-    const TracedLines r = trace_with_attributes(field, seeds, c.opt.trace, c.opt.filters, backend, progress);
+    TracedLines r = trace_with_attributes(field, seeds, c.opt.trace, c.opt.filters, backend, progress);
     trace_bar.finish();
     attribute_bar.finish();
+    double ao_seconds = 0.0;
+    if (c.ao) {
+      ProgressBar ao_bar("ambient occlusion", !c.quiet);
+      const auto t0 = std::chrono::steady_clock::now();
+      const LineAo ao = compute_line_ao(r.lines, c.ao_params, backend, [&](std::int64_t d, std::int64_t t) { ao_bar.update(d, t); });
+      ao_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ao_bar.finish();
+      const char* names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
+      for (int h = 0; h < 6; ++h) {
+        std::vector<float> values(ao.per_vertex.size());
+        for (std::size_t v = 0; v < values.size(); ++v) values[v] = ao.per_vertex[v][std::size_t(h)];
+        r.lines.set_vertex_attribute(names[h], std::move(values));
+      }
+      std::fprintf(stderr, "flowcave: ambient occlusion of %zu voxels (%d^3, r %.0f, %d subdivisions) in %.2f s\n", ao.voxels_computed,
+                   c.ao_params.voxels, double(c.ao_params.max_distance), c.ao_params.subdivisions, ao_seconds);
+    }
     ProgressBar write_bar("writing " + c.out, !c.quiet);
     write_vtk_polydata(c.out, r.lines, c.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary,
                        [&](std::int64_t d, std::int64_t t) { write_bar.update(d, t); });

@@ -1,0 +1,63 @@
+#pragma once
+// Ambient occlusion for lines (dense-lines paper §6.3), the voxel method step by step:
+//   1. rasterize the lines into an N^3 grid (3D Bresenham), counting lines per voxel, then
+//      normalize the counts to [0, 1] (a line density);
+//   2. subdivide a hemisphere for each of the six axis directions into ray bins: a pyramid of
+//      four tetrahedra, each split 1 -> 4 per subdivision;
+//   3. build the voxel stencil of every ray bin within the maximum distance r;
+//   4. sort each bin's voxels by distance;
+//   5. per voxel that holds a vertex: blend each bin's densities front to back like alpha,
+//      weighted by w(d, r) = (1 - d/r)^4 (4d/r + 1), and average the bins of each hemisphere;
+//   6. copy each voxel's six values to its vertices.
+// Occlusion is 0 for open space and approaches 1 behind dense lines. The lines are scaled
+// uniformly to fit the unit cube the grid covers.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/line_set.h"
+#include "gpu/backend/backend.h"
+
+namespace fc {
+
+struct LineAoParams {
+  int voxels = 128;            // grid resolution per axis
+  float max_distance = 20.f;   // r, in voxels
+  int subdivisions = 2;        // 1 -> 4 splits of the pyramid's four tetrahedra
+};
+
+// Directions of the six hemispheres, in this order.
+inline constexpr std::array<glm::ivec3, 6> kAoDirections{glm::ivec3{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+
+struct LineAo {
+  std::vector<std::array<float, 6>> per_vertex;  // occlusion per direction (kAoDirections)
+  std::size_t voxels_computed = 0;               // voxels that hold a vertex
+};
+
+// Step 1: the normalized line density, voxels^3, x fastest, and the world -> voxel mapping.
+struct LineDensity {
+  int size = 0;
+  std::vector<float> density;
+  glm::vec3 origin{0.f};  // world position of voxel (0, 0, 0)'s corner
+  float voxel = 1.f;      // world size of a voxel
+  glm::ivec3 voxel_of(const glm::vec3& p) const;
+  float at(int x, int y, int z) const;  // 0 outside the grid
+};
+LineDensity rasterize_lines(const LineSet& lines, int voxels, const Backend& backend);
+
+// Steps 2-4: the ray bins of one hemisphere, each a list of voxel offsets sorted by distance.
+struct RayBin {
+  std::vector<glm::ivec3> offsets;
+  std::vector<float> weights;  // w(|offset|, r), alongside
+};
+std::vector<RayBin> hemisphere_stencil(const glm::ivec3& axis, float max_distance, int subdivisions);
+
+// The attenuation w(d, r) of eq. 6.
+float ao_weight(float d, float r);
+
+// Steps 1-6. `progress` (done, total) reports the voxels computed.
+LineAo compute_line_ao(const LineSet& lines, const LineAoParams& params, const Backend& backend, const ProgressFn& progress = {});
+
+}  // namespace fc
