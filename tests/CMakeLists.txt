@@ -168,3 +168,5 @@ set_tests_properties(mpi.mixed_builds_refuse PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.trace_ao COMMAND ${fc} trace --field tornado --dims 24 --seeds 30 --max-steps 60 --ao --ao-voxels 32 --ao-distance 6
          --ao-subdivisions 1 -q -o ${scratch}/cli_ao.vtk)
 set_tests_properties(cli.trace_ao PROPERTIES PASS_REGULAR_EXPRESSION "ambient occlusion of [0-9]+ voxels \\(32\\^3, r 6, 1 subdivisions\\)")
+add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)
+set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"line_ao\"")

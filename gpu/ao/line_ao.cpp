@@ -54,6 +54,20 @@ struct Cone {
   }
 };
 
+// Every voxel line l passes, once per pass (as step 1 counts it), handed to `count`.
+template <class Count>
+void walk_line(const LineSet& lines, const LineDensity& g, std::size_t l, Count&& count) {
+  const std::uint32_t b = lines.offsets[l], e = lines.offsets[l + 1];
+  glm::ivec3 last(-1);  // one count per line and voxel it passes, not per segment endpoint
+  auto once = [&](const glm::ivec3& v) {
+    if (v == last) return;
+    last = v;
+    count(v);
+  };
+  if (e - b == 1) once(g.voxel_of(lines.positions[b]));
+  for (std::uint32_t i = b; i + 1 < e; ++i) bresenham(g.voxel_of(lines.positions[i]), g.voxel_of(lines.positions[i + 1]), once);
+}
+
 }  // namespace
 
 LineDensity rasterize_lines(const LineSet& lines, int voxels, const Backend& backend) {
@@ -72,19 +86,15 @@ LineDensity rasterize_lines(const LineSet& lines, int voxels, const Backend& bac
   std::vector<std::uint32_t> counts(n, 0);
   const std::size_t size = std::size_t(voxels);
   parallel_for(backend, std::int64_t(lines.line_count()), 16, [&](std::int64_t l) {
-    const std::uint32_t b = lines.offsets[std::size_t(l)], e = lines.offsets[std::size_t(l) + 1];
-    glm::ivec3 last(-1);  // one count per line and voxel it passes, not per segment endpoint
-    auto count = [&](const glm::ivec3& v) {
-      if (v == last) return;
-      last = v;
+    walk_line(lines, g, std::size_t(l), [&](const glm::ivec3& v) {
       std::atomic_ref<std::uint32_t>(counts[(std::size_t(v.z) * size + std::size_t(v.y)) * size + std::size_t(v.x)]).fetch_add(1, std::memory_order_relaxed);
-    };
-    if (e - b == 1) count(g.voxel_of(lines.positions[b]));
-    for (std::uint32_t i = b; i + 1 < e; ++i) bresenham(g.voxel_of(lines.positions[i]), g.voxel_of(lines.positions[i + 1]), count);
+    });
   });
   const std::uint32_t most = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
   g.density.resize(n);
   for (std::size_t i = 0; i < n; ++i) g.density[i] = most ? float(counts[i]) / float(most) : 0.f;
+  g.counts = std::move(counts);
+  g.max_count = most;
   return g;
 }
 
@@ -140,28 +150,46 @@ LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backen
   const LineDensity g = rasterize_lines(lines, p.voxels, backend);
   std::array<std::vector<RayBin>, 6> stencils;
   for (int h = 0; h < 6; ++h) stencils[std::size_t(h)] = hemisphere_stencil(kAoDirections[std::size_t(h)], p.max_distance, p.subdivisions);
-  // Only voxels that hold a vertex, each once.
+  // Only (voxel, line) pairs that hold a vertex, each once.
   std::unordered_map<std::uint64_t, std::uint32_t> slot;
-  std::vector<glm::ivec3> occupied;
+  std::vector<std::pair<glm::ivec3, std::uint32_t>> occupied;
   std::vector<std::uint32_t> slot_of_vertex(lines.vertex_count());
-  for (std::size_t v = 0; v < lines.vertex_count(); ++v) {
-    const glm::ivec3 c = g.voxel_of(lines.positions[v]);
-    const std::uint64_t key = (std::uint64_t(c.z) * std::uint64_t(g.size) + std::uint64_t(c.y)) * std::uint64_t(g.size) + std::uint64_t(c.x);
-    auto [it, added] = slot.emplace(key, std::uint32_t(occupied.size()));
-    if (added) occupied.push_back(c);
-    slot_of_vertex[v] = it->second;
-  }
+  for (std::size_t l = 0; l < lines.line_count(); ++l)
+    for (std::uint32_t v = lines.offsets[l]; v < lines.offsets[l + 1]; ++v) {
+      const glm::ivec3 c = g.voxel_of(lines.positions[v]);
+      const std::uint64_t voxel = (std::uint64_t(c.z) * std::uint64_t(g.size) + std::uint64_t(c.y)) * std::uint64_t(g.size) + std::uint64_t(c.x);
+      auto [it, added] = slot.emplace(voxel * std::uint64_t(lines.line_count()) + l, std::uint32_t(occupied.size()));
+      if (added) occupied.push_back({c, std::uint32_t(l)});
+      slot_of_vertex[v] = it->second;
+    }
+  const int reach = int(std::floor(p.max_distance)), side = 2 * reach + 1;
+  const float inverse_max = g.max_count ? 1.f / float(g.max_count) : 0.f;
   std::vector<std::array<float, 6>> per_voxel(occupied.size());
   parallel_for(backend, std::int64_t(occupied.size()), 8, [&](std::int64_t i) {
-    const glm::ivec3 c = occupied[std::size_t(i)];
+    const glm::ivec3 c = occupied[std::size_t(i)].first;
+    // The line's own passes through the stencil's cube, taken out of the density below.
+    thread_local std::vector<std::uint8_t> own;
+    own.assign(std::size_t(side) * std::size_t(side) * std::size_t(side), 0);
+    walk_line(lines, g, occupied[std::size_t(i)].second, [&](const glm::ivec3& v) {
+      const glm::ivec3 o = v - c + reach;
+      if (o.x < 0 || o.y < 0 || o.z < 0 || o.x >= side || o.y >= side || o.z >= side) return;
+      std::uint8_t& n = own[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
+      if (n < 255) ++n;
+    });
+    auto density = [&](const glm::ivec3& q, const glm::ivec3& offset) {
+      if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= g.size || q.y >= g.size || q.z >= g.size) return 0.f;
+      const std::uint32_t all = g.counts[(std::size_t(q.z) * std::size_t(g.size) + std::size_t(q.y)) * std::size_t(g.size) + std::size_t(q.x)];
+      const glm::ivec3 o = offset + reach;
+      const std::uint32_t mine = own[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
+      return float(all - std::min(all, mine)) * inverse_max;
+    };
     for (std::size_t h = 0; h < 6; ++h) {
       double sum = 0.0;
       for (const RayBin& bin : stencils[h]) {
         // Step 5: front to back, like alpha blending.
         float occlusion = 0.f, open = 1.f;
         for (std::size_t k = 0; k < bin.offsets.size() && open > 1e-4f; ++k) {
-          const glm::ivec3 q = c + bin.offsets[k];
-          const float a = g.at(q.x, q.y, q.z) * bin.weights[k];
+          const float a = density(c + bin.offsets[k], bin.offsets[k]) * bin.weights[k];
           occlusion += open * a;
           open *= 1.f - a;
         }

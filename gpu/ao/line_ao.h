@@ -9,8 +9,9 @@
 //   5. per voxel that holds a vertex: blend each bin's densities front to back like alpha,
 //      weighted by w(d, r) = (1 - d/r)^4 (4d/r + 1), and average the bins of each hemisphere;
 //   6. copy each voxel's six values to its vertices.
-// Occlusion is 0 for open space and approaches 1 behind dense lines. The lines are scaled
-// uniformly to fit the unit cube the grid covers.
+// A line does not occlude itself: step 5 runs once per voxel and line that has vertices there,
+// with that line's own counts taken out of the density. Occlusion is 0 for open space and
+// approaches 1 behind dense lines. The lines are scaled uniformly to fit the grid's cube.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -33,13 +34,15 @@ inline constexpr std::array<glm::ivec3, 6> kAoDirections{glm::ivec3{1, 0, 0}, {-
 
 struct LineAo {
   std::vector<std::array<float, 6>> per_vertex;  // occlusion per direction (kAoDirections)
-  std::size_t voxels_computed = 0;               // voxels that hold a vertex
+  std::size_t voxels_computed = 0;               // (voxel, line) pairs that hold a vertex
 };
 
 // Step 1: the normalized line density, voxels^3, x fastest, and the world -> voxel mapping.
 struct LineDensity {
   int size = 0;
-  std::vector<float> density;
+  std::vector<float> density;         // counts / max_count
+  std::vector<std::uint32_t> counts;  // lines passing each voxel
+  std::uint32_t max_count = 0;
   glm::vec3 origin{0.f};  // world position of voxel (0, 0, 0)'s corner
   float voxel = 1.f;      // world size of a voxel
   glm::ivec3 voxel_of(const glm::vec3& p) const;

@@ -92,9 +92,11 @@ CommandRun add_bench_command(CLI::App& app) {
   render->add_option("--runs", rb->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   render->add_option("--only", rb->only, "one mode: opaque, mboit4, mboit6, mboit8, mboit4_trigonometric, blended or exact");
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
-  const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench);
-  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast]() -> int {
+  const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
+                   ao = add_bench_ao_command(*bench);
+  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao]() -> int {
     if (const int rc = channels(); rc >= 0) return rc;
+    if (const int rc = ao(); rc >= 0) return rc;
     if (const int rc = broadcast(); rc >= 0) return rc;
     if (render->parsed()) {
       const Backend backend = Backend::cpu(0);

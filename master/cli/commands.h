@@ -19,5 +19,6 @@ CommandRun add_compare_command(CLI::App& app);
 // `bench channels`, registered on the bench command by add_bench_command.
 CommandRun add_bench_channels_command(CLI::App& bench);
 CommandRun add_bench_broadcast_command(CLI::App& bench);
+CommandRun add_bench_ao_command(CLI::App& bench);
 
 }  // namespace fc

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "gpu/ao/line_ao.h"
 
@@ -107,6 +108,67 @@ TEST(LineAo, ASheetAboveOccludesFromAboveOnly) {
   // A vertex alone in open space: nothing occludes it.
   const std::array<float, 6> corner = ao.per_vertex[0];
   EXPECT_LT(*std::max_element(corner.begin(), corner.end()), 1e-6f);
+}
+
+// Straight lines along z at (x, y) in the unit cube, 40 vertices each.
+LineSet lines_along_z(const std::vector<glm::vec2>& at) {
+  LineSet s;
+  const glm::vec3 corners[] = {{0, 0, 0}, {1, 1, 1}};
+  append_line(s, &corners[0], 1);
+  append_line(s, &corners[1], 1);
+  for (const glm::vec2& p : at) {
+    std::vector<glm::vec3> pts;
+    for (int i = 0; i < 40; ++i) pts.push_back({p.x, p.y, 0.2f + 0.6f * float(i) / 39.f});
+    append_line(s, pts.data(), pts.size());
+  }
+  return s;
+}
+
+LineAoParams small_params() {
+  LineAoParams p;
+  p.voxels = 32;
+  p.max_distance = 6.f;
+  p.subdivisions = 1;
+  return p;
+}
+
+float most(const std::array<float, 6>& a) { return *std::max_element(a.begin(), a.end()); }
+
+TEST(LineAo, ALineDoesNotOccludeItself) {
+  const LineSet s = lines_along_z({{0.5f, 0.5f}});
+  const LineAo ao = compute_line_ao(s, small_params(), cpu());
+  for (std::size_t v = 2; v < s.vertex_count(); ++v) EXPECT_EQ(most(ao.per_vertex[v]), 0.f) << v;
+}
+
+TEST(LineAo, ANeighbourOnPlusXOccludesThatSideOnly) {
+  const LineSet s = lines_along_z({{0.5f, 0.5f}, {0.56f, 0.5f}});  // two voxels apart in x
+  const LineAo ao = compute_line_ao(s, small_params(), cpu());
+  const std::array<float, 6> mid = ao.per_vertex[2 + 20];  // the first line, half-way up
+  EXPECT_GT(mid[0], 0.05f) << "+x";
+  EXPECT_EQ(mid[1], 0.f) << "-x";
+  EXPECT_NEAR(mid[2], mid[3], 1e-6f);  // +y and -y see it the same
+  // ...and the neighbour sees the first line on its -x side.
+  const std::array<float, 6> other = ao.per_vertex[2 + 40 + 20];
+  EXPECT_GT(other[1], 0.05f);
+  EXPECT_EQ(other[0], 0.f);
+}
+
+TEST(LineAo, ALineInADenseBundleIsStronglyOccluded) {
+  std::vector<glm::vec2> bundle;
+  for (int j = -3; j <= 3; ++j)
+    for (int i = -3; i <= 3; ++i) bundle.push_back({0.5f + 0.03f * float(i), 0.5f + 0.03f * float(j)});
+  const LineSet s = lines_along_z(bundle);
+  const LineAo ao = compute_line_ao(s, small_params(), cpu());
+  const std::size_t centre = 2 + 24 * 40 + 20;  // line (0, 0) of the 7 x 7, half-way up
+  for (int h = 0; h < 4; ++h) EXPECT_GT(ao.per_vertex[centre][std::size_t(h)], 0.5f) << "side " << h;
+  // An edge line of the bundle is more open to the outside (-x) than towards the bundle (+x),
+  // and more than the centre.
+  const std::size_t edge = 2 + 21 * 40 + 20;  // line (-3, 0)
+  EXPECT_LT(ao.per_vertex[edge][1], 0.8f * ao.per_vertex[edge][0]);
+  EXPECT_LT(ao.per_vertex[edge][1], 0.8f * ao.per_vertex[centre][1]);
+  // The same on one thread and on two.
+  const LineAo one = compute_line_ao(s, small_params(), Backend::cpu(1));
+  EXPECT_EQ(one.per_vertex, ao.per_vertex);
 }
 
 TEST(LineAo, BadParametersAreErrors) {

@@ -1,0 +1,62 @@
+// flowcave bench ao: line ambient occlusion (gpu/ao/line_ao.h) timed for the paper's parameter
+// rows (voxels x radius x subdivisions) on traced lines; JSON lines out.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "gpu/ao/line_ao.h"
+#include "master/cli/bench_timing.h"
+#include "master/cli/commands.h"
+#include "master/cli/trace_options.h"
+#include "master/trace_job.h"
+
+namespace fc {
+
+namespace {
+struct BenchAo {
+  TraceOptions trace;
+  int voxels = 128, subdivisions = 2;
+  float radius = 20.f;
+  bool paper_rows = false;
+  int runs = 1;
+};
+}  // namespace
+
+CommandRun add_bench_ao_command(CLI::App& bench) {
+  auto cmd = std::make_shared<BenchAo>();
+  CLI::App* sub = bench.add_subcommand("ao", "Time line ambient occlusion (voxels x radius x subdivisions) on traced lines");
+  add_trace_options(*sub, cmd->trace);
+  sub->add_option("--voxels", cmd->voxels, "grid resolution")->capture_default_str()->check(CLI::Range(2, 1024));
+  sub->add_option("--radius", cmd->radius, "maximum distance, voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
+  sub->add_option("--subdiv", cmd->subdivisions, "hemisphere subdivisions")->capture_default_str()->check(CLI::Range(0, 5));
+  sub->add_flag("--paper-rows", cmd->paper_rows, "the paper's rows: 8x2, 16x4, 32x8, 64x16, 128x32 (2 subdivisions), 128x20 with 0-3");
+  sub->add_option("--runs", cmd->runs, "timed runs per row (the median is reported)")->capture_default_str()->check(CLI::Range(1, 100));
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    BenchAo& c = *cmd;
+    finish_trace_options(c.trace);
+    const Backend backend = Backend::cpu(c.trace.threads);
+    const VectorField field = load_field(c.trace.field);
+    const LineSet lines = trace_with_attributes(field, place_seeds(c.trace.seeds, field), c.trace.trace, c.trace.filters, backend).lines;
+    std::vector<LineAoParams> rows;
+    if (c.paper_rows) {
+      for (auto [v, r] : {std::pair{8, 2.f}, {16, 4.f}, {32, 8.f}, {64, 16.f}, {128, 32.f}}) rows.push_back({v, r, 2});
+      for (int s = 0; s <= 3; ++s) rows.push_back({128, 20.f, s});
+    } else {
+      rows.push_back({c.voxels, c.radius, c.subdivisions});
+    }
+    for (const LineAoParams& p : rows) {
+      std::size_t computed = 0;
+      const double s = time_runs(c.runs, [&] { computed = compute_line_ao(lines, p, backend).voxels_computed; }).first;
+      std::printf("%s\n", nlohmann::json{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions},
+                                         {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
+                                         {"seconds", s}, {"threads", backend.threads()}}.dump().c_str());
+      std::fflush(stdout);
+    }
+    return 0;
+  };
+}
+
+}  // namespace fc
