@@ -7,7 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/ao/line_ao.h"
-#include "master/cli/bench_timing.h"
+#include <algorithm>
+#include <vector>
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
 #include "master/trace_job.h"
@@ -48,8 +49,16 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
       rows.push_back({c.voxels, c.radius, c.subdivisions});
     }
     for (const LineAoParams& p : rows) {
+      // No warm-up run: one AO run is long enough to time on its own.
       std::size_t computed = 0;
-      const double s = time_runs(c.runs, [&] { computed = compute_line_ao(lines, p, backend).voxels_computed; }).first;
+      std::vector<double> secs;
+      for (int r = 0; r < c.runs; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        computed = compute_line_ao(lines, p, backend).voxels_computed;
+        secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::sort(secs.begin(), secs.end());
+      const double s = secs[secs.size() / 2];
       std::printf("%s\n", nlohmann::json{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions},
                                          {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
                                          {"seconds", s}, {"threads", backend.threads()}}.dump().c_str());
