@@ -162,40 +162,74 @@ LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backen
       if (added) occupied.push_back({c, std::uint32_t(l)});
       slot_of_vertex[v] = it->second;
     }
+  // Front-to-back blending of occlusion values a_k is o' = o + (1 - o) a_k, so a bin's
+  // occlusion is 1 - prod(1 - a_k): the distance order fixes nothing but the order of a product.
+  // So every neighbour within r is read once, and its log(1 - a) added to each (hemisphere,
+  // bin) it belongs to: the six stencils merged into one sphere.
   const int reach = int(std::floor(p.max_distance)), side = 2 * reach + 1;
+  std::vector<std::int32_t> sphere_of(std::size_t(side) * std::size_t(side) * std::size_t(side), -1);  // cube offset -> sphere entry
+  std::vector<glm::ivec3> offsets;
+  std::vector<float> weights;
+  std::vector<std::vector<std::uint16_t>> slots_of;
+  std::array<int, 7> bin_base{};
+  for (std::size_t h = 0; h < 6; ++h) {
+    bin_base[h + 1] = bin_base[h] + int(stencils[h].size());
+    for (std::size_t b = 0; b < stencils[h].size(); ++b) {
+      const RayBin& bin = stencils[h][b];
+      for (std::size_t k = 0; k < bin.offsets.size(); ++k) {
+        const glm::ivec3 o = bin.offsets[k] + reach;
+        std::int32_t& e = sphere_of[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
+        if (e < 0) {
+          e = std::int32_t(offsets.size());
+          offsets.push_back(bin.offsets[k]);
+          weights.push_back(bin.weights[k]);
+          slots_of.emplace_back();
+        }
+        slots_of[std::size_t(e)].push_back(std::uint16_t(bin_base[h] + int(b)));
+      }
+    }
+  }
+  std::vector<std::uint32_t> first(offsets.size() + 1, 0);
+  std::vector<std::uint16_t> slots;
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    first[k] = std::uint32_t(slots.size());
+    slots.insert(slots.end(), slots_of[k].begin(), slots_of[k].end());
+  }
+  first[offsets.size()] = std::uint32_t(slots.size());
   const float inverse_max = g.max_count ? 1.f / float(g.max_count) : 0.f;
+  auto count_at = [&](const glm::ivec3& q) -> std::uint32_t {
+    if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= g.size || q.y >= g.size || q.z >= g.size) return 0;
+    return g.counts[(std::size_t(q.z) * std::size_t(g.size) + std::size_t(q.y)) * std::size_t(g.size) + std::size_t(q.x)];
+  };
   std::vector<std::array<float, 6>> per_voxel(occupied.size());
   parallel_for(backend, std::int64_t(occupied.size()), 8, [&](std::int64_t i) {
     const glm::ivec3 c = occupied[std::size_t(i)].first;
-    // The line's own passes through the stencil's cube, taken out of the density below.
-    thread_local std::vector<std::uint8_t> own;
-    own.assign(std::size_t(side) * std::size_t(side) * std::size_t(side), 0);
+    thread_local std::vector<double> log_open;
+    thread_local std::vector<std::uint32_t> own_passes;  // per sphere entry: passes of this line (step 5 leaves them out)
+    thread_local std::vector<std::int32_t> touched;
+    log_open.assign(std::size_t(bin_base[6]), 0.0);
+    own_passes.resize(offsets.size(), 0u);
+    touched.clear();
     walk_line(lines, g, occupied[std::size_t(i)].second, [&](const glm::ivec3& v) {
       const glm::ivec3 o = v - c + reach;
       if (o.x < 0 || o.y < 0 || o.z < 0 || o.x >= side || o.y >= side || o.z >= side) return;
-      std::uint8_t& n = own[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
-      if (n < 255) ++n;
+      const std::int32_t e = sphere_of[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
+      if (e < 0) return;
+      if (own_passes[std::size_t(e)]++ == 0) touched.push_back(e);
     });
-    auto density = [&](const glm::ivec3& q, const glm::ivec3& offset) {
-      if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= g.size || q.y >= g.size || q.z >= g.size) return 0.f;
-      const std::uint32_t all = g.counts[(std::size_t(q.z) * std::size_t(g.size) + std::size_t(q.y)) * std::size_t(g.size) + std::size_t(q.x)];
-      const glm::ivec3 o = offset + reach;
-      const std::uint32_t mine = own[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
-      return float(all - std::min(all, mine)) * inverse_max;
-    };
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const std::uint32_t all = count_at(c + offsets[k]), mine = own_passes[k];
+      const std::uint32_t n = all - std::min(all, mine);
+      if (!n) continue;
+      const double t = std::log1p(-double(float(n) * inverse_max * weights[k]));
+      for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) log_open[slots[s]] += t;
+    }
+    for (std::int32_t e : touched) own_passes[std::size_t(e)] = 0;
     for (std::size_t h = 0; h < 6; ++h) {
       double sum = 0.0;
-      for (const RayBin& bin : stencils[h]) {
-        // Step 5: front to back, like alpha blending.
-        float occlusion = 0.f, open = 1.f;
-        for (std::size_t k = 0; k < bin.offsets.size() && open > 1e-4f; ++k) {
-          const float a = density(c + bin.offsets[k], bin.offsets[k]) * bin.weights[k];
-          occlusion += open * a;
-          open *= 1.f - a;
-        }
-        sum += occlusion;
-      }
-      per_voxel[std::size_t(i)][h] = stencils[h].empty() ? 0.f : float(sum / double(stencils[h].size()));
+      for (int b = bin_base[h]; b < bin_base[h + 1]; ++b) sum += -std::expm1(log_open[std::size_t(b)]);  // 1 - prod(1 - a)
+      const int bins = bin_base[h + 1] - bin_base[h];
+      per_voxel[std::size_t(i)][h] = bins ? float(sum / double(bins)) : 0.f;
     }
   }, progress);
   // Step 6.

@@ -7,7 +7,9 @@
 //   3. build the voxel stencil of every ray bin within the maximum distance r;
 //   4. sort each bin's voxels by distance;
 //   5. per voxel that holds a vertex: blend each bin's densities front to back like alpha,
-//      weighted by w(d, r) = (1 - d/r)^4 (4d/r + 1), and average the bins of each hemisphere;
+//      weighted by w(d, r) = (1 - d/r)^4 (4d/r + 1), and average the bins of each hemisphere
+//      (the blend o' = o + (1 - o) a equals 1 - prod(1 - a): each neighbour is read once and
+//      its log(1 - a) added to every bin it is in);
 //   6. copy each voxel's six values to its vertices.
 // A line does not occlude itself: step 5 runs once per voxel and line that has vertices there,
 // with that line's own counts taken out of the density. Occlusion is 0 for open space and
