@@ -3,6 +3,7 @@
 // point at rings, one ring per cross-section placed along a line. What the renderer needs per
 // cross-section (centerline point and frame for the volumetric lookup, t, the mapped attribute,
 // radius, opacity factor, AO) is stored once per ring, not once per mesh vertex.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct Mesh {
   std::vector<float> ring_radius;         // world scale of the glyph
   std::vector<float> ring_opacity;        // longitudinal opacity kernel factor
   std::vector<float> ring_ao;             // ambient occlusion, 1 = open (filled by line AO)
+  // Line AO per direction (+x, -x, +y, -y, +z, -z; 0 = open) from the line's vertices, when
+  // the lines carry it (ao_px ... ao_nz); empty otherwise.
+  std::vector<std::array<float, 6>> ring_occlusion;
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }

@@ -29,6 +29,9 @@ struct Material {
   float sigma = 0.f;
   float alpha = 1.f;
   std::vector<float> opacity_map;
+  // Line AO (the mesh's ring_occlusion, blended by view direction) darkens the shading by
+  // this share: 0 ignores it.
+  float ao_strength = 1.f;
   bool operator==(const Material&) const = default;
 };
 

@@ -156,6 +156,7 @@ void write_mesh(ByteWriter& w, const Mesh& m) {
   w.array(m.ring_radius);
   w.array(m.ring_opacity);
   w.array(m.ring_ao);
+  w.array(m.ring_occlusion);
 }
 
 Mesh read_mesh(ByteReader& r) {
@@ -174,6 +175,7 @@ Mesh read_mesh(ByteReader& r) {
   m.ring_radius = r.array<float>("ring_radius");
   m.ring_opacity = r.array<float>("ring_opacity");
   m.ring_ao = r.array<float>("ring_ao");
+  m.ring_occlusion = r.array<std::array<float, 6>>("ring_occlusion");
   return m;
 }
 
@@ -200,6 +202,7 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.f32(m.sigma);
     w.f32(m.alpha);
     w.array(m.opacity_map);
+    w.f32(m.ao_strength);
   }
   w.u32(scene.lighting.headlight ? 1u : 0u);
   w.array(scene.lighting.lights);
@@ -231,6 +234,7 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     m.sigma = r.f32("sigma");
     m.alpha = r.f32("alpha");
     m.opacity_map = r.array<float>("opacity map");
+    m.ao_strength = r.f32("AO strength");
     scene.surfaces.push_back(std::move(s));
   }
   scene.lighting.headlight = r.u32("headlight") != 0;

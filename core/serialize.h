@@ -13,7 +13,7 @@
 
 namespace fc {
 
-inline constexpr std::uint32_t kSerializationVersion = 1;
+inline constexpr std::uint32_t kSerializationVersion = 2;  // 2: meshes carry directional line AO
 
 std::vector<std::byte> serialize(const VectorField& f);
 std::vector<std::byte> serialize(const LineSet& s);

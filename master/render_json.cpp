@@ -58,7 +58,25 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao"});
+  if (j.contains("ao")) {
+    const auto& a = j["ao"];
+    const std::string at = path + "/ao";
+    if (!a.is_object()) throw ConfigError(at, "must be {\"voxels\", \"distance\", \"subdivisions\", \"strength\"}");
+    allow_keys(a, at, {"voxels", "distance", "subdivisions", "strength"});
+    LineAoParams p;
+    if (a.contains("voxels")) p.voxels = int(number(a["voxels"], at + "/voxels"));
+    if (a.contains("distance")) p.max_distance = number(a["distance"], at + "/distance");
+    if (a.contains("subdivisions")) p.subdivisions = int(number(a["subdivisions"], at + "/subdivisions"));
+    if (p.voxels < 2 || p.voxels > 1024) throw ConfigError(at + "/voxels", "must be in 2..1024");
+    if (!(p.max_distance >= 1.f && p.max_distance <= 128.f)) throw ConfigError(at + "/distance", "must be in 1..128 voxels");
+    if (p.subdivisions < 0 || p.subdivisions > 5) throw ConfigError(at + "/subdivisions", "must be in 0..5");
+    if (a.contains("strength")) {
+      settings.material.ao_strength = number(a["strength"], at + "/strength");
+      if (!(settings.material.ao_strength >= 0.f && settings.material.ao_strength <= 1.f)) throw ConfigError(at + "/strength", "must be in [0, 1]");
+    }
+    settings.ao = p;
+  }
   parse_lights(j, path, settings.lighting);
   if (j.contains("focus")) {
     const std::string f = text(j["focus"], path + "/focus");

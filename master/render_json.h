@@ -7,14 +7,18 @@
 //    "opacity": [0.1, 0.1, 1.0],  (transfer-function opacity over the value, focus + context)
 //    "focus": "length>=1.2",      (lines that pass are drawn opaque, with outlines; the rest are
 //                                  the context, drawn as the other keys say)
-//    "headlight": true, "lights": [{"position": [x, y, z], "color": [r, g, b], "intensity": 1}]}
+//    "headlight": true, "lights": [{"position": [x, y, z], "color": [r, g, b], "intensity": 1}],
+//    "ao": {"voxels": 128, "distance": 20, "subdivisions": 2, "strength": 1}}  (line AO, §6.3)
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0
 // makes their opacity volumetric (§4.2), else alpha is the constant opacity.
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <optional>
+
 #include "core/scene.h"
+#include "gpu/ao/line_ao.h"
 #include "renderer/view.h"
 
 namespace fc {
@@ -24,6 +28,7 @@ struct RenderSettings {
   Material material;  // the tubes' look
   Lighting lighting;
   std::string focus;  // a line filter, checked; empty: no focus
+  std::optional<LineAoParams> ao;  // line AO to compute; its strength goes to the material
 };
 
 // Applies the settings (keys left out keep their values). Throws ConfigError with the JSON path.

@@ -76,14 +76,16 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   s.normals = upload_buffer(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
   s.rings = upload_buffer(mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
   s.indices = upload_buffer(mesh.indices.data(), mesh.indices.size() * 4);
-  std::vector<glm::vec4> packed(4 * mesh.ring_count());  // see mesh.vert
+  std::vector<glm::vec4> packed(5 * mesh.ring_count());  // see mesh.vert
   const bool own_color = mesh.ring_color.size() == mesh.ring_count();
+  const bool occlusion = mesh.ring_occlusion.size() == mesh.ring_count();
   for (std::size_t r = 0; r < mesh.ring_count(); ++r) {
-    packed[4 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
-    packed[4 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
-    packed[4 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
-    packed[4 * r + 3] = glm::vec4(own_color ? mesh.ring_color[r] : mesh.ring_value[r], r < mesh.ring_ao.size() ? mesh.ring_ao[r] : 1.f,
-                                  r < mesh.ring_t.size() ? mesh.ring_t[r] : 0.f, 0.f);
+    const std::array<float, 6> o = occlusion ? mesh.ring_occlusion[r] : std::array<float, 6>{};
+    packed[5 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
+    packed[5 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
+    packed[5 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
+    packed[5 * r + 3] = glm::vec4(own_color ? mesh.ring_color[r] : mesh.ring_value[r], r < mesh.ring_t.size() ? mesh.ring_t[r] : 0.f, o[4], o[5]);
+    packed[5 * r + 4] = glm::vec4(o[0], o[1], o[2], o[3]);
   }
   s.ring_data = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
   const GLuint vao = s.vao.get();
@@ -114,6 +116,7 @@ void SurfaceBuffers::draw(GLuint prog) const {
   glUniform1f(glGetUniformLocation(prog, "u_sigma"), material.sigma);
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
   glUniform1f(glGetUniformLocation(prog, "u_table_radius"), table_radius);
+  glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
   glBindTextureUnit(0, transfer.get());
   glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
   if (distance) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and runs the built-in tornado demo: trace the
-# tornado (RK4, curve attributes), extrude tubes (ramp kernel), and render them: the longest
-# lines opaque with silhouettes (focus), the rest volumetric and transparent with MBOIT
-# (context). In a window where there is a display (Escape closes it), else headless with EGL;
+# tornado (RK4, curve attributes), compute line ambient occlusion (128^3 voxels, r = 20, two
+# subdivisions), extrude tubes (ramp kernel), and render them: the longest lines opaque with
+# silhouettes (focus), the rest volumetric and transparent with MBOIT (context), AO darkening
+# both. In a window where there is a display (Escape closes it), else headless with EGL;
 # either way the last frame goes to out/frame_0000.png and .exr. The traced lines also go to
 # out/tornado_lines.vtk for ParaView. Extra arguments go to `flowcave render`.
 set -euo pipefail

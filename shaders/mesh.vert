@@ -6,12 +6,15 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in uint in_ring;
 
-// Per ring, four vec4s: (center, radius), (frame normal, glyph value), (frame binormal,
-// opacity), (colour value, AO, t, 0). Packed so a vertex reads its ring with vector loads
-// (scalar arrays cost llvmpipe most of a frame).
+// Per ring, five vec4s: (center, radius), (frame normal, glyph value), (frame binormal,
+// opacity), (colour value, t, AO +z, AO -z), (AO +x, -x, +y, -y). Packed so a vertex reads its
+// ring with vector loads (scalar arrays cost llvmpipe most of a frame).
 layout(std430, binding = 0) readonly buffer Rings { vec4 ring[]; };
 
 uniform mat4 u_view_projection;
+uniform vec3 u_eye;
+uniform vec3 u_view_dir;
+uniform bool u_orthographic;
 uniform vec2 u_viewport_size;  // of the whole image (guard band included) this draw is part of
 
 out vec3 v_world;
@@ -23,12 +26,17 @@ out vec3 v_frame_normal;
 out vec3 v_frame_binormal;
 out float v_radius;
 out float v_opacity;
+out float v_occlusion;  // line AO of the three hemispheres facing the viewer (§6.3.2)
 
 void main() {
   v_world = in_position;
   v_normal = in_normal;
-  uint at = 4u * in_ring;
-  vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u];
+  uint at = 5u * in_ring;
+  vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
+  // The view direction's squared components weigh the hemispheres facing it.
+  vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - in_position);
+  vec3 w = to_eye * to_eye;
+  v_occlusion = w.x * (to_eye.x >= 0.0 ? e.x : e.y) + w.y * (to_eye.y >= 0.0 ? e.z : e.w) + w.z * (to_eye.z >= 0.0 ? d.z : d.w);
   v_glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
   v_radius = a.w;
   v_frame_normal = b.xyz;

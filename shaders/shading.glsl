@@ -34,6 +34,10 @@ uniform int u_light_count;
 uniform vec3 u_light_position[MAX_POINT_LIGHTS];
 uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
 
+// Line AO darkens the light a surface receives by this share of its occlusion.
+uniform float u_ao_strength;
+vec3 occluded(vec3 color, float occlusion) { return color * (1.0 - u_ao_strength * clamp(occlusion, 0.0, 1.0)); }
+
 vec3 shade_surface(vec3 n, vec3 v, vec3 world, vec3 base, float roughness) {
   vec3 c = 0.08 * base;
   if (u_headlight) c += ggx_light(n, v, v, base, roughness);

@@ -11,6 +11,7 @@ in vec3 v_frame_normal;
 in vec3 v_frame_binormal;
 in float v_radius;
 in float v_opacity;
+in float v_occlusion;
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
@@ -64,5 +65,5 @@ vec3 fragment_color(vec3 ray) {
   vec3 v = -ray;
   if (dot(n, v) < 0.0) n = -n;
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  return shade_surface(n, v, v_world, base, u_roughness);
+  return occluded(shade_surface(n, v, v_world, base, u_roughness), v_occlusion);
 }

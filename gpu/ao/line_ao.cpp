@@ -146,6 +146,15 @@ std::vector<RayBin> hemisphere_stencil(const glm::ivec3& axis, float r, int subd
   return bins;
 }
 
+void set_line_ao_attributes(LineSet& lines, const LineAo& ao) {
+  const char* names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
+  for (std::size_t h = 0; h < 6; ++h) {
+    std::vector<float> values(ao.per_vertex.size());
+    for (std::size_t v = 0; v < values.size(); ++v) values[v] = ao.per_vertex[v][h];
+    lines.set_vertex_attribute(names[h], std::move(values));
+  }
+}
+
 LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backend& backend, const ProgressFn& progress) {
   const LineDensity g = rasterize_lines(lines, p.voxels, backend);
   std::array<std::vector<RayBin>, 6> stencils;

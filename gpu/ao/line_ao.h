@@ -62,6 +62,10 @@ std::vector<RayBin> hemisphere_stencil(const glm::ivec3& axis, float max_distanc
 // The attenuation w(d, r) of eq. 6.
 float ao_weight(float d, float r);
 
+// The six values as the lines' vertex attributes ao_px, ao_nx, ao_py, ao_ny, ao_pz, ao_nz
+// (they travel with the lines into files and extrusion).
+void set_line_ao_attributes(LineSet& lines, const LineAo& ao);
+
 // Steps 1-6. `progress` (done, total) reports the voxels computed.
 LineAo compute_line_ao(const LineSet& lines, const LineAoParams& params, const Backend& backend, const ProgressFn& progress = {});
 

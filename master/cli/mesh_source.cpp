@@ -11,6 +11,7 @@
 #include "master/io/field_file.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
+#include "master/progress_bar.h"
 
 namespace fc {
 
@@ -21,6 +22,10 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s) {
   app.add_option("--glyph", s.glyph, "built-in glyph without --scene: circle, ellipse, triangle, quad, star, ribbon")->capture_default_str();
   app.add_option("--glyph-vertices", s.glyph_vertices, "vertices of the built-in glyph")->capture_default_str();
   app.add_option("--radius", s.radius, "glyph radius in world units without --scene")->capture_default_str();
+  app.add_flag("--ao", s.ao, "line ambient occlusion on the lines (also the scene's \"render\": {\"ao\": {...}})");
+  app.add_option("--ao-voxels", s.ao_params.voxels, "AO grid resolution per axis")->capture_default_str()->check(CLI::Range(2, 1024));
+  app.add_option("--ao-distance", s.ao_params.max_distance, "AO maximum distance r, in voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
+  app.add_option("--ao-subdivisions", s.ao_params.subdivisions, "AO hemisphere subdivisions")->capture_default_str()->check(CLI::Range(0, 5));
 }
 
 namespace {
@@ -30,7 +35,8 @@ std::string lines_key(const MeshSource& s) {
   k.precision(9);
   if (!s.lines_file.empty()) {
     k << "lines file " << s.lines_file << " " << std::filesystem::file_size(s.lines_file) << " "
-      << std::filesystem::last_write_time(s.lines_file).time_since_epoch().count();
+      << std::filesystem::last_write_time(s.lines_file).time_since_epoch().count() << "\n";
+    if (s.ao) k << "ao " << s.ao_params.voxels << " " << s.ao_params.max_distance << " " << s.ao_params.subdivisions << "\n";
     return k.str();
   }
   const TraceOptions& t = s.trace;
@@ -50,6 +56,7 @@ std::string lines_key(const MeshSource& s) {
     << p.max_step << " " << p.tolerance << " " << p.max_steps << " " << p.max_length << " " << p.min_speed << " " << int(p.frame) << " "
     << p.frame_offset << "\n";
   for (const LineFilter& l : t.filters) k << "filter " << l.attribute << " " << int(l.op) << " " << l.value << "\n";
+  if (s.ao) k << "ao " << s.ao_params.voxels << " " << s.ao_params.max_distance << " " << s.ao_params.subdivisions << "\n";
   return k.str();
 }
 }  // namespace
@@ -92,13 +99,19 @@ SceneRecipe mesh_recipe(MeshSource& s) {
   }
   r.lines_key = lines_key(s);
   r.make_lines = [s](const Backend& backend) {
+    LineSet lines;
     if (!s.lines_file.empty()) {
-      LineSet lines = read_line_file(s.lines_file);
+      lines = read_line_file(s.lines_file);
       compute_curve_attributes(lines, backend);
-      return lines;
+    } else {
+      const VectorField field = load_field(s.trace.field);
+      lines = trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;
     }
-    const VectorField field = load_field(s.trace.field);
-    return trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;
+    if (s.ao) {
+      ProgressBar bar("ambient occlusion", true);
+      set_line_ao_attributes(lines, compute_line_ao(lines, s.ao_params, backend, [&](std::int64_t d, std::int64_t t) { bar.update(d, t); }));
+    }
+    return lines;
   };
   return r;
 }

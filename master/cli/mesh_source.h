@@ -7,6 +7,7 @@
 
 #include "core/glyph.h"
 #include "core/mesh.h"
+#include "gpu/ao/line_ao.h"
 #include "gpu/backend/backend.h"
 #include "gpu/filter/filter_lines.h"
 #include "master/cli/trace_options.h"
@@ -22,6 +23,9 @@ struct MeshSource {
   float radius = 0.004f;
   // Focus + context: the lines this keeps are extruded into `focus_mesh`, the rest into `mesh`.
   std::string focus;
+  // Line AO on the lines before extrusion (it travels with the geometry).
+  bool ao = false;
+  LineAoParams ao_params;
 };
 
 void add_mesh_source_options(CLI::App& app, MeshSource& s);

@@ -108,6 +108,10 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
     }
   }
   if (s.mesh.focus.empty()) s.mesh.focus = settings.focus;
+  if (settings.ao && !s.mesh.ao) {
+    s.mesh.ao = true;
+    s.mesh.ao_params = *settings.ao;
+  }
   out.recipe = mesh_recipe(s.mesh);
   out.style = finish_style(settings.view, s);
   Material& material = out.recipe.material;

@@ -67,12 +67,7 @@ CommandRun add_trace_command(CLI::App& app) {
       const LineAo ao = compute_line_ao(r.lines, c.ao_params, backend, [&](std::int64_t d, std::int64_t t) { ao_bar.update(d, t); });
       ao_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ao_bar.finish();
-      const char* names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
-      for (int h = 0; h < 6; ++h) {
-        std::vector<float> values(ao.per_vertex.size());
-        for (std::size_t v = 0; v < values.size(); ++v) values[v] = ao.per_vertex[v][std::size_t(h)];
-        r.lines.set_vertex_attribute(names[h], std::move(values));
-      }
+      set_line_ao_attributes(r.lines, ao);
       std::fprintf(stderr, "flowcave: ambient occlusion of %zu voxels (%d^3, r %.0f, %d subdivisions) in %.2f s\n", ao.voxels_computed,
                    c.ao_params.voxels, double(c.ao_params.max_distance), c.ao_params.subdivisions, ao_seconds);
     }

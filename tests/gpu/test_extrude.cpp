@@ -232,5 +232,21 @@ TEST(Extrude, ColourAttributeGoesToItsOwnRingValue) {
   EXPECT_THROW(extrude_lines(s, p, cpu()), std::invalid_argument);
 }
 
+// Line AO on the lines travels to every ring of the extruded mesh.
+TEST(Extrude, LineAoTravelsWithTheRings) {
+  LineSet s = with_attributes({{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}});
+  ExtrudeParams p;
+  p.radius = 0.1f;
+  EXPECT_TRUE(extrude_lines(s, p, cpu()).ring_occlusion.empty());
+  const char* names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
+  for (int h = 0; h < 6; ++h) s.set_vertex_attribute(names[h], {0.1f * float(h), 0.2f, 0.3f});
+  const Mesh m = extrude_lines(s, p, cpu());
+  ASSERT_EQ(m.ring_occlusion.size(), m.ring_count());
+  for (std::size_t r = 0; r < m.ring_count(); ++r) {
+    const int vertex = int(std::lround(m.ring_center[r].x));
+    EXPECT_FLOAT_EQ(m.ring_occlusion[r][5], vertex == 0 ? 0.5f : (vertex == 1 ? 0.2f : 0.3f)) << r;
+  }
+}
+
 }  // namespace
 }  // namespace fc

@@ -49,7 +49,10 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
                                                                                    {R"({"focus": "length=2"})", "/render/focus"},
                                                                                    {R"({"lights": [{"color": [1, 1, 1]}]})", "/render/lights/0/position"},
                                                                                    {R"({"lights": [{"position": [0, "a", 0]}]})", "/render/lights/0/position/1"},
-                                                                                   {R"({"headlight": 1})", "/render/headlight"}}) {
+                                                                                   {R"({"headlight": 1})", "/render/headlight"},
+                                                                                   {R"({"ao": {"voxels": 1}})", "/render/ao/voxels"},
+                                                                                   {R"({"ao": {"strength": 2}})", "/render/ao/strength"},
+                                                                                   {R"({"ao": {"radius": 2}})", "/render/ao/radius"}}) {
     try {
       apply_render_settings(nlohmann::json::parse(text), "/render", settings);
       FAIL() << text;

@@ -385,6 +385,22 @@ TEST(Renderer, PointLightsFollowTheInverseSquareLaw) {
   EXPECT_NEAR(side / centre, expected(25.f / 64.f, 1.f / 64.f) / expected(1.f / 64.f, 1.f / 64.f), 0.03f);
 }
 
+// Line AO darkens by view direction: the square seen from +z takes the +z hemisphere's value.
+TEST(Renderer, LineAoDarkensTheHemispheresFacingTheViewer) {
+  FC_REQUIRE_GL();
+  View v = orthographic(16, 16);  // looking down -z from +z
+  Mesh open = square();
+  const float lit = renderer_for(open, grey())->render(v).at(8, 8).r;
+  Mesh above = square(), below = square();
+  above.ring_occlusion = {{0.f, 0.f, 0.f, 0.f, 0.5f, 0.f}};  // occluded from +z
+  below.ring_occlusion = {{0.f, 0.f, 0.f, 0.f, 0.f, 0.5f}};  // from -z: behind the square
+  EXPECT_NEAR(renderer_for(above, grey())->render(v).at(8, 8).r, 0.5f * lit, 1e-3f);
+  EXPECT_NEAR(renderer_for(below, grey())->render(v).at(8, 8).r, lit, 1e-6f);
+  Material half = grey();
+  half.ao_strength = 0.5f;
+  EXPECT_NEAR(renderer_for(above, half)->render(v).at(8, 8).r, 0.75f * lit, 1e-3f);
+}
+
 // Depth capture: the distance from the eye, into the EXR's float Z channel and back.
 TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
   FC_REQUIRE_GL();
