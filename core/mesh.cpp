@@ -19,6 +19,7 @@ void validate(const Mesh& m) {
   same(m.ring_binormal.size(), nr, "ring_binormal");
   if (!m.ring_color.empty()) same(m.ring_color.size(), nr, "ring_color");
   if (!m.ring_occlusion.empty()) same(m.ring_occlusion.size(), nr, "ring_occlusion");
+  if (!m.ring_arc_length.empty()) same(m.ring_arc_length.size(), nr, "ring_arc_length");
   if (m.indices.size() % 3) throw std::invalid_argument("mesh: " + std::to_string(m.indices.size()) + " indices is not a whole number of triangles");
   for (std::size_t i = 0; i < m.indices.size(); ++i)
     if (m.indices[i] >= nv) throw std::invalid_argument("mesh: index " + std::to_string(i) + " is " + std::to_string(m.indices[i]) + ", past the " + std::to_string(nv) + " vertices");

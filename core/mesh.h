@@ -32,6 +32,7 @@ struct Mesh {
   // Line AO per direction (+x, -x, +y, -y, +z, -z; 0 = open) from the line's vertices, when
   // the lines carry it (ao_px ... ao_nz); empty otherwise.
   std::vector<std::array<float, 6>> ring_occlusion;
+  std::vector<float> ring_arc_length;     // Euclidean arc length along the line (pulses); empty: none
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }

@@ -157,6 +157,7 @@ void write_mesh(ByteWriter& w, const Mesh& m) {
   w.array(m.ring_opacity);
   w.array(m.ring_ao);
   w.array(m.ring_occlusion);
+  w.array(m.ring_arc_length);
 }
 
 Mesh read_mesh(ByteReader& r) {
@@ -176,6 +177,7 @@ Mesh read_mesh(ByteReader& r) {
   m.ring_opacity = r.array<float>("ring_opacity");
   m.ring_ao = r.array<float>("ring_ao");
   m.ring_occlusion = r.array<std::array<float, 6>>("ring_occlusion");
+  m.ring_arc_length = r.array<float>("ring_arc_length");
   return m;
 }
 

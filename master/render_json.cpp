@@ -58,7 +58,32 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights", "ao"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse"});
+  if (j.contains("pulse")) {
+    const auto& q = j["pulse"];
+    const std::string at = path + "/pulse";
+    if (!q.is_object()) throw ConfigError(at, "must be {\"mode\", \"length\", \"spacing\", \"modulate\"}");
+    allow_keys(q, at, {"mode", "length", "spacing", "modulate"});
+    Pulse& p = v.pulse;
+    if (q.contains("mode")) {
+      const std::string m = text(q["mode"], at + "/mode");
+      if (m == "up") p.mode = PulseMode::StairUp;
+      else if (m == "down") p.mode = PulseMode::StairDown;
+      else if (m == "triangle") p.mode = PulseMode::StairTriangle;
+      else if (m == "dash") p.mode = PulseMode::Dash;
+      else throw ConfigError(at + "/mode", "must be \"up\", \"down\", \"triangle\" or \"dash\"");
+    }
+    if (q.contains("length")) p.length = number(q["length"], at + "/length");
+    if (q.contains("spacing")) p.spacing = number(q["spacing"], at + "/spacing");
+    if (!(p.length > 0.f)) throw ConfigError(at + "/length", "must be positive");
+    if (!(p.spacing >= 0.f)) throw ConfigError(at + "/spacing", "must not be negative");
+    if (q.contains("modulate")) {
+      const std::string m = text(q["modulate"], at + "/modulate");
+      if (m != "opacity" && m != "width") throw ConfigError(at + "/modulate", "must be \"opacity\" or \"width\"");
+      v.pulse_width = m == "width";
+    }
+    v.pulse_enabled = true;
+  }
   if (j.contains("ao")) {
     const auto& a = j["ao"];
     const std::string at = path + "/ao";

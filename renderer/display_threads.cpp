@@ -132,13 +132,15 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
               bounds = bounds_of(*s.scene);
             }
             const Window& w = s.display.windows[std::size_t(index)];
+            View style = s.style;
+            style.phase = s.state.phase;  // the master's, never a clock of this thread's
             if (s.contexts.empty()) {
               WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
-                                            s.state.room_from_world, bounds, s.style);
+                                            s.state.room_from_world, bounds, style);
               std::lock_guard lock(s.mutex);
               s.frames[i] = std::move(f);
             } else {
-              present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, s.style);
+              present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, style);
               glFlush();
             }
           } catch (...) {

@@ -17,6 +17,12 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform1i(glGetUniformLocation(prog, "u_orthographic"), f.orthographic);
   glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
   glUniform2fv(glGetUniformLocation(prog, "u_viewport_size"), 1, glm::value_ptr(f.viewport_size));
+  glUniform1i(glGetUniformLocation(prog, "u_pulse_enabled"), f.pulse_enabled);
+  glUniform1i(glGetUniformLocation(prog, "u_pulse_width"), f.pulse_enabled && f.pulse_width);
+  glUniform1i(glGetUniformLocation(prog, "u_pulse_mode"), int(f.pulse.mode));
+  glUniform1f(glGetUniformLocation(prog, "u_pulse_length"), f.pulse.length);
+  glUniform1f(glGetUniformLocation(prog, "u_pulse_spacing"), f.pulse.spacing);
+  glUniform1f(glGetUniformLocation(prog, "u_phase"), f.phase);
   glUniform1i(glGetUniformLocation(prog, "u_headlight"), f.lighting.headlight);
   const int n = std::min(int(f.lighting.lights.size()), kMaxPointLights);
   glUniform1i(glGetUniformLocation(prog, "u_light_count"), n);

@@ -79,12 +79,13 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   std::vector<glm::vec4> packed(5 * mesh.ring_count());  // see mesh.vert
   const bool own_color = mesh.ring_color.size() == mesh.ring_count();
   const bool occlusion = mesh.ring_occlusion.size() == mesh.ring_count();
+  const bool arc = mesh.ring_arc_length.size() == mesh.ring_count();
   for (std::size_t r = 0; r < mesh.ring_count(); ++r) {
     const std::array<float, 6> o = occlusion ? mesh.ring_occlusion[r] : std::array<float, 6>{};
     packed[5 * r] = glm::vec4(mesh.ring_center[r], mesh.ring_radius[r]);
     packed[5 * r + 1] = glm::vec4(mesh.ring_normal[r], mesh.ring_value[r]);
     packed[5 * r + 2] = glm::vec4(mesh.ring_binormal[r], mesh.ring_opacity[r]);
-    packed[5 * r + 3] = glm::vec4(own_color ? mesh.ring_color[r] : mesh.ring_value[r], r < mesh.ring_t.size() ? mesh.ring_t[r] : 0.f, o[4], o[5]);
+    packed[5 * r + 3] = glm::vec4(own_color ? mesh.ring_color[r] : mesh.ring_value[r], arc ? mesh.ring_arc_length[r] : 0.f, o[4], o[5]);
     packed[5 * r + 4] = glm::vec4(o[0], o[1], o[2], o[3]);
   }
   s.ring_data = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));

@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/pulse.h"
 #include "core/scene.h"
 
 namespace fc {
@@ -31,6 +32,13 @@ struct View {
   // MBOIT: 4, 6 or 8 power moments (32-bit float), or as many reals of trigonometric moments.
   int moments = 4;
   bool trigonometric_moments = false;
+  // Animated pulses (core/pulse.h) along the arc length: the opacity of transparent surfaces
+  // (per fragment), or the width of every tube (per ring). The phase is the frame's, from the
+  // master's FrameState.
+  bool pulse_enabled = false;
+  Pulse pulse;
+  bool pulse_width = false;
+  float phase = 0.f;
   // Silhouette and crease outlines of the opaque geometry (§4.1).
   bool outlines = false;
   glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};

@@ -2,6 +2,7 @@
 // MBOIT pass 1: each transparent fragment adds its absorbance moments (additive blending into
 // an R32F and one or two RGBA32F targets).
 #include "shading.glsl"
+#include "pulse.glsl"
 #include "volumetric.glsl"
 #include "moment_oit.glsl"
 

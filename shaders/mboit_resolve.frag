@@ -2,6 +2,7 @@
 // MBOIT pass 2: each fragment's colour weighted by its alpha and the transmittance the moments
 // reconstruct in front of it (additive into an RGBA32F target: rgb = sum c a T, a = sum a T).
 #include "shading.glsl"
+#include "pulse.glsl"
 #include "volumetric.glsl"
 #include "moment_oit.glsl"
 

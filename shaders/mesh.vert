@@ -2,6 +2,8 @@
 // Extruded meshes: position, normal and the ring (cross-section) each vertex belongs to. Per
 // ring the renderer keeps the attribute value (for the transfer function) and, for volumetric
 // opacity, the centerline point, frame and radius, interpolated along each segment.
+#include "pulse.glsl"
+
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in uint in_ring;
@@ -27,18 +29,24 @@ out vec3 v_frame_binormal;
 out float v_radius;
 out float v_opacity;
 out float v_occlusion;  // line AO of the three hemispheres facing the viewer (§6.3.2)
+out float v_arc;        // arc length along the line
 
 void main() {
-  v_world = in_position;
-  v_normal = in_normal;
   uint at = 5u * in_ring;
   vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
+  v_arc = d.y;
+  // A width pulse scales the cross-section about its centre, per ring (the dash keeps a thin
+  // tube rather than none).
+  float width = u_pulse_width ? max(pulse_factor(d.y), 0.15) : 1.0;
+  vec3 position = a.xyz + (in_position - a.xyz) * width;
+  v_world = position;
+  v_normal = in_normal;
   // The view direction's squared components weigh the hemispheres facing it.
-  vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - in_position);
+  vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - position);
   vec3 w = to_eye * to_eye;
   v_occlusion = w.x * (to_eye.x >= 0.0 ? e.x : e.y) + w.y * (to_eye.y >= 0.0 ? e.z : e.w) + w.z * (to_eye.z >= 0.0 ? d.z : d.w);
   v_glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
-  v_radius = a.w;
+  v_radius = a.w * width;
   v_frame_normal = b.xyz;
   v_glyph_value = b.w;
   v_value = d.x;
@@ -47,7 +55,7 @@ void main() {
   // Vertices snap to 1/64 pixel of the whole image, in the whole image's window coordinates:
   // a tile (its window of that image) then rasterizes exactly as the whole does, whatever
   // rounding its own viewport transform adds.
-  vec4 clip = u_view_projection * vec4(in_position, 1.0);
+  vec4 clip = u_view_projection * vec4(position, 1.0);
   if (clip.w > 0.0) {
     vec2 window = (clip.xy / clip.w * 0.5 + 0.5) * u_viewport_size;
     window = round(window * 64.0) / 64.0;

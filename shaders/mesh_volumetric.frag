@@ -2,6 +2,7 @@
 // Transparent tubes blended "over" in draw order (premultiplied): the simple mode, and the
 // reference for a single layer. MBOIT (mboit_*.frag) composites any number of layers.
 #include "shading.glsl"
+#include "pulse.glsl"
 #include "volumetric.glsl"
 
 layout(location = 0) out vec4 out_color;

@@ -2,6 +2,7 @@
 // Exact transparency by depth peeling: each pass keeps, per pixel, the nearest transparent
 // fragment behind the previous pass's layer (the depth test picks the nearest of those left).
 #include "shading.glsl"
+#include "pulse.glsl"
 #include "volumetric.glsl"
 
 uniform sampler2D u_previous_depth;  // the last peeled layer's depth (0: none yet)

@@ -1,7 +1,7 @@
 // Per-fragment opacity of a transparent tube: the volumetric traveled distance (§4.2, mirrors
 // core/volumetric_opacity.h) when u_sigma > 0, else the constant u_alpha; times the
 // longitudinal opacity kernel (§3.4, per ring) and the transfer function's opacity at the
-// fragment's value (focus + context). Needs the mesh.vert outputs and shading.glsl's PI.
+// fragment's value (focus + context). Needs the mesh.vert outputs, shading.glsl's PI and pulse.glsl.
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
@@ -12,6 +12,7 @@ in vec3 v_frame_binormal;
 in float v_radius;
 in float v_opacity;
 in float v_occlusion;
+in float v_arc;
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
@@ -34,7 +35,8 @@ float moment_distance() { return u_orthographic ? dot(v_world - u_eye, u_view_di
 
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
-  return alpha * v_opacity * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
+  float pulse = u_pulse_width ? 1.0 : pulse_factor(v_arc);  // per fragment: the smooth variant
+  return alpha * v_opacity * pulse * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
 }
 
 float fragment_alpha(vec3 ray) {

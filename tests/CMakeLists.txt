@@ -9,6 +9,7 @@ add_executable(flowcave_tests
   core/test_glyph.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp
+  core/test_pulse.cpp
   core/test_serialize.cpp
   core/test_vector_field.cpp
   core/test_volumetric_opacity.cpp

@@ -88,6 +88,7 @@ float sample_table(const std::vector<float>& table, float x) {
 struct VertexInputs {
   std::vector<float> value, param, radius, opacity, color;  // color: empty when it is the value
   std::vector<std::array<float, 6>> occlusion;               // empty without line AO
+  std::vector<float> arc;                                     // arc length; empty without it
 };
 
 VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
@@ -100,12 +101,13 @@ VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const B
       p.color_attribute.empty() || p.color_attribute == p.glyph_attribute ? nullptr : &require_attribute(lines, p.color_attribute, "colour");
   const std::size_t nv = lines.vertex_count();
   VertexInputs in{std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv),
-                  std::vector<float>(color_attr ? nv : 0), {}};
+                  std::vector<float>(color_attr ? nv : 0), {}, {}};
   // Line AO travels with the geometry when the lines carry all six directions.
   const char* ao_names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
   const Attribute* ao[6];
   bool has_ao = true;
   for (int h = 0; h < 6; ++h) has_ao &= (ao[h] = lines.find_vertex_attribute(ao_names[h])) != nullptr;
+  if (const Attribute* arc = lines.find_vertex_attribute("arc_length")) in.arc = arc->values;
   if (has_ao) {
     in.occlusion.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
@@ -133,7 +135,7 @@ std::unique_ptr<T[]> scratch_array(std::size_t n) {
   return std::make_unique_for_overwrite<T[]>(n);
 }
 
-void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings, bool color, bool occlusion) {
+void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t rings, bool color, bool occlusion, bool arc) {
   m.positions.resize(vertices);
   m.normals.resize(vertices);
   m.ring_of_vertex.resize(vertices);
@@ -146,6 +148,7 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
   m.ring_value.resize(rings);
   m.ring_color.resize(color ? rings : 0);
   m.ring_occlusion.resize(occlusion ? rings : 0);
+  m.ring_arc_length.resize(arc ? rings : 0);
   m.ring_radius.resize(rings);
   m.ring_opacity.resize(rings);
   m.ring_ao.assign(rings, 1.f);
@@ -198,7 +201,7 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
     std::unique_ptr<std::uint32_t[]> vertices, indices, rings;
   } o{scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1)};
   resize(mesh, exclusive_scan(cv.get(), nv, o.vertices.get()), exclusive_scan(ci.get(), nv, o.indices.get()),
-         exclusive_scan(cr.get(), nv, o.rings.get()), !in.color.empty(), !in.occlusion.empty());
+         exclusive_scan(cr.get(), nv, o.rings.get()), !in.color.empty(), !in.occlusion.empty(), !in.arc.empty());
   // Emit.
   parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) {
     const std::uint32_t l = line[v], b = offsets[l];
@@ -216,6 +219,7 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
       mesh.ring_value[ring] = x[v];
       if (!in.color.empty()) mesh.ring_color[ring] = in.color[v];
       if (!in.occlusion.empty()) mesh.ring_occlusion[ring] = in.occlusion[v];
+      if (!in.arc.empty()) mesh.ring_arc_length[ring] = in.arc[v];
       mesh.ring_radius[ring] = f.radius;
       mesh.ring_opacity[ring] = in.opacity[v];
       const std::uint32_t base = vert;
@@ -283,7 +287,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
   std::size_t segments = 0;
   for (std::size_t l = 0; l < lines.line_count(); ++l) segments += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;
   Mesh mesh;
-  resize(mesh, 2 * nv, 6 * segments, nv, !in.color.empty(), !in.occlusion.empty());
+  resize(mesh, 2 * nv, 6 * segments, nv, !in.color.empty(), !in.occlusion.empty(), !in.arc.empty());
   // Segment s of line l starts at vertex offsets[l] + k; its triangles follow those of the
   // lines before (each line of n vertices has n - 1 segments).
   std::vector<std::uint32_t> first_segment(lines.line_count());
@@ -306,6 +310,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
     mesh.ring_value[v] = in.value[v];
     if (!in.color.empty()) mesh.ring_color[v] = in.color[v];
     if (!in.occlusion.empty()) mesh.ring_occlusion[v] = in.occlusion[v];
+    if (!in.arc.empty()) mesh.ring_arc_length[v] = in.arc[v];
     mesh.ring_radius[v] = in.radius[v];
     mesh.ring_opacity[v] = in.opacity[v];
     if (i + 1 < lines.line_size(l)) {

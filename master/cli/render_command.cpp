@@ -103,6 +103,7 @@ CommandRun add_render_command(CLI::App& app) {
         int w = 0, h = 0;
         window->framebuffer_size(w, h);
         View v = orbit(base, center, 0.004f * float(shown));
+        v.phase = std::fmod(float(shown) / 240.f, 1.f);  // a pulse cycle every 240 frames
         if (w > 0 && h > 0) {
           v.width = w;
           v.height = h;
@@ -118,7 +119,9 @@ CommandRun add_render_command(CLI::App& app) {
     } else {
       const int n = std::max(c.frames, 1);
       for (int i = 0; i < n; ++i) {
-        write_frame(renderer.render(orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n)), c.depth), c.out, i);
+        View v = orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n));
+        v.phase = float(i) / float(n);  // one pulse cycle per orbit
+        write_frame(renderer.render(v, c.depth), c.out, i);
         ++shown;
       }
     }

@@ -152,11 +152,15 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     if (window) {
       int fw = 0, fh = 0;
       window->framebuffer_size(fw, fh);
-      if (fw > 0 && fh > 0) view.draw(renderer, f, built.bounds, built.style, input.camera, 0, fw, fh);
+      View style = built.style;
+      style.phase = f.phase;
+      if (fw > 0 && fh > 0) view.draw(renderer, f, built.bounds, style, input.camera, 0, fw, fh);
       window->swap_buffers();
       glfw->poll_events();
     } else {
-      write_image(view.render(renderer, f, built.bounds, built.style, input.camera, w, h), c.out, "simulator", frame);
+      View style = built.style;
+      style.phase = f.phase;
+      write_image(view.render(renderer, f, built.bounds, style, input.camera, w, h), c.out, "simulator", frame);
     }
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

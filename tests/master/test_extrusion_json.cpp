@@ -52,7 +52,9 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
                                                                                    {R"({"headlight": 1})", "/render/headlight"},
                                                                                    {R"({"ao": {"voxels": 1}})", "/render/ao/voxels"},
                                                                                    {R"({"ao": {"strength": 2}})", "/render/ao/strength"},
-                                                                                   {R"({"ao": {"radius": 2}})", "/render/ao/radius"}}) {
+                                                                                   {R"({"ao": {"radius": 2}})", "/render/ao/radius"},
+                                                                                   {R"({"pulse": {"mode": "saw"}})", "/render/pulse/mode"},
+                                                                                   {R"({"pulse": {"length": 0}})", "/render/pulse/length"}}) {
     try {
       apply_render_settings(nlohmann::json::parse(text), "/render", settings);
       FAIL() << text;

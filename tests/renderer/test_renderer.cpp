@@ -401,6 +401,47 @@ TEST(Renderer, LineAoDarkensTheHemispheresFacingTheViewer) {
   EXPECT_NEAR(renderer_for(above, half)->render(v).at(8, 8).r, 0.75f * lit, 1e-3f);
 }
 
+// Pulses along the arc length of a tube along x from -2 to 2 (arc length 0 at x = -2), seen from
+// +z over 4 world units in 64 columns: a dash pulse of length 0.5 and spacing 0.5 hides the
+// tube in the dash zones; half a phase moves them by half a period; a width pulse thins it.
+TEST(Renderer, PulsesFollowTheArcLengthAndThePhase) {
+  FC_REQUIRE_GL();
+  LineSet line;  // 81 vertices: a ring every 0.05, fine enough for a per-ring width pulse
+  std::vector<glm::vec3> pts;
+  for (int i = 0; i <= 80; ++i) pts.push_back({-2.f + 0.05f * float(i), 0.f, 0.f});
+  append_line(line, pts.data(), pts.size());
+  const Mesh tube = tubes(std::move(line), make_circle(32), 0.2f);
+  ASSERT_EQ(tube.ring_arc_length.size(), tube.ring_count());
+  View v = orthographic(64, 64);
+  v.projection = glm::ortho(-2.f, 2.f, -2.f, 2.f, 0.1f, 10.f);
+  v.background = {0, 0, 0, 0};
+  v.transparency = View::Transparency::Blended;
+  v.pulse_enabled = true;
+  v.pulse = {PulseMode::Dash, 0.5f, 0.5f};
+  const auto r = renderer_for(tube, transparent(0.8f));
+  auto alpha_at = [&](float x) {  // the tube's middle row, at world x
+    const Image img = r->render(v);
+    return img.at(int((x + 2.f) / 4.f * 64.f), 32).a;
+  };
+  EXPECT_EQ(alpha_at(-1.75f), 0.f);          // arc 0.25: in the dash
+  EXPECT_NEAR(alpha_at(-1.25f), 0.8f, 1e-3f);  // arc 0.75: spacing, as it was
+  v.phase = 0.5f;                            // the pattern moves by 0.5 along the line
+  EXPECT_NEAR(alpha_at(-1.75f), 0.8f, 1e-3f);
+  EXPECT_EQ(alpha_at(-1.25f), 0.f);
+  // Width: a stair-down pulse thins the tube towards each zone's end.
+  v.phase = 0.f;
+  v.pulse = {PulseMode::StairDown, 1.f, 1.f};
+  v.pulse_width = true;
+  const Image img = renderer_for(tube, grey())->render(v);
+  auto height_at = [&](float x) {
+    int rows = 0;
+    for (int y = 0; y < 64; ++y) rows += img.at(int((x + 2.f) / 4.f * 64.f), y).a > 0.f;
+    return rows;
+  };
+  EXPECT_GT(height_at(-1.9f), height_at(-1.2f));  // arc 0.1 (factor 0.9) against arc 0.8 (0.2)
+  EXPECT_NEAR(float(height_at(-0.5f)), 0.4f / 4.f * 64.f, 1.5f);  // arc 1.5: spacing, the full 0.4 diameter
+}
+
 // Depth capture: the distance from the eye, into the EXR's float Z channel and back.
 TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
   FC_REQUIRE_GL();
