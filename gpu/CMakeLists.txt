@@ -7,6 +7,7 @@ add_library(fc_gpu STATIC
   trace/trace.cpp
   trace/trace_cpu.cpp
   attributes/curve_attributes.cpp
+  attributes/feature_selection.cpp
   filter/filter_lines.cpp
   distance/traveled_distance.cpp
   extrude/extrude.cpp

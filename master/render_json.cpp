@@ -58,7 +58,11 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff"});
+  if (j.contains("depth_cutoff")) {
+    v.depth_cutoff = number(j["depth_cutoff"], path + "/depth_cutoff");
+    if (!(v.depth_cutoff >= 0.f)) throw ConfigError(path + "/depth_cutoff", "must not be negative");
+  }
   if (j.contains("pulse")) {
     const auto& q = j["pulse"];
     const std::string at = path + "/pulse";

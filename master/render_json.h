@@ -10,7 +10,8 @@
 //    "headlight": true, "lights": [{"position": [x, y, z], "color": [r, g, b], "intensity": 1}],
 //    "ao": {"voxels": 128, "distance": 20, "subdivisions": 2, "strength": 1},  (line AO, §6.3)
 //    "pulse": {"mode": "up" | "down" | "triangle" | "dash", "length": 0.1, "spacing": 0.1,
-//              "modulate": "opacity" | "width"}}  (animated pulses along the arc length)
+//              "modulate": "opacity" | "width"},  (animated pulses along the arc length)
+//    "depth_cutoff": 1.5}  (remove what is nearer the camera plane, world units)
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0
 // makes their opacity volumetric (§4.2), else alpha is the constant opacity.
 #include <string>

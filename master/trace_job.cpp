@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gpu/attributes/curve_attributes.h"
+#include "gpu/attributes/feature_selection.h"
 #include "gpu/seed/seeding.h"
 #include "master/fields/analytic_fields.h"
 #include "master/io/field_file.h"
@@ -46,6 +47,7 @@ TracedLines trace_with_attributes(const VectorField& field, const std::vector<gl
   out.seeds_outside = r.seeds_outside;
   out.seeds_stationary = r.seeds_stationary;
   compute_curve_attributes(r.lines, backend);
+  compute_feature_selections(r.lines, backend);
   compute_field_attributes(r.lines, field, backend, progress.attributes);
   std::vector<float> seed_index(r.seed_of_line.begin(), r.seed_of_line.end());
   r.lines.set_line_attribute("seed", std::move(seed_index));

@@ -25,6 +25,7 @@ struct FrameUniforms {
   bool orthographic = false;
   glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans
   Lighting lighting;
+  float depth_cutoff = 0.f;
   bool pulse_enabled = false, pulse_width = false;
   Pulse pulse;
   float phase = 0.f;

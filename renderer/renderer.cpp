@@ -103,6 +103,7 @@ void Renderer::draw(const View& v) {
   frame.view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
   frame.orthographic = v.projection[3][3] == 1.f;
   frame.lighting = s.lighting;
+  frame.depth_cutoff = v.depth_cutoff;
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;

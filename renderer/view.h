@@ -39,6 +39,10 @@ struct View {
   Pulse pulse;
   bool pulse_width = false;
   float phase = 0.f;
+  // The dense-lines paper's depth cut-off: fragments nearer than this distance to the camera
+  // plane (world units along the view direction) are removed, opening a view into a region of
+  // interest; 0 keeps everything.
+  float depth_cutoff = 0.f;
   // Silhouette and crease outlines of the opaque geometry (§4.1).
   bool outlines = false;
   glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};

@@ -17,6 +17,7 @@ layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_normal;  // facing the viewer, for the outline pass
 
 void main() {
+  if (cut_off(v_world, u_eye, u_view_dir)) discard;
   vec3 n = normalize(v_normal);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)

@@ -34,6 +34,11 @@ uniform int u_light_count;
 uniform vec3 u_light_position[MAX_POINT_LIGHTS];
 uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
 
+// The depth cut-off: true for a fragment at `world` nearer than u_depth_cutoff to the camera
+// plane through `eye` facing `view_dir` (0: none is cut).
+uniform float u_depth_cutoff;
+bool cut_off(vec3 world, vec3 eye, vec3 view_dir) { return u_depth_cutoff > 0.0 && dot(world - eye, view_dir) < u_depth_cutoff; }
+
 // Line AO darkens the light a surface receives by this share of its occlusion.
 uniform float u_ao_strength;
 vec3 occluded(vec3 color, float occlusion) { return color * (1.0 - u_ao_strength * clamp(occlusion, 0.0, 1.0)); }

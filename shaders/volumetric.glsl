@@ -40,6 +40,7 @@ float modulated(float alpha) {
 }
 
 float fragment_alpha(vec3 ray) {
+  if (cut_off(v_world, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
   if (!(u_sigma > 0.0)) return modulated(u_alpha);
   vec3 nrm = normalize(v_frame_normal);
   vec3 bin = normalize(v_frame_binormal - dot(v_frame_binormal, nrm) * nrm);

@@ -16,6 +16,7 @@ add_executable(flowcave_tests
   gpu/test_curve_attributes.cpp
   gpu/test_extrude.cpp
   gpu/test_line_ao.cpp
+  gpu/test_feature_selection.cpp
   gpu/test_filter_lines.cpp
   gpu/test_seeding.cpp
   gpu/test_thread_pool.cpp

@@ -7,6 +7,7 @@
 
 #include "config/glyph_json.h"
 #include "gpu/attributes/curve_attributes.h"
+#include "gpu/attributes/feature_selection.h"
 #include "master/extrusion_json.h"
 #include "master/io/field_file.h"
 #include "master/io/file_bytes.h"
@@ -103,6 +104,7 @@ SceneRecipe mesh_recipe(MeshSource& s) {
     if (!s.lines_file.empty()) {
       lines = read_line_file(s.lines_file);
       compute_curve_attributes(lines, backend);
+      compute_feature_selections(lines, backend);
     } else {
       const VectorField field = load_field(s.trace.field);
       lines = trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;

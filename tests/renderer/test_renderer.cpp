@@ -442,6 +442,36 @@ TEST(Renderer, PulsesFollowTheArcLengthAndThePhase) {
   EXPECT_NEAR(float(height_at(-0.5f)), 0.4f / 4.f * 64.f, 1.5f);  // arc 1.5: spacing, the full 0.4 diameter
 }
 
+// The depth cut-off removes what is nearer the camera plane than it: the front square goes, the
+// one behind shows; opaque and transparent alike.
+TEST(Renderer, DepthCutOffOpensAViewBehind) {
+  FC_REQUIRE_GL();
+  View v = orthographic(32, 32);  // eye at z = 5: the squares at z = 0.5 and 0 are 4.5 and 5 away
+  const Mesh front = single_square(0), middle = single_square(1);
+  Scene scene;
+  scene.version = 1;
+  scene.surfaces.push_back(Surface{front, {}, grey()});
+  scene.surfaces.push_back(Surface{middle, {}, grey()});
+  Renderer r;
+  r.set_scene(std::make_shared<const Scene>(std::move(scene)));
+  const glm::vec4 both = r.render(v).at(16, 16);
+  const glm::vec4 back_only = renderer_for(middle, grey())->render(v).at(16, 16);
+  EXPECT_NE(both, back_only);
+  v.depth_cutoff = 4.75f;
+  EXPECT_EQ(r.render(v).at(16, 16), back_only);
+  v.depth_cutoff = 6.f;  // everything removed
+  EXPECT_EQ(r.render(v).at(16, 16), v.background);
+  // Transparent: the cut layer contributes nothing.
+  const auto t = renderer_for(stacked_squares(false), transparent(0.5f, 0.f, "grey"));
+  v.transparency = View::Transparency::Mboit;
+  v.background = {0, 0, 0, 0};
+  v.depth_cutoff = 0.f;
+  const float all = t->render(v).at(16, 16).a;
+  v.depth_cutoff = 4.75f;
+  EXPECT_NEAR(all, 1.f - 0.125f, 1e-4f);
+  EXPECT_NEAR(t->render(v).at(16, 16).a, 1.f - 0.25f, 1e-4f);  // two of the three layers left
+}
+
 // Depth capture: the distance from the eye, into the EXR's float Z channel and back.
 TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
   FC_REQUIRE_GL();
