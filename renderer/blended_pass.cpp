@@ -9,7 +9,7 @@ void draw_blended_pass(const PassInputs& in) {
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"});
+  const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"}, in.frame.features);
   set_frame_uniforms(prog, in.frame);
   for (const SurfaceBuffers* s : in.transparent) s->draw(prog);
   glDisable(GL_BLEND);

@@ -9,7 +9,7 @@ namespace fc {
 void draw_depth_peeling(const PassInputs& in) {
   FrameTargets& t = in.targets;
   t.ensure_peeling();
-  const GLuint peel = in.programs.get({"mesh.vert", "peel.frag"});
+  const GLuint peel = in.programs.get({"mesh.vert", "peel.frag"}, in.frame.features);
   const GLuint copy = in.programs.get({"fullscreen.vert", "copy_texture.frag"});
   const float zero[4] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);

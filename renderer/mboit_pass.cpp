@@ -18,7 +18,7 @@ std::string moment_defines(const View& v) {
 void draw_mboit_passes(const PassInputs& in) {
   FrameTargets& t = in.targets;
   t.ensure_mboit();
-  const std::string defines = moment_defines(in.view);
+  const std::string defines = moment_defines(in.view) + "\n" + in.frame.features;
   const GLuint moments = in.programs.get({"mesh.vert", "mboit_moments.frag"}, defines);
   const GLuint resolve = in.programs.get({"mesh.vert", "mboit_resolve.frag"}, defines);
   const GLuint composite = in.programs.get({"fullscreen.vert", "mboit_composite.frag"});

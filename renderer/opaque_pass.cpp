@@ -13,7 +13,7 @@ void draw_opaque_pass(const PassInputs& in) {
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);  // ribbons and caps are seen from both sides
-  const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"});
+  const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
   set_frame_uniforms(prog, in.frame);
   for (const SurfaceBuffers* s : in.opaque) s->draw(prog);
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);

@@ -2,6 +2,7 @@
 // The render passes of one frame, in order: opaque surfaces (colour, normals, depth), their
 // outlines, then the transparent surfaces by the view's technique, composited over the opaque
 // image. Each pass is a function over the frame's targets and the uploaded surfaces.
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -26,6 +27,9 @@ struct FrameUniforms {
   glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans
   Lighting lighting;
   float depth_cutoff = 0.f;
+  // The shader features this frame uses (FC_AO, FC_PULSE, FC_CUTOFF), as #define lines every
+  // surface program is linked with.
+  std::string features;
   bool pulse_enabled = false, pulse_width = false;
   Pulse pulse;
   float phase = 0.f;

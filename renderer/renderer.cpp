@@ -21,6 +21,7 @@ struct Renderer::State {
   std::vector<SurfaceBuffers> surfaces;
   Bounds transparent_bounds;
   Lighting lighting;
+  bool any_occlusion = false;  // a surface carries line AO that shades it
   ProgramCache programs;
   // Targets per image size, so channels of different sizes (a window's viewports, a tile and
   // the whole wall) do not reallocate every frame; the last drawn is captured.
@@ -57,6 +58,9 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
   s.transparent_bounds = bounds_of(*scene, true);
   s.lighting = scene->lighting;
+  s.any_occlusion = false;
+  for (const Surface& surface : scene->surfaces)
+    s.any_occlusion |= !surface.mesh.ring_occlusion.empty() && surface.material.ao_strength > 0.f;
   s.version = scene->version;
   s.scene = std::move(scene);
   ++s.uploads;
@@ -104,6 +108,8 @@ void Renderer::draw(const View& v) {
   frame.orthographic = v.projection[3][3] == 1.f;
   frame.lighting = s.lighting;
   frame.depth_cutoff = v.depth_cutoff;
+  frame.features = std::string("#define FC_AO ") + (s.any_occlusion ? "1" : "0") + "\n#define FC_PULSE " + (v.pulse_enabled ? "1" : "0") +
+                   "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n";
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;

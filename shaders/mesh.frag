@@ -5,7 +5,12 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+#if FC_AO
 in float v_occlusion;
+#define OCCLUSION v_occlusion
+#else
+#define OCCLUSION 0.0
+#endif
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;      // orthographic views: the one viewing direction
@@ -22,6 +27,6 @@ void main() {
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  out_color = vec4(occluded(shade_surface(n, v, v_world, base, u_roughness), v_occlusion), 1.0);
+  out_color = vec4(occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION), 1.0);
   out_normal = vec4(n, 1.0);
 }

@@ -3,6 +3,9 @@
 // ring the renderer keeps the attribute value (for the transfer function) and, for volumetric
 // opacity, the centerline point, frame and radius, interpolated along each segment.
 #include "pulse.glsl"
+#ifndef FC_AO
+#define FC_AO 0
+#endif
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -28,23 +31,31 @@ out vec3 v_frame_normal;
 out vec3 v_frame_binormal;
 out float v_radius;
 out float v_opacity;
+#if FC_AO
 out float v_occlusion;  // line AO of the three hemispheres facing the viewer (§6.3.2)
+#endif
+#if FC_PULSE
 out float v_arc;        // arc length along the line
+#endif
 
 void main() {
   uint at = 5u * in_ring;
   vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
+#if FC_PULSE
   v_arc = d.y;
+#endif
   // A width pulse scales the cross-section about its centre, per ring (the dash keeps a thin
   // tube rather than none).
-  float width = u_pulse_width ? max(pulse_factor(d.y), 0.15) : 1.0;
+  float width = pulse_width() ? max(pulse_factor(d.y), 0.15) : 1.0;
   vec3 position = a.xyz + (in_position - a.xyz) * width;
   v_world = position;
   v_normal = in_normal;
+#if FC_AO
   // The view direction's squared components weigh the hemispheres facing it.
   vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - position);
   vec3 w = to_eye * to_eye;
   v_occlusion = w.x * (to_eye.x >= 0.0 ? e.x : e.y) + w.y * (to_eye.y >= 0.0 ? e.z : e.w) + w.z * (to_eye.z >= 0.0 ? d.z : d.w);
+#endif
   v_glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
   v_radius = a.w * width;
   v_frame_normal = b.xyz;

@@ -1,5 +1,9 @@
 // Animated pulses along the arc length: mirrors core/pulse.h pulse_factor. Set per frame by
 // the renderer; the phase comes from the master's FrameState.
+#ifndef FC_PULSE
+#define FC_PULSE 0
+#endif
+#if FC_PULSE
 uniform bool u_pulse_enabled;
 uniform int u_pulse_mode;     // 0 stair up, 1 stair down, 2 stair triangle, 3 dash
 uniform float u_pulse_length;
@@ -18,3 +22,8 @@ float pulse_factor(float s) {
   if (u_pulse_mode == 2) return 1.0 - abs(2.0 * x - 1.0);
   return 0.0;
 }
+bool pulse_width() { return u_pulse_width; }
+#else
+float pulse_factor(float s) { return 1.0; }
+bool pulse_width() { return false; }
+#endif

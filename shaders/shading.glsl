@@ -34,14 +34,31 @@ uniform int u_light_count;
 uniform vec3 u_light_position[MAX_POINT_LIGHTS];
 uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
 
+// Features the renderer compiles in only when a frame uses them (FC_AO, FC_CUTOFF; FC_PULSE in
+// pulse.glsl): on llvmpipe every varying and instruction costs every triangle and fragment.
+#ifndef FC_AO
+#define FC_AO 0
+#endif
+#ifndef FC_CUTOFF
+#define FC_CUTOFF 0
+#endif
+
 // The depth cut-off: true for a fragment at `world` nearer than u_depth_cutoff to the camera
-// plane through `eye` facing `view_dir` (0: none is cut).
+// plane through `eye` facing `view_dir`.
+#if FC_CUTOFF
 uniform float u_depth_cutoff;
 bool cut_off(vec3 world, vec3 eye, vec3 view_dir) { return u_depth_cutoff > 0.0 && dot(world - eye, view_dir) < u_depth_cutoff; }
+#else
+bool cut_off(vec3 world, vec3 eye, vec3 view_dir) { return false; }
+#endif
 
 // Line AO darkens the light a surface receives by this share of its occlusion.
+#if FC_AO
 uniform float u_ao_strength;
 vec3 occluded(vec3 color, float occlusion) { return color * (1.0 - u_ao_strength * clamp(occlusion, 0.0, 1.0)); }
+#else
+vec3 occluded(vec3 color, float occlusion) { return color; }
+#endif
 
 vec3 shade_surface(vec3 n, vec3 v, vec3 world, vec3 base, float roughness) {
   vec3 c = 0.08 * base;

@@ -11,8 +11,18 @@ in vec3 v_frame_normal;
 in vec3 v_frame_binormal;
 in float v_radius;
 in float v_opacity;
+#if FC_AO
 in float v_occlusion;
+#define OCCLUSION v_occlusion
+#else
+#define OCCLUSION 0.0
+#endif
+#if FC_PULSE
 in float v_arc;
+#define ARC v_arc
+#else
+#define ARC 0.0
+#endif
 
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
@@ -35,7 +45,7 @@ float moment_distance() { return u_orthographic ? dot(v_world - u_eye, u_view_di
 
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
-  float pulse = u_pulse_width ? 1.0 : pulse_factor(v_arc);  // per fragment: the smooth variant
+  float pulse = pulse_width() ? 1.0 : pulse_factor(ARC);  // per fragment: the smooth variant
   return alpha * v_opacity * pulse * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
 }
 
@@ -68,5 +78,5 @@ vec3 fragment_color(vec3 ray) {
   vec3 v = -ray;
   if (dot(n, v) < 0.0) n = -n;
   vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
-  return occluded(shade_surface(n, v, v_world, base, u_roughness), v_occlusion);
+  return occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION);
 }
