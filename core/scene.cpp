@@ -62,6 +62,7 @@ void validate(const Scene& scene) {
       throw std::invalid_argument(at + "material sigma, alpha or roughness out of range");
     }
     if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+    if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
   }
   if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
 }

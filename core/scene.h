@@ -32,6 +32,10 @@ struct Material {
   // Line AO (the mesh's ring_occlusion, blended by view direction) darkens the shading by
   // this share: 0 ignores it.
   float ao_strength = 1.f;
+  // Density peeling (dense-lines paper §6): transparent opacity as a function of the line AO
+  // (evenly spaced over occlusion 0..1, at least 2 entries; empty: 1), so lines deep in dense
+  // bundles fade and the outer layers remain.
+  std::vector<float> ao_opacity_map;
   bool operator==(const Material&) const = default;
 };
 

@@ -205,6 +205,7 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.f32(m.alpha);
     w.array(m.opacity_map);
     w.f32(m.ao_strength);
+    w.array(m.ao_opacity_map);
   }
   w.u32(scene.lighting.headlight ? 1u : 0u);
   w.array(scene.lighting.lights);
@@ -237,6 +238,7 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     m.alpha = r.f32("alpha");
     m.opacity_map = r.array<float>("opacity map");
     m.ao_strength = r.f32("AO strength");
+    m.ao_opacity_map = r.array<float>("AO opacity map");
     scene.surfaces.push_back(std::move(s));
   }
   scene.lighting.headlight = r.u32("headlight") != 0;

@@ -13,7 +13,7 @@
 
 namespace fc {
 
-inline constexpr std::uint32_t kSerializationVersion = 3;  // 2: directional line AO; 3: arc length per ring
+inline constexpr std::uint32_t kSerializationVersion = 4;  // 2: directional line AO; 3: arc length; 4: AO opacity
 
 std::vector<std::byte> serialize(const VectorField& f);
 std::vector<std::byte> serialize(const LineSet& s);

@@ -92,7 +92,17 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
     const auto& a = j["ao"];
     const std::string at = path + "/ao";
     if (!a.is_object()) throw ConfigError(at, "must be {\"voxels\", \"distance\", \"subdivisions\", \"strength\"}");
-    allow_keys(a, at, {"voxels", "distance", "subdivisions", "strength"});
+    allow_keys(a, at, {"voxels", "distance", "subdivisions", "strength", "opacity"});
+    if (a.contains("opacity")) {  // density peeling: opacity over the occlusion
+      const auto& o = a["opacity"];
+      if (!o.is_array() || o.size() < 2) throw ConfigError(at + "/opacity", "must be a list of at least 2 opacities over occlusion 0..1");
+      settings.material.ao_opacity_map.clear();
+      for (std::size_t i = 0; i < o.size(); ++i) {
+        const float x = number(o[i], at + "/opacity/" + std::to_string(i));
+        if (!(x >= 0.f && x <= 1.f)) throw ConfigError(at + "/opacity/" + std::to_string(i), "must be in [0, 1]");
+        settings.material.ao_opacity_map.push_back(x);
+      }
+    }
     LineAoParams p;
     if (a.contains("voxels")) p.voxels = int(number(a["voxels"], at + "/voxels"));
     if (a.contains("distance")) p.max_distance = number(a["distance"], at + "/distance");

@@ -21,7 +21,7 @@ struct Renderer::State {
   std::vector<SurfaceBuffers> surfaces;
   Bounds transparent_bounds;
   Lighting lighting;
-  bool any_occlusion = false;  // a surface carries line AO that shades it
+  bool any_occlusion = false;  // a surface carries line AO that shades it or sets its opacity
   ProgramCache programs;
   // Targets per image size, so channels of different sizes (a window's viewports, a tile and
   // the whole wall) do not reallocate every frame; the last drawn is captured.
@@ -60,7 +60,7 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   s.lighting = scene->lighting;
   s.any_occlusion = false;
   for (const Surface& surface : scene->surfaces)
-    s.any_occlusion |= !surface.mesh.ring_occlusion.empty() && surface.material.ao_strength > 0.f;
+    s.any_occlusion |= !surface.mesh.ring_occlusion.empty() && (surface.material.ao_strength > 0.f || !surface.material.ao_opacity_map.empty());
   s.version = scene->version;
   s.scene = std::move(scene);
   ++s.uploads;

@@ -108,6 +108,8 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   s.transfer = linear_1d(GL_RGB32F, GL_RGB, GLsizei(colors.size()), colors.data());
   const std::vector<float> opacity = s.material.opacity_map.size() >= 2 ? s.material.opacity_map : std::vector<float>{1.f, 1.f};
   s.opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(opacity.size()), opacity.data());
+  const std::vector<float> by_ao = s.material.ao_opacity_map.size() >= 2 ? s.material.ao_opacity_map : std::vector<float>{1.f, 1.f};
+  s.ao_opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(by_ao.size()), by_ao.data());
   if (surface.distance_table.size) upload_distance_table(surface.distance_table, s);
   return s;
 }
@@ -128,6 +130,8 @@ void SurfaceBuffers::draw(GLuint prog) const {
   glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
   glBindTextureUnit(10, opacity_map.get());
   glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
+  glBindTextureUnit(13, ao_opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_ao_opacity_map"), 13);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
   glBindVertexArray(vao.get());
   glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);

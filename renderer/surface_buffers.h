@@ -12,6 +12,7 @@ struct SurfaceBuffers {
   GlVertexArray vao;
   GlBuffer positions, normals, rings, indices, ring_data;
   GlTexture transfer, opacity_map;       // colour and opacity over the ring value
+  GlTexture ao_opacity_map;              // opacity over the line AO (density peeling)
   GlTexture distance, layer_of_value;    // volumetric opacity; empty without a table
   float table_radius = 0.f;
   std::size_t index_count = 0;

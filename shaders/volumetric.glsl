@@ -35,6 +35,9 @@ uniform float u_table_radius;        // bounding circle, glyph units
 uniform float u_sigma;               // absorption coefficient; 0: constant u_alpha
 uniform float u_alpha;
 uniform sampler1D u_opacity_map;     // transfer-function opacity over the value
+#if FC_AO
+uniform sampler1D u_ao_opacity_map;  // opacity over the line AO (density peeling)
+#endif
 
 const float MAX_INV_SIN = 5.0;
 
@@ -46,7 +49,11 @@ float moment_distance() { return u_orthographic ? dot(v_world - u_eye, u_view_di
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
   float pulse = pulse_width() ? 1.0 : pulse_factor(ARC);  // per fragment: the smooth variant
-  return alpha * v_opacity * pulse * texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
+  float by_value = texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
+#if FC_AO
+  by_value *= texture(u_ao_opacity_map, clamp(OCCLUSION, 0.0, 1.0)).r;
+#endif
+  return alpha * v_opacity * pulse * by_value;
 }
 
 float fragment_alpha(vec3 ray) {

@@ -92,6 +92,7 @@ Scene sample_scene() {
   context.transparent = true;
   context.sigma = 30.f;
   context.opacity_map = {0.2f, 1.f};
+  context.ao_opacity_map = {1.f, 0.3f, 0.1f};
   context.colormap = "magma";
   s.surfaces.push_back(Surface{extrude_lines(lines, p, backend), build_distance_table(make_circle(16), 32, backend), context});
   s.lighting.headlight = false;

@@ -399,6 +399,14 @@ TEST(Renderer, LineAoDarkensTheHemispheresFacingTheViewer) {
   Material half = grey();
   half.ao_strength = 0.5f;
   EXPECT_NEAR(renderer_for(above, half)->render(v).at(8, 8).r, 0.75f * lit, 1e-3f);
+  // Density peeling: opacity over the occlusion, here 1 at 0 falling to 0 at 1.
+  Material peel = transparent(0.6f, 0.f, "grey");
+  peel.ao_strength = 0.f;
+  peel.ao_opacity_map = {1.f, 0.f};
+  v.transparency = View::Transparency::Blended;
+  v.background = {0, 0, 0, 0};
+  EXPECT_NEAR(renderer_for(above, peel)->render(v).at(8, 8).a, 0.6f * 0.5f, 1e-3f);  // occlusion 0.5 seen from +z
+  EXPECT_NEAR(renderer_for(below, peel)->render(v).at(8, 8).a, 0.6f, 1e-3f);         // open from +z
 }
 
 // Pulses along the arc length of a tube along x from -2 to 2 (arc length 0 at x = -2), seen from
