@@ -1,5 +1,7 @@
 #include "master/render_json.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "config/json_fields.h"
@@ -58,7 +60,23 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity"});
+  if (j.contains("depth_opacity")) {  // 2 to 4 values, near to far, resampled to the 4 the shader takes
+    const auto& d = j["depth_opacity"];
+    const std::string at = path + "/depth_opacity";
+    if (!d.is_array() || d.size() < 2 || d.size() > 4) throw ConfigError(at, "must be a list of 2 to 4 opacities, near to far");
+    std::vector<float> o;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      o.push_back(number(d[i], at + "/" + std::to_string(i)));
+      if (!(o.back() >= 0.f && o.back() <= 1.f)) throw ConfigError(at + "/" + std::to_string(i), "must be in [0, 1]");
+    }
+    for (int k = 0; k < 4; ++k) {
+      const float x = float(k) / 3.f * float(o.size() - 1);
+      const std::size_t i = std::min(std::size_t(x), o.size() - 2);
+      v.depth_opacity[std::size_t(k)] = o[i] + (o[i + 1] - o[i]) * (x - float(i));
+    }
+    v.depth_opacity_enabled = true;
+  }
   if (j.contains("depth_cutoff")) {
     v.depth_cutoff = number(j["depth_cutoff"], path + "/depth_cutoff");
     if (!(v.depth_cutoff >= 0.f)) throw ConfigError(path + "/depth_cutoff", "must not be negative");

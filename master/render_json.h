@@ -12,7 +12,8 @@
 //           "opacity": [1, 0.1]},  (line AO, §6.3; opacity over occlusion: density peeling)
 //    "pulse": {"mode": "up" | "down" | "triangle" | "dash", "length": 0.1, "spacing": 0.1,
 //              "modulate": "opacity" | "width"},  (animated pulses along the arc length)
-//    "depth_cutoff": 1.5}  (remove what is nearer the camera plane, world units)
+//    "depth_cutoff": 1.5,  (remove what is nearer the camera plane, world units)
+//    "depth_opacity": [1, 0.2]}  (transparent opacity over the scene's depth, near to far)
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0
 // makes their opacity volumetric (§4.2), else alpha is the constant opacity.
 #include <string>

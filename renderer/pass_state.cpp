@@ -18,6 +18,8 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
   glUniform2fv(glGetUniformLocation(prog, "u_viewport_size"), 1, glm::value_ptr(f.viewport_size));
   glUniform1f(glGetUniformLocation(prog, "u_depth_cutoff"), f.depth_cutoff);
+  glUniform1fv(glGetUniformLocation(prog, "u_depth_opacity"), 4, f.depth_opacity.data());
+  glUniform2fv(glGetUniformLocation(prog, "u_depth_range"), 1, glm::value_ptr(f.moment_range));
   glUniform1i(glGetUniformLocation(prog, "u_pulse_enabled"), f.pulse_enabled);
   glUniform1i(glGetUniformLocation(prog, "u_pulse_width"), f.pulse_enabled && f.pulse_width);
   glUniform1i(glGetUniformLocation(prog, "u_pulse_mode"), int(f.pulse.mode));

@@ -2,6 +2,7 @@
 // The render passes of one frame, in order: opaque surfaces (colour, normals, depth), their
 // outlines, then the transparent surfaces by the view's technique, composited over the opaque
 // image. Each pass is a function over the frame's targets and the uploaded surfaces.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct FrameUniforms {
   glm::vec2 moment_range{1.f, 2.f};  // distances the moments' log depth spans
   Lighting lighting;
   float depth_cutoff = 0.f;
+  bool depth_opacity_enabled = false;
+  std::array<float, 4> depth_opacity{1.f, 1.f, 1.f, 1.f};
   // The shader features this frame uses (FC_AO, FC_PULSE, FC_CUTOFF), as #define lines every
   // surface program is linked with.
   std::string features;

@@ -108,8 +108,11 @@ void Renderer::draw(const View& v) {
   frame.orthographic = v.projection[3][3] == 1.f;
   frame.lighting = s.lighting;
   frame.depth_cutoff = v.depth_cutoff;
+  frame.depth_opacity_enabled = v.depth_opacity_enabled;
+  frame.depth_opacity = v.depth_opacity;
   frame.features = std::string("#define FC_AO ") + (s.any_occlusion ? "1" : "0") + "\n#define FC_PULSE " + (v.pulse_enabled ? "1" : "0") +
-                   "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n";
+                   "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n#define FC_DEPTH_OPACITY " +
+                   (v.depth_opacity_enabled ? "1" : "0") + "\n";
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;

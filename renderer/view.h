@@ -1,6 +1,8 @@
 #pragma once
 // What one channel draws for one frame: the camera (any projection, off-axis included), the
 // image size and guard band, and how transparent surfaces are composited. Plain data.
+#include <array>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -43,6 +45,10 @@ struct View {
   // plane (world units along the view direction) are removed, opening a view into a region of
   // interest; 0 keeps everything.
   float depth_cutoff = 0.f;
+  // A transfer function on depth (per frame): transparent opacity times these four values,
+  // evenly spaced over the transparent geometry's range of eye distances, near to far.
+  bool depth_opacity_enabled = false;
+  std::array<float, 4> depth_opacity{1.f, 1.f, 1.f, 1.f};
   // Silhouette and crease outlines of the opaque geometry (§4.1).
   bool outlines = false;
   glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};

@@ -38,6 +38,13 @@ uniform sampler1D u_opacity_map;     // transfer-function opacity over the value
 #if FC_AO
 uniform sampler1D u_ao_opacity_map;  // opacity over the line AO (density peeling)
 #endif
+#ifndef FC_DEPTH_OPACITY
+#define FC_DEPTH_OPACITY 0
+#endif
+#if FC_DEPTH_OPACITY
+uniform float u_depth_opacity[4];  // opacity at four eye distances over u_depth_range
+uniform vec2 u_depth_range;
+#endif
 
 const float MAX_INV_SIN = 5.0;
 
@@ -52,6 +59,11 @@ float modulated(float alpha) {
   float by_value = texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
 #if FC_AO
   by_value *= texture(u_ao_opacity_map, clamp(OCCLUSION, 0.0, 1.0)).r;
+#endif
+#if FC_DEPTH_OPACITY
+  float t = 3.0 * clamp((moment_distance() - u_depth_range.x) / max(u_depth_range.y - u_depth_range.x, 1e-6), 0.0, 1.0);
+  int k = min(int(t), 2);
+  by_value *= mix(u_depth_opacity[k], u_depth_opacity[k + 1], t - float(k));
 #endif
   return alpha * v_opacity * pulse * by_value;
 }

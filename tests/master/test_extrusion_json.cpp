@@ -54,6 +54,7 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
                                                                                    {R"({"ao": {"strength": 2}})", "/render/ao/strength"},
                                                                                    {R"({"ao": {"radius": 2}})", "/render/ao/radius"},
                                                                                    {R"({"ao": {"opacity": [1, 2]}})", "/render/ao/opacity/1"},
+                                                                                   {R"({"depth_opacity": [1]})", "/render/depth_opacity"},
                                                                                    {R"({"pulse": {"mode": "saw"}})", "/render/pulse/mode"},
                                                                                    {R"({"pulse": {"length": 0}})", "/render/pulse/length"}}) {
     try {

@@ -480,6 +480,29 @@ TEST(Renderer, DepthCutOffOpensAViewBehind) {
   EXPECT_NEAR(t->render(v).at(16, 16).a, 1.f - 0.25f, 1e-4f);  // two of the three layers left
 }
 
+// A transfer function on depth: the three layers at eye distances 4.5, 5 and 5.5 span the range
+// [5 - r, 5 + r] of their bounds (r = 0.866); with opacities (0, 0, 1, 1) over it the front layer
+// vanishes, the middle one keeps half and the back one all.
+TEST(Renderer, DepthTransferFunctionScalesOpacityNearToFar) {
+  FC_REQUIRE_GL();
+  View v = orthographic(32, 32);
+  v.background = {0, 0, 0, 0};
+  v.transparency = View::Transparency::Blended;
+  const auto r = renderer_for(stacked_squares(false), transparent(0.5f, 0.f, "grey"));
+  EXPECT_NEAR(r->render(v).at(16, 16).a, 0.875f, 1e-4f);
+  v.depth_opacity_enabled = true;
+  v.depth_opacity = {0.f, 0.f, 1.f, 1.f};
+  const float radius = 0.5f * std::sqrt(3.f), near = 5.f - radius, span = 2.f * radius;
+  auto factor = [&](float d) {
+    const float t = 3.f * (d - near) / span;
+    const int k = std::min(int(t), 2);
+    const float o[4] = {0.f, 0.f, 1.f, 1.f};
+    return o[k] + (o[k + 1] - o[k]) * (t - float(k));
+  };
+  const float expect = 1.f - (1.f - 0.5f * factor(4.5f)) * (1.f - 0.5f * factor(5.f)) * (1.f - 0.5f * factor(5.5f));
+  EXPECT_NEAR(r->render(v).at(16, 16).a, expect, 2e-3f);
+}
+
 // Depth capture: the distance from the eye, into the EXR's float Z channel and back.
 TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
   FC_REQUIRE_GL();
