@@ -9,6 +9,7 @@
 
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
+#include "master/cli/size_option.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/frustum_split.h"
 #include "renderer/gl/headless_context.h"
@@ -43,15 +44,11 @@ CommandRun add_check_frustum_command(CLI::App& app) {
     Display wall_display = display;
     WallLayout& wall = *wall_display.wall;
     if (!c.tile_resolution.empty()) {
-      int w = 0, h = 0;
-      char x = 0;
-      if (std::sscanf(c.tile_resolution.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384) {
-        throw std::runtime_error("--tile-resolution: expected WxH, e.g. 320x180, not '" + c.tile_resolution + "'");
-      }
-      wall.tile_resolution = {w, h};
+      const glm::ivec2 size = parse_size_option(c.tile_resolution, "--tile-resolution", 1, 16384);
+      wall.tile_resolution = size;
       for (int i = 0; i < wall.rows * wall.columns && i < int(wall_display.windows.size()); ++i) {
-        wall_display.windows[std::size_t(i)].size = {w, h};
-        for (Channel& ch : wall_display.windows[std::size_t(i)].channels) ch.viewport = {0, 0, w, h};
+        wall_display.windows[std::size_t(i)].size = size;
+        for (Channel& ch : wall_display.windows[std::size_t(i)].channels) ch.viewport = {0, 0, size.x, size.y};
       }
     }
     const Backend backend = Backend::cpu(c.source.mesh.trace.threads);

@@ -16,6 +16,7 @@
 
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
+#include "master/cli/size_option.h"
 #include "master/frame_clock.h"
 #include "core/serialize.h"
 #include "master/transport/frame_transport.h"
@@ -112,11 +113,8 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
 
 int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames, const FrameClock& clock,
              const std::function<glm::mat4(std::uint64_t, float)>& navigation) {
-  int w = 0, h = 0;
-  char x = 0;
-  if (std::sscanf(c.simulator_size.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 || h > 8192) {
-    throw std::runtime_error("--simulator-size: expected WxH, e.g. 1280x720, not '" + c.simulator_size + "'");
-  }
+  const glm::ivec2 size = parse_size_option(c.simulator_size, "--simulator-size", 16, 8192);
+  const int w = size.x, h = size.y;
   std::unique_ptr<WindowContext> window;
   std::unique_ptr<HeadlessContext> headless;
   if (glfw) {

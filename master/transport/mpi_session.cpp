@@ -19,7 +19,7 @@ namespace {
 // Waits for a request by testing it: for the first 200 microseconds without pause (a frame's
 // state and barrier take about that long), then sleeping a little longer each time, up to
 // 2 ms, so that a rank waiting for the next frame or scene uses almost no CPU.
-std::chrono::nanoseconds wait_sleeping(MPI_Request& request) {
+void wait_sleeping(MPI_Request& request) {
   const auto t0 = std::chrono::steady_clock::now();
   int done = 0;
   auto pause = std::chrono::microseconds(50);
@@ -30,7 +30,6 @@ std::chrono::nanoseconds wait_sleeping(MPI_Request& request) {
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(2000));
   }
-  return std::chrono::steady_clock::now() - t0;
 }
 
 // A chunk of a transfer that has begun: blocking, so MPI progresses it at full speed (progress
@@ -115,7 +114,7 @@ std::span<const std::byte> MpiSession::broadcast_view(const std::vector<std::byt
 void MpiSession::broadcast_raw(void* data, std::size_t size) const {
   MPI_Request r;
   MPI_Ibcast(data, int(size), MPI_BYTE, 0, MPI_COMM_WORLD, &r);
-  waited_ += wait_sleeping(r);
+  wait_sleeping(r);
 }
 
 void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::size_t chunk) const {
@@ -153,7 +152,7 @@ void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::si
 void MpiSession::barrier() const {
   MPI_Request r;
   MPI_Ibarrier(MPI_COMM_WORLD, &r);
-  waited_ += wait_sleeping(r);
+  wait_sleeping(r);
 }
 
 std::vector<std::string> MpiSession::gather(const std::string& text) const {

@@ -3,7 +3,6 @@
 // master, every other rank a renderer. Waits for the next message or barrier test and sleep
 // with a short backoff, so a renderer waiting for the next frame or scene does not burn a core
 // polling; a transfer that has begun runs blocking, at full speed.
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -45,8 +44,6 @@ class MpiSession {
   // and aborts the job.
   void check_same_build(const std::string& identity) const;
 
-  // How long collectives waited, in total, and how often they slept (for the idle-CPU check).
-  std::chrono::nanoseconds waited() const { return waited_; }
 
  private:
   MpiSession() = default;
@@ -55,7 +52,6 @@ class MpiSession {
   mutable std::vector<std::byte> inbox_;  // broadcast_view's buffer across machines
   int rank_ = 0, size_ = 1;
   bool one_machine_ = false;  // every rank on rank 0's machine
-  mutable std::chrono::nanoseconds waited_{0};
   struct SharedWindow;
   std::unique_ptr<SharedWindow> window_;
 };
