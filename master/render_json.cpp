@@ -110,7 +110,7 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
     const auto& a = j["ao"];
     const std::string at = path + "/ao";
     if (!a.is_object()) throw ConfigError(at, "must be {\"voxels\", \"distance\", \"subdivisions\", \"strength\"}");
-    allow_keys(a, at, {"voxels", "distance", "subdivisions", "strength", "opacity"});
+    allow_keys(a, at, {"voxels", "distance", "subdivisions", "coarsen", "strength", "opacity"});
     if (a.contains("opacity")) {  // density peeling: opacity over the occlusion
       const auto& o = a["opacity"];
       if (!o.is_array() || o.size() < 2) throw ConfigError(at + "/opacity", "must be a list of at least 2 opacities over occlusion 0..1");
@@ -128,6 +128,8 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
     if (p.voxels < 2 || p.voxels > 1024) throw ConfigError(at + "/voxels", "must be in 2..1024");
     if (!(p.max_distance >= 1.f && p.max_distance <= 128.f)) throw ConfigError(at + "/distance", "must be in 1..128 voxels");
     if (p.subdivisions < 0 || p.subdivisions > 5) throw ConfigError(at + "/subdivisions", "must be in 0..5");
+    if (a.contains("coarsen")) p.coarsen = int(number(a["coarsen"], at + "/coarsen"));
+    if (p.coarsen < 1 || p.coarsen > 16) throw ConfigError(at + "/coarsen", "must be in 1..16 (1: the exact method)");
     if (a.contains("strength")) {
       settings.material.ao_strength = number(a["strength"], at + "/strength");
       if (!(settings.material.ao_strength >= 0.f && settings.material.ao_strength <= 1.f)) throw ConfigError(at + "/strength", "must be in [0, 1]");

@@ -8,7 +8,7 @@
 //    "focus": "length>=1.2",      (lines that pass are drawn opaque, with outlines; the rest are
 //                                  the context, drawn as the other keys say)
 //    "headlight": true, "lights": [{"position": [x, y, z], "color": [r, g, b], "intensity": 1}],
-//    "ao": {"voxels": 128, "distance": 20, "subdivisions": 2, "strength": 1,
+//    "ao": {"voxels": 128, "distance": 20, "subdivisions": 2, "strength": 1, "coarsen": 1,
 //           "opacity": [1, 0.1]},  (line AO, §6.3; opacity over occlusion: density peeling)
 //    "pulse": {"mode": "up" | "down" | "triangle" | "dash", "length": 0.1, "spacing": 0.1,
 //              "modulate": "opacity" | "width"},  (animated pulses along the arc length)

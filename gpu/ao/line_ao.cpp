@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 namespace fc {
 
@@ -155,90 +158,237 @@ void set_line_ao_attributes(LineSet& lines, const LineAo& ao) {
   }
 }
 
-LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backend& backend, const ProgressFn& progress) {
-  const LineDensity g = rasterize_lines(lines, p.voxels, backend);
-  std::array<std::vector<RayBin>, 6> stencils;
-  for (int h = 0; h < 6; ++h) stencils[std::size_t(h)] = hemisphere_stencil(kAoDirections[std::size_t(h)], p.max_distance, p.subdivisions);
-  // Only (voxel, line) pairs that hold a vertex, each once.
+namespace {
+
+// The six hemispheres' ray bins merged into one ball of offsets within r. Front-to-back
+// blending of occlusion values a_k is o' = o + (1 - o) a_k, so a bin's occlusion is
+// 1 - prod(1 - a_k): the distance order fixes nothing but the order of a product. So every
+// neighbour within r is read once and its log(1 - a) added to each (hemisphere, bin) it is in.
+// Entries are stored row by row, x fastest, so a row of neighbours is a run of entries.
+struct MergedStencil {
+  int reach = 0;                        // floor(r)
+  std::vector<int> row_reach;           // per (dz, dy) row: the largest |dx| within r, or -1
+  std::vector<std::uint32_t> row_base;  // per row: the entry of dx = -row_reach
+  std::vector<std::uint16_t> squared;   // per entry: |offset|^2, which fixes its weight
+  // Few entries differ in the set of bins they belong to (291 sets for 33,401 entries at
+  // r = 20, 2 subdivisions), so neighbours are summed per set, then the sets into bins.
+  std::vector<std::uint16_t> bin_set;   // per entry
+  std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
+  std::vector<std::uint16_t> set_bins;
+  std::array<int, 7> bin_base{};        // hemisphere h owns bins bin_base[h] .. bin_base[h + 1]
+
+  std::size_t row(int dz, int dy) const { return std::size_t(dz + reach) * std::size_t(2 * reach + 1) + std::size_t(dy + reach); }
+  std::int32_t entry(const glm::ivec3& o) const {
+    if (std::abs(o.y) > reach || std::abs(o.z) > reach) return -1;
+    const std::size_t r = row(o.z, o.y);
+    return std::abs(o.x) <= row_reach[r] ? std::int32_t(row_base[r] + std::uint32_t(o.x + row_reach[r])) : -1;
+  }
+};
+
+MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
+  MergedStencil m;
+  m.reach = int(std::floor(max_distance));
+  const int side = 2 * m.reach + 1;
+  auto cube = [&](const glm::ivec3& o) { return (std::size_t(o.z + m.reach) * std::size_t(side) + std::size_t(o.y + m.reach)) * std::size_t(side) + std::size_t(o.x + m.reach); };
+  std::vector<std::vector<std::uint16_t>> bins_of(std::size_t(side) * std::size_t(side) * std::size_t(side));
+  for (std::size_t h = 0; h < 6; ++h) {
+    const std::vector<RayBin> stencil = hemisphere_stencil(kAoDirections[h], max_distance, subdivisions);
+    m.bin_base[h + 1] = m.bin_base[h] + int(stencil.size());
+    for (std::size_t b = 0; b < stencil.size(); ++b)
+      for (const glm::ivec3& o : stencil[b].offsets) bins_of[cube(o)].push_back(std::uint16_t(m.bin_base[h] + int(b)));
+  }
+  // Every offset within r lies in at least three hemispheres, so each row is one run; the
+  // centre is an entry in no bin.
+  std::map<std::vector<std::uint16_t>, std::uint16_t> sets;
+  m.row_reach.assign(std::size_t(side) * std::size_t(side), -1);
+  m.row_base.assign(m.row_reach.size(), 0u);
+  for (int dz = -m.reach; dz <= m.reach; ++dz)
+    for (int dy = -m.reach; dy <= m.reach; ++dy) {
+      int rx = -1;
+      for (int dx = 0; dx <= m.reach; ++dx)
+        if (!bins_of[cube({dx, dy, dz})].empty() || (dx == 0 && dy == 0 && dz == 0)) rx = dx;
+      const std::size_t r = m.row(dz, dy);
+      m.row_reach[r] = rx;
+      m.row_base[r] = std::uint32_t(m.squared.size());
+      for (int dx = -rx; dx <= rx; ++dx) {
+        const std::vector<std::uint16_t>& in = bins_of[cube({dx, dy, dz})];
+        m.squared.push_back(std::uint16_t(dx * dx + dy * dy + dz * dz));
+        auto [it, added] = sets.emplace(in, std::uint16_t(sets.size()));
+        if (added) {
+          m.set_first.push_back(std::uint32_t(m.set_bins.size()));
+          m.set_bins.insert(m.set_bins.end(), in.begin(), in.end());
+        }
+        m.bin_set.push_back(it->second);
+      }
+    }
+  if (sets.size() > 65535) throw std::invalid_argument("line AO: too many distinct ray-bin sets");
+  m.set_first.push_back(std::uint32_t(m.set_bins.size()));
+  return m;
+}
+
+// log(1 - a) of a neighbour holding n lines at squared distance q: a = n / max_count * w(d, r).
+// n and q are small integers, so the logarithms are tabled when the table is small.
+// The approximation on a k times coarser grid reads a coarse voxel as the k^3 fine ones it
+// covers (a bin blends every voxel in its cone, `layers`), each with the mean fine density: a
+// line crossing it passes about k of them, so n / k^2 lines per fine voxel, over the fine
+// grid's max count (`scale`).
+struct OpenLog {
+  float inverse_max = 0.f, r = 1.f;
+  double layers = 1.0;
+  std::uint32_t max_count = 0;
+  std::vector<double> table;  // [q * (max_count + 1) + n]
+  OpenLog(std::uint32_t most, float max_distance, float scale, double layers_per_voxel)
+      : inverse_max(scale), r(max_distance), layers(layers_per_voxel), max_count(most) {
+    const std::size_t squares = std::size_t(std::floor(max_distance * max_distance)) + 1;  // every offset within r
+    if (squares * (std::size_t(most) + 1) > (std::size_t(1) << 22)) return;
+    table.resize(squares * (std::size_t(most) + 1));
+    for (std::size_t q = 0; q < squares; ++q)
+      for (std::uint32_t n = 0; n <= most; ++n) table[q * (most + 1) + n] = direct(n, std::uint16_t(q));
+  }
+  double direct(std::uint32_t n, std::uint16_t q) const {
+    return layers * std::log1p(-std::min(1.0 - 1e-7, double(float(n) * inverse_max * ao_weight(std::sqrt(float(q)), r))));
+  }
+  double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[std::size_t(q) * (max_count + 1) + n]; }
+};
+
+// Steps 2-6 on the density g.
+LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p, const OpenLog& open_log, const Backend& backend,
+               const ProgressFn& progress) {
+  const MergedStencil stencil = merge_hemispheres(p.max_distance, p.subdivisions);
+  const std::size_t size = std::size_t(g.size);
+  auto voxel_index = [&](const glm::ivec3& c) { return (std::size_t(c.z) * size + std::size_t(c.y)) * size + std::size_t(c.x); };
+  // Each line's voxels in order, as step 1 counts them: the line's own passes near a voxel.
+  std::vector<std::uint32_t> path_first(lines.line_count() + 1, 0);
+  std::vector<glm::i16vec3> path;
+  for (std::size_t l = 0; l < lines.line_count(); ++l) {
+    path_first[l] = std::uint32_t(path.size());
+    walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back(glm::i16vec3(v)); });
+  }
+  path_first[lines.line_count()] = std::uint32_t(path.size());
+  // Only (voxel, line) pairs that hold a vertex, each once, grouped by voxel.
   std::unordered_map<std::uint64_t, std::uint32_t> slot;
   std::vector<std::pair<glm::ivec3, std::uint32_t>> occupied;
   std::vector<std::uint32_t> slot_of_vertex(lines.vertex_count());
   for (std::size_t l = 0; l < lines.line_count(); ++l)
     for (std::uint32_t v = lines.offsets[l]; v < lines.offsets[l + 1]; ++v) {
       const glm::ivec3 c = g.voxel_of(lines.positions[v]);
-      const std::uint64_t voxel = (std::uint64_t(c.z) * std::uint64_t(g.size) + std::uint64_t(c.y)) * std::uint64_t(g.size) + std::uint64_t(c.x);
-      auto [it, added] = slot.emplace(voxel * std::uint64_t(lines.line_count()) + l, std::uint32_t(occupied.size()));
+      auto [it, added] = slot.emplace(std::uint64_t(voxel_index(c)) * std::uint64_t(lines.line_count()) + l, std::uint32_t(occupied.size()));
       if (added) occupied.push_back({c, std::uint32_t(l)});
       slot_of_vertex[v] = it->second;
     }
-  // Front-to-back blending of occlusion values a_k is o' = o + (1 - o) a_k, so a bin's
-  // occlusion is 1 - prod(1 - a_k): the distance order fixes nothing but the order of a product.
-  // So every neighbour within r is read once, and its log(1 - a) added to each (hemisphere,
-  // bin) it belongs to: the six stencils merged into one sphere.
-  const int reach = int(std::floor(p.max_distance)), side = 2 * reach + 1;
-  std::vector<std::int32_t> sphere_of(std::size_t(side) * std::size_t(side) * std::size_t(side), -1);  // cube offset -> sphere entry
-  std::vector<glm::ivec3> offsets;
-  std::vector<float> weights;
-  std::vector<std::vector<std::uint16_t>> slots_of;
-  std::array<int, 7> bin_base{};
-  for (std::size_t h = 0; h < 6; ++h) {
-    bin_base[h + 1] = bin_base[h] + int(stencils[h].size());
-    for (std::size_t b = 0; b < stencils[h].size(); ++b) {
-      const RayBin& bin = stencils[h][b];
-      for (std::size_t k = 0; k < bin.offsets.size(); ++k) {
-        const glm::ivec3 o = bin.offsets[k] + reach;
-        std::int32_t& e = sphere_of[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
-        if (e < 0) {
-          e = std::int32_t(offsets.size());
-          offsets.push_back(bin.offsets[k]);
-          weights.push_back(bin.weights[k]);
-          slots_of.emplace_back();
+  std::vector<std::uint32_t> by_voxel(occupied.size());
+  for (std::uint32_t i = 0; i < by_voxel.size(); ++i) by_voxel[i] = i;
+  std::stable_sort(by_voxel.begin(), by_voxel.end(), [&](std::uint32_t a, std::uint32_t b) { return voxel_index(occupied[a].first) < voxel_index(occupied[b].first); });
+  std::vector<std::uint32_t> group_first;
+  for (std::uint32_t k = 0; k < by_voxel.size(); ++k)
+    if (k == 0 || occupied[by_voxel[k]].first != occupied[by_voxel[k - 1]].first) group_first.push_back(k);
+  group_first.push_back(std::uint32_t(by_voxel.size()));
+  // The density is sparse (most voxels hold no line), so each x row has a bit mask of its
+  // occupied voxels and a neighbourhood is read row by row, skipping the empty space.
+  const std::size_t words = (size + 63) / 64;
+  std::vector<std::uint64_t> occupancy(size * size * words, 0);
+  for (std::size_t i = 0; i < g.counts.size(); ++i)
+    if (g.counts[i]) occupancy[(i / size) * words + (i % size) / 64] |= std::uint64_t(1) << ((i % size) % 64);
+  const std::size_t bin_count = std::size_t(stencil.bin_base[6]);
+  const int reach = stencil.reach;
+  const float r2 = p.max_distance * p.max_distance;
+  std::vector<std::array<float, 6>> per_voxel(occupied.size());
+  // Step 5, per voxel: the bins' sums with all lines counted, once; then each line with
+  // vertices there takes its own passes back out of the few bins they fall in.
+  const std::size_t set_count = stencil.set_first.size() - 1;
+  parallel_for(backend, std::int64_t(group_first.size() - 1), 4, [&](std::int64_t group) {
+    const std::uint32_t g0 = group_first[std::size_t(group)], g1 = group_first[std::size_t(group) + 1];
+    const glm::ivec3 c = occupied[by_voxel[g0]].first;
+    // Per bin-set and per bin: the sum of log(1 - a) and the number of occupied neighbours;
+    // per line, the change when its own passes are taken out and the neighbours only it holds.
+    thread_local std::vector<double> set_log, bin_log, bin_open, set_delta, bin_delta;
+    thread_local std::vector<std::uint32_t> set_neighbours, bin_neighbours, set_emptied, bin_emptied;
+    thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
+    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
+    thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
+    thread_local std::vector<std::uint8_t> set_changed, bin_changed;
+    set_log.assign(set_count, 0.0);
+    set_neighbours.assign(set_count, 0u);
+    set_delta.assign(set_count, 0.0);
+    set_emptied.assign(set_count, 0u);
+    bin_log.assign(bin_count, 0.0);
+    bin_neighbours.assign(bin_count, 0u);
+    bin_open.resize(bin_count);
+    bin_delta.assign(bin_count, 0.0);
+    bin_emptied.assign(bin_count, 0u);
+    set_changed.assign(set_count, 0u);
+    bin_changed.assign(bin_count, 0u);
+    own_passes.resize(stencil.squared.size(), 0u);
+    for (int dz = -reach; dz <= reach; ++dz) {
+      const int z = c.z + dz;
+      if (z < 0 || z >= g.size) continue;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        const int y = c.y + dy;
+        if (y < 0 || y >= g.size || float(dy * dy + dz * dz) > r2) continue;
+        const std::size_t srow = stencil.row(dz, dy);
+        const int rx = stencil.row_reach[srow];
+        const std::uint32_t base = stencil.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry
+        const std::size_t row = std::size_t(z) * size + std::size_t(y);
+        const int lo = std::max(0, c.x - rx), hi = std::min(g.size - 1, c.x + rx);
+        for (int w = lo / 64; w <= hi / 64; ++w) {
+          std::uint64_t bits = occupancy[row * words + std::size_t(w)];
+          if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
+          if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
+          for (; bits; bits &= bits - 1) {
+            const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
+            const std::uint16_t set = stencil.bin_set[e];
+            set_log[set] += open_log(g.counts[row * size + x], stencil.squared[e]);
+            ++set_neighbours[set];
+          }
         }
-        slots_of[std::size_t(e)].push_back(std::uint16_t(bin_base[h] + int(b)));
       }
     }
-  }
-  std::vector<std::uint32_t> first(offsets.size() + 1, 0);
-  std::vector<std::uint16_t> slots;
-  for (std::size_t k = 0; k < offsets.size(); ++k) {
-    first[k] = std::uint32_t(slots.size());
-    slots.insert(slots.end(), slots_of[k].begin(), slots_of[k].end());
-  }
-  first[offsets.size()] = std::uint32_t(slots.size());
-  const float inverse_max = g.max_count ? 1.f / float(g.max_count) : 0.f;
-  auto count_at = [&](const glm::ivec3& q) -> std::uint32_t {
-    if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= g.size || q.y >= g.size || q.z >= g.size) return 0;
-    return g.counts[(std::size_t(q.z) * std::size_t(g.size) + std::size_t(q.y)) * std::size_t(g.size) + std::size_t(q.x)];
-  };
-  std::vector<std::array<float, 6>> per_voxel(occupied.size());
-  parallel_for(backend, std::int64_t(occupied.size()), 8, [&](std::int64_t i) {
-    const glm::ivec3 c = occupied[std::size_t(i)].first;
-    thread_local std::vector<double> log_open;
-    thread_local std::vector<std::uint32_t> own_passes;  // per sphere entry: passes of this line (step 5 leaves them out)
-    thread_local std::vector<std::int32_t> touched;
-    log_open.assign(std::size_t(bin_base[6]), 0.0);
-    own_passes.resize(offsets.size(), 0u);
-    touched.clear();
-    walk_line(lines, g, occupied[std::size_t(i)].second, [&](const glm::ivec3& v) {
-      const glm::ivec3 o = v - c + reach;
-      if (o.x < 0 || o.y < 0 || o.z < 0 || o.x >= side || o.y >= side || o.z >= side) return;
-      const std::int32_t e = sphere_of[(std::size_t(o.z) * std::size_t(side) + std::size_t(o.y)) * std::size_t(side) + std::size_t(o.x)];
-      if (e < 0) return;
-      if (own_passes[std::size_t(e)]++ == 0) touched.push_back(e);
-    });
-    for (std::size_t k = 0; k < offsets.size(); ++k) {
-      const std::uint32_t all = count_at(c + offsets[k]), mine = own_passes[k];
-      const std::uint32_t n = all - std::min(all, mine);
-      if (!n) continue;
-      const double t = std::log1p(-double(float(n) * inverse_max * weights[k]));
-      for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) log_open[slots[s]] += t;
+    for (std::size_t set = 0; set < set_count; ++set) {
+      if (!set_neighbours[set]) continue;
+      for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s)
+        bin_log[stencil.set_bins[s]] += set_log[set], bin_neighbours[stencil.set_bins[s]] += set_neighbours[set];
     }
-    for (std::int32_t e : touched) own_passes[std::size_t(e)] = 0;
-    for (std::size_t h = 0; h < 6; ++h) {
-      double sum = 0.0;
-      for (int b = bin_base[h]; b < bin_base[h + 1]; ++b) sum += -std::expm1(log_open[std::size_t(b)]);  // 1 - prod(1 - a)
-      const int bins = bin_base[h + 1] - bin_base[h];
-      per_voxel[std::size_t(i)][h] = bins ? float(sum / double(bins)) : 0.f;
+    for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_neighbours[b] ? -std::expm1(std::min(0.0, bin_log[b])) : 0.0;  // 1 - prod(1 - a)
+    for (std::uint32_t k = g0; k < g1; ++k) {
+      const std::uint32_t i = by_voxel[k], l = occupied[i].second;
+      touched.clear();
+      changed_sets.clear();
+      changed_bins.clear();
+      for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
+        const glm::ivec3 o = glm::ivec3(path[q]) - c;
+        if (std::abs(o.x) > reach) continue;
+        const std::int32_t e = stencil.entry(o);
+        if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
+      }
+      for (const auto& [e, all] : touched) {
+        const std::uint32_t rest = all - std::min(all, own_passes[e]);
+        const std::uint16_t set = stencil.bin_set[e];
+        if (!set_changed[set]) set_changed[set] = 1, changed_sets.push_back(set);
+        set_delta[set] += (rest ? open_log(rest, stencil.squared[e]) : 0.0) - open_log(all, stencil.squared[e]);
+        if (!rest) ++set_emptied[set];
+        own_passes[e] = 0;
+      }
+      for (std::uint16_t set : changed_sets) {
+        for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) {
+          const std::uint16_t b = stencil.set_bins[s];
+          if (!bin_changed[b]) bin_changed[b] = 1, changed_bins.push_back(b);
+          bin_delta[b] += set_delta[set];
+          bin_emptied[b] += set_emptied[set];
+        }
+        set_delta[set] = 0.0, set_emptied[set] = 0u, set_changed[set] = 0u;
+      }
+      for (std::size_t h = 0; h < 6; ++h) {
+        double sum = 0.0;
+        for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
+          const std::size_t u = std::size_t(b);
+          if (!bin_changed[u]) sum += bin_open[u];
+          else if (bin_neighbours[u] != bin_emptied[u]) sum += -std::expm1(std::min(0.0, bin_log[u] + bin_delta[u]));
+          // else nothing but this line is there: exactly open
+        }
+        const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
+        per_voxel[i][h] = bins ? float(sum / double(bins)) : 0.f;
+      }
+      for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_emptied[b] = 0u, bin_changed[b] = 0u;
     }
   }, progress);
   // Step 6.
@@ -247,6 +397,24 @@ LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backen
   out.per_vertex.resize(lines.vertex_count());
   for (std::size_t v = 0; v < lines.vertex_count(); ++v) out.per_vertex[v] = per_voxel[slot_of_vertex[v]];
   return out;
+}
+
+}  // namespace
+
+LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backend& backend, const ProgressFn& progress) {
+  if (p.coarsen < 1 || p.coarsen > 16) throw std::invalid_argument("line AO: coarsen must be in 1..16");
+  if (p.coarsen == 1) {
+    const LineDensity g = rasterize_lines(lines, p.voxels, backend);
+    return occlude(lines, g, p, OpenLog(g.max_count, p.max_distance, g.max_count ? 1.f / float(g.max_count) : 0.f, 1.0), backend, progress);
+  }
+  const std::uint32_t fine_max = rasterize_lines(lines, p.voxels, backend).max_count;
+  LineAoParams coarse = p;
+  coarse.voxels = std::max(2, p.voxels / p.coarsen);
+  const float k = float(p.voxels) / float(coarse.voxels);
+  coarse.max_distance = std::max(1.f, p.max_distance / k);
+  const LineDensity g = rasterize_lines(lines, coarse.voxels, backend);
+  const float scale = fine_max ? 1.f / (k * k * float(fine_max)) : 0.f;
+  return occlude(lines, g, coarse, OpenLog(g.max_count, coarse.max_distance, scale, double(k) * double(k) * double(k)), backend, progress);
 }
 
 }  // namespace fc

@@ -11,8 +11,9 @@
 //      (the blend o' = o + (1 - o) a equals 1 - prod(1 - a): each neighbour is read once and
 //      its log(1 - a) added to every bin it is in);
 //   6. copy each voxel's six values to its vertices.
-// A line does not occlude itself: step 5 runs once per voxel and line that has vertices there,
-// with that line's own counts taken out of the density. Occlusion is 0 for open space and
+// A line does not occlude itself: step 5 sums each voxel's neighbourhood once with all lines
+// counted, then each line that has vertices there takes its own passes back out of the bins
+// they fall in. The sums read only occupied neighbours (row bit masks), per set of bins. Occlusion is 0 for open space and
 // approaches 1 behind dense lines. The lines are scaled uniformly to fit the grid's cube.
 #include <array>
 #include <cstdint>
@@ -29,6 +30,9 @@ struct LineAoParams {
   int voxels = 128;            // grid resolution per axis
   float max_distance = 20.f;   // r, in voxels
   int subdivisions = 2;        // 1 -> 4 splits of the pyramid's four tetrahedra
+  // 1: the method as above. k > 1: a faster approximation beside it, the same method on a grid
+  // k times coarser with r / k (the same world distance), about k^6 times less work.
+  int coarsen = 1;
 };
 
 // Directions of the six hemispheres, in this order.

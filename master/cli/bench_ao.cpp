@@ -1,14 +1,15 @@
 // flowcave bench ao: line ambient occlusion (gpu/ao/line_ao.h) timed for the paper's parameter
 // rows (voxels x radius x subdivisions) on traced lines; JSON lines out.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "gpu/ao/line_ao.h"
-#include <algorithm>
-#include <vector>
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
 #include "master/trace_job.h"
@@ -18,7 +19,7 @@ namespace fc {
 namespace {
 struct BenchAo {
   TraceOptions trace;
-  int voxels = 128, subdivisions = 2;
+  int voxels = 128, subdivisions = 2, coarsen = 1;
   float radius = 20.f;
   bool paper_rows = false;
   int runs = 1;
@@ -32,6 +33,8 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
   sub->add_option("--voxels", cmd->voxels, "grid resolution")->capture_default_str()->check(CLI::Range(2, 1024));
   sub->add_option("--radius", cmd->radius, "maximum distance, voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
   sub->add_option("--subdiv", cmd->subdivisions, "hemisphere subdivisions")->capture_default_str()->check(CLI::Range(0, 5));
+  sub->add_option("--coarsen", cmd->coarsen, "time the approximation on a grid this many times coarser, and report its difference from the exact method")
+      ->capture_default_str()->check(CLI::Range(1, 16));
   sub->add_flag("--paper-rows", cmd->paper_rows, "the paper's rows: 8x2, 16x4, 32x8, 64x16, 128x32 (2 subdivisions), 128x20 with 0-3");
   sub->add_option("--runs", cmd->runs, "timed runs per row (the median is reported)")->capture_default_str()->check(CLI::Range(1, 100));
   return [cmd, sub]() -> int {
@@ -48,6 +51,7 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
     } else {
       rows.push_back({c.voxels, c.radius, c.subdivisions});
     }
+    for (LineAoParams& p : rows) p.coarsen = c.coarsen;
     for (const LineAoParams& p : rows) {
       // No warm-up run: one AO run is long enough to time on its own.
       std::size_t computed = 0;
@@ -58,10 +62,23 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
         secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
       std::sort(secs.begin(), secs.end());
-      const double s = secs[secs.size() / 2];
-      std::printf("%s\n", nlohmann::json{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions},
-                                         {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
-                                         {"seconds", s}, {"threads", backend.threads()}}.dump().c_str());
+      nlohmann::json row{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions}, {"coarsen", p.coarsen},
+                         {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
+                         {"seconds", secs[secs.size() / 2]}, {"threads", backend.threads()}};
+      if (p.coarsen > 1) {  // how far the approximation is from the exact method (untimed)
+        LineAoParams exact_params = p;
+        exact_params.coarsen = 1;
+        const LineAo exact = compute_line_ao(lines, exact_params, backend), approx = compute_line_ao(lines, p, backend);
+        double sum = 0.0, worst = 0.0;
+        for (std::size_t v = 0; v < exact.per_vertex.size(); ++v)
+          for (std::size_t h = 0; h < 6; ++h) {
+            const double d = std::abs(double(exact.per_vertex[v][h]) - double(approx.per_vertex[v][h]));
+            sum += d, worst = std::max(worst, d);
+          }
+        row["mean_abs_diff"] = exact.per_vertex.empty() ? 0.0 : sum / double(6 * exact.per_vertex.size());
+        row["max_abs_diff"] = worst;
+      }
+      std::printf("%s\n", row.dump().c_str());
       std::fflush(stdout);
     }
     return 0;

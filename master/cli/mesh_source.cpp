@@ -27,9 +27,17 @@ void add_mesh_source_options(CLI::App& app, MeshSource& s) {
   app.add_option("--ao-voxels", s.ao_params.voxels, "AO grid resolution per axis")->capture_default_str()->check(CLI::Range(2, 1024));
   app.add_option("--ao-distance", s.ao_params.max_distance, "AO maximum distance r, in voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
   app.add_option("--ao-subdivisions", s.ao_params.subdivisions, "AO hemisphere subdivisions")->capture_default_str()->check(CLI::Range(0, 5));
+  app.add_option("--ao-coarsen", s.ao_params.coarsen, "AO approximation: the grid and distance divided by this (1: exact)")->capture_default_str()->check(CLI::Range(1, 16));
 }
 
 namespace {
+std::string ao_key(const LineAoParams& p) {
+  std::ostringstream k;
+  k.precision(9);
+  k << "ao " << p.voxels << " " << p.max_distance << " " << p.subdivisions << " " << p.coarsen << "\n";
+  return k.str();
+}
+
 // Canonical text of what the traced (or read) lines depend on.
 std::string lines_key(const MeshSource& s) {
   std::ostringstream k;
@@ -37,7 +45,7 @@ std::string lines_key(const MeshSource& s) {
   if (!s.lines_file.empty()) {
     k << "lines file " << s.lines_file << " " << std::filesystem::file_size(s.lines_file) << " "
       << std::filesystem::last_write_time(s.lines_file).time_since_epoch().count() << "\n";
-    if (s.ao) k << "ao " << s.ao_params.voxels << " " << s.ao_params.max_distance << " " << s.ao_params.subdivisions << "\n";
+    if (s.ao) k << ao_key(s.ao_params);
     return k.str();
   }
   const TraceOptions& t = s.trace;
@@ -57,7 +65,7 @@ std::string lines_key(const MeshSource& s) {
     << p.max_step << " " << p.tolerance << " " << p.max_steps << " " << p.max_length << " " << p.min_speed << " " << int(p.frame) << " "
     << p.frame_offset << "\n";
   for (const LineFilter& l : t.filters) k << "filter " << l.attribute << " " << int(l.op) << " " << l.value << "\n";
-  if (s.ao) k << "ao " << s.ao_params.voxels << " " << s.ao_params.max_distance << " " << s.ao_params.subdivisions << "\n";
+  if (s.ao) k << ao_key(s.ao_params);
   return k.str();
 }
 }  // namespace

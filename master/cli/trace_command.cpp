@@ -38,6 +38,7 @@ CommandRun add_trace_command(CLI::App& app) {
   sub->add_flag("--ao", cmd->ao, "line ambient occlusion (dense-lines paper 6.3): six per-vertex attributes ao_px, ao_nx, ao_py, ao_ny, ao_pz, ao_nz");
   sub->add_option("--ao-voxels", cmd->ao_params.voxels, "AO grid resolution per axis")->capture_default_str()->check(CLI::Range(2, 1024));
   sub->add_option("--ao-distance", cmd->ao_params.max_distance, "AO maximum distance r, in voxels")->capture_default_str()->check(CLI::Range(1.0, 128.0));
+  sub->add_option("--ao-coarsen", cmd->ao_params.coarsen, "AO approximation: the grid and distance divided by this (1: exact)")->capture_default_str()->check(CLI::Range(1, 16));
   sub->add_option("--ao-subdivisions", cmd->ao_params.subdivisions, "AO hemisphere subdivisions (ray bins: 4 x 4^s)")
       ->capture_default_str()->check(CLI::Range(0, 5));
   return [cmd, sub]() -> int {

@@ -171,6 +171,72 @@ TEST(LineAo, ALineInADenseBundleIsStronglyOccluded) {
   EXPECT_EQ(one.per_vertex, ao.per_vertex);
 }
 
+// The paper's step 5 as written, bin by bin: walk each bin's sorted voxels, blend
+// o' = o + (1 - o) w a front to back, average the bins of a hemisphere. Lines along z with
+// vertices closer than a voxel pass each voxel once, so a line's own passes are its vertices' voxels.
+TEST(LineAo, SparseSumsMatchTheBinByBinFrontToBackBlend) {
+  std::vector<glm::vec2> at;
+  std::uint64_t state = 12345;
+  auto next = [&] { state = state * 6364136223846793005ull + 1442695040888963407ull; return float(state >> 40) / float(1 << 24); };
+  for (int i = 0; i < 60; ++i) at.push_back({0.3f + 0.4f * next(), 0.3f + 0.4f * next()});
+  const LineSet s = lines_along_z(at);
+  const LineAoParams p = small_params();
+  const LineAo ao = compute_line_ao(s, p, cpu());
+  const LineDensity g = rasterize_lines(s, p.voxels, cpu());
+  std::array<std::vector<RayBin>, 6> bins;
+  for (std::size_t h = 0; h < 6; ++h) bins[h] = hemisphere_stencil(kAoDirections[h], p.max_distance, p.subdivisions);
+  double worst = 0.0, mean = 0.0;
+  int checked = 0;
+  for (std::size_t l = 2; l < s.line_count(); l += 3) {
+    std::set<std::tuple<int, int, int>> own;
+    for (std::uint32_t v = s.offsets[l]; v < s.offsets[l + 1]; ++v) {
+      const glm::ivec3 c = g.voxel_of(s.positions[v]);
+      own.insert({c.x, c.y, c.z});
+    }
+    for (std::uint32_t v = s.offsets[l]; v < s.offsets[l + 1]; v += 7) {
+      const glm::ivec3 c = g.voxel_of(s.positions[v]);
+      for (std::size_t h = 0; h < 6; ++h) {
+        double sum = 0.0;
+        for (const RayBin& bin : bins[h]) {
+          double o = 0.0;
+          for (std::size_t k = 0; k < bin.offsets.size(); ++k) {
+            const glm::ivec3 q = c + bin.offsets[k];
+            if (q.x < 0 || q.y < 0 || q.z < 0 || q.x >= g.size || q.y >= g.size || q.z >= g.size) continue;
+            const std::uint32_t n = g.counts[(std::size_t(q.z) * std::size_t(g.size) + std::size_t(q.y)) * std::size_t(g.size) + std::size_t(q.x)] - (own.count({q.x, q.y, q.z}) ? 1u : 0u);
+            o += (1.0 - o) * double(float(n) / float(g.max_count) * bin.weights[k]);
+          }
+          sum += o;
+        }
+        const double expected = sum / double(bins[h].size()), diff = std::abs(expected - double(ao.per_vertex[v][h]));
+        worst = std::max(worst, diff);
+        mean += diff;
+        ++checked;
+      }
+    }
+  }
+  ASSERT_GT(checked, 100);
+  EXPECT_LT(worst, 1e-5) << "mean " << mean / checked;
+}
+
+TEST(LineAo, TheCoarseApproximationStaysNearTheExactMethod) {
+  std::vector<glm::vec2> bundle;
+  for (int j = -3; j <= 3; ++j)
+    for (int i = -3; i <= 3; ++i) bundle.push_back({0.5f + 0.03f * float(i), 0.5f + 0.03f * float(j)});
+  const LineSet s = lines_along_z(bundle);
+  LineAoParams p = small_params();
+  p.voxels = 64, p.max_distance = 12.f;
+  const LineAo exact = compute_line_ao(s, p, cpu());
+  p.coarsen = 2;
+  const LineAo coarse = compute_line_ao(s, p, cpu());
+  double sum = 0.0, exact_sum = 0.0;
+  for (std::size_t v = 2; v < s.vertex_count(); ++v)
+    for (std::size_t h = 0; h < 6; ++h) sum += std::abs(double(exact.per_vertex[v][h]) - double(coarse.per_vertex[v][h])), exact_sum += double(exact.per_vertex[v][h]);
+  const double n = double(6 * (s.vertex_count() - 2));
+  EXPECT_GT(exact_sum / n, 0.2);
+  EXPECT_LT(sum / n, 0.1) << "mean occlusion " << exact_sum / n;
+  EXPECT_LT(coarse.voxels_computed, exact.voxels_computed);
+}
+
 TEST(LineAo, BadParametersAreErrors) {
   LineSet s;
   const glm::vec3 pts[] = {{0, 0, 0}, {1, 1, 1}};
