@@ -5,6 +5,7 @@ add_library(fc_core STATIC
   distance_table.cpp
   moment_oit.cpp
   scene.cpp
+  illuminated_lines.cpp
   glyph.cpp
   line_set.cpp
   mesh.cpp

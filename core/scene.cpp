@@ -36,6 +36,10 @@ Bounds bounds_where(const Scene& scene, int transparent) {
       b.add(m.hi);
     }
   }
+  for (const LineSurface& s : scene.lines) {
+    if (transparent >= 0 && s.material.transparent != bool(transparent)) continue;
+    for (const glm::vec3& p : s.lines.positions) b.add(p);
+  }
   return b;
 }
 }  // namespace
@@ -64,7 +68,30 @@ void validate(const Scene& scene) {
     if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
     if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
   }
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    const LineSurface& s = scene.lines[i];
+    const std::string at = "scene lines " + std::to_string(i) + ": ";
+    try {
+      validate(s.lines);
+      validate(s.style.shading);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(at + e.what());
+    }
+    const LineStyle& y = s.style;
+    if (!(y.width > 0.f) || !(y.width <= (y.world_width ? 1e6f : 256.f))) throw std::invalid_argument(at + "line width must be positive (at most 256 pixels)");
+    if (!(y.halo_ratio >= 1.f && y.halo_ratio <= 16.f)) throw std::invalid_argument(at + "halo ratio must be in [1, 16]");
+    if (!(y.halo_depth >= 0.f && y.halo_depth <= 1.f)) throw std::invalid_argument(at + "halo depth must be in [0, 1]");
+    if (!(s.material.alpha >= 0.f && s.material.alpha <= 1.f)) throw std::invalid_argument(at + "alpha must be in [0, 1]");
+    if (s.material.opacity_map.size() == 1 || s.material.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+  }
   if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
+}
+
+std::size_t triangle_count(const Scene& scene) {
+  std::size_t n = 0;
+  for (const Surface& s : scene.surfaces) n += s.mesh.triangle_count();
+  for (const LineSurface& l : scene.lines) n += 2 * l.lines.segment_count();
+  return n;
 }
 
 Scene single_surface_scene(Mesh mesh, Material material, DistanceTable table, std::uint64_t version) {

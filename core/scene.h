@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/distance_table.h"
+#include "core/illuminated_lines.h"
 #include "core/mesh.h"
 
 namespace fc {
@@ -61,6 +62,15 @@ struct Surface {
   bool operator==(const Surface&) const = default;
 };
 
+// Illuminated lines (core/illuminated_lines.h) with their material: the colour transfer
+// function reads color_value, the opacity map opacity_value; roughness and sigma do not apply.
+struct LineSurface {
+  LineGeometry lines;
+  Material material;
+  LineStyle style;
+  bool operator==(const LineSurface&) const = default;
+};
+
 struct Bounds {
   glm::vec3 lo{0.f}, hi{0.f};
   bool empty = true;
@@ -72,6 +82,7 @@ struct Bounds {
 struct Scene {
   std::uint64_t version = 0;
   std::vector<Surface> surfaces;
+  std::vector<LineSurface> lines;
   Lighting lighting;
   bool operator==(const Scene&) const = default;
 };
@@ -80,6 +91,9 @@ Bounds bounds_of(const Mesh& mesh);
 // Of every surface, or of the transparent (or the opaque) ones only.
 Bounds bounds_of(const Scene& scene);
 Bounds bounds_of(const Scene& scene, bool transparent);
+
+// Triangles drawn: the surfaces' and two per line segment (illuminated lines are strips).
+std::size_t triangle_count(const Scene& scene);
 
 // Throws std::invalid_argument naming the surface and what is wrong (mesh, table, material).
 void validate(const Scene& scene);

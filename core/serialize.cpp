@@ -181,6 +181,35 @@ Mesh read_mesh(ByteReader& r) {
   return m;
 }
 
+void write_material(ByteWriter& w, const Material& m) {
+  w.string(m.colormap);
+  w.u32(m.color ? 1u : 0u);
+  w.pod(m.color.value_or(glm::vec3(0.f)));
+  w.f32(m.roughness);
+  w.u32(m.transparent ? 1u : 0u);
+  w.f32(m.sigma);
+  w.f32(m.alpha);
+  w.array(m.opacity_map);
+  w.f32(m.ao_strength);
+  w.array(m.ao_opacity_map);
+}
+
+Material read_material(ByteReader& r) {
+  Material m;
+  m.colormap = r.string("colormap");
+  const bool has_color = r.u32("colour flag") != 0;
+  const glm::vec3 color = r.pod<glm::vec3>("colour");
+  if (has_color) m.color = color;
+  m.roughness = r.f32("roughness");
+  m.transparent = r.u32("transparent") != 0;
+  m.sigma = r.f32("sigma");
+  m.alpha = r.f32("alpha");
+  m.opacity_map = r.array<float>("opacity map");
+  m.ao_strength = r.f32("AO strength");
+  m.ao_opacity_map = r.array<float>("AO opacity map");
+  return m;
+}
+
 }  // namespace
 
 std::vector<std::byte> serialize(const Scene& scene) {
@@ -195,17 +224,28 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.f32(t.radius);
     w.array(t.layer_values);
     w.array(t.distances);
-    const Material& m = s.material;
-    w.string(m.colormap);
-    w.u32(m.color ? 1u : 0u);
-    w.pod(m.color.value_or(glm::vec3(0.f)));
-    w.f32(m.roughness);
-    w.u32(m.transparent ? 1u : 0u);
-    w.f32(m.sigma);
-    w.f32(m.alpha);
-    w.array(m.opacity_map);
-    w.f32(m.ao_strength);
-    w.array(m.ao_opacity_map);
+    write_material(w, s.material);
+  }
+  w.u32(std::uint32_t(scene.lines.size()));
+  for (const LineSurface& s : scene.lines) {
+    const LineGeometry& g = s.lines;
+    w.array(g.positions);
+    w.array(g.offsets);
+    w.array(g.color_value);
+    w.array(g.opacity_value);
+    w.array(g.arc_length);
+    w.array(g.occlusion);
+    write_material(w, s.material);
+    const LineStyle& y = s.style;
+    w.f32(y.width);
+    w.u32(y.world_width ? 1u : 0u);
+    w.u32(std::uint32_t(y.halo));
+    w.f32(y.halo_ratio);
+    w.pod(y.halo_color);
+    w.f32(y.halo_depth);
+    const LineShading& k = y.shading;
+    for (float x : {k.ambient, k.diffuse, k.diffuse_exponent, k.specular, k.shininess}) w.f32(x);
+    w.u32(std::uint32_t(k.texture_size));
   }
   w.u32(scene.lighting.headlight ? 1u : 0u);
   w.array(scene.lighting.lights);
@@ -227,19 +267,34 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     t.radius = r.f32("table radius");
     t.layer_values = r.array<float>("table layer values");
     t.distances = r.array<float>("table distances");
-    Material& m = s.material;
-    m.colormap = r.string("colormap");
-    const bool has_color = r.u32("colour flag") != 0;
-    const glm::vec3 color = r.pod<glm::vec3>("colour");
-    if (has_color) m.color = color;
-    m.roughness = r.f32("roughness");
-    m.transparent = r.u32("transparent") != 0;
-    m.sigma = r.f32("sigma");
-    m.alpha = r.f32("alpha");
-    m.opacity_map = r.array<float>("opacity map");
-    m.ao_strength = r.f32("AO strength");
-    m.ao_opacity_map = r.array<float>("AO opacity map");
+    s.material = read_material(r);
     scene.surfaces.push_back(std::move(s));
+  }
+  const std::uint32_t line_surfaces = r.u32("line surface count");
+  if (line_surfaces > r.remaining()) throw SerializationError("scene: line surface count " + std::to_string(line_surfaces) + " is absurd");
+  for (std::uint32_t i = 0; i < line_surfaces; ++i) {
+    LineSurface s;
+    LineGeometry& g = s.lines;
+    g.positions = r.array<glm::vec3>("line positions");
+    g.offsets = r.array<std::uint32_t>("line offsets");
+    g.color_value = r.array<float>("line colour values");
+    g.opacity_value = r.array<float>("line opacity values");
+    g.arc_length = r.array<float>("line arc lengths");
+    g.occlusion = r.array<std::array<float, 6>>("line occlusion");
+    s.material = read_material(r);
+    LineStyle& y = s.style;
+    y.width = r.f32("line width");
+    y.world_width = r.u32("world width flag") != 0;
+    const std::uint32_t halo = r.u32("halo mode");
+    if (halo > std::uint32_t(HaloMode::Colored)) throw SerializationError("scene: halo mode " + std::to_string(halo) + " is unknown");
+    y.halo = HaloMode(halo);
+    y.halo_ratio = r.f32("halo ratio");
+    y.halo_color = r.pod<glm::vec3>("halo colour");
+    y.halo_depth = r.f32("halo depth");
+    LineShading& k = y.shading;
+    for (float* x : {&k.ambient, &k.diffuse, &k.diffuse_exponent, &k.specular, &k.shininess}) *x = r.f32("line shading");
+    k.texture_size = int(r.u32("line shading texture size"));
+    scene.lines.push_back(std::move(s));
   }
   scene.lighting.headlight = r.u32("headlight") != 0;
   scene.lighting.lights = r.array<PointLight>("lights");

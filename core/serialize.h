@@ -13,7 +13,7 @@
 
 namespace fc {
 
-inline constexpr std::uint32_t kSerializationVersion = 4;  // 2: directional line AO; 3: arc length; 4: AO opacity
+inline constexpr std::uint32_t kSerializationVersion = 5;  // 2: directional line AO; 3: arc length; 4: AO opacity; 5: illuminated lines
 
 std::vector<std::byte> serialize(const VectorField& f);
 std::vector<std::byte> serialize(const LineSet& s);

@@ -1,6 +1,7 @@
 #include "master/render_json.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,60 @@ void parse_lights(const nlohmann::json& j, const std::string& path, Lighting& li
     lighting.lights.push_back(light);
   }
 }
+bool flag(const nlohmann::json& j, const std::string& path) {
+  if (!j.is_boolean()) throw ConfigError(path, "must be true or false");
+  return j.get<bool>();
+}
+
+float number_in(const nlohmann::json& j, const std::string& path, float lo, float hi) {
+  const float x = number(j, path);
+  auto show = [](float v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", double(v));
+    return std::string(b);
+  };
+  if (!(x >= lo && x <= hi)) throw ConfigError(path, "must be in [" + show(lo) + ", " + show(hi) + "]");
+  return x;
+}
+
+void parse_lines(const nlohmann::json& j, const std::string& path, RenderSettings& settings) {
+  if (!j.is_object()) throw ConfigError(path, "must be an object: {\"width\", \"halo\", ...}");
+  allow_keys(j, path, {"width", "world_width", "halo", "halo_ratio", "halo_color", "halo_depth", "shading", "color_attribute", "opacity_attribute",
+                       "color_by_depth", "pulse_per_segment"});
+  LineDrawing d = settings.lines.value_or(LineDrawing{});
+  LineStyle& y = d.style;
+  if (j.contains("world_width")) y.world_width = flag(j["world_width"], path + "/world_width");
+  if (j.contains("width")) y.width = number_in(j["width"], path + "/width", 1e-6f, y.world_width ? 1e6f : 256.f);
+  if (j.contains("halo")) {
+    const std::string h = text(j["halo"], path + "/halo");
+    if (h == "none") y.halo = HaloMode::None;
+    else if (h == "invisible") y.halo = HaloMode::Invisible;
+    else if (h == "opaque") y.halo = HaloMode::Opaque;
+    else if (h == "colored") y.halo = HaloMode::Colored;
+    else throw ConfigError(path + "/halo", "must be \"none\", \"invisible\", \"opaque\" or \"colored\"");
+  }
+  if (j.contains("halo_ratio")) y.halo_ratio = number_in(j["halo_ratio"], path + "/halo_ratio", 1.f, 16.f);
+  if (j.contains("halo_color")) y.halo_color = rgb_of(j["halo_color"], path + "/halo_color");
+  if (j.contains("halo_depth")) y.halo_depth = number_in(j["halo_depth"], path + "/halo_depth", 0.f, 1.f);
+  if (j.contains("shading")) {
+    const auto& k = j["shading"];
+    const std::string at = path + "/shading";
+    if (!k.is_object()) throw ConfigError(at, "must be an object");
+    allow_keys(k, at, {"ambient", "diffuse", "diffuse_exponent", "specular", "shininess", "texture_size"});
+    LineShading& c = y.shading;
+    if (k.contains("ambient")) c.ambient = number_in(k["ambient"], at + "/ambient", 0.f, 1.f);
+    if (k.contains("diffuse")) c.diffuse = number_in(k["diffuse"], at + "/diffuse", 0.f, 4.f);
+    if (k.contains("diffuse_exponent")) c.diffuse_exponent = number_in(k["diffuse_exponent"], at + "/diffuse_exponent", 0.f, 64.f);
+    if (k.contains("specular")) c.specular = number_in(k["specular"], at + "/specular", 0.f, 4.f);
+    if (k.contains("shininess")) c.shininess = number_in(k["shininess"], at + "/shininess", 1.f, 1024.f);
+    if (k.contains("texture_size")) c.texture_size = int(number_in(k["texture_size"], at + "/texture_size", 2.f, 4096.f));
+  }
+  if (j.contains("color_attribute")) d.color_attribute = text(j["color_attribute"], path + "/color_attribute");
+  if (j.contains("opacity_attribute")) d.opacity_attribute = text(j["opacity_attribute"], path + "/opacity_attribute");
+  if (j.contains("color_by_depth")) settings.view.color_by_depth = flag(j["color_by_depth"], path + "/color_by_depth");
+  if (j.contains("pulse_per_segment")) settings.view.pulse_per_segment = flag(j["pulse_per_segment"], path + "/pulse_per_segment");
+  settings.lines = d;
+}
 }  // namespace
 
 void apply_render_settings(const nlohmann::json& j, const std::string& path, RenderSettings& settings) {
@@ -60,7 +115,8 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "lines"});
+  if (j.contains("lines")) parse_lines(j["lines"], path + "/lines", settings);
   if (j.contains("depth_opacity")) {  // 2 to 4 values, near to far, resampled to the 4 the shader takes
     const auto& d = j["depth_opacity"];
     const std::string at = path + "/depth_opacity";

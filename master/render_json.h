@@ -13,7 +13,15 @@
 //    "pulse": {"mode": "up" | "down" | "triangle" | "dash", "length": 0.1, "spacing": 0.1,
 //              "modulate": "opacity" | "width"},  (animated pulses along the arc length)
 //    "depth_cutoff": 1.5,  (remove what is nearer the camera plane, world units)
-//    "depth_opacity": [1, 0.2]}  (transparent opacity over the scene's depth, near to far)
+//    "depth_opacity": [1, 0.2],  (transparent opacity over the scene's depth, near to far)
+//    "lines": {"width": 2, "world_width": false, "halo": "none" | "invisible" | "opaque" | "colored",
+//              "halo_ratio": 2.5, "halo_color": [r, g, b], "halo_depth": 0.02,
+//              "shading": {"ambient", "diffuse", "diffuse_exponent", "specular", "shininess",
+//                          "texture_size"},
+//              "color_attribute": "...", "opacity_attribute": "...",
+//              "color_by_depth": false, "pulse_per_segment": false}}
+//      (draw the lines as texture-shaded illuminated lines with halos instead of tubes; the
+//       attributes default to the extrusion's colour and glyph attributes)
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0
 // makes their opacity volumetric (§4.2), else alpha is the constant opacity.
 #include <string>
@@ -24,6 +32,7 @@
 
 #include "core/scene.h"
 #include "gpu/ao/line_ao.h"
+#include "master/scene_pipeline.h"
 #include "renderer/view.h"
 
 namespace fc {
@@ -34,6 +43,7 @@ struct RenderSettings {
   Lighting lighting;
   std::string focus;  // a line filter, checked; empty: no focus
   std::optional<LineAoParams> ao;  // line AO to compute; its strength goes to the material
+  std::optional<LineDrawing> lines;  // illuminated lines instead of tubes
 };
 
 // Applies the settings (keys left out keep their values). Throws ConfigError with the JSON path.

@@ -5,6 +5,7 @@
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
 #include "gpu/filter/filter_lines.h"
+#include "gpu/lines/line_geometry.h"
 
 namespace fc {
 
@@ -27,6 +28,23 @@ ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& co
   return out;
 }
 
+DrawnLines drawn_with_focus(const LineSet& lines, const LineDrawing& d, const std::string& focus, const Backend& backend) {
+  auto draw = [&](const LineSet& l) { return line_geometry(l, d.color_attribute, d.opacity_attribute, backend); };
+  DrawnLines out;
+  if (focus.empty()) {
+    out.lines = draw(lines);
+    return out;
+  }
+  try {
+    const LineFilter f = parse_line_filter(focus);
+    out.focus_lines = draw(filter_lines(lines, {f}, backend).lines);
+    out.lines = draw(filter_lines(lines, {complement(f)}, backend).lines);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("focus: ") + e.what());
+  }
+  return out;
+}
+
 std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Backend& backend) {
   bool changed = false;
   if (!scene_ || r.lines_key != lines_key_) {
@@ -37,16 +55,25 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Ba
   }
   ExtrusionConfig config = r.extrusion;
   if (r.lines_from_file && !lines_.find_vertex_attribute(config.params.glyph_attribute)) config.params.glyph_attribute = "t";
-  const std::string mesh_key = lines_key_ + "\n" + r.extrusion_key + "\nfocus " + r.focus;
+  const std::string mesh_key = lines_key_ + "\n" + (r.lines ? "drawn " + r.lines->color_attribute + " " + r.lines->opacity_attribute : r.extrusion_key) +
+                               "\nfocus " + r.focus;
   if (changed || mesh_key != mesh_key_) {
-    ExtrudedLines e = extrude_with_focus(lines_, config, r.focus, backend);
-    mesh_ = std::move(e.mesh);
-    focus_mesh_ = std::move(e.focus_mesh);
+    if (r.lines) {
+      DrawnLines d = drawn_with_focus(lines_, *r.lines, r.focus, backend);
+      drawn_ = std::move(d.lines);
+      focus_drawn_ = std::move(d.focus_lines);
+      mesh_ = focus_mesh_ = Mesh{};
+    } else {
+      ExtrudedLines e = extrude_with_focus(lines_, config, r.focus, backend);
+      mesh_ = std::move(e.mesh);
+      focus_mesh_ = std::move(e.focus_mesh);
+      drawn_ = focus_drawn_ = LineGeometry{};
+    }
     mesh_key_ = mesh_key;
     ++runs_.meshes;
     changed = true;
   }
-  const bool volumetric = r.material.transparent && r.material.sigma > 0.f;
+  const bool volumetric = !r.lines && r.material.transparent && r.material.sigma > 0.f;
   const std::string table_key = volumetric ? r.extrusion_key : std::string();
   if (table_key != table_key_) {
     const GlyphTransferFunction& glyphs = config.params.glyphs;
@@ -57,14 +84,22 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Ba
     if (volumetric) ++runs_.tables;
     changed = true;
   }
-  if (!changed && scene_->surfaces[0].material == r.material && scene_->lighting == r.lighting) return scene_;
-  Scene scene = single_surface_scene(mesh_, r.material, table_, ++version_);
-  scene.lighting = r.lighting;
-  if (!focus_mesh_.positions.empty()) {
-    Material focus = r.material;
-    focus.transparent = false;
-    scene.surfaces.push_back(Surface{focus_mesh_, {}, focus});
+  const LineStyle style = r.lines ? r.lines->style : LineStyle{};
+  if (!changed && r.material == material_ && r.lighting == scene_->lighting && style == style_) return scene_;
+  material_ = r.material;
+  style_ = style;
+  Material focus = r.material;
+  focus.transparent = false;
+  Scene scene;
+  if (r.lines) {
+    scene.version = ++version_;
+    scene.lines.push_back(LineSurface{drawn_, r.material, style});
+    if (!focus_drawn_.positions.empty()) scene.lines.push_back(LineSurface{focus_drawn_, focus, style});
+  } else {
+    scene = single_surface_scene(mesh_, r.material, table_, ++version_);
+    if (!focus_mesh_.positions.empty()) scene.surfaces.push_back(Surface{focus_mesh_, {}, focus});
   }
+  scene.lighting = r.lighting;
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
   return scene_;

@@ -17,6 +17,9 @@ add_library(fc_renderer STATIC
   frustum_split.cpp
   pass_state.cpp
   image.cpp
+  line_pass.cpp
+  line_buffers.cpp
+  material_textures.cpp
   mboit_pass.cpp
   opaque_pass.cpp
   outline_pass.cpp

@@ -12,6 +12,7 @@ void draw_blended_pass(const PassInputs& in) {
   const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"}, in.frame.features);
   set_frame_uniforms(prog, in.frame);
   for (const SurfaceBuffers* s : in.transparent) s->draw(prog);
+  if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 3));
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDepthMask(GL_TRUE);

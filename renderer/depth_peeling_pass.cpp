@@ -37,6 +37,12 @@ void draw_depth_peeling(const PassInputs& in) {
     glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), 12);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
     for (const SurfaceBuffers* s : in.transparent) s->draw(peel);
+    if (!in.transparent_lines.empty()) {
+      const GLuint lines = use_line_program(in, 4);
+      glUniform1i(glGetUniformLocation(lines, "u_previous_depth"), 8);
+      glUniform1i(glGetUniformLocation(lines, "u_opaque_depth"), 12);
+      draw_transparent_lines(in, lines);
+    }
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     GLuint any = 0;
     glGetQueryObjectuiv(query, GL_QUERY_RESULT, &any);

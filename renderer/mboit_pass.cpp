@@ -32,6 +32,7 @@ void draw_mboit_passes(const PassInputs& in) {
   for (int i = 0; i < (extra ? 3 : 2); ++i) glClearNamedFramebufferfv(t.moment_fbo.get(), GL_COLOR, i, zero);
   set_frame_uniforms(moments, in.frame);
   for (const SurfaceBuffers* s : in.transparent) s->draw(moments);
+  if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 1, moment_defines(in.view)));
 
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
@@ -39,10 +40,19 @@ void draw_mboit_passes(const PassInputs& in) {
   glBindTextureUnit(3, t.b0.get());
   glBindTextureUnit(4, t.b.get());
   glBindTextureUnit(11, t.b_extra.get());
-  glUniform1i(glGetUniformLocation(resolve, "u_b0"), 3);
-  glUniform1i(glGetUniformLocation(resolve, "u_b"), 4);
-  glUniform1i(glGetUniformLocation(resolve, "u_b_extra"), 11);
+  auto moment_samplers = [](GLuint prog) {
+    glUniform1i(glGetUniformLocation(prog, "u_b0"), 3);
+    glUniform1i(glGetUniformLocation(prog, "u_b"), 4);
+    glUniform1i(glGetUniformLocation(prog, "u_b_extra"), 11);
+  };
+  moment_samplers(resolve);
   for (const SurfaceBuffers* s : in.transparent) s->draw(resolve);
+  if (!in.transparent_lines.empty()) {
+    const GLuint lines = use_line_program(in, 2, moment_defines(in.view));
+    moment_samplers(lines);
+    draw_transparent_lines(in, lines);
+    glEnable(GL_CULL_FACE);
+  }
 
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);

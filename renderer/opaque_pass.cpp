@@ -1,5 +1,6 @@
-// Opaque surfaces: GGX shading into the colour target, viewer-facing normals into the second
-// target (for outlines), depth written (it occludes every transparent fragment behind it).
+// Halos, then opaque surfaces and lines (renderer/line_pass.cpp): shading into the colour
+// target, viewer-facing normals into the second target (for outlines), depth written (it
+// occludes every transparent fragment behind it). Surfaces are GGX-shaded.
 #include "renderer/passes.h"
 
 namespace fc {
@@ -13,9 +14,13 @@ void draw_opaque_pass(const PassInputs& in) {
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);  // ribbons and caps are seen from both sides
-  const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
-  set_frame_uniforms(prog, in.frame);
-  for (const SurfaceBuffers* s : in.opaque) s->draw(prog);
+  draw_line_halos(in);
+  if (!in.opaque.empty()) {
+    const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
+    set_frame_uniforms(prog, in.frame);
+    for (const SurfaceBuffers* s : in.opaque) s->draw(prog);
+  }
+  draw_opaque_lines(in);
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
 }
 

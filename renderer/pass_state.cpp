@@ -26,6 +26,9 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform1f(glGetUniformLocation(prog, "u_pulse_length"), f.pulse.length);
   glUniform1f(glGetUniformLocation(prog, "u_pulse_spacing"), f.pulse.spacing);
   glUniform1f(glGetUniformLocation(prog, "u_phase"), f.phase);
+  glUniform1i(glGetUniformLocation(prog, "u_pulse_per_segment"), f.pulse_per_segment);
+  glUniform2fv(glGetUniformLocation(prog, "u_color_depth_range"), 1, glm::value_ptr(f.color_depth_range));
+  glUniform1f(glGetUniformLocation(prog, "u_pixels_per_unit"), f.pixels_per_unit);
   glUniform1i(glGetUniformLocation(prog, "u_headlight"), f.lighting.headlight);
   const int n = std::min(int(f.lighting.lights.size()), kMaxPointLights);
   glUniform1i(glGetUniformLocation(prog, "u_light_count"), n);
@@ -38,8 +41,17 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   }
 }
 
+bool writes_opaque_depth(const PassInputs& in) {
+  if (!in.opaque.empty() || !in.opaque_lines.empty()) return true;
+  for (const LineBuffers* l : in.transparent_lines)
+    if (l->has_halo()) return true;
+  return false;
+}
+
+bool has_transparent(const PassInputs& in) { return !in.transparent.empty() || !in.transparent_lines.empty(); }
+
 void begin_transparent_geometry(const PassInputs& in) {
-  if (in.opaque.empty()) glDisable(GL_DEPTH_TEST);
+  if (!writes_opaque_depth(in)) glDisable(GL_DEPTH_TEST);
   else glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glEnable(GL_CULL_FACE);

@@ -1,7 +1,7 @@
 #pragma once
-// The render passes of one frame, in order: opaque surfaces (colour, normals, depth), their
-// outlines, then the transparent surfaces by the view's technique, composited over the opaque
-// image. Each pass is a function over the frame's targets and the uploaded surfaces.
+// The render passes of one frame, in order: halos and opaque surfaces and lines (colour,
+// normals, depth), their outlines, then the transparent surfaces and lines by the view's
+// technique, composited over the opaque image. Each pass is a function over the frame's targets and the uploaded surfaces.
 #include <array>
 #include <string>
 #include <vector>
@@ -12,6 +12,7 @@
 
 #include "renderer/frame_targets.h"
 #include "renderer/gl/program.h"
+#include "renderer/line_buffers.h"
 #include "renderer/surface_buffers.h"
 #include "renderer/view.h"
 
@@ -36,6 +37,9 @@ struct FrameUniforms {
   bool pulse_enabled = false, pulse_width = false;
   Pulse pulse;
   float phase = 0.f;
+  bool pulse_per_segment = false;  // lines: one pulse value per segment (else per fragment)
+  glm::vec2 color_depth_range{1.f, 2.f};  // eye distances colour by depth spans (all geometry)
+  float pixels_per_unit = 1.f;  // pixels per world unit at clip w = 1 (world-width lines)
 };
 
 struct PassInputs {
@@ -45,17 +49,31 @@ struct PassInputs {
   const View& view;
   const std::vector<const SurfaceBuffers*>& opaque;
   const std::vector<const SurfaceBuffers*>& transparent;
+  const std::vector<const LineBuffers*>& opaque_lines;
+  const std::vector<const LineBuffers*>& transparent_lines;
+  float scene_radius;  // halo depth is a share of it
   GLuint fullscreen_vao;  // empty: full-screen passes make their triangle in the shader
 };
 
 void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
+// Whether the opaque pass writes depth: opaque surfaces, opaque lines or halos.
+bool writes_opaque_depth(const PassInputs& in);
+bool has_transparent(const PassInputs& in);
 // State for drawing transparent surfaces: depth-tested against the opaque depth (when there is
 // anything opaque), no depth writes, back faces culled (each view ray meets a tube's front
 // surface once, and that fragment carries the whole chord), blending on.
 void begin_transparent_geometry(const PassInputs& in);
+
+// Illuminated lines (shaders/line.frag) in a pass: `pass` is its LINE_PASS, `defines` the
+// pass's own (moment count). The program is made current with the frame uniforms set.
+GLuint use_line_program(const PassInputs& in, int pass, const std::string& defines = {});
+// The transparent lines with `program`, both sides of their strips.
+void draw_transparent_lines(const PassInputs& in, GLuint program);
 void draw_fullscreen_triangle(GLuint vao);
 
-void draw_opaque_pass(const PassInputs& in);
+void draw_opaque_pass(const PassInputs& in);  // halos, opaque surfaces, opaque lines
+void draw_line_halos(const PassInputs& in);
+void draw_opaque_lines(const PassInputs& in);
 void draw_outline_pass(const PassInputs& in);
 void draw_blended_pass(const PassInputs& in);
 void draw_mboit_passes(const PassInputs& in);

@@ -19,7 +19,8 @@ struct Renderer::State {
   std::uint64_t version = 0;
   int uploads = 0;
   std::vector<SurfaceBuffers> surfaces;
-  Bounds transparent_bounds;
+  std::vector<LineBuffers> lines;
+  Bounds transparent_bounds, all_bounds;
   Lighting lighting;
   bool any_occlusion = false;  // a surface carries line AO that shades it or sets its opacity
   ProgramCache programs;
@@ -55,12 +56,24 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
       throw std::invalid_argument("scene surface " + std::to_string(i) + ": " + e.what());
     }
   }
+  std::vector<LineBuffers> lines;
+  for (std::size_t i = 0; i < scene->lines.size(); ++i) {
+    try {
+      lines.push_back(LineBuffers::upload(scene->lines[i]));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("scene lines " + std::to_string(i) + ": " + e.what());
+    }
+  }
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
+  s.lines = std::move(lines);
   s.transparent_bounds = bounds_of(*scene, true);
+  s.all_bounds = bounds_of(*scene);
   s.lighting = scene->lighting;
   s.any_occlusion = false;
   for (const Surface& surface : scene->surfaces)
     s.any_occlusion |= !surface.mesh.ring_occlusion.empty() && (surface.material.ao_strength > 0.f || !surface.material.ao_opacity_map.empty());
+  for (const LineSurface& l : scene->lines)
+    s.any_occlusion |= !l.lines.occlusion.empty() && (l.material.ao_strength > 0.f || !l.material.ao_opacity_map.empty());
   s.version = scene->version;
   s.scene = std::move(scene);
   ++s.uploads;
@@ -112,12 +125,15 @@ void Renderer::draw(const View& v) {
   frame.depth_opacity = v.depth_opacity;
   frame.features = std::string("#define FC_AO ") + (s.any_occlusion ? "1" : "0") + "\n#define FC_PULSE " + (v.pulse_enabled ? "1" : "0") +
                    "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n#define FC_DEPTH_OPACITY " +
-                   (v.depth_opacity_enabled ? "1" : "0") + "\n";
+                   (v.depth_opacity_enabled ? "1" : "0") + "\n#define FC_DEPTH_COLOR " + (v.color_by_depth ? "1" : "0") + "\n";
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;
   frame.phase = v.phase;
   frame.moment_range = moment_depth_range(s.transparent_bounds, v.eye, frame.view_dir, frame.orthographic);
+  frame.color_depth_range = moment_depth_range(s.all_bounds, v.eye, frame.view_dir, frame.orthographic);
+  frame.pulse_per_segment = v.pulse_per_segment;
+  frame.pixels_per_unit = frame.projection[1][1] * 0.5f * frame.viewport_size.y;
 
   std::vector<const SurfaceBuffers*> opaque, transparent;
   const bool all_opaque = v.transparency == View::Transparency::Opaque;
@@ -125,6 +141,12 @@ void Renderer::draw(const View& v) {
     if (!b.index_count) continue;
     (b.material.transparent && !all_opaque ? transparent : opaque).push_back(&b);
   }
+  std::vector<const LineBuffers*> opaque_lines, transparent_lines;
+  for (const LineBuffers& b : s.lines) {
+    if (!b.segment_count) continue;
+    (b.material.transparent && !all_opaque ? transparent_lines : opaque_lines).push_back(&b);
+  }
+  const float scene_radius = s.all_bounds.empty ? 1.f : s.all_bounds.radius();
 
   FrameTargets& t = *s.current;
   glViewport(-v.image_offset.x, -v.image_offset.y, full.x + 2 * g, full.y + 2 * g);
@@ -133,10 +155,11 @@ void Renderer::draw(const View& v) {
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 1, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
-  const PassInputs in{t, s.programs, frame, v, opaque, transparent, s.fullscreen_vao.get()};
-  if (!opaque.empty()) draw_opaque_pass(in);
-  if (!opaque.empty() && v.outlines) draw_outline_pass(in);
-  if (!transparent.empty()) {
+  const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get()};
+  const bool opaque_depth = writes_opaque_depth(in);
+  if (opaque_depth) draw_opaque_pass(in);
+  if (opaque_depth && v.outlines) draw_outline_pass(in);
+  if (has_transparent(in)) {
     switch (v.transparency) {
       case View::Transparency::Blended: draw_blended_pass(in); break;
       case View::Transparency::Exact: draw_depth_peeling(in); break;

@@ -6,27 +6,11 @@
 
 #include <glm/vec4.hpp>
 
-#include "core/colormap.h"
+#include "renderer/gl/upload.h"
 
 namespace fc {
 
 namespace {
-
-GlBuffer upload_buffer(const void* data, std::size_t bytes) {
-  GlBuffer b = GlBuffer::create();
-  glNamedBufferStorage(b.get(), GLsizeiptr(std::max<std::size_t>(bytes, 4)), bytes ? data : nullptr, 0);
-  return b;
-}
-
-GlTexture linear_1d(GLenum format, GLenum layout, GLsizei n, const void* data) {
-  GlTexture t = GlTexture::create_texture(GL_TEXTURE_1D);
-  glTextureStorage1D(t.get(), 1, format, n);
-  glTextureSubImage1D(t.get(), 0, 0, n, layout, GL_FLOAT, data);
-  glTextureParameteri(t.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  return t;
-}
 
 void upload_distance_table(const DistanceTable& t, SurfaceBuffers& s) {
   if (t.size < 2 || t.layers < 1 || t.distances.size() != std::size_t(t.layers) * std::size_t(t.size) * std::size_t(t.size)) {
@@ -102,14 +86,7 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   }
   glVertexArrayElementBuffer(vao, s.indices.get());
   s.index_count = mesh.indices.size();
-  // A constant colour is a transfer function with one colour.
-  const std::vector<glm::vec3> colors =
-      s.material.color ? std::vector<glm::vec3>{*s.material.color, *s.material.color} : colormap_table(s.material.colormap);
-  s.transfer = linear_1d(GL_RGB32F, GL_RGB, GLsizei(colors.size()), colors.data());
-  const std::vector<float> opacity = s.material.opacity_map.size() >= 2 ? s.material.opacity_map : std::vector<float>{1.f, 1.f};
-  s.opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(opacity.size()), opacity.data());
-  const std::vector<float> by_ao = s.material.ao_opacity_map.size() >= 2 ? s.material.ao_opacity_map : std::vector<float>{1.f, 1.f};
-  s.ao_opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(by_ao.size()), by_ao.data());
+  s.textures = MaterialTextures::upload(s.material);
   if (surface.distance_table.size) upload_distance_table(surface.distance_table, s);
   return s;
 }
@@ -120,18 +97,13 @@ void SurfaceBuffers::draw(GLuint prog) const {
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
   glUniform1f(glGetUniformLocation(prog, "u_table_radius"), table_radius);
   glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
-  glBindTextureUnit(0, transfer.get());
-  glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
+  textures.bind(prog);
   if (distance) {
     glBindTextureUnit(1, distance.get());
     glBindTextureUnit(2, layer_of_value.get());
   }
   glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
   glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
-  glBindTextureUnit(10, opacity_map.get());
-  glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
-  glBindTextureUnit(13, ao_opacity_map.get());
-  glUniform1i(glGetUniformLocation(prog, "u_ao_opacity_map"), 13);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
   glBindVertexArray(vao.get());
   glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);

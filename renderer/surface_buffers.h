@@ -5,14 +5,14 @@
 
 #include "core/scene.h"
 #include "renderer/gl/gl_object.h"
+#include "renderer/material_textures.h"
 
 namespace fc {
 
 struct SurfaceBuffers {
   GlVertexArray vao;
   GlBuffer positions, normals, rings, indices, ring_data;
-  GlTexture transfer, opacity_map;       // colour and opacity over the ring value
-  GlTexture ao_opacity_map;              // opacity over the line AO (density peeling)
+  MaterialTextures textures;
   GlTexture distance, layer_of_value;    // volumetric opacity; empty without a table
   float table_radius = 0.f;
   std::size_t index_count = 0;

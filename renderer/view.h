@@ -41,6 +41,12 @@ struct View {
   Pulse pulse;
   bool pulse_width = false;
   float phase = 0.f;
+  // Illuminated lines take one pulse value per segment, at its middle (the illuminated-lines
+  // paper's unit), instead of the smooth per-fragment variant.
+  bool pulse_per_segment = false;
+  // Lines coloured by depth (the distance from the eye over the scene's range, near to far)
+  // instead of their colour attribute.
+  bool color_by_depth = false;
   // The dense-lines paper's depth cut-off: fragments nearer than this distance to the camera
   // plane (world units along the view direction) are removed, opening a view into a region of
   // interest; 0 keeps everything.

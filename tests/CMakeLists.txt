@@ -7,6 +7,7 @@ add_executable(flowcave_tests
   renderer/test_stereo.cpp
   renderer/test_display_threads.cpp
   core/test_glyph.cpp
+  core/test_illuminated_lines.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp
   core/test_pulse.cpp
@@ -31,6 +32,7 @@ add_executable(flowcave_tests
   master/test_malformed_inputs.cpp
   master/test_reader_fuzz.cpp
   renderer/test_renderer.cpp
+  renderer/test_illuminated_lines.cpp
   renderer/test_moment_passes.cpp
   renderer/test_tiles.cpp
 )

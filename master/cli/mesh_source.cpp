@@ -82,13 +82,15 @@ SceneRecipe mesh_recipe(MeshSource& s) {
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(s.scene, std::string("invalid JSON: ") + e.what());
     }
-    if (!j.is_object() || !j.contains("extrusion")) throw InputError(s.scene, "/extrusion: missing");
+    // Drawn as illuminated lines, a scene needs no extrusion (its attributes are the defaults).
+    const bool drawn = j.is_object() && j.contains("render") && j["render"].is_object() && j["render"].contains("lines");
+    if (!j.is_object() || (!j.contains("extrusion") && !drawn)) throw InputError(s.scene, "/extrusion: missing");
     try {
-      r.extrusion = parse_extrusion(j["extrusion"], "/extrusion");
+      if (j.contains("extrusion")) r.extrusion = parse_extrusion(j["extrusion"], "/extrusion");
     } catch (const std::exception& e) {
       throw InputError(s.scene, e.what());
     }
-    r.extrusion_key = "extrusion " + j["extrusion"].dump();
+    r.extrusion_key = "extrusion " + (j.contains("extrusion") ? j["extrusion"].dump() : std::string("default"));
   } else {
     r.extrusion.params.radius = s.radius;
     r.extrusion.params.glyphs.stops[0].glyph = parse_glyph(nlohmann::json{{"shape", s.glyph}, {"vertices", s.glyph_vertices}}, "--glyph");

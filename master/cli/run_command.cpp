@@ -215,7 +215,7 @@ CommandRun add_run_command(CLI::App& app) {
     transport->share_scene(built.scene, built.style);
     if (!transport->is_master()) {
       built.bounds = bounds_of(*built.scene);
-      for (const Surface& surface : built.scene->surfaces) built.triangles += surface.mesh.triangle_count();
+      built.triangles = triangle_count(*built.scene);
     }
     std::unique_ptr<GlfwSession> glfw;
     if (c.window != "no") {

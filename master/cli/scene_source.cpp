@@ -29,6 +29,9 @@ void add_scene_source_options(CLI::App& app, SceneSource& s) {
   app.add_option("--moments", s.moments, "MBOIT moments: 4, 6 or 8 (default: the scene's, else 4)")->check(CLI::IsMember({4, 6, 8}));
   app.add_flag("--trigonometric", s.trigonometric, "MBOIT with trigonometric instead of power moments");
   app.add_option("--focus", s.mesh.focus, "focus + context: lines passing this filter (e.g. \"length>=1.2\") are opaque, the rest as the scene says");
+  app.add_flag("--illuminated", s.illuminated, "draw the lines as texture-shaded illuminated lines instead of tubes");
+  app.add_option("--halo", s.halo, "halos around illuminated lines: none, invisible, opaque or colored (implies --illuminated)")
+      ->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   app.add_option("--guard-band", s.guard_band, "pixels rendered beyond each edge for screen-space passes (default: the outline width)")
       ->check(CLI::Range(0, 256));
   for (const CLI::Option* o : app.get_options())
@@ -102,10 +105,17 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
       out.scene = std::make_shared<const Scene>(std::move(*hit.scene));
       out.from_cache = true;
       out.bounds = bounds_of(*out.scene);
-      for (const Surface& surface : out.scene->surfaces) out.triangles += surface.mesh.triangle_count();
+      out.triangles = triangle_count(*out.scene);
       out.style = finish_style(settings.view, s);
       return out;
     }
+  }
+  if ((s.illuminated || !s.halo.empty()) && !settings.lines) settings.lines = LineDrawing{};
+  if (!s.halo.empty()) {
+    settings.lines->style.halo = s.halo == "invisible" ? HaloMode::Invisible
+                                 : s.halo == "opaque"  ? HaloMode::Opaque
+                                 : s.halo == "colored" ? HaloMode::Colored
+                                                       : HaloMode::None;
   }
   if (s.mesh.focus.empty()) s.mesh.focus = settings.focus;
   if (settings.ao && !s.mesh.ao) {
@@ -124,10 +134,17 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
   }
   if (!s.transparency.empty()) material.transparent = s.transparency != "opaque";
   out.recipe.lighting = settings.lighting;
+  if (settings.lines) {
+    LineDrawing d = *settings.lines;
+    const ExtrudeParams& e = out.recipe.extrusion.params;
+    if (d.opacity_attribute.empty()) d.opacity_attribute = out.recipe.lines_from_file ? "t" : e.glyph_attribute;
+    if (d.color_attribute.empty()) d.color_attribute = e.color_attribute.empty() ? d.opacity_attribute : e.color_attribute;
+    out.recipe.lines = d;
+  }
   out.pipeline = std::make_shared<ScenePipeline>();
   out.scene = out.pipeline->build(out.recipe, backend);
   out.bounds = bounds_of(*out.scene);
-  for (const Surface& surface : out.scene->surfaces) out.triangles += surface.mesh.triangle_count();
+  out.triangles = triangle_count(*out.scene);
   if (cache) {
     try {
       cache->store(out.cache_key, *out.scene);

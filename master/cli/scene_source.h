@@ -26,6 +26,8 @@ struct SceneSource {
   bool outlines = false;
   int moments = 0;  // 0: the scene's
   bool trigonometric = false;
+  bool illuminated = false;  // draw the lines as illuminated lines (the scene's style, else the default)
+  std::string halo;          // none, invisible, opaque or colored; empty: the scene's
   int guard_band = -1;  // -1: the outline width, rounded up
   std::string cache;    // geometry cache folder; "": the default (master/scene_cache.h), "none": off
   std::vector<const CLI::Option*> key_options;  // the options the scene depends on (the cache key)

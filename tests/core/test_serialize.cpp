@@ -95,6 +95,20 @@ Scene sample_scene() {
   context.ao_opacity_map = {1.f, 0.3f, 0.1f};
   context.colormap = "magma";
   s.surfaces.push_back(Surface{extrude_lines(lines, p, backend), build_distance_table(make_circle(16), 32, backend), context});
+  LineSurface drawn;
+  drawn.lines.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  drawn.lines.offsets = {0, 3};
+  drawn.lines.color_value = {0.f, 0.5f, 1.f};
+  drawn.lines.opacity_value = {1.f, 0.25f, 0.f};
+  drawn.lines.arc_length = {0.f, 1.f, 2.f};
+  drawn.lines.occlusion = {{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}, {}, {1, 1, 1, 1, 1, 1}};
+  drawn.material = context;
+  drawn.style.halo = HaloMode::Colored;
+  drawn.style.halo_color = {0.1f, 0.2f, 0.3f};
+  drawn.style.world_width = true;
+  drawn.style.width = 0.01f;
+  drawn.style.shading.shininess = 12.f;
+  s.lines.push_back(drawn);
   s.lighting.headlight = false;
   s.lighting.lights.push_back(PointLight{{1, 2, 3}, {1, 0.9f, 0.8f}, 5.f});
   return s;
@@ -117,6 +131,14 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
     FAIL();
   } catch (const SerializationError& e) {
     EXPECT_NE(std::string(e.what()).find("surface 0"), std::string::npos) << e.what();
+  }
+  Scene short_lines = s;
+  short_lines.lines[0].lines.arc_length.pop_back();
+  try {
+    deserialize_scene(serialize(short_lines));
+    FAIL();
+  } catch (const SerializationError& e) {
+    EXPECT_NE(std::string(e.what()).find("arc_length has 2 values for 3 vertices"), std::string::npos) << e.what();
   }
 }
 

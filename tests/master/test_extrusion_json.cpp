@@ -26,8 +26,10 @@ TEST(SceneFiles, EveryShippedSceneParses) {
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/scenes")) {
     SCOPED_TRACE(e.path().string());
     const auto j = nlohmann::json::parse(read_file(e.path()));
-    ASSERT_TRUE(j.contains("extrusion"));
-    EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
+    // A scene of illuminated lines needs no extrusion; every other one does.
+    const bool drawn = j.contains("render") && j["render"].contains("lines");
+    ASSERT_TRUE(j.contains("extrusion") || drawn);
+    if (j.contains("extrusion")) EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
     RenderSettings settings;
     if (j.contains("render")) {
       EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", settings));
@@ -56,7 +58,15 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
                                                                                    {R"({"ao": {"opacity": [1, 2]}})", "/render/ao/opacity/1"},
                                                                                    {R"({"depth_opacity": [1]})", "/render/depth_opacity"},
                                                                                    {R"({"pulse": {"mode": "saw"}})", "/render/pulse/mode"},
-                                                                                   {R"({"pulse": {"length": 0}})", "/render/pulse/length"}}) {
+                                                                                   {R"({"pulse": {"length": 0}})", "/render/pulse/length"},
+                                                                                   {R"({"lines": {"width": 0}})", "/render/lines/width"},
+                                                                                   {R"({"lines": {"halo": "glow"}})", "/render/lines/halo"},
+                                                                                   {R"({"lines": {"halo_ratio": 0.5}})", "/render/lines/halo_ratio"},
+                                                                                   {R"({"lines": {"halo_color": [1, 1]}})", "/render/lines/halo_color"},
+                                                                                   {R"({"lines": {"shading": {"shininess": 0}}})", "/render/lines/shading/shininess"},
+                                                                                   {R"({"lines": {"shading": {"gloss": 1}}})", "/render/lines/shading/gloss"},
+                                                                                   {R"({"lines": {"color_by_depth": "yes"}})", "/render/lines/color_by_depth"},
+                                                                                   {R"({"lines": [2]})", "/render/lines"}}) {
     try {
       apply_render_settings(nlohmann::json::parse(text), "/render", settings);
       FAIL() << text;
@@ -82,6 +92,25 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
   EXPECT_EQ(settings.lighting.lights[0].intensity, 4.f);
   apply_render_settings(nlohmann::json::parse(R"({"transparency": "opaque"})"), "/render", settings);
   EXPECT_FALSE(m.transparent);
+  EXPECT_FALSE(settings.lines);
+  apply_render_settings(nlohmann::json::parse(R"({"lines": {"width": 0.01, "world_width": true, "halo": "colored", "halo_ratio": 3,
+                                                  "halo_color": [0, 0, 1], "shading": {"shininess": 12, "texture_size": 128},
+                                                  "color_attribute": "curvature", "opacity_attribute": "ao_pz",
+                                                  "color_by_depth": true, "pulse_per_segment": true}})"),
+                        "/render", settings);
+  ASSERT_TRUE(settings.lines);
+  const LineStyle& y = settings.lines->style;
+  EXPECT_TRUE(y.world_width);
+  EXPECT_EQ(y.width, 0.01f);
+  EXPECT_EQ(y.halo, HaloMode::Colored);
+  EXPECT_EQ(y.halo_ratio, 3.f);
+  EXPECT_EQ(y.halo_color, glm::vec3(0, 0, 1));
+  EXPECT_EQ(y.shading.shininess, 12.f);
+  EXPECT_EQ(y.shading.texture_size, 128);
+  EXPECT_EQ(settings.lines->color_attribute, "curvature");
+  EXPECT_EQ(settings.lines->opacity_attribute, "ao_pz");
+  EXPECT_TRUE(v.color_by_depth);
+  EXPECT_TRUE(v.pulse_per_segment);
 }
 
 void expect_error(const std::string& text, const std::string& path, const std::string& fragment) {

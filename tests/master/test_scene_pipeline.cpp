@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "master/scene_pipeline.h"
@@ -74,6 +76,48 @@ TEST(ScenePipeline, RerunsOnlyTheStagesWhoseInputsChanged) {
   ASSERT_EQ(split->surfaces.size(), 2u);
   EXPECT_FALSE(split->surfaces[1].material.transparent);
   EXPECT_TRUE(split->surfaces[0].material.transparent);
+}
+
+// Illuminated lines instead of tubes: the lines' own vertices with their attributes normalized,
+// no extrusion and no distance table; a new halo is a new scene from the same geometry.
+TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
+  const Backend backend = Backend::cpu(1);
+  Counted c;
+  SceneRecipe r = c.recipe();
+  r.lines = LineDrawing{{}, "velocity_magnitude", "t"};
+  r.material.transparent = true;
+  r.material.sigma = 20.f;  // volumetric opacity needs a tube: ignored for lines
+  ScenePipeline p;
+  const auto first = p.build(r, backend);
+  EXPECT_TRUE(first->surfaces.empty());
+  ASSERT_EQ(first->lines.size(), 1u);
+  const LineGeometry& g = first->lines[0].lines;
+  EXPECT_EQ(g.positions.size(), 5u);
+  EXPECT_EQ(g.offsets, (std::vector<std::uint32_t>{0, 3, 5}));
+  EXPECT_EQ(g.color_value, (std::vector<float>{0.f, 0.5f, 1.f, 0.2f, 0.4f}));
+  EXPECT_EQ(g.opacity_value, (std::vector<float>{0.f, 0.5f, 1.f, 0.f, 1.f}));
+  EXPECT_NEAR(g.arc_length[2], std::hypot(0.5f, 0.1f) * 2.f, 1e-6f);  // measured: the lines have none
+  EXPECT_TRUE(g.occlusion.empty());
+  EXPECT_EQ(p.runs().meshes, 1);
+  EXPECT_EQ(p.runs().tables, 0);
+  EXPECT_EQ(triangle_count(*first), 2u * 3u);
+  r.lines->style.halo = HaloMode::Invisible;
+  const auto halo = p.build(r, backend);
+  EXPECT_EQ(halo->version, first->version + 1);
+  EXPECT_EQ(halo->lines[0].style.halo, HaloMode::Invisible);
+  EXPECT_EQ(p.runs().meshes, 1);
+  r.focus = "length>=1.0";
+  const auto split = p.build(r, backend);
+  ASSERT_EQ(split->lines.size(), 2u);
+  EXPECT_EQ(split->lines[1].lines.positions.size(), 3u);  // the 1.5 long line, opaque
+  EXPECT_FALSE(split->lines[1].material.transparent);
+  r.lines->color_attribute = "vorticity";
+  try {
+    p.build(r, backend);
+    FAIL() << "accepted a missing attribute";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no vertex attribute 'vorticity' for the colour"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

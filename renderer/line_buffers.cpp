@@ -1,0 +1,73 @@
+#include "renderer/line_buffers.h"
+
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/vec4.hpp>
+
+#include "renderer/gl/upload.h"
+
+namespace fc {
+
+LineBuffers LineBuffers::upload(const LineSurface& surface) {
+  const LineGeometry& g = surface.lines;
+  validate(g);
+  validate(surface.style.shading);
+  LineBuffers b;
+  b.material = surface.material;
+  b.style = surface.style;
+  b.vao = GlVertexArray::create();
+  const bool occlusion = g.occlusion.size() == g.positions.size();
+  std::vector<glm::vec4> packed(3 * g.positions.size());  // see line.vert
+  for (std::size_t i = 0; i < g.positions.size(); ++i) {
+    const std::array<float, 6> o = occlusion ? g.occlusion[i] : std::array<float, 6>{};
+    packed[3 * i] = glm::vec4(g.positions[i], g.arc_length[i]);
+    packed[3 * i + 1] = glm::vec4(g.color_value[i], g.opacity_value[i], o[4], o[5]);
+    packed[3 * i + 2] = glm::vec4(o[0], o[1], o[2], o[3]);
+  }
+  std::vector<std::uint32_t> starts;
+  starts.reserve(g.segment_count());
+  for (std::size_t l = 0; l < g.line_count(); ++l)
+    for (std::uint32_t i = g.offsets[l]; i + 1 < g.offsets[l + 1]; ++i) starts.push_back(i);
+  b.segment_count = starts.size();
+  b.vertices = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
+  b.segments = upload_buffer(starts.data(), starts.size() * sizeof(std::uint32_t));
+  const int n = surface.style.shading.texture_size;
+  const std::vector<glm::vec2> texels = line_shading_texture(surface.style.shading);
+  b.shading = GlTexture::create_texture(GL_TEXTURE_2D);
+  glTextureStorage2D(b.shading.get(), 1, GL_RG32F, n, n);
+  glTextureSubImage2D(b.shading.get(), 0, 0, 0, n, n, GL_RG, GL_FLOAT, texels.data());
+  glTextureParameteri(b.shading.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(b.shading.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(b.shading.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(b.shading.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  b.textures = MaterialTextures::upload(surface.material);
+  return b;
+}
+
+void LineBuffers::draw(GLuint prog, bool halo, bool opaque, float scene_radius, const glm::vec4& background) const {
+  if (!segment_count) return;
+  const glm::vec4 halo_color = style.halo == HaloMode::Colored ? glm::vec4(style.halo_color, 1.f) : background;
+  glUniform1f(glGetUniformLocation(prog, "u_width"), style.width);
+  glUniform1i(glGetUniformLocation(prog, "u_world_width"), style.world_width);
+  glUniform1f(glGetUniformLocation(prog, "u_width_scale"), halo ? style.halo_ratio : 1.f);
+  glUniform1f(glGetUniformLocation(prog, "u_depth_push"), halo ? style.halo_depth * scene_radius : 0.f);
+  glUniform1i(glGetUniformLocation(prog, "u_caps"), opaque);
+  glUniform1i(glGetUniformLocation(prog, "u_halo"), halo);
+  glUniform4fv(glGetUniformLocation(prog, "u_halo_color"), 1, glm::value_ptr(halo_color));
+  glUniform1f(glGetUniformLocation(prog, "u_ambient"), style.shading.ambient);
+  glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
+  glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
+  textures.bind(prog);
+  glBindTextureUnit(14, shading.get());
+  glUniform1i(glGetUniformLocation(prog, "u_shading"), 14);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
+  glBindVertexArray(vao.get());
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * segment_count));
+  glBindVertexArray(0);
+}
+
+}  // namespace fc

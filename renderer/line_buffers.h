@@ -1,0 +1,34 @@
+#pragma once
+// One LineSurface of a Scene on the GPU: the line vertices and segment starts the strip
+// shader expands (shaders/line.vert), the texture-encoded shading model, and the material's
+// transfer functions. Made once per scene version.
+#include <cstddef>
+
+#include <glm/vec4.hpp>
+
+#include "core/scene.h"
+#include "renderer/gl/gl_object.h"
+#include "renderer/material_textures.h"
+
+namespace fc {
+
+struct LineBuffers {
+  GlVertexArray vao;  // empty: the strip is made from gl_VertexID
+  GlBuffer vertices, segments;
+  GlTexture shading;  // RG32F, (ambient + diffuse, specular) over (L.T, V.T)
+  MaterialTextures textures;
+  std::size_t segment_count = 0;
+  Material material;
+  LineStyle style;
+  bool has_halo() const { return style.halo != HaloMode::None; }
+
+  static LineBuffers upload(const LineSurface& lines);
+
+  // Sets the line's uniforms on `program` (current) and draws its strips: the line itself, or
+  // its halo (wider by the halo ratio, `halo_depth` behind; its colour is the halo colour, or
+  // `background` for opaque halos). `scene_radius` scales the halo depth; `opaque` adds the
+  // square caps that close the joints of opaque lines.
+  void draw(GLuint program, bool halo, bool opaque, float scene_radius, const glm::vec4& background) const;
+};
+
+}  // namespace fc

@@ -1,0 +1,33 @@
+#include "renderer/material_textures.h"
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/colormap.h"
+#include "renderer/gl/upload.h"
+
+namespace fc {
+
+MaterialTextures MaterialTextures::upload(const Material& m) {
+  MaterialTextures t;
+  // A constant colour is a transfer function with one colour.
+  const std::vector<glm::vec3> colors = m.color ? std::vector<glm::vec3>{*m.color, *m.color} : colormap_table(m.colormap);
+  t.transfer = linear_1d(GL_RGB32F, GL_RGB, GLsizei(colors.size()), colors.data());
+  const std::vector<float> opacity = m.opacity_map.size() >= 2 ? m.opacity_map : std::vector<float>{1.f, 1.f};
+  t.opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(opacity.size()), opacity.data());
+  const std::vector<float> by_ao = m.ao_opacity_map.size() >= 2 ? m.ao_opacity_map : std::vector<float>{1.f, 1.f};
+  t.ao_opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(by_ao.size()), by_ao.data());
+  return t;
+}
+
+void MaterialTextures::bind(GLuint prog) const {
+  glBindTextureUnit(0, transfer.get());
+  glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
+  glBindTextureUnit(10, opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
+  glBindTextureUnit(13, ao_opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_ao_opacity_map"), 13);
+}
+
+}  // namespace fc
