@@ -29,11 +29,18 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   }
   std::vector<std::uint32_t> starts;
   starts.reserve(g.segment_count());
+  if (g.positions.size() >= (1u << 30)) throw std::invalid_argument("lines: more than 2^30 vertices");
   for (std::size_t l = 0; l < g.line_count(); ++l)
-    for (std::uint32_t i = g.offsets[l]; i + 1 < g.offsets[l + 1]; ++i) starts.push_back(i);
+    for (std::uint32_t i = g.offsets[l]; i + 1 < g.offsets[l + 1]; ++i)  // see line.vert
+      starts.push_back(i | (i == g.offsets[l] ? 0x80000000u : 0u) | (i + 2 == g.offsets[l + 1] ? 0x40000000u : 0u));
   b.segment_count = starts.size();
   b.vertices = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
   b.segments = upload_buffer(starts.data(), starts.size() * sizeof(std::uint32_t));
+  std::vector<std::uint32_t> corners(6 * starts.size());  // two triangles of four corners each
+  for (std::uint32_t k = 0; k < starts.size(); ++k)
+    for (std::uint32_t c = 0; c < 6; ++c) corners[6 * k + c] = 4 * k + std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}[c];
+  b.corners = upload_buffer(corners.data(), corners.size() * sizeof(std::uint32_t));
+  glVertexArrayElementBuffer(b.vao.get(), b.corners.get());
   const int n = surface.style.shading.texture_size;
   const std::vector<glm::vec2> texels = line_shading_texture(surface.style.shading);
   b.shading = GlTexture::create_texture(GL_TEXTURE_2D);
@@ -47,14 +54,13 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   return b;
 }
 
-void LineBuffers::draw(GLuint prog, bool halo, bool opaque, float scene_radius, const glm::vec4& background) const {
+void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::vec4& background) const {
   if (!segment_count) return;
   const glm::vec4 halo_color = style.halo == HaloMode::Colored ? glm::vec4(style.halo_color, 1.f) : background;
   glUniform1f(glGetUniformLocation(prog, "u_width"), style.width);
   glUniform1i(glGetUniformLocation(prog, "u_world_width"), style.world_width);
   glUniform1f(glGetUniformLocation(prog, "u_width_scale"), halo ? style.halo_ratio : 1.f);
   glUniform1f(glGetUniformLocation(prog, "u_depth_push"), halo ? style.halo_depth * scene_radius : 0.f);
-  glUniform1i(glGetUniformLocation(prog, "u_caps"), opaque);
   glUniform1i(glGetUniformLocation(prog, "u_halo"), halo);
   glUniform4fv(glGetUniformLocation(prog, "u_halo_color"), 1, glm::value_ptr(halo_color));
   glUniform1f(glGetUniformLocation(prog, "u_ambient"), style.shading.ambient);
@@ -66,7 +72,7 @@ void LineBuffers::draw(GLuint prog, bool halo, bool opaque, float scene_radius, 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
   glBindVertexArray(vao.get());
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * segment_count));
+  glDrawElements(GL_TRIANGLES, GLsizei(6 * segment_count), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 

@@ -13,8 +13,8 @@
 namespace fc {
 
 struct LineBuffers {
-  GlVertexArray vao;  // empty: the strip is made from gl_VertexID
-  GlBuffer vertices, segments;
+  GlVertexArray vao;  // no attributes: the strip is made from gl_VertexID; the corner indices
+  GlBuffer vertices, segments, corners;
   GlTexture shading;  // RG32F, (ambient + diffuse, specular) over (L.T, V.T)
   MaterialTextures textures;
   std::size_t segment_count = 0;
@@ -26,9 +26,8 @@ struct LineBuffers {
 
   // Sets the line's uniforms on `program` (current) and draws its strips: the line itself, or
   // its halo (wider by the halo ratio, `halo_depth` behind; its colour is the halo colour, or
-  // `background` for opaque halos). `scene_radius` scales the halo depth; `opaque` adds the
-  // square caps that close the joints of opaque lines.
-  void draw(GLuint program, bool halo, bool opaque, float scene_radius, const glm::vec4& background) const;
+  // `background` for opaque halos). `scene_radius` scales the halo depth.
+  void draw(GLuint program, bool halo, float scene_radius, const glm::vec4& background) const;
 };
 
 }  // namespace fc

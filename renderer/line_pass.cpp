@@ -1,9 +1,9 @@
 // Illuminated lines in the passes. Halos go first, with depth (illuminated-lines paper §5):
 // each is the ring around its line, pushed a little behind it, so a line passing behind is
 // cut next to the line in front while lines that touch in depth are not; invisible halos
-// write depth only, so the background shows through the cut. Then opaque lines with square
-// caps that close their joints. Transparent lines go through the view's technique with the
-// meshes (drawn from both sides, without caps: overlapping caps would count twice).
+// write depth only, so the background shows through the cut. Then opaque lines. Transparent
+// lines go through the view's technique with the meshes, drawn from both sides (their mitred
+// strips cover each pixel once).
 #include <string>
 
 #include "renderer/passes.h"
@@ -24,7 +24,7 @@ void draw_line_halos(const PassInputs& in) {
       if (!prog) prog = use_line_program(in, 0);
       const bool invisible = l->style.halo == HaloMode::Invisible;
       if (invisible) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      l->draw(prog, true, list == &in.opaque_lines, in.scene_radius, in.view.background);
+      l->draw(prog, true, in.scene_radius, in.view.background);
       if (invisible) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
 }
@@ -32,12 +32,12 @@ void draw_line_halos(const PassInputs& in) {
 void draw_opaque_lines(const PassInputs& in) {
   if (in.opaque_lines.empty()) return;
   const GLuint prog = use_line_program(in, 0);
-  for (const LineBuffers* l : in.opaque_lines) l->draw(prog, false, true, in.scene_radius, in.view.background);
+  for (const LineBuffers* l : in.opaque_lines) l->draw(prog, false, in.scene_radius, in.view.background);
 }
 
 void draw_transparent_lines(const PassInputs& in, GLuint prog) {
   glDisable(GL_CULL_FACE);
-  for (const LineBuffers* l : in.transparent_lines) l->draw(prog, false, false, in.scene_radius, in.view.background);
+  for (const LineBuffers* l : in.transparent_lines) l->draw(prog, false, in.scene_radius, in.view.background);
 }
 
 }  // namespace fc

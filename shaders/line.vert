@@ -1,14 +1,19 @@
 #version 450 core
-// Illuminated lines as screen-aligned strips (the core profile has no wide lines): six
-// vertices per segment, two triangles made here from the segment's two line vertices. The
-// width is in pixels, or in world units scaled by depth (dense-lines paper §7). Halos are the
-// same strips, wider by the halo ratio and pushed back along the view ray.
+// Illuminated lines as screen-aligned strips (the core profile has no wide lines): four
+// corners per segment, made here from the segment's two line vertices. Where two segments
+// meet, both put their corners on the same miter (the bisector of their screen normals), so
+// the strip has neither gaps nor overlaps: transparent lines blend once per pixel, and short
+// segments cost no more fragments than the line covers. Line ends get square caps. The width
+// is in pixels, or in world units scaled by depth (dense-lines paper §7). Halos are the same
+// strips, wider by the halo ratio and pushed back along the view ray.
 #include "pulse.glsl"
 
 // Per line vertex, three vec4s: (position, arc length), (colour value, opacity value, AO +z,
 // AO -z), (AO +x, -x, +y, -y).
 layout(std430, binding = 0) readonly buffer LineVertices { vec4 vertex_data[]; };
+// Per segment: its first vertex, bit 31 set when it starts its line, bit 30 when it ends it.
 layout(std430, binding = 1) readonly buffer Segments { uint segment_start[]; };
+const uint FIRST_OF_LINE = 0x80000000u, LAST_OF_LINE = 0x40000000u;
 
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -20,7 +25,6 @@ uniform float u_width;            // pixels, or world units with u_world_width
 uniform bool u_world_width;
 uniform float u_width_scale;      // 1 for a line, the halo ratio for its halo
 uniform float u_depth_push;       // world units along the view ray (halos sit behind their line)
-uniform bool u_caps;              // opaque lines overlap at joints; transparent ones must not
 uniform bool u_pulse_per_segment; // the paper's unit: one value per segment (else per vertex)
 
 out vec3 v_world;
@@ -38,10 +42,13 @@ vec3 pushed(vec3 p) {
 }
 
 void main() {
-  const uint ends[6] = uint[](0u, 1u, 1u, 0u, 1u, 0u);
-  const float sides[6] = float[](-1.0, -1.0, 1.0, -1.0, 1.0, 1.0);
-  uint corner = uint(gl_VertexID) % 6u;
-  uint i0 = segment_start[uint(gl_VertexID) / 6u];
+  // Four corners per segment, two triangles (0 1 2, 0 2 3) from the index buffer, so the
+  // vertex cache shades each corner once.
+  const uint ends[4] = uint[](0u, 1u, 1u, 0u);
+  const float sides[4] = float[](-1.0, -1.0, 1.0, 1.0);
+  uint corner = uint(gl_VertexID) % 4u;
+  uint flags = segment_start[uint(gl_VertexID) / 4u];
+  uint i0 = flags & ~(FIRST_OF_LINE | LAST_OF_LINE);
   uint end = ends[corner];
   vec4 a = vertex_data[3u * i0], b = vertex_data[3u * (i0 + 1u)];
   uint i = i0 + end;
@@ -71,19 +78,35 @@ void main() {
   vec2 across = vec2(-along.y, along.x);
   float half_width = 0.5 * u_width * u_width_scale * thickness;
   if (u_world_width) half_width *= u_pixels_per_unit / max(end == 0u ? e0.w : e1.w, near_w);
-  // Caps: the strip goes on past each end by half the width. The extension is made along the
-  // segment itself (as far as the segment is long on screen), so that the position and arc
-  // length interpolated over the strip stay those of the line; what remains of it (a segment
-  // seen end-on) is added on screen.
   bool clipped = end == 0u ? f0 > 0.0 : f1 < 1.0;
-  float cap = u_caps && !clipped ? half_width : 0.0;
+  bool line_end = (flags & (end == 0u ? FIRST_OF_LINE : LAST_OF_LINE)) != 0u;
+  // The joint: the neighbouring segment's screen direction, in the line's own orientation.
+  vec2 normal = across;
+  if (!line_end && !clipped) {
+    vec4 cn = u_view_projection * vec4(pushed(vertex_data[3u * (end == 0u ? i0 - 1u : i0 + 2u)].xyz), 1.0);
+    vec2 here = end == 0u ? s0 : s1;
+    vec2 other = cn.w >= near_w ? (end == 0u ? here - cn.xy / cn.w * half_size : cn.xy / cn.w * half_size - here) : vec2(0.0);
+    if (dot(other, other) > 1e-12) {
+      other = normalize(other);
+      vec2 m = vec2(-other.y, other.x) + across;  // the same sum from both segments
+      if (dot(m, m) > 1e-12) {
+        m = normalize(m);
+        normal = m / max(dot(m, across), 0.5);  // a miter at most twice the half width
+      }
+    }
+  }
+  // Caps: at the line's ends the strip goes on by half the width. The extension is made along
+  // the segment itself (as far as the segment is long on screen), so that the position and
+  // arc length interpolated over the strip stay those of the line; what remains of it (a
+  // segment seen end-on) is added on screen.
+  float cap = line_end && !clipped ? half_width : 0.0;
   float extend = min(cap / max(pixels, 1e-6), 1.0) * (f1 - f0);
   float f = end == 0u ? f0 - extend : f1 + extend;
   vec4 clip = mix(c0, c1, f);
   v_world = mix(a.xyz, b.xyz, f);
   v_arc = mix(a.w, b.w, f);
   float rest = max(cap - extend / max(f1 - f0, 1e-6) * pixels, 0.0);
-  vec2 offset = across * sides[corner] * half_width + along * (end == 0u ? -rest : rest);
+  vec2 offset = normal * sides[corner] * half_width + along * (end == 0u ? -rest : rest);
   if (clip.w > 0.0) {
     // Snapped to 1/64 pixel of the whole image, like mesh.vert: tiles rasterize as the whole.
     vec2 window = (clip.xy / clip.w + 1.0) * half_size + offset;

@@ -11,7 +11,9 @@
 
 #include "gpu/attributes/curve_attributes.h"
 #include "gpu/distance/traveled_distance.h"
+#include "gpu/ao/line_ao.h"
 #include "gpu/extrude/extrude.h"
+#include "gpu/lines/line_geometry.h"
 #include "master/fields/analytic_fields.h"
 #include "master/io/vtk_legacy.h"
 #include "renderer/gl/headless_context.h"
@@ -45,6 +47,8 @@ struct BenchRender {
   float radius = 0.004f;
   std::string write_mesh;  // also write the benchmark mesh (for the VTK peer)
   std::string only;        // just this mode
+  int line_seeds = 1000, line_steps = 300;  // the dense-lines rows: traced both ways
+  std::string halo = "invisible";
 };
 
 struct BenchExtrude {
@@ -59,6 +63,50 @@ std::size_t mesh_bytes(const Mesh& m) {
          m.ring_count() * (4 + 3 * 12 + 5 * 4);
 }
 
+
+// The dense-lines rows of bench render: the tornado's lines traced both ways, line AO (the
+// paper's 128 x 20 x 2), drawn as illuminated lines with invisible halos, transparent through
+// MBOIT with 4 moments and opaque.
+void bench_dense_lines(const BenchRender& rb, const VectorField& field, const std::string& renderer_name, const Backend& backend) {
+  TraceParams tp;
+  tp.max_steps = rb.line_steps;
+  tp.direction = Direction::Both;
+  TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(rb.line_seeds), 1), tp, backend);
+  compute_curve_attributes(r.lines, backend);
+  compute_field_attributes(r.lines, field, backend);
+  const auto ao_start = std::chrono::steady_clock::now();
+  set_line_ao_attributes(r.lines, compute_line_ao(r.lines, LineAoParams{}, backend));
+  const double ao_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ao_start).count();
+  LineSurface lines{line_geometry(r.lines, "velocity_magnitude", "velocity_magnitude", backend), {}, {}};
+  lines.style.width = 2.f;
+  lines.style.halo = rb.halo == "none" ? HaloMode::None : rb.halo == "opaque" ? HaloMode::Opaque : rb.halo == "colored" ? HaloMode::Colored : HaloMode::Invisible;
+  lines.material.alpha = 0.7f;
+  lines.material.ao_opacity_map = {1.f, 0.4f};
+  const std::size_t segments = lines.lines.segment_count(), line_count = lines.lines.line_count();
+  Bounds box;
+  for (const glm::vec3& p : lines.lines.positions) box.add(p);
+  const View framing = framing_view(box, rb.width, rb.height);
+  for (const bool transparent : {true, false}) {
+    const char* name = transparent ? "dense_lines" : "dense_lines_opaque";
+    if (!rb.only.empty() && rb.only != name) continue;
+    Scene scene;
+    scene.version = 1;
+    lines.material.transparent = transparent;
+    scene.lines.push_back(lines);
+    Renderer renderer;
+    renderer.set_scene(std::make_shared<const Scene>(std::move(scene)));
+    View v = framing;
+    v.transparency = View::Transparency::Mboit;
+    const auto [med, mn] = time_runs(rb.runs, [&] {
+      renderer.draw(v);
+      glFinish();
+    });
+    std::printf("%s\n", nlohmann::json{{"bench", "render"}, {"mode", name}, {"width", rb.width}, {"height", rb.height}, {"lines", line_count},
+                                        {"segments", segments}, {"halo", rb.halo}, {"ao", "128x20x2"}, {"ao_seconds", ao_seconds},
+                                        {"transparency", transparent ? "mboit4" : "opaque"}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
+                                        {"renderer", renderer_name}}.dump().c_str());
+  }
+}
 
 }  // namespace
 
@@ -84,13 +132,17 @@ CommandRun add_bench_command(CLI::App& app) {
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
   extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
   auto rb = std::make_shared<BenchRender>();
-  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT with 4/6/8 power and 4 trigonometric moments, blended, exact (depth peeling)");
+  CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT with 4/6/8 power and 4 trigonometric moments, blended, exact (depth peeling); then dense illuminated lines with halos and AO (MBOIT and opaque)");
   render->add_option("--width", rb->width, "image width")->capture_default_str();
   render->add_option("--height", rb->height, "image height")->capture_default_str();
   render->add_option("--seeds", rb->seeds, "tornado streamlines")->capture_default_str();
   render->add_option("--max-steps", rb->max_steps, "steps per line")->capture_default_str();
   render->add_option("--runs", rb->runs, "timed frames (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
-  render->add_option("--only", rb->only, "one mode: opaque, mboit4, mboit6, mboit8, mboit4_trigonometric, blended or exact");
+  render->add_option("--only", rb->only, "one mode: opaque, mboit4, mboit6, mboit8, mboit4_trigonometric, blended, exact, dense_lines or dense_lines_opaque");
+  render->add_option("--line-seeds", rb->line_seeds, "dense-lines rows: tornado streamlines, traced both ways")->capture_default_str();
+  render->add_option("--line-steps", rb->line_steps, "dense-lines rows: steps per direction")->capture_default_str();
+  render->add_option("--halo", rb->halo, "dense-lines rows: none, invisible, opaque or colored")
+      ->capture_default_str()->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
   const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
                    ao = add_bench_ao_command(*bench);
@@ -142,6 +194,7 @@ CommandRun add_bench_command(CLI::App& app) {
                                             {"triangles", triangles}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
                                             {"renderer", context->info().renderer}}.dump().c_str());
       }
+      if (rb->only.empty() || rb->only.starts_with("dense_lines")) bench_dense_lines(*rb, field, context->info().renderer, backend);
       return 0;
     }
     if (extrude->parsed()) {

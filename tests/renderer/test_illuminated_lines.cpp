@@ -195,6 +195,40 @@ TEST(IlluminatedLines, TransparentLinesComposite) {
   }
 }
 
+// Mitred joints: a transparent polyline bent by 90 and 45 degrees covers every pixel of its
+// strip once (no pixel blends twice where segments meet) and leaves no gap at the bends.
+TEST(IlluminatedLines, JointsNeitherOverlapNorGap) {
+  FC_REQUIRE_GL();
+  LineSurface s{{}, grey_lines(true, 0.5f), {}};
+  const std::vector<glm::vec3> pts = {{-0.7f, -0.5f, 0}, {-0.2f, 0.f, 0}, {0.3f, -0.5f, 0}, {0.8f, -0.5f, 0}};
+  for (glm::vec3 p : pts) {
+    s.lines.positions.push_back(p);
+    s.lines.color_value.push_back(1.f);
+    s.lines.opacity_value.push_back(1.f);
+    s.lines.arc_length.push_back(0.f);
+  }
+  s.lines.offsets = {0, 4};
+  s.style.width = 8.f;
+  View v = black_orthographic(64);
+  v.transparency = View::Transparency::Blended;
+  const Image img = renderer_for_lines({s})->render(v);
+  int covered = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float a = img.at(x, y).a;
+      covered += a > 0.f;
+      if (a > 0.f) ASSERT_NEAR(a, 0.5f, 1e-3f) << x << "," << y;
+    }
+  // The apex (x = -0.2, y = 0: column 25.6, row 32) and the inside of both bends are covered.
+  EXPECT_NEAR(img.at(25, 33).a, 0.5f, 1e-3f);
+  EXPECT_NEAR(img.at(25, 29).a, 0.5f, 1e-3f);  // 3 pixels above the apex, inside the miter
+  EXPECT_NEAR(img.at(41, 46).a, 0.5f, 1e-3f);  // the 45-degree bend at x = 0.3, y = -0.5
+  // About the strip's area: mitred, it is the centreline's length in pixels (plus the two
+  // caps of half the width) times the width.
+  const float length = 32.f * (2.f * std::sqrt(0.5f) + 0.5f) + 8.f;
+  EXPECT_NEAR(float(covered), length * 8.f, 0.08f * length * 8.f);
+}
+
 // Pulses per segment (illuminated-lines paper §7): each segment takes the value at its middle.
 // A dash of length 0.5 and spacing 0.5 on segments of 0.3: the segment [0.3, 0.6] (middle
 // 0.45, in the dash) is hidden as a whole, so arc 0.55 is hidden, while per fragment it shows.
