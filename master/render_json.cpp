@@ -73,7 +73,7 @@ float number_in(const nlohmann::json& j, const std::string& path, float lo, floa
 void parse_lines(const nlohmann::json& j, const std::string& path, RenderSettings& settings) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: {\"width\", \"halo\", ...}");
   allow_keys(j, path, {"width", "world_width", "halo", "halo_ratio", "halo_color", "halo_depth", "shading", "color_attribute", "opacity_attribute",
-                       "color_by_depth", "pulse_per_segment"});
+                       "pulse_per_segment"});
   LineDrawing d = settings.lines.value_or(LineDrawing{});
   LineStyle& y = d.style;
   if (j.contains("world_width")) y.world_width = flag(j["world_width"], path + "/world_width");
@@ -104,7 +104,6 @@ void parse_lines(const nlohmann::json& j, const std::string& path, RenderSetting
   }
   if (j.contains("color_attribute")) d.color_attribute = text(j["color_attribute"], path + "/color_attribute");
   if (j.contains("opacity_attribute")) d.opacity_attribute = text(j["opacity_attribute"], path + "/opacity_attribute");
-  if (j.contains("color_by_depth")) settings.view.color_by_depth = flag(j["color_by_depth"], path + "/color_by_depth");
   if (j.contains("pulse_per_segment")) settings.view.pulse_per_segment = flag(j["pulse_per_segment"], path + "/pulse_per_segment");
   settings.lines = d;
 }
@@ -115,7 +114,8 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   View& v = settings.view;
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
-                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "lines"});
+                       "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "color_by_depth", "lines"});
+  if (j.contains("color_by_depth")) v.color_by_depth = flag(j["color_by_depth"], path + "/color_by_depth");
   if (j.contains("lines")) parse_lines(j["lines"], path + "/lines", settings);
   if (j.contains("depth_opacity")) {  // 2 to 4 values, near to far, resampled to the 4 the shader takes
     const auto& d = j["depth_opacity"];

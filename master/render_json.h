@@ -18,8 +18,8 @@
 //              "halo_ratio": 2.5, "halo_color": [r, g, b], "halo_depth": 0.02,
 //              "shading": {"ambient", "diffuse", "diffuse_exponent", "specular", "shininess",
 //                          "texture_size"},
-//              "color_attribute": "...", "opacity_attribute": "...",
-//              "color_by_depth": false, "pulse_per_segment": false}}
+//              "color_attribute": "...", "opacity_attribute": "...", "pulse_per_segment": false},
+//    "color_by_depth": false}  (colour by the distance from the eye, near to far, per frame)
 //      (draw the lines as texture-shaded illuminated lines with halos instead of tubes; the
 //       attributes default to the extrusion's colour and glyph attributes)
 // "transparency" other than "opaque" makes the tubes transparent, composited that way; sigma > 0

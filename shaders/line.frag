@@ -9,9 +9,6 @@
 #if LINE_PASS == 1 || LINE_PASS == 2
 #include "moment_oit.glsl"
 #endif
-#ifndef FC_DEPTH_COLOR
-#define FC_DEPTH_COLOR 0
-#endif
 
 in vec3 v_world;
 in vec3 v_tangent;
@@ -35,7 +32,6 @@ uniform vec4 u_halo_color;       // opaque halos: the background, its alpha incl
 uniform float u_width_scale;     // the halo ratio while drawing halos
 uniform bool u_pulse_per_segment;
 uniform vec2 u_depth_range;       // eye distances the depth opacity spans (transparent geometry)
-uniform vec2 u_color_depth_range; // eye distances the depth colour spans (all geometry)
 #if FC_AO
 uniform sampler1D u_ao_opacity_map;
 #endif
@@ -78,8 +74,7 @@ vec3 line_color() {
   if (u_halo) return u_halo_color.rgb;
   vec3 t = normalize(v_tangent);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
-  float value = FC_DEPTH_COLOR != 0 ? share_of(u_color_depth_range) : clamp(v_color_value, 0.0, 1.0);
-  vec3 base = texture(u_transfer, value).rgb;
+  vec3 base = texture(u_transfer, color_input(v_color_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   vec3 c = u_ambient * base;
   if (u_headlight) {
     vec2 k = line_light(t, v, v);

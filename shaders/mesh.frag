@@ -26,7 +26,7 @@ void main() {
   vec3 n = normalize(v_normal);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)
-  vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
+  vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   out_color = vec4(occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION), 1.0);
   out_normal = vec4(n, 1.0);
 }

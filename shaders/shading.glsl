@@ -52,6 +52,21 @@ bool cut_off(vec3 world, vec3 eye, vec3 view_dir) { return u_depth_cutoff > 0.0 
 bool cut_off(vec3 world, vec3 eye, vec3 view_dir) { return false; }
 #endif
 
+// The colour transfer function's input: the value, or with FC_DEPTH_COLOR the distance from
+// the eye as a share of the scene's range of distances (near 0, far 1), per frame.
+#ifndef FC_DEPTH_COLOR
+#define FC_DEPTH_COLOR 0
+#endif
+#if FC_DEPTH_COLOR
+uniform vec2 u_color_depth_range;
+float color_input(float value, vec3 world, vec3 eye, vec3 view_dir, bool orthographic) {
+  float d = orthographic ? dot(world - eye, view_dir) : length(world - eye);
+  return clamp((d - u_color_depth_range.x) / max(u_color_depth_range.y - u_color_depth_range.x, 1e-6), 0.0, 1.0);
+}
+#else
+float color_input(float value, vec3 world, vec3 eye, vec3 view_dir, bool orthographic) { return clamp(value, 0.0, 1.0); }
+#endif
+
 // Line AO darkens the light a surface receives by this share of its occlusion.
 #if FC_AO
 uniform float u_ao_strength;

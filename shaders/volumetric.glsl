@@ -96,6 +96,6 @@ vec3 fragment_color(vec3 ray) {
   vec3 n = normalize(v_normal);
   vec3 v = -ray;
   if (dot(n, v) < 0.0) n = -n;
-  vec3 base = texture(u_transfer, clamp(v_value, 0.0, 1.0)).rgb;
+  vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   return occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION);
 }

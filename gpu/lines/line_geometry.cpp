@@ -9,17 +9,32 @@
 namespace fc {
 
 namespace {
-const Attribute& attribute(const LineSet& lines, const std::string& name, const char* role) {
-  if (const Attribute* a = lines.find_vertex_attribute(name)) return *a;
+// A vertex attribute, or a line attribute (length, ...) that every vertex of its line takes.
+struct PerVertex {
+  const Attribute* attribute = nullptr;
+  const std::vector<std::uint32_t>* line_of_vertex = nullptr;  // set for line attributes
+  float normalized(std::size_t v) const {
+    const float x = attribute->normalized(line_of_vertex ? (*line_of_vertex)[v] : v);
+    return std::isfinite(x) ? x : 0.f;
+  }
+};
+
+PerVertex attribute(const LineSet& lines, const std::string& name, const char* role, const std::vector<std::uint32_t>& line_of_vertex) {
+  if (const Attribute* a = lines.find_vertex_attribute(name)) return {a, nullptr};
+  if (const Attribute* a = lines.find_line_attribute(name)) return {a, &line_of_vertex};
   std::string known;
   for (const Attribute& a : lines.vertex_attributes) known += (known.empty() ? "" : ", ") + a.name;
+  for (const Attribute& a : lines.line_attributes) known += (known.empty() ? "" : ", ") + a.name;
   throw std::invalid_argument(std::string("lines: no vertex attribute '") + name + "' for the " + role + " (they have: " + known + ")");
 }
 }  // namespace
 
 LineGeometry line_geometry(const LineSet& lines, const std::string& color_attribute, const std::string& opacity_attribute, const Backend& backend) {
-  const Attribute& color = attribute(lines, color_attribute, "colour");
-  const Attribute& opacity = attribute(lines, opacity_attribute, "opacity");
+  std::vector<std::uint32_t> line_of_vertex(lines.vertex_count());
+  for (std::size_t l = 0; l < lines.line_count(); ++l)
+    std::fill(line_of_vertex.begin() + lines.offsets[l], line_of_vertex.begin() + lines.offsets[l + 1], std::uint32_t(l));
+  const PerVertex color = attribute(lines, color_attribute, "colour", line_of_vertex);
+  const PerVertex opacity = attribute(lines, opacity_attribute, "opacity", line_of_vertex);
   const Attribute* arc = lines.find_vertex_attribute("arc_length");
   const char* ao_names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
   const Attribute* ao[6];
@@ -33,11 +48,10 @@ LineGeometry line_geometry(const LineSet& lines, const std::string& color_attrib
   g.opacity_value.resize(n);
   g.arc_length.resize(n);
   if (has_ao) g.occlusion.resize(n);
-  auto finite_or_zero = [](float x) { return std::isfinite(x) ? x : 0.f; };
   parallel_for(backend, std::int64_t(n), 4096, [&](std::int64_t i) {
     const std::size_t v = std::size_t(i);
-    g.color_value[v] = finite_or_zero(color.normalized(v));
-    g.opacity_value[v] = finite_or_zero(opacity.normalized(v));
+    g.color_value[v] = color.normalized(v);
+    g.opacity_value[v] = opacity.normalized(v);
     g.arc_length[v] = arc ? arc->values[v] : 0.f;
     if (has_ao)
       for (int h = 0; h < 6; ++h) g.occlusion[v][std::size_t(h)] = ao[h]->values[v];

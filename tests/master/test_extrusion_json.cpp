@@ -65,7 +65,7 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
                                                                                    {R"({"lines": {"halo_color": [1, 1]}})", "/render/lines/halo_color"},
                                                                                    {R"({"lines": {"shading": {"shininess": 0}}})", "/render/lines/shading/shininess"},
                                                                                    {R"({"lines": {"shading": {"gloss": 1}}})", "/render/lines/shading/gloss"},
-                                                                                   {R"({"lines": {"color_by_depth": "yes"}})", "/render/lines/color_by_depth"},
+                                                                                   {R"({"color_by_depth": "yes"})", "/render/color_by_depth"},
                                                                                    {R"({"lines": [2]})", "/render/lines"}}) {
     try {
       apply_render_settings(nlohmann::json::parse(text), "/render", settings);
@@ -96,7 +96,7 @@ TEST(SceneFiles, RenderSettingsErrorsNameTheJsonPath) {
   apply_render_settings(nlohmann::json::parse(R"({"lines": {"width": 0.01, "world_width": true, "halo": "colored", "halo_ratio": 3,
                                                   "halo_color": [0, 0, 1], "shading": {"shininess": 12, "texture_size": 128},
                                                   "color_attribute": "curvature", "opacity_attribute": "ao_pz",
-                                                  "color_by_depth": true, "pulse_per_segment": true}})"),
+                                                  "pulse_per_segment": true}, "color_by_depth": true})"),
                         "/render", settings);
   ASSERT_TRUE(settings.lines);
   const LineStyle& y = settings.lines->style;

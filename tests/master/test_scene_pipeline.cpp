@@ -111,6 +111,10 @@ TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
   ASSERT_EQ(split->lines.size(), 2u);
   EXPECT_EQ(split->lines[1].lines.positions.size(), 3u);  // the 1.5 long line, opaque
   EXPECT_FALSE(split->lines[1].material.transparent);
+  r.lines->color_attribute = "length";  // a line attribute: every vertex of the line takes it
+  r.focus.clear();
+  const auto by_length = p.build(r, backend);
+  EXPECT_EQ(by_length->lines[0].lines.color_value, (std::vector<float>{1.f, 1.f, 1.f, 0.f, 0.f}));
   r.lines->color_attribute = "vorticity";
   try {
     p.build(r, backend);

@@ -280,6 +280,15 @@ TEST(IlluminatedLines, ColourByDepthRunsNearToFar) {
   EXPECT_NEAR(img.at(32, 15).r, expected(4.2f), 0.01f);
   EXPECT_NEAR(img.at(32, 47).r, expected(5.8f), 0.01f);
   EXPECT_LT(img.at(32, 47).r, plain);
+  // Tubes and surfaces too: a square at the middle of its own depth range reads the middle of
+  // the transfer function, as a square of value 0.5 does without it.
+  Mesh half = square();
+  half.ring_value = {0.5f};
+  View flat = black_orthographic(16);
+  const glm::vec4 by_value = renderer_for(half, grey())->render(flat).at(8, 8);
+  flat.color_by_depth = true;
+  const glm::vec4 by_depth = renderer_for(square(), grey())->render(flat).at(8, 8);
+  EXPECT_NEAR(by_depth.r, by_value.r, 2e-3f);
 }
 
 // A wall of 2 x 2 tiles with their guard band shows what the whole frustum shows, halos and
