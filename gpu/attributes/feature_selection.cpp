@@ -23,13 +23,36 @@ std::vector<float> percentile_ranks(const std::vector<float>& values) {
   return rank;
 }
 
+namespace {
+constexpr std::int64_t kSelectionWindow = 4;  // vertices on each side
+}  // namespace
+
 void compute_feature_selections(LineSet& lines, const Backend& backend) {
   const Attribute* curvature = lines.find_vertex_attribute("curvature");
   const Attribute* torsion = lines.find_vertex_attribute("torsion");
   const Attribute* length = lines.find_line_attribute("length");
   if (!curvature || !torsion || !length) throw std::invalid_argument("feature selections need curvature, torsion and length (compute_curve_attributes)");
-  const std::vector<float> c = percentile_ranks(curvature->values), t = percentile_ranks(torsion->values), l = percentile_ranks(length->values);
+  // Finite-difference torsion is noisy (it takes third derivatives): the selections read
+  // torsion and curvature averaged along each line over a few vertices, so they pick out
+  // stretches of lines rather than single vertices.
   const std::size_t nv = lines.vertex_count();
+  std::vector<float> smooth_curvature(nv), smooth_torsion(nv);
+  parallel_for(backend, std::int64_t(lines.line_count()), 64, [&](std::int64_t line) {
+    const std::int64_t first = lines.offsets[std::size_t(line)], end = lines.offsets[std::size_t(line) + 1];
+    for (std::int64_t v = first; v < end; ++v) {
+      double sum_c = 0.0, sum_t = 0.0;
+      int n = 0;
+      for (std::int64_t u = std::max(first, v - kSelectionWindow); u <= std::min(end - 1, v + kSelectionWindow); ++u) {
+        const float cu = curvature->values[std::size_t(u)], tu = torsion->values[std::size_t(u)];
+        if (!std::isfinite(cu) || !std::isfinite(tu)) continue;
+        sum_c += cu, sum_t += tu, ++n;
+      }
+      smooth_curvature[std::size_t(v)] = n ? float(sum_c / n) : NAN;
+      smooth_torsion[std::size_t(v)] = n ? float(sum_t / n) : NAN;
+    }
+  });
+  const std::vector<float> c = percentile_ranks(smooth_curvature), l = percentile_ranks(length->values);
+  std::vector<float> t = percentile_ranks(smooth_torsion);
   std::vector<float> vortex(nv), turbulence(nv), not_vortex(nv), not_turbulence(nv);
   parallel_for(backend, std::int64_t(lines.line_count()), 64, [&](std::int64_t line) {
     for (std::uint32_t v = lines.offsets[std::size_t(line)]; v < lines.offsets[std::size_t(line) + 1]; ++v) {
@@ -43,6 +66,7 @@ void compute_feature_selections(LineSet& lines, const Backend& backend) {
   lines.set_vertex_attribute("turbulence", std::move(turbulence));
   lines.set_vertex_attribute("not_vortex_core", std::move(not_vortex));
   lines.set_vertex_attribute("not_turbulence", std::move(not_turbulence));
+  lines.set_vertex_attribute("torsion_rank", std::move(t));
 }
 
 }  // namespace fc

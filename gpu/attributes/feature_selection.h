@@ -8,8 +8,10 @@
 
 namespace fc {
 
-// Adds vertex attributes vortex_core, turbulence, not_vortex_core and not_turbulence, in [0, 1].
-// Needs curvature, torsion (vertex) and length (line): compute_curve_attributes first.
+// Adds vertex attributes vortex_core, turbulence, not_vortex_core and not_turbulence, in [0, 1],
+// from torsion and curvature averaged over 9 vertices along each line, and torsion_rank (that
+// torsion's rank: the paper's Fig. 6 colours by it). Needs curvature, torsion (vertex) and
+// length (line): compute_curve_attributes first.
 void compute_feature_selections(LineSet& lines, const Backend& backend);
 
 // Each value's percentile rank in [0, 1] (ties share the lower rank; NaN ranks 0).

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -49,6 +50,17 @@ TEST(FeatureSelection, VortexCoresAndTurbulenceWhereThePaperFindsThem) {
   EXPECT_GT(turbulence[2], turbulence[0]);
   EXPECT_GT(turbulence[2], turbulence[1]);
   EXPECT_NEAR(mean_of(s, "not_vortex_core", 1), 1.f - vortex[1], 1e-5f);
+  // A single noisy vertex of torsion on the straight line (three times the helix's) does not
+  // make that vertex a full vortex core: the selection reads torsion averaged along the line
+  // over 9 vertices, so it ranks below the helix's torsion (alone it would rank first, and with
+  // the line's zero curvature score 1).
+  LineSet spiked = s;
+  for (Attribute& a : spiked.vertex_attributes)
+    if (a.name == "torsion") a.values[30] = 3.f * a.values[spiked.offsets[1] + 30];
+  compute_feature_selections(spiked, backend);
+  EXPECT_LT(spiked.find_vertex_attribute("vortex_core")->values[30], 0.6f);
+  EXPECT_LT(spiked.find_vertex_attribute("torsion_rank")->values[30], spiked.find_vertex_attribute("torsion_rank")->values[spiked.offsets[1] + 30]);
+  EXPECT_GT(mean_of(s, "torsion_rank", 1), mean_of(s, "torsion_rank", 0));
   LineSet bare;
   append_line(bare, straight.data(), straight.size());
   EXPECT_THROW(compute_feature_selections(bare, backend), std::invalid_argument);
