@@ -173,6 +173,7 @@ struct MergedStencil {
   // Few entries differ in the set of bins they belong to (291 sets for 33,401 entries at
   // r = 20, 2 subdivisions), so neighbours are summed per set, then the sets into bins.
   std::vector<std::uint16_t> bin_set;   // per entry
+  std::vector<std::uint32_t> log_row;   // per entry: where its squared distance starts in OpenLog's table
   std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
   std::vector<std::uint16_t> set_bins;
   std::array<int, 7> bin_base{};        // hemisphere h owns bins bin_base[h] .. bin_base[h + 1]
@@ -251,10 +252,14 @@ struct OpenLog {
   double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[std::size_t(q) * (max_count + 1) + n]; }
 };
 
+// An occlusion below this (as -log(1 - o)) is 0: far below what a float stores next to 1, and
+// above the rounding left when a line's own passes are taken out of a bin only it occupies.
+constexpr double kNegligibleLog = 1e-12;
+
 // Steps 2-6 on the density g.
 LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p, const OpenLog& open_log, const Backend& backend,
                const ProgressFn& progress) {
-  const MergedStencil stencil = merge_hemispheres(p.max_distance, p.subdivisions);
+  MergedStencil stencil = merge_hemispheres(p.max_distance, p.subdivisions);
   const std::size_t size = std::size_t(g.size);
   auto voxel_index = [&](const glm::ivec3& c) { return (std::size_t(c.z) * size + std::size_t(c.y)) * size + std::size_t(c.x); };
   // Each line's voxels in order, as step 1 counts them: the line's own passes near a voxel.
@@ -296,26 +301,27 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   // Step 5, per voxel: the bins' sums with all lines counted, once; then each line with
   // vertices there takes its own passes back out of the few bins they fall in.
   const std::size_t set_count = stencil.set_first.size() - 1;
+  const double* table = open_log.table.empty() ? nullptr : open_log.table.data();
+  std::vector<std::uint8_t> byte_counts;
+  if (table && open_log.max_count <= 255) byte_counts.assign(g.counts.begin(), g.counts.end());
+  const std::uint8_t* small_counts = byte_counts.empty() ? nullptr : byte_counts.data();
+  stencil.log_row.resize(stencil.squared.size());
+  for (std::size_t e = 0; e < stencil.squared.size(); ++e) stencil.log_row[e] = std::uint32_t(stencil.squared[e]) * (open_log.max_count + 1);
   parallel_for(backend, std::int64_t(group_first.size() - 1), 4, [&](std::int64_t group) {
     const std::uint32_t g0 = group_first[std::size_t(group)], g1 = group_first[std::size_t(group) + 1];
     const glm::ivec3 c = occupied[by_voxel[g0]].first;
     // Per bin-set and per bin: the sum of log(1 - a) and the number of occupied neighbours;
     // per line, the change when its own passes are taken out and the neighbours only it holds.
     thread_local std::vector<double> set_log, bin_log, bin_open, set_delta, bin_delta;
-    thread_local std::vector<std::uint32_t> set_neighbours, bin_neighbours, set_emptied, bin_emptied;
     thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
     thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
     thread_local std::vector<std::uint8_t> set_changed, bin_changed;
     set_log.assign(set_count, 0.0);
-    set_neighbours.assign(set_count, 0u);
     set_delta.assign(set_count, 0.0);
-    set_emptied.assign(set_count, 0u);
     bin_log.assign(bin_count, 0.0);
-    bin_neighbours.assign(bin_count, 0u);
     bin_open.resize(bin_count);
     bin_delta.assign(bin_count, 0.0);
-    bin_emptied.assign(bin_count, 0u);
     set_changed.assign(set_count, 0u);
     bin_changed.assign(bin_count, 0u);
     own_passes.resize(stencil.squared.size(), 0u);
@@ -334,21 +340,27 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
           std::uint64_t bits = occupancy[row * words + std::size_t(w)];
           if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
           if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
-          for (; bits; bits &= bits - 1) {
-            const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
-            const std::uint16_t set = stencil.bin_set[e];
-            set_log[set] += open_log(g.counts[row * size + x], stencil.squared[e]);
-            ++set_neighbours[set];
+          if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
+            const std::uint8_t* counts = small_counts + row * size;
+            for (; bits; bits &= bits - 1) {
+              const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
+              set_log[stencil.bin_set[e]] += table[stencil.log_row[e] + counts[x]];
+            }
+          } else {
+            const std::uint32_t* counts = g.counts.data() + row * size;
+            for (; bits; bits &= bits - 1) {
+              const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
+              set_log[stencil.bin_set[e]] += open_log(counts[x], stencil.squared[e]);
+            }
           }
         }
       }
     }
     for (std::size_t set = 0; set < set_count; ++set) {
-      if (!set_neighbours[set]) continue;
-      for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s)
-        bin_log[stencil.set_bins[s]] += set_log[set], bin_neighbours[stencil.set_bins[s]] += set_neighbours[set];
+      if (set_log[set] == 0.0) continue;  // no neighbour: every one adds a log below 0
+      for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) bin_log[stencil.set_bins[s]] += set_log[set];
     }
-    for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_neighbours[b] ? -std::expm1(std::min(0.0, bin_log[b])) : 0.0;  // 1 - prod(1 - a)
+    for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_log[b] < 0.0 ? -std::expm1(bin_log[b]) : 0.0;  // 1 - prod(1 - a)
     for (std::uint32_t k = g0; k < g1; ++k) {
       const std::uint32_t i = by_voxel[k], l = occupied[i].second;
       touched.clear();
@@ -365,7 +377,6 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         const std::uint16_t set = stencil.bin_set[e];
         if (!set_changed[set]) set_changed[set] = 1, changed_sets.push_back(set);
         set_delta[set] += (rest ? open_log(rest, stencil.squared[e]) : 0.0) - open_log(all, stencil.squared[e]);
-        if (!rest) ++set_emptied[set];
         own_passes[e] = 0;
       }
       for (std::uint16_t set : changed_sets) {
@@ -373,22 +384,26 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
           const std::uint16_t b = stencil.set_bins[s];
           if (!bin_changed[b]) bin_changed[b] = 1, changed_bins.push_back(b);
           bin_delta[b] += set_delta[set];
-          bin_emptied[b] += set_emptied[set];
         }
-        set_delta[set] = 0.0, set_emptied[set] = 0u, set_changed[set] = 0u;
+        set_delta[set] = 0.0, set_changed[set] = 0u;
       }
       for (std::size_t h = 0; h < 6; ++h) {
         double sum = 0.0;
         for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
           const std::size_t u = std::size_t(b);
-          if (!bin_changed[u]) sum += bin_open[u];
-          else if (bin_neighbours[u] != bin_emptied[u]) sum += -std::expm1(std::min(0.0, bin_log[u] + bin_delta[u]));
-          // else nothing but this line is there: exactly open
+          if (!bin_changed[u]) {
+            sum += bin_open[u];
+          } else {
+            // What the line's own passes leave. Where nothing else is in the bin this is 0 up
+            // to rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
+            const double left = bin_log[u] + bin_delta[u];
+            if (left < -kNegligibleLog) sum += -std::expm1(left);
+          }
         }
         const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
         per_voxel[i][h] = bins ? float(sum / double(bins)) : 0.f;
       }
-      for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_emptied[b] = 0u, bin_changed[b] = 0u;
+      for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_changed[b] = 0u;
     }
   }, progress);
   // Step 6.
