@@ -215,7 +215,7 @@ std::optional<WallPlane> wall_plane(const WallLayout& w) {
 
 Display parse_display(const nlohmann::json& j) {
   if (!j.is_object()) throw ConfigError("", "a display file is a JSON object");
-  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head"});
+  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head", "input"});
   Display d;
   if (j.contains("screens")) {
     if (!j["screens"].is_object()) throw ConfigError("/screens", "an object of named screens");
@@ -271,6 +271,7 @@ Display parse_display(const nlohmann::json& j) {
       }
     }
   }
+  if (j.contains("input")) d.input = parse_input_config(j["input"], "/input");
   if (j.contains("head")) {
     const auto& h = j["head"];
     if (!h.is_object()) throw ConfigError("/head", "an object {\"position\", \"orientation\"}");

@@ -15,6 +15,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "config/input_config.h"
+
 namespace fc {
 
 struct Screen {
@@ -77,6 +79,7 @@ struct Display {
   Stereo stereo;
   HeadPose head;  // the default head; a tracked pose replaces it per frame
   std::optional<WallLayout> wall;
+  InputConfig input;  // devices, tracking, navigation
 };
 
 // A wall as one virtual screen (outer bezels included when compensated) of full_size pixels

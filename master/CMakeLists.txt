@@ -1,6 +1,12 @@
 # The master: readers and writers, analytic fields, the trace job, and the flowcave CLI.
 add_library(fc_master STATIC
   fields/analytic_fields.cpp
+  input/dtrack.cpp
+  input/navigation.cpp
+  input/hid_devices.cpp
+  input/input_recording.cpp
+  input/input_session.cpp
+  input/hid_reports.cpp
   io/base64.cpp
   io/field_file.cpp
   io/file_bytes.cpp
@@ -21,8 +27,9 @@ add_library(fc_master STATIC
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
-                      MPI::MPI_CXX PkgConfig::LZ4)
+                      MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI)
 
 add_executable(flowcave
   cli/main.cpp

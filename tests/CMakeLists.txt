@@ -26,6 +26,7 @@ add_executable(flowcave_tests
   master/test_extrusion_json.cpp
   master/test_scene_cache.cpp
   master/test_frame_clock.cpp
+  master/test_input.cpp
   master/test_scene_pipeline.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp

@@ -1,0 +1,52 @@
+#pragma once
+// Every input event and tracker sample of a session with its frame and time, as JSON lines:
+//   {"flowcave_input_recording": 1}
+//   {"frame": 12, "time": 0.2, "source": "dtrack", "data": "fr 1203\n6d 1 [0 1.000][...]..."}
+//   {"frame": 12, "time": 0.2, "source": "spacemouse", "data": "01f4ff0a0000..."}   (hex)
+// Sources: "spacemouse" and "gamepad" (raw HID reports, hex), "dtrack" (the packet as it
+// came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"). Played
+// back, the events of a frame go through the same parsers as live ones, so a session replays
+// frame for frame with the fixed-timestep clock.
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fc {
+
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys };
+const char* input_source_name(InputSource source);
+
+struct InputEvent {
+  std::uint64_t frame = 0;
+  double time = 0.0;
+  InputSource source = InputSource::Keys;
+  std::string data;  // HID reports as raw bytes (hex in the file), packets and key lines as text
+  bool operator==(const InputEvent&) const = default;
+};
+
+// Writes events as they come (flushed every frame, so a crash keeps what was recorded); the
+// file is written under a temporary name and renamed over `path` when the recorder closes.
+class InputRecorder {
+ public:
+  explicit InputRecorder(std::string path);  // throws std::runtime_error naming the file
+  ~InputRecorder();
+  void record(const InputEvent& event);
+  void end_frame();
+  std::size_t events() const { return events_; }
+
+ private:
+  std::string path_, temporary_;
+  std::ofstream out_;
+  std::size_t events_ = 0;
+};
+
+// A whole recording, read and checked up front: errors name the file and line.
+struct InputRecording {
+  std::vector<InputEvent> events;  // in frame order
+  std::uint64_t last_frame() const { return events.empty() ? 0 : events.back().frame; }
+};
+InputRecording read_input_recording(const std::string& path);
+
+}  // namespace fc
