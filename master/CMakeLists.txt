@@ -44,6 +44,7 @@ add_executable(flowcave
   cli/scene_source.cpp
   cli/render_command.cpp
   cli/run_command.cpp
+  cli/run_navigation.cpp
   cli/trace_command.cpp
   cli/trace_options.cpp
 )

@@ -150,6 +150,15 @@ if(XVFB_RUN)
            --simulate --dims 24 --seeds 30 --max-steps 60 --simulator-size 320x180 --frames 3)
   set_tests_properties(cli.run_simulate_window PROPERTIES PASS_REGULAR_EXPRESSION "6 screens, 3 frames in a window")
 endif()
+string(REPLACE ";" " " run_scene_words "${run_scene}")
+# Tracked input: a recorded CAVE session (head, flystick, SpaceMouse) played back twice gives
+# the same images; recording a playback gives the same recording again.
+add_test(NAME cli.run_playback_is_deterministic COMMAND bash -c
+         "set -e; rm -rf '${scratch}/cli_playback'; for k in a b; do '$<TARGET_FILE:flowcave>' run --display '${PROJECT_SOURCE_DIR}/config/displays/cave4_tracked.json' ${run_scene_words} --window no --cache none --playback '${PROJECT_SOURCE_DIR}/tests/data/cave_session.jsonl' --record '${scratch}/cli_playback/'$k'.jsonl' --out '${scratch}/cli_playback/'$k 2>&1; done; '$<TARGET_FILE:flowcave>' compare --tolerance 0 '${scratch}/cli_playback/a/front_frame_0011.png' '${scratch}/cli_playback/b/front_frame_0011.png'; '$<TARGET_FILE:flowcave>' run --display '${PROJECT_SOURCE_DIR}/config/displays/cave4_tracked.json' ${run_scene_words} --window no --cache none --playback '${scratch}/cli_playback/a.jsonl' --record '${scratch}/cli_playback/c.jsonl' --out '${scratch}/cli_playback/c' >/dev/null 2>&1; cmp '${scratch}/cli_playback/a.jsonl' '${scratch}/cli_playback/c.jsonl' && echo recordings-identical")
+set_tests_properties(cli.run_playback_is_deterministic PROPERTIES PASS_REGULAR_EXPRESSION "12 frames headless.*12 frames headless.*\"passes\":true.*recordings-identical")
+add_test(NAME cli.run_playback_bad_file COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene} --window no
+         --playback ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json)
+set_tests_properties(cli.run_playback_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "wall3x1.json: line 1: not a JSON object|wall3x1.json: line 1: not a flowcave input recording")
 # The geometry cache: a second run with the same inputs loads; a damaged cache file is reported
 # and recomputed.
 add_test(NAME cli.cache_second_run_loads COMMAND bash -c

@@ -23,6 +23,7 @@
 #include "master/transport/mpi_session.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
+#include "master/cli/run_navigation.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/simulator_view.h"
 
@@ -48,6 +49,7 @@ struct RunCommand {
   std::string simulator_size = "1280x720";
   int recolor_at = -1;  // a new scene version (another colormap) from this frame on
   bool compress = false;
+  RunInputOptions input;
 };
 
 
@@ -96,6 +98,19 @@ struct SimulatorInput {
     }
     last_cursor = c;
   }
+
+  // Desktop navigation keys (the six axes and actions of master/input/hid_reports.h): I/K
+  // forward and back, J/L turn, U/O down and up, N/M sideways, Home resets the view.
+  static SixAxis navigation_keys(const WindowContext& w) {
+    SixAxis k;
+    auto axis = [&](int minus, int plus) { return (w.key_down(plus) ? 1.f : 0.f) - (w.key_down(minus) ? 1.f : 0.f); };
+    k.axes[0] = axis(GLFW_KEY_N, GLFW_KEY_M);
+    k.axes[1] = axis(GLFW_KEY_U, GLFW_KEY_O);
+    k.axes[2] = axis(GLFW_KEY_I, GLFW_KEY_K);
+    k.axes[4] = axis(GLFW_KEY_L, GLFW_KEY_J);
+    if (w.key_down(GLFW_KEY_HOME)) k.buttons |= 1u << unsigned(InputAction::Reset);
+    return k;
+  }
 };
 
 std::string file_name(const std::string& name) {
@@ -112,7 +127,7 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
 }
 
 int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames, const FrameClock& clock,
-             const std::function<glm::mat4(std::uint64_t, float)>& navigation) {
+             RunNavigation& navigation) {
   const glm::ivec2 size = parse_size_option(c.simulator_size, "--simulator-size", 16, 8192);
   const int w = size.x, h = size.y;
   std::unique_ptr<WindowContext> window;
@@ -144,9 +159,10 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     f.phase = clock.phase(f.time);
     if (window) input.update(*window, float(f.time - last_time));
     last_time = f.time;
-    f.head_position = input.head.position;
-    f.head_orientation = input.head.orientation;
-    f.room_from_world = navigation(frame, f.phase);
+    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, window ? SimulatorInput::navigation_keys(*window) : SixAxis{});
+    f.head_position = n.head.position;
+    f.head_orientation = n.head.orientation;
+    f.room_from_world = n.room_from_world;
     if (window) {
       int fw = 0, fh = 0;
       window->framebuffer_size(fw, fh);
@@ -160,7 +176,9 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
       style.phase = f.phase;
       write_image(view.render(renderer, f, built.bounds, style, input.camera, w, h), c.out, "simulator", frame);
     }
+    navigation.swapped();
   }
+  navigation.report();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("simulated %s: %zu screens, %llu frame%s %s in %.1f ms%s%s\n", c.display.c_str(), display.screens.size(),
               static_cast<unsigned long long>(frame), frame == 1 ? "" : "s", window ? "in a window" : "headless", ms, window ? "" : "; wrote ",
@@ -190,6 +208,11 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--recolor-at", cmd->recolor_at, "publish a new scene version (another colormap) at this frame: a scene update mid-session")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--compress", cmd->compress, "MPI: LZ4-compress the scene broadcast");
+  sub->add_option("--record", cmd->input.record, "record every input event and tracker sample (JSON lines) to play back later");
+  sub->add_option("--playback", cmd->input.playback, "play back a recorded session instead of reading devices (frame-exact with --timestep)");
+  sub->add_option("--navigation", cmd->input.navigation, "orbit, fly or walk (default: the display's; fly with a tracker, else orbit)")
+      ->check(CLI::IsMember({"orbit", "fly", "walk"}));
+  sub->add_flag("--no-devices", cmd->input.no_devices, "ignore the display's input devices and tracker");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RunCommand& c = *cmd;
@@ -224,17 +247,16 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
       if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
-    const glm::mat4 fitted = fit_scene_to_room(built.bounds, display);
-    const glm::vec3 pivot = glm::vec3(fitted * glm::vec4(built.bounds.empty ? glm::vec3(0.f) : built.bounds.center(), 1.f));
-    const int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
+    int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
+    // Only the master reads input; the renderers get its head and navigation in the frame state.
+    std::optional<RunNavigation> navigation;
+    if (transport->is_master()) {
+      navigation.emplace(c.input, display, built.bounds, glfw ? 0.0 : 1.0 / double(std::max(frames, 1)));
+      if (navigation->playback_frames() && c.frames < 0) frames = int(*navigation->playback_frames());
+    }
     const FrameClock clock(c.timestep > 0.0 ? std::optional<double>(c.timestep) : (glfw ? std::nullopt : std::optional<double>(1.0 / 60.0)),
                            c.period);
-    auto navigation = [&](std::uint64_t frame, float phase) {  // the scene fitted into the room, turning about the vertical
-      const float turn = glfw ? 2.f * std::numbers::pi_v<float> * phase : 2.f * std::numbers::pi_v<float> * float(frame) / float(std::max(frames, 1));
-      return glm::translate(glm::mat4(1.f), pivot) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) * glm::translate(glm::mat4(1.f), -pivot) *
-             fitted;
-    };
-    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, clock, navigation);
+    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, clock, *navigation);
     DisplayThreads threads(display, windows, built.style, glfw.get(), transport->before_swap());
     std::shared_ptr<const Scene> scene = built.scene;
     if (!glfw) std::filesystem::create_directories(c.out);
@@ -254,9 +276,10 @@ CommandRun add_run_command(CLI::App& app) {
         f.frame = frame;
         f.time = clock.time(frame);
         f.phase = clock.phase(f.time);
-        f.head_position = display.head.position;
-        f.head_orientation = display.head.orientation;
-        f.room_from_world = navigation(frame, f.phase);
+        const RunNavigation::Frame n = navigation->frame(frame, f.time, f.phase, display.head);
+        f.head_position = n.head.position;
+        f.head_orientation = n.head.orientation;
+        f.room_from_world = n.room_from_world;
         if (c.recolor_at >= 0 && frame == std::uint64_t(c.recolor_at)) {
           if (built.pipeline) {  // only the last stage reruns: the meshes and tables stay
             built.recipe.material.colormap = built.recipe.material.colormap == "magma" ? "viridis" : "magma";
@@ -274,6 +297,7 @@ CommandRun add_run_command(CLI::App& app) {
                                                                             std::to_string(m.state.scene_version) + ", this rank has " +
                                                                             std::to_string(scene->version));
       threads.draw_frame(m.state, scene);
+      if (navigation) navigation->swapped();
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
         for (std::size_t k = 0; k < windows.size(); ++k) {
@@ -294,6 +318,7 @@ CommandRun add_run_command(CLI::App& app) {
       }
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (navigation) navigation->report();
     if (mpi) std::printf("rank %d of %d: ", mpi->rank(), mpi->size());
     std::printf("ran %s: %zu window%s, %d eye view%s, %llu frame%s %s in %.1f ms (%.1f ms per frame)%s%s\n", c.display.c_str(), windows.size(),
                 windows.size() == 1 ? "" : "s", eye_views, eye_views == 1 ? "" : "s", static_cast<unsigned long long>(frame), frame == 1 ? "" : "s",

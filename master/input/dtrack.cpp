@@ -165,7 +165,9 @@ DTrackFrame parse_dtrack_packet(std::string_view packet) {
 HeadPose room_pose(const TrackedPose& p, const TrackingCalibration& k) {
   HeadPose h;
   h.position = k.rotation * (k.unit * p.position) + k.offset;
-  h.orientation = glm::normalize(k.rotation * glm::quat_cast(p.rotation));
+  // A change of basis: a body at the identity is aligned with the tracker's axes, which the
+  // calibration maps onto the room's, so it is at the identity in the room too.
+  h.orientation = glm::normalize(k.rotation * glm::quat_cast(p.rotation) * glm::conjugate(k.rotation));
   return h;
 }
 

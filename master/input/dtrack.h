@@ -55,7 +55,8 @@ struct DTrackFrame {
 DTrackFrame parse_dtrack_packet(std::string_view packet);
 
 // A tracked pose in the room: position = rotation * (unit * p) + offset; the orientation is
-// the body's rotation followed by the calibration's.
+// the body's rotation expressed in room axes (rotation * body * rotation^-1): a body at the
+// identity is aligned with the tracker's axes, so with the room's.
 HeadPose room_pose(const TrackedPose& pose, const TrackingCalibration& calibration);
 
 // A UDP socket bound to a port on every interface, read without blocking.

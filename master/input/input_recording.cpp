@@ -44,6 +44,8 @@ const char* input_source_name(InputSource s) {
 }
 
 InputRecorder::InputRecorder(std::string path) : path_(std::move(path)), temporary_(path_ + ".part") {
+  std::error_code ec;
+  if (const std::filesystem::path folder = std::filesystem::path(path_).parent_path(); !folder.empty()) std::filesystem::create_directories(folder, ec);
   out_.open(temporary_, std::ios::trunc);
   if (!out_) throw std::runtime_error(path_ + ": cannot write the input recording");
   out_ << nlohmann::json{{"flowcave_input_recording", 1}}.dump() << "\n";

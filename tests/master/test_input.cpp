@@ -128,7 +128,7 @@ const char* kGoodPacket =
     "fr 120\n"
     "ts2 1700000000 250000 4200\n"
     "6dcal 2\n"
-    "6d 2 [0 1.000][0 0 0][1 0 0 0 1 0 0 0 1] [1 0.900][100.0 -200.0 1700.0][1 0 0 0 0 1 0 -1 0]\n"
+    "6d 2 [0 1.000][0 0 0][1 0 0 0 1 0 0 0 1] [1 0.900][100.0 -200.0 1700.0][0 1 0 -1 0 0 0 0 1]\n"
     "6df2 1 1 [0 1.000 8 2][500 0 1000][1 0 0 0 1 0 0 0 1][5 0.25 -1.0]\n";
 
 InputFrame poll_until_packets(InputSession& s, std::size_t packets, std::uint64_t frame, double time) {
@@ -155,9 +155,11 @@ TEST(DTrack, LoopbackPacketsGiveCalibratedHeadAndWand) {
   EXPECT_NEAR(f.head->position.x, 0.1f, 1e-5f);
   EXPECT_NEAR(f.head->position.y, 1.7f, 1e-5f);
   EXPECT_NEAR(f.head->position.z, 0.7f, 1e-5f);
-  // The body's rotation (90 degrees about tracker x) undoes the calibration: the head looks down -z.
-  const glm::vec3 forward = f.head->orientation * glm::vec3(0, 0, -1);
-  EXPECT_NEAR(forward.z, -1.f, 1e-5f);
+  // The body is turned 90 degrees about the tracker's vertical (z): in the room that is about
+  // y, so the head looks along -x instead of -z, and its up stays up.
+  const glm::vec3 forward = f.head->orientation * glm::vec3(0, 0, -1), up = f.head->orientation * glm::vec3(0, 1, 0);
+  EXPECT_NEAR(forward.x, -1.f, 1e-5f);
+  EXPECT_NEAR(up.y, 1.f, 1e-5f);
   ASSERT_TRUE(f.navigation.wand);
   EXPECT_NEAR(f.navigation.wand->position.x, 0.5f, 1e-5f);
   EXPECT_NEAR(f.navigation.wand->position.y, 1.0f, 1e-5f);

@@ -1,0 +1,104 @@
+#include "master/cli/run_navigation.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/channel_frustum.h"
+
+namespace fc {
+
+std::pair<double, double> median_and_p99(std::vector<double> s) {
+  if (s.empty()) return {0.0, 0.0};
+  std::sort(s.begin(), s.end());
+  return {s[s.size() / 2], s[std::min(s.size() - 1, std::size_t(double(s.size()) * 0.99))]};
+}
+
+RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, const Bounds& bounds, double turns_per_frame)
+    : turns_per_frame_(turns_per_frame) {
+  home_ = fit_scene_to_room(bounds, display);
+  const glm::vec3 centre = bounds.empty ? glm::vec3(0.f) : bounds.center();
+  pivot_ = glm::vec3(home_ * glm::vec4(centre, 1.f));
+  InputConfig config = display.input;
+  if (!o.navigation.empty()) config.navigation = parse_navigation_mode(o.navigation, "--navigation");
+  auto log = [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); };
+  if (!o.playback.empty()) {
+    InputRecording r = read_input_recording(o.playback);
+    std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
+                 static_cast<unsigned long long>(r.last_frame() + 1), o.playback.c_str());
+    session_ = std::make_unique<InputSession>(config, std::move(r), log);
+  } else if (!o.no_devices && (config.spacemouse || config.gamepad || config.dtrack || config.navigation)) {
+    std::unique_ptr<HidBackend> hid;
+    if (config.spacemouse || config.gamepad) {
+      try {
+        hid = make_hidapi_backend();
+      } catch (const std::exception& e) {
+        log(std::string(e.what()) + "; going on without HID devices");
+      }
+    }
+    session_ = std::make_unique<InputSession>(config, std::move(hid), log, o.tracker_port);
+  }
+  if (session_) {
+    if (!o.record.empty()) {
+      recorder_ = std::make_unique<InputRecorder>(o.record);
+      session_->record_to(recorder_.get());
+    }
+    const float radius = bounds.empty ? 1.f : bounds.radius() * glm::length(glm::vec3(home_[0]));
+    navigation_.emplace(home_, centre, radius, config.mode(), config.speed);
+    log(std::string("navigation: ") + navigation_mode_name(config.mode()));
+  } else if (!o.record.empty()) {
+    throw std::runtime_error("--record: there is no input to record (the display file has no \"input\" devices)");
+  }
+}
+
+RunNavigation::~RunNavigation() = default;
+
+std::optional<std::uint64_t> RunNavigation::playback_frames() const {
+  if (!session_ || !session_->playing_back()) return std::nullopt;
+  return session_->recording_frames();
+}
+
+RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys) {
+  Frame out;
+  out.head = head;
+  if (!session_) {  // the demo: the scene turning about the vertical through its centre
+    const float turn = 2.f * std::numbers::pi_v<float> * float(turns_per_frame_ > 0.0 ? double(frame) * turns_per_frame_ : double(phase));
+    out.room_from_world = glm::translate(glm::mat4(1.f), pivot_) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
+                          glm::translate(glm::mat4(1.f), -pivot_) * home_;
+    return out;
+  }
+  InputFrame in = session_->poll(frame, time, keys);
+  if (in.head) out.head = *in.head;
+  in.navigation.head = out.head;
+  in.navigation.dt = frame == 0 ? 0.0 : time - last_time_;
+  last_time_ = time;
+  navigation_->update(in.navigation);
+  out.room_from_world = navigation_->room_from_world();
+  if (in.tracker_latency) latencies_.tracker.push_back(*in.tracker_latency);
+  pending_arrival_ = in.packet_arrival;
+  return out;
+}
+
+void RunNavigation::swapped() {
+  if (!pending_arrival_) return;
+  latencies_.packet_to_swap.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - *pending_arrival_).count());
+  pending_arrival_.reset();
+}
+
+void RunNavigation::report() const {
+  if (!session_) return;
+  const InputStats& s = session_->stats();
+  std::fprintf(stderr, "flowcave: input: %zu tracker packets (%zu dropped), %zu HID reports (%zu dropped)", s.tracker_packets, s.tracker_dropped,
+               s.hid_reports, s.hid_dropped);
+  if (recorder_) std::fprintf(stderr, ", %zu events recorded", recorder_->events());
+  if (!latencies_.packet_to_swap.empty()) {
+    const auto [t50, t99] = median_and_p99(latencies_.tracker);
+    const auto [s50, s99] = median_and_p99(latencies_.packet_to_swap);
+    std::fprintf(stderr, "; latency: DTrack %.1f ms (p99 %.1f), packet to swap %.1f ms (p99 %.1f)", t50 * 1e3, t99 * 1e3, s50 * 1e3, s99 * 1e3);
+  }
+  std::fprintf(stderr, "\n");
+}
+
+}  // namespace fc

@@ -1,0 +1,69 @@
+#pragma once
+// The master's head and navigation per frame for `flowcave run`: from the input session (the
+// display's devices and tracker, or a recording played back, optionally recorded again) when
+// there is one, else the demo's scene turning once per animation cycle. It also keeps the
+// latency figures: DTrack's own, and a packet's arrival to the swap of the frame that used it.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "config/display.h"
+#include "core/scene.h"
+#include "master/input/input_session.h"
+#include "master/input/navigation.h"
+
+namespace fc {
+
+struct RunInputOptions {
+  std::string record, playback;  // files; empty: none
+  std::string navigation;        // orbit, fly or walk over the display's; empty: the display's
+  bool no_devices = false;       // ignore the display's devices (a desktop replaying a CAVE session)
+  std::optional<int> tracker_port;
+};
+
+class RunNavigation {
+ public:
+  // `turns_per_frame`: the demo turn without input (0: one turn per animation cycle, by phase).
+  RunNavigation(const RunInputOptions& options, const Display& display, const Bounds& scene_bounds, double turns_per_frame);
+  ~RunNavigation();
+
+  struct Frame {
+    glm::mat4 room_from_world{1.f};
+    HeadPose head;
+  };
+  // `head`: the head when nothing tracks it (the display's, or the simulator's).
+  Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {});
+  // The frame just made has been swapped: its tracker packet's latency is complete.
+  void swapped();
+  bool has_input() const { return session_ != nullptr; }
+  std::optional<std::uint64_t> playback_frames() const;
+  // One line on the terminal: events, drops, latencies (median, p99).
+  void report() const;
+
+  struct Latencies {
+    std::vector<double> tracker, packet_to_swap;  // seconds
+  };
+  const Latencies& latencies() const { return latencies_; }
+  InputSession* session() { return session_.get(); }
+
+ private:
+  std::unique_ptr<InputSession> session_;
+  std::unique_ptr<InputRecorder> recorder_;
+  std::optional<Navigation> navigation_;
+  glm::mat4 home_{1.f};
+  glm::vec3 pivot_{0.f};
+  double turns_per_frame_ = 0.0;
+  double last_time_ = 0.0;
+  std::optional<std::chrono::steady_clock::time_point> pending_arrival_;
+  Latencies latencies_;
+};
+
+// The median and the 99th percentile of `samples` (0 when empty).
+std::pair<double, double> median_and_p99(std::vector<double> samples);
+
+}  // namespace fc
