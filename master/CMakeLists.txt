@@ -37,6 +37,7 @@ add_executable(flowcave
   cli/bench_channels.cpp
   cli/bench_broadcast.cpp
   cli/bench_ao.cpp
+  cli/bench_input.cpp
   cli/check_frustum_command.cpp
   cli/compare_command.cpp
   cli/extrude_command.cpp

@@ -145,10 +145,11 @@ CommandRun add_bench_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
   const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
-                   ao = add_bench_ao_command(*bench);
-  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao]() -> int {
+                   ao = add_bench_ao_command(*bench), input = add_bench_input_command(*bench);
+  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao, input]() -> int {
     if (const int rc = channels(); rc >= 0) return rc;
     if (const int rc = ao(); rc >= 0) return rc;
+    if (const int rc = input(); rc >= 0) return rc;
     if (const int rc = broadcast(); rc >= 0) return rc;
     if (render->parsed()) {
       const Backend backend = Backend::cpu(0);

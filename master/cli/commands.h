@@ -20,5 +20,6 @@ CommandRun add_compare_command(CLI::App& app);
 CommandRun add_bench_channels_command(CLI::App& bench);
 CommandRun add_bench_broadcast_command(CLI::App& bench);
 CommandRun add_bench_ao_command(CLI::App& bench);
+CommandRun add_bench_input_command(CLI::App& bench);
 
 }  // namespace fc

@@ -3,7 +3,10 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
+
+#include <ctime>
 
 #include <algorithm>
 #include <cerrno>
@@ -186,18 +189,39 @@ UdpReceiver::UdpReceiver(int port) {
   socklen_t len = sizeof a;
   ::getsockname(socket_, reinterpret_cast<sockaddr*>(&a), &len);
   port_ = ntohs(a.sin_port);
+  const int on = 1;  // the kernel's arrival time of each datagram: the latency starts there
+  ::setsockopt(socket_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
 }
 
 UdpReceiver::~UdpReceiver() {
   if (socket_ >= 0) ::close(socket_);
 }
 
-std::optional<std::string> UdpReceiver::receive(std::size_t limit) {
-  std::string buffer(limit + 1, '\0');
-  const ssize_t n = ::recv(socket_, buffer.data(), buffer.size(), MSG_TRUNC);
+std::optional<UdpReceiver::Datagram> UdpReceiver::receive(std::size_t limit) {
+  Datagram d;
+  d.data.assign(limit + 1, '\0');
+  iovec io{d.data.data(), d.data.size()};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+  msghdr m{};
+  m.msg_iov = &io;
+  m.msg_iovlen = 1;
+  m.msg_control = control;
+  m.msg_controllen = sizeof control;
+  const ssize_t n = ::recvmsg(socket_, &m, MSG_TRUNC);
   if (n < 0) return std::nullopt;  // EAGAIN: nothing pending (or an error we treat the same)
-  buffer.resize(std::min<std::size_t>(std::size_t(n), limit + 1));
-  return buffer;
+  d.data.resize(std::min<std::size_t>(std::size_t(n), limit + 1));
+  const auto steady_now = std::chrono::steady_clock::now();
+  d.arrival = steady_now;
+  for (cmsghdr* c = CMSG_FIRSTHDR(&m); c; c = CMSG_NXTHDR(&m, c))
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+      timespec ts;
+      std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+      timespec now;
+      ::clock_gettime(CLOCK_REALTIME, &now);
+      const double ago = double(now.tv_sec - ts.tv_sec) + 1e-9 * double(now.tv_nsec - ts.tv_nsec);  // in the kernel's realtime clock
+      if (ago >= 0.0 && ago < 10.0) d.arrival = steady_now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(ago));
+    }
+  return d;
 }
 
 void send_udp_to_localhost(int port, std::string_view datagram) {

@@ -6,6 +6,7 @@
 // words... joystick values...] ...". Unknown lines are skipped (newer DTracks add some). A
 // malformed or truncated packet is an error naming the line and what is wrong: the caller
 // drops it whole, so a pose is never half-updated.
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -67,9 +68,13 @@ class UdpReceiver {
   UdpReceiver(const UdpReceiver&) = delete;
   UdpReceiver& operator=(const UdpReceiver&) = delete;
   int port() const { return port_; }
+  struct Datagram {
+    std::string data;
+    std::chrono::steady_clock::time_point arrival;  // when the kernel received it
+  };
   // The next pending datagram, or nothing. A datagram longer than `limit` comes back cut to
   // limit + 1 bytes, so its size says it was too long.
-  std::optional<std::string> receive(std::size_t limit = kMaxDTrackPacket);
+  std::optional<Datagram> receive(std::size_t limit = kMaxDTrackPacket);
 
  private:
   int socket_ = -1;

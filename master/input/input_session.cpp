@@ -126,13 +126,13 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
     if (spacemouse_device_) spacemouse_device_->poll(now, hid_event(InputSource::SpaceMouse));
     if (gamepad_device_) gamepad_device_->poll(now, hid_event(InputSource::Gamepad));
     if (udp_)
-      while (std::optional<std::string> packet = udp_->receive()) {
-        if (packet->size() > kMaxDTrackPacket) {  // never parsed, never recorded
+      while (std::optional<UdpReceiver::Datagram> packet = udp_->receive()) {
+        if (packet->data.size() > kMaxDTrackPacket) {  // never parsed, never recorded
           ++stats_.tracker_packets;
           drop("packet over " + std::to_string(kMaxDTrackPacket) + " bytes", true);
           continue;
         }
-        apply(InputEvent{frame, time, InputSource::DTrack, std::move(*packet)}, std::chrono::steady_clock::now());
+        apply(InputEvent{frame, time, InputSource::DTrack, std::move(packet->data)}, packet->arrival);
       }
     if (recorder_) recorder_->end_frame();
   }
