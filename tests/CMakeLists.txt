@@ -159,7 +159,7 @@ set_tests_properties(cli.run_playback_is_deterministic PROPERTIES PASS_REGULAR_E
 add_test(NAME cli.run_playback_bad_file COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene} --window no
          --playback ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json)
 set_tests_properties(cli.run_playback_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "wall3x1.json: line 1: not a JSON object|wall3x1.json: line 1: not a flowcave input recording")
-add_test(NAME cli.bench_input COMMAND ${fc} bench input --dims 24 --seeds 40 --max-steps 80 --scale 0.0625 --frames 20 --cache none)
+add_test(NAME cli.bench_input COMMAND ${fc} bench input --display ${PROJECT_SOURCE_DIR}/config/displays/cave4_tracked.json --dims 24 --seeds 40 --max-steps 80 --scale 0.0625 --frames 20 --cache none)
 set_tests_properties(cli.bench_input PROPERTIES PASS_REGULAR_EXPRESSION "\"packet_to_swap_ms\":{\"median\":[0-9.]+.*\"tracker_dropped\":0")
 # The geometry cache: a second run with the same inputs loads; a damaged cache file is reported
 # and recomputed.
