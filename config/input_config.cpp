@@ -61,7 +61,8 @@ InputAction action_of(const std::string& name, const std::string& path) {
   if (name == "grab") return InputAction::Grab;
   if (name == "reset") return InputAction::Reset;
   if (name == "next_mode") return InputAction::NextMode;
-  throw ConfigError(path, "'" + name + "' is not an action: grab, reset or next_mode");
+  if (name == "pick") return InputAction::Pick;
+  throw ConfigError(path, "'" + name + "' is not an action: grab, reset, next_mode or pick");
 }
 
 SpaceMouseConfig parse_spacemouse(const nlohmann::json& j, const std::string& path) {
@@ -145,7 +146,7 @@ GamepadConfig parse_gamepad(const nlohmann::json& j, const std::string& path) {
 
 DTrackConfig parse_dtrack(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "an object with \"port\"");
-  allow_keys(j, path, {"port", "head_body", "wand_flystick", "wand_body", "timeout", "calibration", "grab_button", "reset_button"});
+  allow_keys(j, path, {"port", "head_body", "wand_flystick", "wand_body", "timeout", "calibration", "grab_button", "reset_button", "pick_button"});
   DTrackConfig c;
   if (j.contains("port")) c.port = integer(j["port"], path + "/port", 1, 65535);
   if (j.contains("head_body")) c.head_body = integer(j["head_body"], path + "/head_body", -1, 1023);
@@ -154,6 +155,7 @@ DTrackConfig parse_dtrack(const nlohmann::json& j, const std::string& path) {
   if (j.contains("timeout")) c.timeout = in_range(j["timeout"], path + "/timeout", 0.01f, 60.f);
   if (j.contains("grab_button")) c.grab_button = integer(j["grab_button"], path + "/grab_button", 0, 31);
   if (j.contains("reset_button")) c.reset_button = integer(j["reset_button"], path + "/reset_button", 0, 31);
+  if (j.contains("pick_button")) c.pick_button = integer(j["pick_button"], path + "/pick_button", 0, 31);
   if (j.contains("calibration")) {
     const auto& k = j["calibration"];
     const std::string at = path + "/calibration";

@@ -12,7 +12,7 @@
 //                 "buttons": [{"byte": 5, "bit": 4, "role": "grab"}], "dead_zone": 0.1},
 //     "dtrack": {"port": 5000, "head_body": 0, "wand_flystick": 0, "timeout": 0.5,
 //                "calibration": {"offset": [0, 0, 0], "rotation": [1, 0, 0, 0], "unit": 0.001},
-//                "grab_button": 0, "reset_button": 3}
+//                "grab_button": 0, "reset_button": 3, "pick_button": 1}
 //   }
 // Device ids are numbers or "0x..." strings. Parsing names the JSON path of every error.
 #include <array>
@@ -31,7 +31,7 @@ namespace fc {
 enum class NavigationMode { Orbit, Fly, Walk };
 
 // What an input can be asked to do besides moving: a button's role.
-enum class InputAction { None, Grab, Reset, NextMode };
+enum class InputAction { None, Grab, Reset, NextMode, Pick };
 
 struct SpaceMouseConfig {
   // 0: any of the 3Dconnexion vendors (0x046d, 0x256f) and any product.
@@ -41,7 +41,7 @@ struct SpaceMouseConfig {
   float full_scale = 350.f;   // raw count of full deflection
   glm::vec3 translation_sensitivity{1.f}, rotation_sensitivity{1.f};
   std::array<bool, 6> invert{};  // tx ty tz rx ry rz
-  std::vector<std::pair<int, InputAction>> buttons{{0, InputAction::Reset}, {1, InputAction::Grab}};
+  std::vector<std::pair<int, InputAction>> buttons{{0, InputAction::Reset}, {1, InputAction::Pick}};
 };
 
 // A generic HID gamepad or joystick: where each axis and button sits in its input report.
@@ -79,7 +79,7 @@ struct DTrackConfig {
   int wand_body = -1;      // or a standard body as the wand (when there is no flystick)
   float timeout = 0.5f;    // seconds without a good packet: the tracker is silent
   TrackingCalibration calibration;
-  int grab_button = 0, reset_button = 3;  // flystick buttons
+  int grab_button = 0, reset_button = 3, pick_button = 1;  // flystick buttons
 };
 
 struct InputConfig {

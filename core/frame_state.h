@@ -17,6 +17,10 @@ struct FrameState {
   glm::vec3 head_position{0.f, 1.7f, 0.f};
   glm::quat head_orientation{1.f, 0.f, 0.f, 0.f};
   glm::mat4 room_from_world{1.f};
+  // The tracked wand in the room, drawn as a ray where it points (wand_visible).
+  std::uint32_t wand_visible = 0;
+  glm::vec3 wand_position{0.f};
+  glm::quat wand_orientation{1.f, 0.f, 0.f, 0.f};
   std::uint64_t scene_version = 0;  // the scene this frame draws
 };
 

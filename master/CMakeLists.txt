@@ -2,6 +2,7 @@
 add_library(fc_master STATIC
   fields/analytic_fields.cpp
   input/dtrack.cpp
+  input/line_picking.cpp
   input/navigation.cpp
   input/hid_devices.cpp
   input/input_recording.cpp

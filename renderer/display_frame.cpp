@@ -54,6 +54,20 @@ ChannelFrustum eye_view_frustum(const Display& d, const Window& w, const EyeView
   return frustum_through(d.screens[std::size_t(w.channels[std::size_t(v.channel)].screen)], d, v, head, room_from_world, world_bounds);
 }
 
+View frame_style(View style, const FrameState& f, float ray_length) {
+  style.phase = f.phase;  // the master's, never a clock of a renderer's
+  style.wand_ray = f.wand_visible != 0;
+  if (style.wand_ray) {
+    const glm::mat4 world_from_room = glm::inverse(f.room_from_world);
+    const glm::vec3 tip = f.wand_position + f.wand_orientation * glm::vec3(0.f, 0.f, -ray_length);
+    style.wand_origin = glm::vec3(world_from_room * glm::vec4(f.wand_position, 1.f));
+    const glm::vec3 end = glm::vec3(world_from_room * glm::vec4(tip, 1.f));
+    style.wand_length = glm::length(end - style.wand_origin);
+    style.wand_direction = style.wand_length > 0.f ? (end - style.wand_origin) / style.wand_length : glm::vec3(0.f, 0.f, -1.f);
+  }
+  return style;
+}
+
 View eye_view(const Display& d, const Window& w, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
               const Bounds& world_bounds, const View& style) {
   const int screen = w.channels[std::size_t(v.channel)].screen;

@@ -8,6 +8,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "config/display.h"
+#include "core/frame_state.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/image.h"
 #include "renderer/renderer.h"
@@ -36,6 +37,10 @@ ChannelFrustum eye_view_frustum(const Display& display, const Window& window, co
 // (config/display.h wall_plane) is drawn as its window of the whole wall's image, through the
 // wall's frustum, so that tiles rasterize exactly as the whole wall does; any other channel
 // through its own screen's frustum.
+// The per-frame parts of a channel's style from the master's frame state: the animation
+// phase, and the wand's ray in world coordinates (`ray_length` in the room, metres).
+View frame_style(View style, const FrameState& frame, float ray_length = 3.f);
+
 View eye_view(const Display& display, const Window& window, const EyeView& view, const HeadPose& head, const glm::mat4& room_from_world,
               const Bounds& world_bounds, const View& style);
 

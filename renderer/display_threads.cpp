@@ -132,8 +132,7 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
               bounds = bounds_of(*s.scene);
             }
             const Window& w = s.display.windows[std::size_t(index)];
-            View style = s.style;
-            style.phase = s.state.phase;  // the master's, never a clock of this thread's
+            const View style = frame_style(s.style, s.state);
             if (s.contexts.empty()) {
               WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
                                             s.state.room_from_world, bounds, style);

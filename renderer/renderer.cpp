@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct Renderer::State {
   int uploads = 0;
   std::vector<SurfaceBuffers> surfaces;
   std::vector<LineBuffers> lines;
+  // The wand's ray, uploaded again when it moves.
+  std::optional<LineBuffers> wand;
+  glm::vec3 wand_from{0.f}, wand_to{0.f}, wand_color{0.f};
   Bounds transparent_bounds, all_bounds;
   Lighting lighting;
   bool any_occlusion = false;  // a surface carries line AO that shades it or sets its opacity
@@ -147,6 +151,22 @@ void Renderer::draw(const View& v) {
     (b.material.transparent && !all_opaque ? transparent_lines : opaque_lines).push_back(&b);
   }
   const float scene_radius = s.all_bounds.empty ? 1.f : s.all_bounds.radius();
+  if (v.wand_ray) {
+    const glm::vec3 to = v.wand_origin + v.wand_direction * v.wand_length;
+    if (!s.wand || s.wand_from != v.wand_origin || s.wand_to != to || s.wand_color != v.wand_color) {
+      LineSurface ray;
+      ray.lines.positions = {v.wand_origin, to};
+      ray.lines.offsets = {0, 2};
+      ray.lines.color_value = ray.lines.opacity_value = {0.f, 0.f};
+      ray.lines.arc_length = {0.f, v.wand_length};
+      ray.material.color = v.wand_color;
+      ray.material.ao_strength = 0.f;
+      ray.style.width = 3.f;
+      s.wand = LineBuffers::upload(ray);
+      s.wand_from = v.wand_origin, s.wand_to = to, s.wand_color = v.wand_color;
+    }
+    opaque_lines.push_back(&*s.wand);
+  }
 
   FrameTargets& t = *s.current;
   glViewport(-v.image_offset.x, -v.image_offset.y, full.x + 2 * g, full.y + 2 * g);

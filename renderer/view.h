@@ -55,6 +55,11 @@ struct View {
   // evenly spaced over the transparent geometry's range of eye distances, near to far.
   bool depth_opacity_enabled = false;
   std::array<float, 4> depth_opacity{1.f, 1.f, 1.f, 1.f};
+  // The wand's ray (world coordinates): from its origin along its direction, drawn opaque.
+  bool wand_ray = false;
+  glm::vec3 wand_origin{0.f}, wand_direction{0.f, 0.f, -1.f};
+  float wand_length = 1.f;
+  glm::vec3 wand_color{1.f, 0.8f, 0.15f};
   // Silhouette and crease outlines of the opaque geometry (§4.1).
   bool outlines = false;
   glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};

@@ -163,17 +163,16 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     f.head_position = n.head.position;
     f.head_orientation = n.head.orientation;
     f.room_from_world = n.room_from_world;
+    if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
     if (window) {
       int fw = 0, fh = 0;
       window->framebuffer_size(fw, fh);
-      View style = built.style;
-      style.phase = f.phase;
+      const View style = frame_style(built.style, f);
       if (fw > 0 && fh > 0) view.draw(renderer, f, built.bounds, style, input.camera, 0, fw, fh);
       window->swap_buffers();
       glfw->poll_events();
     } else {
-      View style = built.style;
-      style.phase = f.phase;
+      const View style = frame_style(built.style, f);
       write_image(view.render(renderer, f, built.bounds, style, input.camera, w, h), c.out, "simulator", frame);
     }
     navigation.swapped();
@@ -256,6 +255,7 @@ CommandRun add_run_command(CLI::App& app) {
     }
     const FrameClock clock(c.timestep > 0.0 ? std::optional<double>(c.timestep) : (glfw ? std::nullopt : std::optional<double>(1.0 / 60.0)),
                            c.period);
+    if (navigation) navigation->set_scene(built.scene, built.pipeline && built.recipe.focus.empty() ? &built.pipeline->lines() : nullptr);
     if (c.simulate) return simulate(c, display, built, glfw.get(), frames, clock, *navigation);
     DisplayThreads threads(display, windows, built.style, glfw.get(), transport->before_swap());
     std::shared_ptr<const Scene> scene = built.scene;
@@ -280,6 +280,7 @@ CommandRun add_run_command(CLI::App& app) {
         f.head_position = n.head.position;
         f.head_orientation = n.head.orientation;
         f.room_from_world = n.room_from_world;
+        if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
         if (c.recolor_at >= 0 && frame == std::uint64_t(c.recolor_at)) {
           if (built.pipeline) {  // only the last stage reruns: the meshes and tables stay
             built.recipe.material.colormap = built.recipe.material.colormap == "magma" ? "viridis" : "magma";

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "master/input/line_picking.h"
 #include "renderer/channel_frustum.h"
 
 namespace fc {
@@ -21,6 +22,7 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   home_ = fit_scene_to_room(bounds, display);
   const glm::vec3 centre = bounds.empty ? glm::vec3(0.f) : bounds.center();
   pivot_ = glm::vec3(home_ * glm::vec4(centre, 1.f));
+  scene_radius_ = bounds.empty ? 1.f : bounds.radius();
   InputConfig config = display.input;
   if (!o.navigation.empty()) config.navigation = parse_navigation_mode(o.navigation, "--navigation");
   auto log = [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); };
@@ -71,11 +73,24 @@ RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, floa
   }
   InputFrame in = session_->poll(frame, time, keys);
   if (in.head) out.head = *in.head;
+  out.wand = in.navigation.wand;
   in.navigation.head = out.head;
   in.navigation.dt = frame == 0 ? 0.0 : time - last_time_;
   last_time_ = time;
   navigation_->update(in.navigation);
   out.room_from_world = navigation_->room_from_world();
+  if (in.navigation.pick && scene_) {
+    if (!in.navigation.wand) {
+      std::printf("pick: no wand is tracked\n");
+    } else {
+      const glm::mat4 world_from_room = glm::inverse(out.room_from_world);
+      const glm::vec3 origin = glm::vec3(world_from_room * glm::vec4(in.navigation.wand->position, 1.f));
+      const glm::vec3 ahead = glm::vec3(world_from_room * glm::vec4(in.navigation.wand->position + in.navigation.wand->orientation * glm::vec3(0, 0, -1), 1.f));
+      if (const std::optional<LinePick> p = pick_nearest_line(*scene_, origin, ahead - origin, 0.1f * scene_radius_)) std::printf("%s\n", describe_pick(*p, lines_).c_str());
+      else std::printf("pick: no line within %.3g of the wand ray\n", double(0.1f * scene_radius_));
+    }
+    std::fflush(stdout);
+  }
   if (in.tracker_latency) latencies_.tracker.push_back(*in.tracker_latency);
   pending_arrival_ = in.packet_arrival;
   return out;

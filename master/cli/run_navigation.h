@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "config/display.h"
+#include "core/line_set.h"
 #include "core/scene.h"
 #include "master/input/input_session.h"
 #include "master/input/navigation.h"
@@ -35,12 +36,15 @@ class RunNavigation {
   struct Frame {
     glm::mat4 room_from_world{1.f};
     HeadPose head;
+    std::optional<HeadPose> wand;  // the tracked wand, in the room
   };
   // `head`: the head when nothing tracks it (the display's, or the simulator's).
   Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {});
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
   bool has_input() const { return session_ != nullptr; }
+  // The scene picking reads (and the lines as numbered in it, when it holds them unsplit).
+  void set_scene(std::shared_ptr<const Scene> scene, const LineSet* lines) { scene_ = std::move(scene), lines_ = lines; }
   std::optional<std::uint64_t> playback_frames() const;
   // One line on the terminal: events, drops, latencies (median, p99).
   void report() const;
@@ -60,6 +64,9 @@ class RunNavigation {
   double turns_per_frame_ = 0.0;
   double last_time_ = 0.0;
   std::optional<std::chrono::steady_clock::time_point> pending_arrival_;
+  std::shared_ptr<const Scene> scene_;
+  const LineSet* lines_ = nullptr;
+  float scene_radius_ = 1.f;
   Latencies latencies_;
 };
 

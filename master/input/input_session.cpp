@@ -156,13 +156,15 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
   if (config_.dtrack) {
     if (flystick_buttons_ >> config_.dtrack->grab_button & 1u) held |= bit(InputAction::Grab);
     if (flystick_buttons_ >> config_.dtrack->reset_button & 1u) held |= bit(InputAction::Reset);
+    if (flystick_buttons_ >> config_.dtrack->pick_button & 1u) held |= bit(InputAction::Pick);
   }
-  held |= keys_.buttons & (bit(InputAction::Grab) | bit(InputAction::Reset) | bit(InputAction::NextMode));
+  held |= keys_.buttons & (bit(InputAction::Grab) | bit(InputAction::Reset) | bit(InputAction::NextMode) | bit(InputAction::Pick));
   const std::uint32_t pressed = held & ~held_before_;
   held_before_ = held;
   n.grab = held & bit(InputAction::Grab);
   n.reset = pressed & bit(InputAction::Reset);
   n.next_mode = pressed & bit(InputAction::NextMode);
+  n.pick = pressed & bit(InputAction::Pick);
   n.wand = wand_;
   if (joystick_.size() >= 2) n.wand_turn = joystick_[0], n.wand_forward = joystick_[1];
   if (head_) n.head = *head_;

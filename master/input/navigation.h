@@ -30,6 +30,7 @@ struct NavigationInput {
   bool grab = false;       // held
   bool reset = false;      // pressed this frame
   bool next_mode = false;  // pressed this frame
+  bool pick = false;       // pressed this frame: report the line the wand points at
 };
 
 class Navigation {

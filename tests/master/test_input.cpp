@@ -21,6 +21,7 @@
 #include "master/input/hid_reports.h"
 #include "master/input/input_recording.h"
 #include "master/input/input_session.h"
+#include "master/input/line_picking.h"
 #include "master/input/navigation.h"
 #include "master/io/input_error.h"
 #include "tests/test_paths.h"
@@ -422,6 +423,34 @@ TEST(Recording, BadFilesNameTheLine) {
   expect("line 2: /data: 'g' is not a hex digit");
   write("{\"flowcave_input_recording\": 1}\n{\"frame\": 3, \"time\": 0, \"source\": \"keys\", \"data\": \"0 0 0 0 0 0 0\"}\n{\"frame\": 2, \"time\": 0, \"source\": \"keys\", \"data\": \"\"}\n");
   expect("line 3: /frame: goes back");
+}
+
+// Picking: the wand's ray from (0, 0, 5) down -z passes 0.01 from line 1's vertex (0.01, 0, 0)
+// and 0.2 from line 0's; the nearest within the limit is reported, none beyond it.
+TEST(Picking, TheNearestLineToTheRay) {
+  Scene scene;
+  LineSurface s;
+  s.lines.positions = {{0.2f, 0.f, 0.f}, {0.2f, 1.f, 0.f}, {0.01f, 0.f, 0.f}, {0.5f, 0.5f, 0.f}};
+  s.lines.offsets = {0, 2, 4};
+  s.lines.color_value = {0.f, 0.f, 0.75f, 0.f};
+  s.lines.opacity_value = s.lines.arc_length = {0.f, 0.f, 0.f, 0.f};
+  scene.lines.push_back(s);
+  const std::optional<LinePick> p = pick_nearest_line(scene, {0, 0, 5}, {0, 0, -2}, 0.05f);
+  ASSERT_TRUE(p);
+  EXPECT_TRUE(p->drawn);
+  EXPECT_EQ(p->line, 1u);
+  EXPECT_NEAR(p->distance, 0.01f, 1e-6f);
+  EXPECT_NEAR(p->along, 5.f, 1e-6f);
+  EXPECT_EQ(p->value, 0.75f);
+  EXPECT_FALSE(pick_nearest_line(scene, {0, 0, 5}, {0, 0, 1}, 0.05f));    // pointing away
+  EXPECT_FALSE(pick_nearest_line(scene, {3, 0, 5}, {0, 0, -1}, 0.05f));   // nothing near
+  LineSet lines;
+  const glm::vec3 a[] = {{0.2f, 0, 0}, {0.2f, 1, 0}}, b[] = {{0.01f, 0, 0}, {0.5f, 0.5f, 0}};
+  append_line(lines, a, 2);
+  append_line(lines, b, 2);
+  lines.set_line_attribute("length", {1.f, 0.7f});
+  EXPECT_NE(describe_pick(*p, &lines).find("line 1 of drawn lines 0"), std::string::npos);
+  EXPECT_NE(describe_pick(*p, &lines).find("length 0.7"), std::string::npos) << describe_pick(*p, &lines);
 }
 
 }  // namespace

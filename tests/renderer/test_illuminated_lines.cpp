@@ -331,6 +331,24 @@ TEST(IlluminatedLines, TilesWithHalosStitchIntoTheWholeFrustum) {
   EXPECT_GT(drawn, 500);
 }
 
+// The wand's ray: an opaque line in its colour from the wand along where it points, over an
+// empty scene too.
+TEST(IlluminatedLines, WandRayIsDrawnWhereItPoints) {
+  FC_REQUIRE_GL();
+  const auto r = renderer_for_lines({});
+  View v = black_orthographic(64);
+  v.wand_ray = true;
+  v.wand_origin = {-0.5f, 0.f, 0.f};
+  v.wand_direction = {1.f, 0.f, 0.f};
+  v.wand_length = 1.f;
+  v.wand_color = {1.f, 1.f, 1.f};
+  const Image img = r->render(v);
+  EXPECT_GT(img.at(32, 31).r, 0.5f);  // on the ray
+  EXPECT_GT(img.at(45, 32).r, 0.5f);
+  EXPECT_EQ(img.at(55, 31), v.background);  // past its end (x = 0.5 is column 48)
+  EXPECT_EQ(img.at(32, 20), v.background);  // beside it
+}
+
 TEST(IlluminatedLines, BadLinesAreRejectedWithTheReason) {
   FC_REQUIRE_GL();
   LineSurface s{{}, grey_lines(), {}};
