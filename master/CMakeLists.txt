@@ -1,6 +1,7 @@
 # The master: readers and writers, analytic fields, the trace job, and the flowcave CLI.
 add_library(fc_master STATIC
   fields/analytic_fields.cpp
+  input/desktop_controls.cpp
   input/dtrack.cpp
   input/line_picking.cpp
   input/navigation.cpp

@@ -40,6 +40,7 @@ struct DisplayThreads::Shared {
   std::vector<SwapRecord> swaps;
   std::exception_ptr error;
   std::atomic<bool> closed{false};
+  DesktopInput desktop;  // guarded by mutex
   std::vector<std::thread> threads;
 
   Shared(std::ptrdiff_t n, std::function<void()> hook)
@@ -150,6 +151,11 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
         if (!failed && !s.contexts.empty()) {
           s.contexts[i]->swap_buffers();
           if (s.contexts[i]->should_close()) s.closed = true;
+          if (i == 0) {
+            const DesktopInput in = read_desktop_input(*s.contexts[i]);
+            std::lock_guard lock(s.mutex);
+            s.desktop = in;
+          }
         }
         {
           std::lock_guard lock(s.mutex);
@@ -193,5 +199,10 @@ std::vector<SwapRecord> DisplayThreads::swaps() const {
 }
 
 bool DisplayThreads::should_close() const { return shared_->closed; }
+
+DesktopInput DisplayThreads::desktop_input() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->desktop;
+}
 
 }  // namespace fc

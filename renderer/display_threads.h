@@ -50,6 +50,8 @@ class DisplayThreads {
   std::vector<WindowFrame> last_frames() const;
   std::vector<SwapRecord> swaps() const;  // every swap so far, in order
   bool should_close() const;              // a window was closed (or Escape pressed)
+  // The desktop's controls in the first window at its last swap (windows only).
+  DesktopInput desktop_input() const;
   const std::vector<int>& windows() const { return windows_; }
 
  private:

@@ -99,17 +99,23 @@ struct SimulatorInput {
     last_cursor = c;
   }
 
-  // Desktop navigation keys (the six axes and actions of master/input/hid_reports.h): I/K
-  // forward and back, J/L turn, U/O down and up, N/M sideways, Home resets the view.
-  static SixAxis navigation_keys(const WindowContext& w) {
-    SixAxis k;
-    auto axis = [&](int minus, int plus) { return (w.key_down(plus) ? 1.f : 0.f) - (w.key_down(minus) ? 1.f : 0.f); };
-    k.axes[0] = axis(GLFW_KEY_N, GLFW_KEY_M);
-    k.axes[1] = axis(GLFW_KEY_U, GLFW_KEY_O);
-    k.axes[2] = axis(GLFW_KEY_I, GLFW_KEY_K);
-    k.axes[4] = axis(GLFW_KEY_L, GLFW_KEY_J);
-    if (w.key_down(GLFW_KEY_HOME)) k.buttons |= 1u << unsigned(InputAction::Reset);
-    return k;
+  // The simulated wand: in the head's right hand; while the right mouse button is held it
+  // points where the cursor is (across the window: 120 degrees left to right, 90 up to down),
+  // G grabs the world, P picks the line it points at. Nothing while none of them is used.
+  std::optional<SimulatedWand> wand(const WindowContext& w) const {
+    const bool aim = w.mouse_down(GLFW_MOUSE_BUTTON_RIGHT), grab = w.key_down(GLFW_KEY_G), pick = w.key_down(GLFW_KEY_P);
+    if (!aim && !grab && !pick) return std::nullopt;
+    int fw = 0, fh = 0;
+    w.framebuffer_size(fw, fh);
+    const glm::dvec2 c = w.cursor();
+    const float yaw = -(float(c.x) / float(std::max(fw, 1)) - 0.5f) * glm::radians(120.f);
+    const float pitch = -(float(c.y) / float(std::max(fh, 1)) - 0.5f) * glm::radians(90.f);
+    SimulatedWand s;
+    s.pose.position = head.position + head.orientation * glm::vec3(0.25f, -0.4f, -0.2f);
+    s.pose.orientation = head.orientation * glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(pitch, glm::vec3(1, 0, 0));
+    const DTrackConfig d;
+    s.buttons = (grab ? 1u << d.grab_button : 0u) | (pick ? 1u << d.pick_button : 0u);
+    return s;
   }
 };
 
@@ -148,6 +154,7 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
   SimulatorView view(display, std::min(1.f, 512.f / float(std::max(display.windows[0].size.x, display.windows[0].size.y))));
   SimulatorInput input;
   input.head = display.head;
+  DesktopInput last_desktop;
   double last_time = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t frame = 0;
@@ -159,7 +166,11 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     f.phase = clock.phase(f.time);
     if (window) input.update(*window, float(f.time - last_time));
     last_time = f.time;
-    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, window ? SimulatorInput::navigation_keys(*window) : SixAxis{});
+    DesktopInput desktop;
+    if (window) desktop = read_desktop_input(*window), desktop.dragging = false;  // the left button orbits the outside camera here
+    const std::optional<SimulatedWand> wand = window && !display.input.dtrack ? input.wand(*window) : std::nullopt;
+    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, desktop_axes(desktop, last_desktop), wand);
+    last_desktop = desktop;
     f.head_position = n.head.position;
     f.head_orientation = n.head.orientation;
     f.room_from_world = n.room_from_world;
@@ -267,6 +278,7 @@ CommandRun add_run_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     std::uint64_t frame = 0;
     std::size_t logged = 0;
+    DesktopInput last_desktop;
     for (;; ++frame) {
       // The master's clock, head and navigation make the frame; under MPI it reaches every rank.
       FrameMessage m;
@@ -276,7 +288,9 @@ CommandRun add_run_command(CLI::App& app) {
         f.frame = frame;
         f.time = clock.time(frame);
         f.phase = clock.phase(f.time);
-        const RunNavigation::Frame n = navigation->frame(frame, f.time, f.phase, display.head);
+        const DesktopInput desktop = glfw ? threads.desktop_input() : DesktopInput{};
+        const RunNavigation::Frame n = navigation->frame(frame, f.time, f.phase, display.head, desktop_axes(desktop, last_desktop));
+        last_desktop = desktop;
         f.head_position = n.head.position;
         f.head_orientation = n.head.orientation;
         f.room_from_world = n.room_from_world;

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "master/input/desktop_controls.h"
 #include "master/input/line_picking.h"
 #include "renderer/channel_frustum.h"
 
@@ -22,6 +23,7 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   home_ = fit_scene_to_room(bounds, display);
   const glm::vec3 centre = bounds.empty ? glm::vec3(0.f) : bounds.center();
   pivot_ = glm::vec3(home_ * glm::vec4(centre, 1.f));
+  centre_ = centre;
   scene_radius_ = bounds.empty ? 1.f : bounds.radius();
   InputConfig config = display.input;
   if (!o.navigation.empty()) config.navigation = parse_navigation_mode(o.navigation, "--navigation");
@@ -31,7 +33,8 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
     std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
                  static_cast<unsigned long long>(r.last_frame() + 1), o.playback.c_str());
     session_ = std::make_unique<InputSession>(config, std::move(r), log);
-  } else if (!o.no_devices && (config.spacemouse || config.gamepad || config.dtrack || config.navigation)) {
+  } else if (!o.record.empty() || (!o.no_devices && (config.spacemouse || config.gamepad || config.dtrack || config.navigation))) {
+    if (o.no_devices) config.spacemouse.reset(), config.gamepad.reset(), config.dtrack.reset();
     std::unique_ptr<HidBackend> hid;
     if (config.spacemouse || config.gamepad) {
       try {
@@ -50,9 +53,8 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
     const float radius = bounds.empty ? 1.f : bounds.radius() * glm::length(glm::vec3(home_[0]));
     navigation_.emplace(home_, centre, radius, config.mode(), config.speed);
     log(std::string("navigation: ") + navigation_mode_name(config.mode()));
-  } else if (!o.record.empty()) {
-    throw std::runtime_error("--record: there is no input to record (the display file has no \"input\" devices)");
   }
+  config_ = config;
 }
 
 RunNavigation::~RunNavigation() = default;
@@ -62,20 +64,25 @@ std::optional<std::uint64_t> RunNavigation::playback_frames() const {
   return session_->recording_frames();
 }
 
-RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys) {
+RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
+                                          const std::optional<SimulatedWand>& wand) {
   Frame out;
   out.head = head;
   if (!session_) {  // the demo: the scene turning about the vertical through its centre
     const float turn = 2.f * std::numbers::pi_v<float> * float(turns_per_frame_ > 0.0 ? double(frame) * turns_per_frame_ : double(phase));
     out.room_from_world = glm::translate(glm::mat4(1.f), pivot_) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
                           glm::translate(glm::mat4(1.f), -pivot_) * home_;
-    return out;
+    if (keys == SixAxis{} && !wand) return out;
+    // The desktop's keys or mouse take over from the turning demo, where it stands.
+    session_ = std::make_unique<InputSession>(config_, nullptr, [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); });
+    navigation_.emplace(out.room_from_world, centre_, scene_radius_ * glm::length(glm::vec3(home_[0])), config_.mode(), config_.speed);
+    last_time_ = time;
   }
-  InputFrame in = session_->poll(frame, time, keys);
+  InputFrame in = session_->poll(frame, time, keys, wand);
   if (in.head) out.head = *in.head;
   out.wand = in.navigation.wand;
   in.navigation.head = out.head;
-  in.navigation.dt = frame == 0 ? 0.0 : time - last_time_;
+  in.navigation.dt = frame == 0 ? 0.0 : std::max(0.0, time - last_time_);
   last_time_ = time;
   navigation_->update(in.navigation);
   out.room_from_world = navigation_->room_from_world();

@@ -15,6 +15,7 @@
 #include "config/display.h"
 #include "core/line_set.h"
 #include "core/scene.h"
+#include "master/input/desktop_controls.h"
 #include "master/input/input_session.h"
 #include "master/input/navigation.h"
 
@@ -39,7 +40,8 @@ class RunNavigation {
     std::optional<HeadPose> wand;  // the tracked wand, in the room
   };
   // `head`: the head when nothing tracks it (the display's, or the simulator's).
-  Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {});
+  Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {},
+              const std::optional<SimulatedWand>& wand = {});
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
   bool has_input() const { return session_ != nullptr; }
@@ -67,6 +69,8 @@ class RunNavigation {
   std::shared_ptr<const Scene> scene_;
   const LineSet* lines_ = nullptr;
   float scene_radius_ = 1.f;
+  glm::vec3 centre_{0.f};
+  InputConfig config_;
   Latencies latencies_;
 };
 

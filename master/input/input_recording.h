@@ -4,7 +4,8 @@
 //   {"frame": 12, "time": 0.2, "source": "dtrack", "data": "fr 1203\n6d 1 [0 1.000][...]..."}
 //   {"frame": 12, "time": 0.2, "source": "spacemouse", "data": "01f4ff0a0000..."}   (hex)
 // Sources: "spacemouse" and "gamepad" (raw HID reports, hex), "dtrack" (the packet as it
-// came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"). Played
+// came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"), "wand" (a
+// simulated wand in the room: "x y z qw qx qy qz buttons", flystick button numbering). Played
 // back, the events of a frame go through the same parsers as live ones, so a session replays
 // frame for frame with the fixed-timestep clock.
 #include <cstdint>
@@ -15,7 +16,7 @@
 
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {

@@ -76,6 +76,20 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
       else keys_ = k;
       break;
     }
+    case InputSource::Wand: {
+      std::istringstream in(e.data);
+      HeadPose p;
+      std::uint32_t buttons = 0;
+      in >> p.position.x >> p.position.y >> p.position.z >> p.orientation.w >> p.orientation.x >> p.orientation.y >> p.orientation.z >> buttons;
+      if (!in || !(glm::length(p.orientation) > 0.5f)) {
+        drop("wand: '" + e.data + "' is not a position, a quaternion and buttons", false);
+      } else {
+        p.orientation = glm::normalize(p.orientation);
+        wand_ = p;
+        flystick_buttons_ = buttons;
+      }
+      break;
+    }
     case InputSource::DTrack: {
       ++stats_.tracker_packets;
       if (!config_.dtrack) break;
@@ -103,7 +117,7 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
   }
 }
 
-InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys) {
+InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys, const std::optional<SimulatedWand>& wand) {
   frame_ = frame;
   time_ = time;
   if (recording_) {
@@ -117,6 +131,15 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
       text << keys.buttons;
       apply(InputEvent{frame, time, InputSource::Keys, text.str()}, std::nullopt);
       last_keys_ = keys;
+    }
+    if (wand && wand != last_wand_) {
+      std::ostringstream text;
+      text.precision(9);  // a float's digits: playback reads back the same pose
+      const HeadPose& p = wand->pose;
+      text << p.position.x << " " << p.position.y << " " << p.position.z << " " << p.orientation.w << " " << p.orientation.x << " " << p.orientation.y
+           << " " << p.orientation.z << " " << wand->buttons;
+      apply(InputEvent{frame, time, InputSource::Wand, text.str()}, std::nullopt);
+      last_wand_ = wand;
     }
     auto hid_event = [&](InputSource s) {
       return [this, s, frame, time](const std::uint8_t* data, std::size_t n) {
@@ -153,10 +176,11 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
   if (config_.gamepad)
     for (std::size_t b = 0; b < config_.gamepad->buttons.size(); ++b)
       if (gamepad_.buttons >> b & 1u) held |= bit(config_.gamepad->buttons[b].action);
-  if (config_.dtrack) {
-    if (flystick_buttons_ >> config_.dtrack->grab_button & 1u) held |= bit(InputAction::Grab);
-    if (flystick_buttons_ >> config_.dtrack->reset_button & 1u) held |= bit(InputAction::Reset);
-    if (flystick_buttons_ >> config_.dtrack->pick_button & 1u) held |= bit(InputAction::Pick);
+  {  // the flystick's buttons, or the simulated wand's, numbered the same
+    const DTrackConfig d = config_.dtrack.value_or(DTrackConfig{});
+    if (flystick_buttons_ >> d.grab_button & 1u) held |= bit(InputAction::Grab);
+    if (flystick_buttons_ >> d.reset_button & 1u) held |= bit(InputAction::Reset);
+    if (flystick_buttons_ >> d.pick_button & 1u) held |= bit(InputAction::Pick);
   }
   held |= keys_.buttons & (bit(InputAction::Grab) | bit(InputAction::Reset) | bit(InputAction::NextMode) | bit(InputAction::Pick));
   const std::uint32_t pressed = held & ~held_before_;

@@ -29,6 +29,14 @@ struct InputFrame {
   std::optional<std::chrono::steady_clock::time_point> packet_arrival;
 };
 
+struct SimulatedWand {
+  HeadPose pose;
+  std::uint32_t buttons = 0;  // numbered as the flystick's (the DTrack config's grab, reset, pick buttons)
+  bool operator==(const SimulatedWand& o) const {
+    return pose.position == o.pose.position && pose.orientation == o.pose.orientation && buttons == o.buttons;
+  }
+};
+
 struct InputStats {
   std::size_t tracker_packets = 0, tracker_dropped = 0;
   std::size_t hid_reports = 0, hid_dropped = 0;
@@ -47,7 +55,8 @@ class InputSession {
 
   void record_to(InputRecorder* recorder) { recorder_ = recorder; }
   // Everything that came in for `frame` (at clock `time`), with the desktop's keys.
-  InputFrame poll(std::uint64_t frame, double time, const SixAxis& keys = {});
+  // `wand`: a simulated wand (the desktop simulator's), with flystick buttons.
+  InputFrame poll(std::uint64_t frame, double time, const SixAxis& keys = {}, const std::optional<SimulatedWand>& wand = {});
   const InputStats& stats() const { return stats_; }
   int tracker_port() const { return udp_ ? udp_->port() : 0; }
   bool playing_back() const { return recording_.has_value(); }
@@ -69,6 +78,7 @@ class InputSession {
   // What the events so far add up to.
   SpaceMouseCounts spacemouse_;
   SixAxis gamepad_, keys_, last_keys_;
+  std::optional<SimulatedWand> last_wand_;
   std::optional<HeadPose> head_, wand_;
   std::uint32_t flystick_buttons_ = 0;
   std::vector<float> joystick_;

@@ -80,4 +80,17 @@ glm::dvec2 WindowContext::cursor() const {
 
 void WindowContext::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 
+DesktopInput read_desktop_input(const WindowContext& w) {
+  // I/K forward and back, J/L turn, N/M sideways, U/O down and up, Home resets the view.
+  const std::pair<int, DesktopKey> keys[] = {{GLFW_KEY_N, kKeyLeft},    {GLFW_KEY_M, kKeyRight},    {GLFW_KEY_U, kKeyDown},
+                                             {GLFW_KEY_O, kKeyUp},      {GLFW_KEY_I, kKeyForward},  {GLFW_KEY_K, kKeyBack},
+                                             {GLFW_KEY_J, kKeyTurnLeft}, {GLFW_KEY_L, kKeyTurnRight}, {GLFW_KEY_HOME, kKeyHome}};
+  DesktopInput in;
+  for (const auto& [key, bit] : keys)
+    if (w.key_down(key)) in.keys |= bit;
+  in.dragging = w.mouse_down(GLFW_MOUSE_BUTTON_LEFT);
+  in.cursor = w.cursor();
+  return in;
+}
+
 }  // namespace fc

@@ -3,6 +3,7 @@
 // for as long as any window lives; windows are made and their events polled on the thread
 // that made the session, while each window's context may be current on a render thread of
 // its own.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -62,5 +63,17 @@ class WindowContext : public GlContext {
   GlInfo info_;
   bool stereo_ = false;
 };
+
+// The desktop's navigation controls as a window saw them: keys held (DesktopKey bits), the
+// left mouse button and the cursor. Read on the thread that swaps the window.
+enum DesktopKey : std::uint32_t {
+  kKeyLeft = 1, kKeyRight = 2, kKeyDown = 4, kKeyUp = 8, kKeyForward = 16, kKeyBack = 32, kKeyTurnLeft = 64, kKeyTurnRight = 128, kKeyHome = 256
+};
+struct DesktopInput {
+  std::uint32_t keys = 0;
+  bool dragging = false;  // the left mouse button
+  glm::dvec2 cursor{0.0};
+};
+DesktopInput read_desktop_input(const WindowContext& window);
 
 }  // namespace fc

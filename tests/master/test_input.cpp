@@ -16,6 +16,7 @@
 
 #include "config/config_error.h"
 #include "config/input_config.h"
+#include "master/input/desktop_controls.h"
 #include "master/input/dtrack.h"
 #include "master/input/hid_devices.h"
 #include "master/input/hid_reports.h"
@@ -404,6 +405,26 @@ TEST(Recording, PlaybackIsFrameExactAndDeterministic) {
   EXPECT_NE(a.front(), a.back());  // it did move
 }
 
+// The simulator's wand travels as "wand" events: a pose and flystick-numbered buttons.
+TEST(Recording, SimulatedWandEventsGiveTheWandAndItsButtons) {
+  InputRecording r;
+  r.events.push_back({0, 0.0, InputSource::Wand, "0.25 1.3 -0.2 1 0 0 0 1"});
+  r.events.push_back({1, 0.1, InputSource::Wand, "not a pose"});
+  r.events.push_back({2, 0.2, InputSource::Wand, "0.25 1.3 -0.2 1 0 0 0 2"});
+  InputSession s(InputConfig{}, r, [](const std::string&) {});
+  const InputFrame f0 = s.poll(0, 0.0);
+  ASSERT_TRUE(f0.navigation.wand);
+  EXPECT_EQ(f0.navigation.wand->position, glm::vec3(0.25f, 1.3f, -0.2f));
+  EXPECT_TRUE(f0.navigation.grab);  // button 0: grab
+  const InputFrame f1 = s.poll(1, 0.1);
+  EXPECT_EQ(s.stats().hid_dropped, 1u);
+  EXPECT_TRUE(f1.navigation.grab);  // the bad event changed nothing
+  const InputFrame f2 = s.poll(2, 0.2);
+  EXPECT_FALSE(f2.navigation.grab);
+  EXPECT_TRUE(f2.navigation.pick);  // button 1: pick, pressed this frame
+  EXPECT_FALSE(s.poll(3, 0.3).navigation.pick);  // held is not pressed again
+}
+
 TEST(Recording, BadFilesNameTheLine) {
   const std::string path = std::string(FC_TEST_SCRATCH_DIR) + "/bad_input.jsonl";
   auto write = [&](const std::string& text) { std::ofstream(path) << text; };
@@ -423,6 +444,22 @@ TEST(Recording, BadFilesNameTheLine) {
   expect("line 2: /data: 'g' is not a hex digit");
   write("{\"flowcave_input_recording\": 1}\n{\"frame\": 3, \"time\": 0, \"source\": \"keys\", \"data\": \"0 0 0 0 0 0 0\"}\n{\"frame\": 2, \"time\": 0, \"source\": \"keys\", \"data\": \"\"}\n");
   expect("line 3: /frame: goes back");
+}
+
+TEST(Desktop, KeysAndDragsAreTheSixAxes) {
+  DesktopInput before, now;
+  now.keys = kKeyForward | kKeyTurnLeft | kKeyHome;
+  SixAxis k = desktop_axes(now, before);
+  EXPECT_EQ(k.axes[2], -1.f);  // forward is -z
+  EXPECT_EQ(k.axes[4], 1.f);   // turning left is about +y
+  EXPECT_EQ(k.buttons, 1u << unsigned(InputAction::Reset));
+  before.dragging = now.dragging = true;
+  now.keys = 0;
+  before.cursor = {100, 100};
+  now.cursor = {125, 100};  // half of full deflection to the right: the world turns right
+  k = desktop_axes(now, before);
+  EXPECT_FLOAT_EQ(k.axes[4], -0.5f);
+  EXPECT_EQ(k.axes[3], 0.f);
 }
 
 // Picking: the wand's ray from (0, 0, 5) down -z passes 0.01 from line 1's vertex (0.01, 0, 0)
