@@ -91,9 +91,14 @@ void HotplugDevice::try_open(Clock::time_point now) {
   last_scan_ = now;
   std::string refused;
   std::uint16_t refused_vendor = 0;
-  // Wireless receivers and multi-interface devices list several entries: try each.
-  for (const HidDeviceInfo& d : backend_.enumerate()) {
-    if (!match_.accepts(d)) continue;
+  // Wireless receivers and multi-interface devices list several entries: try each, those that
+  // say they are a multi-axis controller or joystick (generic desktop usages 4, 5, 8) first.
+  std::vector<HidDeviceInfo> candidates;
+  for (const HidDeviceInfo& d : backend_.enumerate())
+    if (match_.accepts(d)) candidates.push_back(d);
+  auto rank = [](const HidDeviceInfo& d) { return d.usage_page == 0x01 && (d.usage == 4 || d.usage == 5 || d.usage == 8) ? 0 : 1; };
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const HidDeviceInfo& a, const HidDeviceInfo& b) { return rank(a) < rank(b); });
+  for (const HidDeviceInfo& d : candidates) {
     std::string why;
     if (std::unique_ptr<HidHandle> h = backend_.open(d, why)) {
       handle_ = std::move(h);

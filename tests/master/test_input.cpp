@@ -287,6 +287,26 @@ TEST(Hotplug, UnplugWarnsOnceAndReplugPicksTheDeviceUpAgain) {
   EXPECT_NE(log.back().find("again"), std::string::npos) << log.back();
 }
 
+// A wireless receiver lists several interfaces; the one that says it is a multi-axis
+// controller is used, whatever order they come in.
+TEST(Hotplug, TheMultiAxisInterfaceOfAReceiverIsPreferred) {
+  FakeHid fake;
+  for (int k = 0; k < 3; ++k) {
+    FakeHid::Device d = spacemouse_device("/dev/hidraw" + std::to_string(k));
+    d.info.usage_page = 0x01;
+    d.info.usage = k == 2 ? 8 : 6;  // keyboard interfaces first, the multi-axis one last
+    fake.devices[d.info.path] = d;
+  }
+  std::vector<std::string> log;
+  HidMatch m;
+  m.kind = "SpaceMouse";
+  m.vendors = {0x256f};
+  HotplugDevice d(fake, m, [&](const std::string& s) { log.push_back(s); });
+  d.poll(HotplugDevice::Clock::now(), [](const std::uint8_t*, std::size_t) {});
+  ASSERT_TRUE(d.connected());
+  EXPECT_NE(log.back().find("/dev/hidraw2"), std::string::npos) << log.back();
+}
+
 TEST(Hotplug, MissingPermissionsNameTheUdevRule) {
   FakeHid fake;
   fake.devices["/dev/hidraw0"] = spacemouse_device("/dev/hidraw0");
