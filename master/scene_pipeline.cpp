@@ -9,40 +9,37 @@
 
 namespace fc {
 
-ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& config, const std::string& focus, const Backend& backend) {
-  auto extrude = [&](const LineSet& l) {
-    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
-  };
-  ExtrudedLines out;
+namespace {
+// `make` of all the lines, or with a focus filter of the lines that pass it and of the rest.
+template <class Make>
+auto split_by_focus(const LineSet& lines, const std::string& focus, const Backend& backend, Make make) {
+  using T = decltype(make(lines));
+  std::pair<T, T> rest_and_focus;
   if (focus.empty()) {
-    out.mesh = extrude(lines);
-    return out;
+    rest_and_focus.first = make(lines);
+    return rest_and_focus;
   }
   try {
     const LineFilter f = parse_line_filter(focus);
-    out.focus_mesh = extrude(filter_lines(lines, {f}, backend).lines);
-    out.mesh = extrude(filter_lines(lines, {complement(f)}, backend).lines);
+    rest_and_focus.second = make(filter_lines(lines, {f}, backend).lines);
+    rest_and_focus.first = make(filter_lines(lines, {complement(f)}, backend).lines);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("focus: ") + e.what());
   }
-  return out;
+  return rest_and_focus;
+}
+}  // namespace
+
+ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& config, const std::string& focus, const Backend& backend) {
+  auto [mesh, focus_mesh] = split_by_focus(lines, focus, backend, [&](const LineSet& l) {
+    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
+  });
+  return ExtrudedLines{std::move(mesh), std::move(focus_mesh)};
 }
 
 DrawnLines drawn_with_focus(const LineSet& lines, const LineDrawing& d, const std::string& focus, const Backend& backend) {
-  auto draw = [&](const LineSet& l) { return line_geometry(l, d.color_attribute, d.opacity_attribute, backend); };
-  DrawnLines out;
-  if (focus.empty()) {
-    out.lines = draw(lines);
-    return out;
-  }
-  try {
-    const LineFilter f = parse_line_filter(focus);
-    out.focus_lines = draw(filter_lines(lines, {f}, backend).lines);
-    out.lines = draw(filter_lines(lines, {complement(f)}, backend).lines);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("focus: ") + e.what());
-  }
-  return out;
+  auto [drawn, focus_drawn] = split_by_focus(lines, focus, backend, [&](const LineSet& l) { return line_geometry(l, d.color_attribute, d.opacity_attribute, backend); });
+  return DrawnLines{std::move(drawn), std::move(focus_drawn)};
 }
 
 std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Backend& backend) {

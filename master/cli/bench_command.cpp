@@ -64,20 +64,26 @@ std::size_t mesh_bytes(const Mesh& m) {
 }
 
 
+// Stratified seeds in the field traced with RK4, with their curve and field attributes.
+LineSet traced_lines(const VectorField& field, int seeds, int max_steps, Direction direction, const Backend& backend) {
+  TraceParams tp;
+  tp.max_steps = max_steps;
+  tp.direction = direction;
+  TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(seeds), 1), tp, backend);
+  compute_curve_attributes(r.lines, backend);
+  compute_field_attributes(r.lines, field, backend);
+  return std::move(r.lines);
+}
+
 // The dense-lines rows of bench render: the tornado's lines traced both ways, line AO (the
 // paper's 128 x 20 x 2), drawn as illuminated lines with invisible halos, transparent through
 // MBOIT with 4 moments and opaque.
 void bench_dense_lines(const BenchRender& rb, const VectorField& field, const std::string& renderer_name, const Backend& backend) {
-  TraceParams tp;
-  tp.max_steps = rb.line_steps;
-  tp.direction = Direction::Both;
-  TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(rb.line_seeds), 1), tp, backend);
-  compute_curve_attributes(r.lines, backend);
-  compute_field_attributes(r.lines, field, backend);
+  LineSet traced = traced_lines(field, rb.line_seeds, rb.line_steps, Direction::Both, backend);
   const auto ao_start = std::chrono::steady_clock::now();
-  set_line_ao_attributes(r.lines, compute_line_ao(r.lines, LineAoParams{}, backend));
+  set_line_ao_attributes(traced, compute_line_ao(traced, LineAoParams{}, backend));
   const double ao_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ao_start).count();
-  LineSurface lines{line_geometry(r.lines, "velocity_magnitude", "velocity_magnitude", backend), {}, {}};
+  LineSurface lines{line_geometry(traced, "velocity_magnitude", "velocity_magnitude", backend), {}, {}};
   lines.style.width = 2.f;
   lines.style.halo = rb.halo == "none" ? HaloMode::None : rb.halo == "opaque" ? HaloMode::Opaque : rb.halo == "colored" ? HaloMode::Colored : HaloMode::Invisible;
   lines.material.alpha = 0.7f;
@@ -154,14 +160,10 @@ CommandRun add_bench_command(CLI::App& app) {
     if (render->parsed()) {
       const Backend backend = Backend::cpu(0);
       const VectorField field = tornado_field(glm::ivec3(64));
-      TraceParams tp;
-      tp.max_steps = rb->max_steps;
-      TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(rb->seeds), 1), tp, backend);
-      compute_curve_attributes(r.lines, backend);
-      compute_field_attributes(r.lines, field, backend);
+      const LineSet lines = traced_lines(field, rb->seeds, rb->max_steps, Direction::Forward, backend);
       ExtrudeParams p;
       p.radius = rb->radius;
-      Mesh mesh = extrude_lines(r.lines, p, backend);
+      Mesh mesh = extrude_lines(lines, p, backend);
       if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, mesh, VtkEncoding::Binary);
       const auto context = HeadlessContext::create();
       View v = framing_view(bounds_of(mesh), rb->width, rb->height);
@@ -222,20 +224,15 @@ CommandRun add_bench_command(CLI::App& app) {
       };
       for (const Case& k : cases) {
         if (!ex->only.empty() && ex->only != k.name) continue;
-        TraceParams tp;
-        tp.max_steps = k.max_steps;
-        tp.direction = Direction::Forward;
-        TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(k.seeds), 1), tp, backend);
-        compute_curve_attributes(r.lines, backend);
-        compute_field_attributes(r.lines, field, backend);
+        LineSet lines = traced_lines(field, k.seeds, k.max_steps, Direction::Forward, backend);
         ExtrudeParams p;
         p.glyphs = k.glyphs;
         p.radius = 0.004f;
         Mesh mesh;  // reused across runs, as the master reuses it when parameters change
-        const auto [med, mn] = time_runs(ex->runs, [&] { extrude_lines(r.lines, p, backend, mesh); });
+        const auto [med, mn] = time_runs(ex->runs, [&] { extrude_lines(lines, p, backend, mesh); });
         const double gb_s = double(mesh_bytes(mesh)) / med / 1e9;
         std::printf("%s\n", nlohmann::json{{"bench", k.name}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
-                                            {"lines", r.lines.line_count()}, {"in_vertices", r.lines.vertex_count()},
+                                            {"lines", lines.line_count()}, {"in_vertices", lines.vertex_count()},
                                             {"out_vertices", mesh.vertex_count()}, {"out_indices", mesh.indices.size()},
                                             {"glyph_vertices", n}, {"out_mb", double(mesh_bytes(mesh)) / 1e6},
                                             {"write_gb_per_s", gb_s}, {"fraction_of_memset", gb_s / write_gb_s},

@@ -287,6 +287,16 @@ TEST(Hotplug, UnplugWarnsOnceAndReplugPicksTheDeviceUpAgain) {
   EXPECT_NE(log.back().find("again"), std::string::npos) << log.back();
 }
 
+// A SpaceMouse device of `hid` polled once, its messages into `log`.
+HotplugDevice polled_once(FakeHid& hid, std::vector<std::string>& log) {
+  HidMatch m;
+  m.kind = "SpaceMouse";
+  m.vendors = {0x256f};
+  HotplugDevice d(hid, m, [&log](const std::string& s) { log.push_back(s); });
+  d.poll(HotplugDevice::Clock::now(), [](const std::uint8_t*, std::size_t) {});
+  return d;
+}
+
 // A wireless receiver lists several interfaces; the one that says it is a multi-axis
 // controller is used, whatever order they come in.
 TEST(Hotplug, TheMultiAxisInterfaceOfAReceiverIsPreferred) {
@@ -298,11 +308,7 @@ TEST(Hotplug, TheMultiAxisInterfaceOfAReceiverIsPreferred) {
     fake.devices[d.info.path] = d;
   }
   std::vector<std::string> log;
-  HidMatch m;
-  m.kind = "SpaceMouse";
-  m.vendors = {0x256f};
-  HotplugDevice d(fake, m, [&](const std::string& s) { log.push_back(s); });
-  d.poll(HotplugDevice::Clock::now(), [](const std::uint8_t*, std::size_t) {});
+  HotplugDevice d = polled_once(fake, log);
   ASSERT_TRUE(d.connected());
   EXPECT_NE(log.back().find("/dev/hidraw2"), std::string::npos) << log.back();
 }
@@ -312,11 +318,7 @@ TEST(Hotplug, MissingPermissionsNameTheUdevRule) {
   fake.devices["/dev/hidraw0"] = spacemouse_device("/dev/hidraw0");
   fake.devices["/dev/hidraw0"].openable = false;
   std::vector<std::string> log;
-  HidMatch m;
-  m.kind = "SpaceMouse";
-  m.vendors = {0x256f};
-  HotplugDevice d(fake, m, [&](const std::string& s) { log.push_back(s); });
-  d.poll(HotplugDevice::Clock::now(), [](const std::uint8_t*, std::size_t) {});
+  HotplugDevice d = polled_once(fake, log);
   EXPECT_FALSE(d.connected());
   ASSERT_EQ(log.size(), 1u);
   EXPECT_NE(log[0].find("ATTRS{idVendor}==\"256f\""), std::string::npos) << log[0];
