@@ -67,10 +67,11 @@ struct SimulatorInput {
   HeadPose head;
   SimulatorCamera camera;
   glm::dvec2 last_cursor{0.0};
-  bool dragging = false;
+  bool dragging = false, head_dragging = false;
 
-  // W/S forward and back, A/D sideways, Q/E down and up, left/right arrows turn the head;
-  // dragging with the left button orbits the outside camera, Z/X zoom it.
+  // W/S forward and back, A/D sideways, Q/E down and up, left/right arrows turn the head, and
+  // dragging with the middle button turns it; dragging with the left button orbits the
+  // outside camera, Z/X zoom it.
   void update(const WindowContext& w, float dt) {
     const float speed = 1.0f * dt, turn = 1.2f * dt;
     const glm::vec3 forward = head.orientation * glm::vec3(0, 0, -1), side = head.orientation * glm::vec3(1, 0, 0);
@@ -87,6 +88,12 @@ struct SimulatorInput {
     if (w.key_down(GLFW_KEY_Z)) camera.distance = std::max(0.3f, (camera.distance > 0.f ? camera.distance : 8.f) * (1.f - dt));
     if (w.key_down(GLFW_KEY_X)) camera.distance = (camera.distance > 0.f ? camera.distance : 8.f) * (1.f + dt);
     const glm::dvec2 c = w.cursor();
+    if (w.mouse_down(GLFW_MOUSE_BUTTON_MIDDLE) && head_dragging) {  // the head looks around with the mouse
+      const glm::vec3 right = head.orientation * glm::vec3(1, 0, 0);
+      head.orientation = glm::angleAxis(-0.005f * float(c.x - last_cursor.x), glm::vec3(0, 1, 0)) *
+                         glm::angleAxis(-0.005f * float(c.y - last_cursor.y), right) * head.orientation;
+    }
+    head_dragging = w.mouse_down(GLFW_MOUSE_BUTTON_MIDDLE);
     if (w.mouse_down(GLFW_MOUSE_BUTTON_LEFT)) {
       if (dragging) {
         camera.yaw -= 0.01f * float(c.x - last_cursor.x);
@@ -155,6 +162,7 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
   SimulatorInput input;
   input.head = display.head;
   DesktopInput last_desktop;
+  HeadPose last_head = input.head;
   double last_time = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t frame = 0;
@@ -169,7 +177,10 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     DesktopInput desktop;
     if (window) desktop = read_desktop_input(*window), desktop.dragging = false;  // the left button orbits the outside camera here
     const std::optional<SimulatedWand> wand = window && !display.input.dtrack ? input.wand(*window) : std::nullopt;
-    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, desktop_axes(desktop, last_desktop), wand);
+    std::optional<HeadPose> moved;
+    if (input.head.position != last_head.position || input.head.orientation != last_head.orientation) moved = input.head;
+    last_head = input.head;
+    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, desktop_axes(desktop, last_desktop), wand, moved);
     last_desktop = desktop;
     f.head_position = n.head.position;
     f.head_orientation = n.head.orientation;

@@ -65,20 +65,20 @@ std::optional<std::uint64_t> RunNavigation::playback_frames() const {
 }
 
 RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
-                                          const std::optional<SimulatedWand>& wand) {
+                                          const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head) {
   Frame out;
   out.head = head;
   if (!session_) {  // the demo: the scene turning about the vertical through its centre
     const float turn = 2.f * std::numbers::pi_v<float> * float(turns_per_frame_ > 0.0 ? double(frame) * turns_per_frame_ : double(phase));
     out.room_from_world = glm::translate(glm::mat4(1.f), pivot_) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
                           glm::translate(glm::mat4(1.f), -pivot_) * home_;
-    if (keys == SixAxis{} && !wand) return out;
+    if (keys == SixAxis{} && !wand && !moved_head) return out;
     // The desktop's keys or mouse take over from the turning demo, where it stands.
     session_ = std::make_unique<InputSession>(config_, nullptr, [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); });
     navigation_.emplace(out.room_from_world, centre_, scene_radius_ * glm::length(glm::vec3(home_[0])), config_.mode(), config_.speed);
     last_time_ = time;
   }
-  InputFrame in = session_->poll(frame, time, keys, wand);
+  InputFrame in = session_->poll(frame, time, keys, wand, moved_head);
   if (in.head) out.head = *in.head;
   out.wand = in.navigation.wand;
   in.navigation.head = out.head;

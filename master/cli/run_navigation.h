@@ -40,8 +40,9 @@ class RunNavigation {
     std::optional<HeadPose> wand;  // the tracked wand, in the room
   };
   // `head`: the head when nothing tracks it (the display's, or the simulator's).
+  // `moved_head`: the simulator's head when it moved this frame (recorded and played back).
   Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {},
-              const std::optional<SimulatedWand>& wand = {});
+              const std::optional<SimulatedWand>& wand = {}, const std::optional<HeadPose>& moved_head = {});
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
   bool has_input() const { return session_ != nullptr; }

@@ -5,7 +5,8 @@
 //   {"frame": 12, "time": 0.2, "source": "spacemouse", "data": "01f4ff0a0000..."}   (hex)
 // Sources: "spacemouse" and "gamepad" (raw HID reports, hex), "dtrack" (the packet as it
 // came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"), "wand" (a
-// simulated wand in the room: "x y z qw qx qy qz buttons", flystick button numbering). Played
+// simulated wand in the room: "x y z qw qx qy qz buttons", flystick button numbering), "head"
+// (the simulator's head: "x y z qw qx qy qz"). Played
 // back, the events of a frame go through the same parsers as live ones, so a session replays
 // frame for frame with the fixed-timestep clock.
 #include <cstdint>
@@ -16,7 +17,7 @@
 
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {

@@ -8,6 +8,22 @@ namespace fc {
 
 namespace {
 std::uint32_t bit(InputAction a) { return 1u << unsigned(a); }
+
+std::string pose_text(const HeadPose& p) {
+  std::ostringstream text;
+  text.precision(9);  // a float's digits: playback reads back the same pose
+  text << p.position.x << " " << p.position.y << " " << p.position.z << " " << p.orientation.w << " " << p.orientation.x << " " << p.orientation.y << " "
+       << p.orientation.z;
+  return text.str();
+}
+
+// "x y z qw qx qy qz" at the start of `in`; false when it is not a pose.
+bool read_pose(std::istringstream& in, HeadPose& p) {
+  in >> p.position.x >> p.position.y >> p.position.z >> p.orientation.w >> p.orientation.x >> p.orientation.y >> p.orientation.z;
+  if (!in || !(glm::length(p.orientation) > 0.5f)) return false;
+  p.orientation = glm::normalize(p.orientation);
+  return true;
+}
 }  // namespace
 
 InputSession::InputSession(const InputConfig& config, std::unique_ptr<HidBackend> hid, Log log, std::optional<int> tracker_port)
@@ -80,14 +96,19 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
       std::istringstream in(e.data);
       HeadPose p;
       std::uint32_t buttons = 0;
-      in >> p.position.x >> p.position.y >> p.position.z >> p.orientation.w >> p.orientation.x >> p.orientation.y >> p.orientation.z >> buttons;
-      if (!in || !(glm::length(p.orientation) > 0.5f)) {
+      if (!read_pose(in, p) || !(in >> buttons)) {
         drop("wand: '" + e.data + "' is not a position, a quaternion and buttons", false);
       } else {
-        p.orientation = glm::normalize(p.orientation);
         wand_ = p;
         flystick_buttons_ = buttons;
       }
+      break;
+    }
+    case InputSource::Head: {
+      std::istringstream in(e.data);
+      HeadPose p;
+      if (!read_pose(in, p)) drop("head: '" + e.data + "' is not a position and a quaternion", false);
+      else head_ = p;
       break;
     }
     case InputSource::DTrack: {
@@ -117,7 +138,8 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
   }
 }
 
-InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys, const std::optional<SimulatedWand>& wand) {
+InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys, const std::optional<SimulatedWand>& wand,
+                              const std::optional<HeadPose>& head) {
   frame_ = frame;
   time_ = time;
   if (recording_) {
@@ -133,14 +155,10 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
       last_keys_ = keys;
     }
     if (wand && wand != last_wand_) {
-      std::ostringstream text;
-      text.precision(9);  // a float's digits: playback reads back the same pose
-      const HeadPose& p = wand->pose;
-      text << p.position.x << " " << p.position.y << " " << p.position.z << " " << p.orientation.w << " " << p.orientation.x << " " << p.orientation.y
-           << " " << p.orientation.z << " " << wand->buttons;
-      apply(InputEvent{frame, time, InputSource::Wand, text.str()}, std::nullopt);
+      apply(InputEvent{frame, time, InputSource::Wand, pose_text(wand->pose) + " " + std::to_string(wand->buttons)}, std::nullopt);
       last_wand_ = wand;
     }
+    if (head) apply(InputEvent{frame, time, InputSource::Head, pose_text(*head)}, std::nullopt);
     auto hid_event = [&](InputSource s) {
       return [this, s, frame, time](const std::uint8_t* data, std::size_t n) {
         apply(InputEvent{frame, time, s, std::string(reinterpret_cast<const char*>(data), n)}, std::nullopt);

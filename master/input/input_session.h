@@ -55,8 +55,9 @@ class InputSession {
 
   void record_to(InputRecorder* recorder) { recorder_ = recorder; }
   // Everything that came in for `frame` (at clock `time`), with the desktop's keys.
-  // `wand`: a simulated wand (the desktop simulator's), with flystick buttons.
-  InputFrame poll(std::uint64_t frame, double time, const SixAxis& keys = {}, const std::optional<SimulatedWand>& wand = {});
+  // `wand` and `head`: the desktop simulator's, while they move (the wand with flystick buttons).
+  InputFrame poll(std::uint64_t frame, double time, const SixAxis& keys = {}, const std::optional<SimulatedWand>& wand = {},
+                  const std::optional<HeadPose>& head = {});
   const InputStats& stats() const { return stats_; }
   int tracker_port() const { return udp_ ? udp_->port() : 0; }
   bool playing_back() const { return recording_.has_value(); }

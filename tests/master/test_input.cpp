@@ -445,6 +445,22 @@ TEST(Recording, SimulatedWandEventsGiveTheWandAndItsButtons) {
   EXPECT_FALSE(f2.navigation.grab);
   EXPECT_TRUE(f2.navigation.pick);  // button 1: pick, pressed this frame
   EXPECT_FALSE(s.poll(3, 0.3).navigation.pick);  // held is not pressed again
+  // The simulator's head, live: recorded when it moves, and played back.
+  const std::string path = std::string(FC_TEST_SCRATCH_DIR) + "/simulated_head.jsonl";
+  const HeadPose moved{{0.4f, 1.6f, 0.3f}, glm::angleAxis(0.3f, glm::vec3(0, 1, 0))};
+  {
+    InputSession live(InputConfig{}, nullptr, [](const std::string&) {});
+    InputRecorder recorder(path);
+    live.record_to(&recorder);
+    EXPECT_FALSE(live.poll(0, 0.0).head);
+    EXPECT_EQ(live.poll(1, 0.1, {}, {}, moved).head->position, moved.position);
+  }
+  InputSession replay(InputConfig{}, read_input_recording(path), [](const std::string&) {});
+  EXPECT_FALSE(replay.poll(0, 0.0).head);
+  const InputFrame h = replay.poll(1, 0.1);
+  ASSERT_TRUE(h.head);
+  EXPECT_EQ(h.head->position, moved.position);
+  EXPECT_NEAR(glm::dot(h.head->orientation, moved.orientation), 1.f, 1e-6f);
 }
 
 TEST(Recording, BadFilesNameTheLine) {
