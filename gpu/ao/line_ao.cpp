@@ -307,19 +307,32 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   const std::uint8_t* small_counts = byte_counts.empty() ? nullptr : byte_counts.data();
   stencil.log_row.resize(stencil.squared.size());
   for (std::size_t e = 0; e < stencil.squared.size(); ++e) stencil.log_row[e] = std::uint32_t(stencil.squared[e]) * (open_log.max_count + 1);
-  parallel_for(backend, std::int64_t(group_first.size() - 1), 4, [&](std::int64_t group) {
-    const std::uint32_t g0 = group_first[std::size_t(group)], g1 = group_first[std::size_t(group) + 1];
-    const glm::ivec3 c = occupied[by_voxel[g0]].first;
-    // Per bin-set and per bin: the sum of log(1 - a) and the number of occupied neighbours;
-    // per line, the change when its own passes are taken out and the neighbours only it holds.
-    thread_local std::vector<double> set_log, bin_log, bin_open, set_delta, bin_delta;
+  // Centre voxels next to each other along x share their neighbourhood's rows: a run of up to
+  // kRun of them reads each row's occupied voxels once for all (most of the cost is per row,
+  // not per neighbour).
+  constexpr int kRun = 4;
+  std::vector<std::pair<std::uint32_t, int>> items;  // (first group, how many at x, x + 1, ...)
+  for (std::uint32_t k = 0; k + 1 < group_first.size();) {
+    const glm::ivec3 c = occupied[by_voxel[group_first[k]]].first;
+    int n = 1;
+    while (n < kRun && k + std::uint32_t(n) + 1 < group_first.size() && occupied[by_voxel[group_first[k + std::uint32_t(n)]]].first == c + glm::ivec3(n, 0, 0)) ++n;
+    items.push_back({k, n});
+    k += std::uint32_t(n);
+  }
+  parallel_for(backend, std::int64_t(items.size()), 4, [&](std::int64_t item) {
+    const std::uint32_t first = items[std::size_t(item)].first;
+    const int run = items[std::size_t(item)].second;
+    const glm::ivec3 c = occupied[by_voxel[group_first[first]]].first;
+    // Per bin-set and per bin: the sum of log(1 - a); per line, the change when its own passes
+    // are taken out.
+    thread_local std::array<std::vector<double>, kRun> run_log;  // per centre of the run: set_log
+    thread_local std::vector<double> bin_log, bin_open, set_delta, bin_delta;
     thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
     thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
     thread_local std::vector<std::uint8_t> set_changed, bin_changed;
-    set_log.assign(set_count, 0.0);
+    for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count, 0.0);
     set_delta.assign(set_count, 0.0);
-    bin_log.assign(bin_count, 0.0);
     bin_open.resize(bin_count);
     bin_delta.assign(bin_count, 0.0);
     set_changed.assign(set_count, 0u);
@@ -333,9 +346,9 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         if (y < 0 || y >= g.size || float(dy * dy + dz * dz) > r2) continue;
         const std::size_t srow = stencil.row(dz, dy);
         const int rx = stencil.row_reach[srow];
-        const std::uint32_t base = stencil.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry
+        const std::uint32_t base = stencil.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
         const std::size_t row = std::size_t(z) * size + std::size_t(y);
-        const int lo = std::max(0, c.x - rx), hi = std::min(g.size - 1, c.x + rx);
+        const int lo = std::max(0, c.x - rx), hi = std::min(g.size - 1, c.x + run - 1 + rx);
         for (int w = lo / 64; w <= hi / 64; ++w) {
           std::uint64_t bits = occupancy[row * words + std::size_t(w)];
           if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
@@ -343,68 +356,83 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
           if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
             const std::uint8_t* counts = small_counts + row * size;
             for (; bits; bits &= bits - 1) {
-              const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
-              set_log[stencil.bin_set[e]] += table[stencil.log_row[e] + counts[x]];
+              const int x = w * 64 + std::countr_zero(bits);
+              // Centre j of the run sees x at entry base + x - j, when x is within its reach.
+              const int j0 = std::max(0, x - c.x - rx), j1 = std::min(run - 1, x - c.x + rx);
+              for (int j = j0; j <= j1; ++j) {
+                const std::uint32_t e = base + std::uint32_t(x - j);
+                run_log[std::size_t(j)][stencil.bin_set[e]] += table[stencil.log_row[e] + counts[x]];
+              }
             }
           } else {
             const std::uint32_t* counts = g.counts.data() + row * size;
             for (; bits; bits &= bits - 1) {
-              const std::uint32_t x = std::uint32_t(w * 64 + std::countr_zero(bits)), e = base + x;
-              set_log[stencil.bin_set[e]] += open_log(counts[x], stencil.squared[e]);
+              const int x = w * 64 + std::countr_zero(bits);
+              const int j0 = std::max(0, x - c.x - rx), j1 = std::min(run - 1, x - c.x + rx);
+              for (int j = j0; j <= j1; ++j) {
+                const std::uint32_t e = base + std::uint32_t(x - j);
+                run_log[std::size_t(j)][stencil.bin_set[e]] += open_log(counts[x], stencil.squared[e]);
+              }
             }
           }
         }
       }
     }
+    // Per centre: the sets into bins, then each line's own passes out of them.
+    auto finish = [&](std::uint32_t group, const glm::ivec3& c, const std::vector<double>& set_log) {
+      const std::uint32_t g0 = group_first[group], g1 = group_first[group + 1];
+      bin_log.assign(bin_count, 0.0);
     for (std::size_t set = 0; set < set_count; ++set) {
-      if (set_log[set] == 0.0) continue;  // no neighbour: every one adds a log below 0
-      for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) bin_log[stencil.set_bins[s]] += set_log[set];
-    }
-    for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_log[b] < 0.0 ? -std::expm1(bin_log[b]) : 0.0;  // 1 - prod(1 - a)
-    for (std::uint32_t k = g0; k < g1; ++k) {
-      const std::uint32_t i = by_voxel[k], l = occupied[i].second;
-      touched.clear();
-      changed_sets.clear();
-      changed_bins.clear();
-      for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
-        const glm::ivec3 o = glm::ivec3(path[q]) - c;
-        if (std::abs(o.x) > reach) continue;
-        const std::int32_t e = stencil.entry(o);
-        if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
+        if (set_log[set] == 0.0) continue;  // no neighbour: every one adds a log below 0
+        for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) bin_log[stencil.set_bins[s]] += set_log[set];
       }
-      for (const auto& [e, all] : touched) {
-        const std::uint32_t rest = all - std::min(all, own_passes[e]);
-        const std::uint16_t set = stencil.bin_set[e];
-        if (!set_changed[set]) set_changed[set] = 1, changed_sets.push_back(set);
-        set_delta[set] += (rest ? open_log(rest, stencil.squared[e]) : 0.0) - open_log(all, stencil.squared[e]);
-        own_passes[e] = 0;
-      }
-      for (std::uint16_t set : changed_sets) {
-        for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) {
-          const std::uint16_t b = stencil.set_bins[s];
-          if (!bin_changed[b]) bin_changed[b] = 1, changed_bins.push_back(b);
-          bin_delta[b] += set_delta[set];
+      for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_log[b] < 0.0 ? -std::expm1(bin_log[b]) : 0.0;  // 1 - prod(1 - a)
+      for (std::uint32_t k = g0; k < g1; ++k) {
+        const std::uint32_t i = by_voxel[k], l = occupied[i].second;
+        touched.clear();
+        changed_sets.clear();
+        changed_bins.clear();
+        for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
+          const glm::ivec3 o = glm::ivec3(path[q]) - c;
+          if (std::abs(o.x) > reach) continue;
+          const std::int32_t e = stencil.entry(o);
+          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
         }
-        set_delta[set] = 0.0, set_changed[set] = 0u;
-      }
-      for (std::size_t h = 0; h < 6; ++h) {
-        double sum = 0.0;
-        for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
-          const std::size_t u = std::size_t(b);
-          if (!bin_changed[u]) {
-            sum += bin_open[u];
-          } else {
-            // What the line's own passes leave. Where nothing else is in the bin this is 0 up
-            // to rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
-            const double left = bin_log[u] + bin_delta[u];
-            if (left < -kNegligibleLog) sum += -std::expm1(left);
+        for (const auto& [e, all] : touched) {
+          const std::uint32_t rest = all - std::min(all, own_passes[e]);
+          const std::uint16_t set = stencil.bin_set[e];
+          if (!set_changed[set]) set_changed[set] = 1, changed_sets.push_back(set);
+          set_delta[set] += (rest ? open_log(rest, stencil.squared[e]) : 0.0) - open_log(all, stencil.squared[e]);
+          own_passes[e] = 0;
+        }
+        for (std::uint16_t set : changed_sets) {
+          for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) {
+            const std::uint16_t b = stencil.set_bins[s];
+            if (!bin_changed[b]) bin_changed[b] = 1, changed_bins.push_back(b);
+            bin_delta[b] += set_delta[set];
           }
+          set_delta[set] = 0.0, set_changed[set] = 0u;
         }
-        const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
-        per_voxel[i][h] = bins ? float(sum / double(bins)) : 0.f;
+        for (std::size_t h = 0; h < 6; ++h) {
+          double sum = 0.0;
+          for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
+            const std::size_t u = std::size_t(b);
+            if (!bin_changed[u]) {
+              sum += bin_open[u];
+            } else {
+              // What the line's own passes leave. Where nothing else is in the bin this is 0 up
+              // to rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
+              const double left = bin_log[u] + bin_delta[u];
+              if (left < -kNegligibleLog) sum += -std::expm1(left);
+            }
+          }
+          const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
+          per_voxel[i][h] = bins ? float(sum / double(bins)) : 0.f;
+        }
+        for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_changed[b] = 0u;
       }
-      for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_changed[b] = 0u;
-    }
+    };
+    for (int j = 0; j < run; ++j) finish(first + std::uint32_t(j), c + glm::ivec3(j, 0, 0), run_log[std::size_t(j)]);
   }, progress);
   // Step 6.
   LineAo out;
