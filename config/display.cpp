@@ -16,6 +16,9 @@ namespace fc {
 using json_fields::allow_keys;
 using json_fields::number;
 using json_fields::text;
+using json_fields::boolean;
+using json_fields::integer;
+using json_fields::vec3_of;
 
 glm::vec3 Screen::right() const { return glm::normalize(bottom_right - bottom_left); }
 glm::vec3 Screen::up() const { return glm::normalize(top_left - bottom_left); }
@@ -39,26 +42,9 @@ void validate_screen(const Screen& s, const std::string& path) {
 
 namespace {
 
-glm::vec3 vec3_of(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_array() || j.size() != 3) throw ConfigError(path, "expected 3 numbers");
-  return {number(j[0], path + "/0"), number(j[1], path + "/1"), number(j[2], path + "/2")};
-}
-
 glm::vec2 vec2_of(const nlohmann::json& j, const std::string& path) {
   if (!j.is_array() || j.size() != 2) throw ConfigError(path, "expected 2 numbers");
   return {number(j[0], path + "/0"), number(j[1], path + "/1")};
-}
-
-int integer(const nlohmann::json& j, const std::string& path, int lo, int hi) {
-  if (!j.is_number_integer()) throw ConfigError(path, "must be an integer");
-  const long long v = j.get<long long>();
-  if (v < lo || v > hi) throw ConfigError(path, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return int(v);
-}
-
-bool boolean(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_boolean()) throw ConfigError(path, "must be true or false");
-  return j.get<bool>();
 }
 
 glm::ivec2 size_of(const nlohmann::json& j, const std::string& path) {

@@ -11,6 +11,10 @@ namespace fc {
 using json_fields::allow_keys;
 using json_fields::number;
 using json_fields::text;
+using json_fields::boolean;
+using json_fields::integer;
+using json_fields::number_in;
+using json_fields::vec3_of;
 
 namespace {
 
@@ -26,28 +30,6 @@ std::uint16_t device_id(const nlohmann::json& j, const std::string& path) {
   }
   if (value < 0 || value > 0xffff) throw ConfigError(path, "must be a USB id: a number or \"0x...\" in 0..0xffff");
   return std::uint16_t(value);
-}
-
-int integer(const nlohmann::json& j, const std::string& path, int lo, int hi) {
-  if (!j.is_number_integer() || j.get<long>() < lo || j.get<long>() > hi)
-    throw ConfigError(path, "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return j.get<int>();
-}
-
-float in_range(const nlohmann::json& j, const std::string& path, float lo, float hi) {
-  const float x = number(j, path);
-  if (!(x >= lo && x <= hi)) throw ConfigError(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
-}
-
-glm::vec3 vec3_of(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_array() || j.size() != 3) throw ConfigError(path, "expected 3 numbers");
-  return {number(j[0], path + "/0"), number(j[1], path + "/1"), number(j[2], path + "/2")};
-}
-
-bool flag(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_boolean()) throw ConfigError(path, "must be true or false");
-  return j.get<bool>();
 }
 
 int axis_role(const std::string& name, const std::string& path) {
@@ -76,8 +58,8 @@ SpaceMouseConfig parse_spacemouse(const nlohmann::json& j, const std::string& pa
   if (j.contains("vendor")) c.vendor = device_id(j["vendor"], path + "/vendor");
   if (j.contains("product")) c.product = device_id(j["product"], path + "/product");
   if (j.contains("serial")) c.serial = text(j["serial"], path + "/serial");
-  if (j.contains("dead_zone")) c.dead_zone = in_range(j["dead_zone"], path + "/dead_zone", 0.f, 0.9f);
-  if (j.contains("full_scale")) c.full_scale = in_range(j["full_scale"], path + "/full_scale", 1.f, 32767.f);
+  if (j.contains("dead_zone")) c.dead_zone = number_in(j["dead_zone"], path + "/dead_zone", 0.f, 0.9f);
+  if (j.contains("full_scale")) c.full_scale = number_in(j["full_scale"], path + "/full_scale", 1.f, 32767.f);
   if (j.contains("translation_sensitivity")) c.translation_sensitivity = vec3_of(j["translation_sensitivity"], path + "/translation_sensitivity");
   if (j.contains("rotation_sensitivity")) c.rotation_sensitivity = vec3_of(j["rotation_sensitivity"], path + "/rotation_sensitivity");
   if (j.contains("invert")) {
@@ -104,7 +86,7 @@ GamepadConfig parse_gamepad(const nlohmann::json& j, const std::string& path) {
   c.product = device_id(j["product"], path + "/product");
   if (j.contains("serial")) c.serial = text(j["serial"], path + "/serial");
   if (j.contains("report_size")) c.report_size = integer(j["report_size"], path + "/report_size", 1, 64);
-  if (j.contains("dead_zone")) c.dead_zone = in_range(j["dead_zone"], path + "/dead_zone", 0.f, 0.9f);
+  if (j.contains("dead_zone")) c.dead_zone = number_in(j["dead_zone"], path + "/dead_zone", 0.f, 0.9f);
   if (j.contains("axes")) {
     if (!j["axes"].is_array()) throw ConfigError(path + "/axes", "a list of axes");
     for (std::size_t i = 0; i < j["axes"].size(); ++i) {
@@ -120,7 +102,7 @@ GamepadConfig parse_gamepad(const nlohmann::json& j, const std::string& path) {
         if (x.bits != 8 && x.bits != 16) throw ConfigError(at + "/bits", "must be 8 or 16");
       }
       if (x.byte + x.bits / 8 > c.report_size) throw ConfigError(at + "/byte", "the axis runs past the report's " + std::to_string(c.report_size) + " bytes");
-      if (a.contains("signed")) x.is_signed = flag(a["signed"], at + "/signed");
+      if (a.contains("signed")) x.is_signed = boolean(a["signed"], at + "/signed");
       x.min = x.is_signed ? (x.bits == 8 ? -128.f : -32768.f) : 0.f;
       x.max = x.is_signed ? (x.bits == 8 ? 127.f : 32767.f) : (x.bits == 8 ? 255.f : 65535.f);
       if (a.contains("min")) x.min = number(a["min"], at + "/min");
@@ -152,7 +134,7 @@ DTrackConfig parse_dtrack(const nlohmann::json& j, const std::string& path) {
   if (j.contains("head_body")) c.head_body = integer(j["head_body"], path + "/head_body", -1, 1023);
   if (j.contains("wand_flystick")) c.wand_flystick = integer(j["wand_flystick"], path + "/wand_flystick", -1, 1023);
   if (j.contains("wand_body")) c.wand_body = integer(j["wand_body"], path + "/wand_body", -1, 1023);
-  if (j.contains("timeout")) c.timeout = in_range(j["timeout"], path + "/timeout", 0.01f, 60.f);
+  if (j.contains("timeout")) c.timeout = number_in(j["timeout"], path + "/timeout", 0.01f, 60.f);
   if (j.contains("grab_button")) c.grab_button = integer(j["grab_button"], path + "/grab_button", 0, 31);
   if (j.contains("reset_button")) c.reset_button = integer(j["reset_button"], path + "/reset_button", 0, 31);
   if (j.contains("pick_button")) c.pick_button = integer(j["pick_button"], path + "/pick_button", 0, 31);
@@ -162,7 +144,7 @@ DTrackConfig parse_dtrack(const nlohmann::json& j, const std::string& path) {
     if (!k.is_object()) throw ConfigError(at, "an object with \"offset\", \"rotation\", \"unit\"");
     allow_keys(k, at, {"offset", "rotation", "unit"});
     if (k.contains("offset")) c.calibration.offset = vec3_of(k["offset"], at + "/offset");
-    if (k.contains("unit")) c.calibration.unit = in_range(k["unit"], at + "/unit", 1e-6f, 1e3f);
+    if (k.contains("unit")) c.calibration.unit = number_in(k["unit"], at + "/unit", 1e-6f, 1e3f);
     if (k.contains("rotation")) {
       const auto& q = k["rotation"];
       if (!q.is_array() || q.size() != 4) throw ConfigError(at + "/rotation", "a quaternion [w, x, y, z]");
@@ -193,7 +175,7 @@ InputConfig parse_input_config(const nlohmann::json& j, const std::string& path)
   allow_keys(j, path, {"navigation", "speed", "spacemouse", "gamepad", "dtrack"});
   InputConfig c;
   if (j.contains("navigation")) c.navigation = parse_navigation_mode(text(j["navigation"], path + "/navigation"), path + "/navigation");
-  if (j.contains("speed")) c.speed = in_range(j["speed"], path + "/speed", 1e-4f, 1e4f);
+  if (j.contains("speed")) c.speed = number_in(j["speed"], path + "/speed", 1e-4f, 1e4f);
   if (j.contains("spacemouse")) c.spacemouse = parse_spacemouse(j["spacemouse"], path + "/spacemouse");
   if (j.contains("gamepad")) c.gamepad = parse_gamepad(j["gamepad"], path + "/gamepad");
   if (j.contains("dtrack")) c.dtrack = parse_dtrack(j["dtrack"], path + "/dtrack");

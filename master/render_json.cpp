@@ -14,6 +14,8 @@ namespace fc {
 using json_fields::allow_keys;
 using json_fields::number;
 using json_fields::text;
+using json_fields::boolean;
+using json_fields::number_in;
 
 namespace {
 glm::vec3 rgb_of(const nlohmann::json& c, const std::string& path) {
@@ -54,29 +56,13 @@ void parse_lights(const nlohmann::json& j, const std::string& path, Lighting& li
     lighting.lights.push_back(light);
   }
 }
-bool flag(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_boolean()) throw ConfigError(path, "must be true or false");
-  return j.get<bool>();
-}
-
-float number_in(const nlohmann::json& j, const std::string& path, float lo, float hi) {
-  const float x = number(j, path);
-  auto show = [](float v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", double(v));
-    return std::string(b);
-  };
-  if (!(x >= lo && x <= hi)) throw ConfigError(path, "must be in [" + show(lo) + ", " + show(hi) + "]");
-  return x;
-}
-
 void parse_lines(const nlohmann::json& j, const std::string& path, RenderSettings& settings) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: {\"width\", \"halo\", ...}");
   allow_keys(j, path, {"width", "world_width", "halo", "halo_ratio", "halo_color", "halo_depth", "shading", "color_attribute", "opacity_attribute",
                        "pulse_per_segment"});
   LineDrawing d = settings.lines.value_or(LineDrawing{});
   LineStyle& y = d.style;
-  if (j.contains("world_width")) y.world_width = flag(j["world_width"], path + "/world_width");
+  if (j.contains("world_width")) y.world_width = boolean(j["world_width"], path + "/world_width");
   if (j.contains("width")) y.width = number_in(j["width"], path + "/width", 1e-6f, y.world_width ? 1e6f : 256.f);
   if (j.contains("halo")) {
     const std::string h = text(j["halo"], path + "/halo");
@@ -104,7 +90,7 @@ void parse_lines(const nlohmann::json& j, const std::string& path, RenderSetting
   }
   if (j.contains("color_attribute")) d.color_attribute = text(j["color_attribute"], path + "/color_attribute");
   if (j.contains("opacity_attribute")) d.opacity_attribute = text(j["opacity_attribute"], path + "/opacity_attribute");
-  if (j.contains("pulse_per_segment")) settings.view.pulse_per_segment = flag(j["pulse_per_segment"], path + "/pulse_per_segment");
+  if (j.contains("pulse_per_segment")) settings.view.pulse_per_segment = boolean(j["pulse_per_segment"], path + "/pulse_per_segment");
   settings.lines = d;
 }
 }  // namespace
@@ -115,7 +101,7 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
   Material& m = settings.material;
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background",
                        "outlines", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "color_by_depth", "lines"});
-  if (j.contains("color_by_depth")) v.color_by_depth = flag(j["color_by_depth"], path + "/color_by_depth");
+  if (j.contains("color_by_depth")) v.color_by_depth = boolean(j["color_by_depth"], path + "/color_by_depth");
   if (j.contains("lines")) parse_lines(j["lines"], path + "/lines", settings);
   if (j.contains("depth_opacity")) {  // 2 to 4 values, near to far, resampled to the 4 the shader takes
     const auto& d = j["depth_opacity"];

@@ -149,8 +149,15 @@ std::vector<RayBin> hemisphere_stencil(const glm::ivec3& axis, float r, int subd
   return bins;
 }
 
+std::optional<std::array<const Attribute*, 6>> find_line_ao_attributes(const LineSet& lines) {
+  std::array<const Attribute*, 6> found{};
+  for (std::size_t h = 0; h < 6; ++h)
+    if (!(found[h] = lines.find_vertex_attribute(kLineAoAttributes[h]))) return std::nullopt;
+  return found;
+}
+
 void set_line_ao_attributes(LineSet& lines, const LineAo& ao) {
-  const char* names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
+  const auto& names = kLineAoAttributes;
   for (std::size_t h = 0; h < 6; ++h) {
     std::vector<float> values(ao.per_vertex.size());
     for (std::size_t v = 0; v < values.size(); ++v) values[v] = ao.per_vertex[v][h];

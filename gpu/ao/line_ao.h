@@ -15,6 +15,7 @@
 // counted, then each line that has vertices there takes its own passes back out of the bins
 // they fall in. The sums read only occupied neighbours (row bit masks), per set of bins. Occlusion is 0 for open space and
 // approaches 1 behind dense lines. The lines are scaled uniformly to fit the grid's cube.
+#include <optional>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -68,7 +69,10 @@ float ao_weight(float d, float r);
 
 // The six values as the lines' vertex attributes ao_px, ao_nx, ao_py, ao_ny, ao_pz, ao_nz
 // (they travel with the lines into files and extrusion).
+inline constexpr std::array<const char*, 6> kLineAoAttributes{"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
 void set_line_ao_attributes(LineSet& lines, const LineAo& ao);
+// The six attributes when the lines carry all of them, in that order.
+std::optional<std::array<const Attribute*, 6>> find_line_ao_attributes(const LineSet& lines);
 
 // Steps 1-6. `progress` (done, total) reports the voxels computed.
 LineAo compute_line_ao(const LineSet& lines, const LineAoParams& params, const Backend& backend, const ProgressFn& progress = {});

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/ao/line_ao.h"
 #include "gpu/extrude/extrude_kernels.h"
 
 namespace fc {
@@ -103,15 +104,13 @@ VertexInputs vertex_inputs(const LineSet& lines, const ExtrudeParams& p, const B
   VertexInputs in{std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv), std::vector<float>(nv),
                   std::vector<float>(color_attr ? nv : 0), {}, {}};
   // Line AO travels with the geometry when the lines carry all six directions.
-  const char* ao_names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
-  const Attribute* ao[6];
-  bool has_ao = true;
-  for (int h = 0; h < 6; ++h) has_ao &= (ao[h] = lines.find_vertex_attribute(ao_names[h])) != nullptr;
+  const std::optional<std::array<const Attribute*, 6>> ao = find_line_ao_attributes(lines);
+  const bool has_ao = ao.has_value();
   if (const Attribute* arc = lines.find_vertex_attribute("arc_length")) in.arc = arc->values;
   if (has_ao) {
     in.occlusion.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
-      for (int h = 0; h < 6; ++h) in.occlusion[v][std::size_t(h)] = ao[h]->values[v];
+      for (int h = 0; h < 6; ++h) in.occlusion[v][std::size_t(h)] = (*ao)[std::size_t(h)]->values[v];
   }
   parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t i) {
     const float x = glyph_attr.normalized(std::size_t(i)), k = kernel_attr.normalized(std::size_t(i));

@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "gpu/ao/line_ao.h"
+
 namespace fc {
 
 namespace {
@@ -36,10 +38,8 @@ LineGeometry line_geometry(const LineSet& lines, const std::string& color_attrib
   const PerVertex color = attribute(lines, color_attribute, "colour", line_of_vertex);
   const PerVertex opacity = attribute(lines, opacity_attribute, "opacity", line_of_vertex);
   const Attribute* arc = lines.find_vertex_attribute("arc_length");
-  const char* ao_names[6] = {"ao_px", "ao_nx", "ao_py", "ao_ny", "ao_pz", "ao_nz"};
-  const Attribute* ao[6];
-  bool has_ao = true;
-  for (int h = 0; h < 6; ++h) has_ao &= (ao[h] = lines.find_vertex_attribute(ao_names[h])) != nullptr;
+  const std::optional<std::array<const Attribute*, 6>> ao = find_line_ao_attributes(lines);
+  const bool has_ao = ao.has_value();
   const std::size_t n = lines.vertex_count();
   LineGeometry g;
   g.positions = lines.positions;
@@ -54,7 +54,7 @@ LineGeometry line_geometry(const LineSet& lines, const std::string& color_attrib
     g.opacity_value[v] = opacity.normalized(v);
     g.arc_length[v] = arc ? arc->values[v] : 0.f;
     if (has_ao)
-      for (int h = 0; h < 6; ++h) g.occlusion[v][std::size_t(h)] = ao[h]->values[v];
+      for (int h = 0; h < 6; ++h) g.occlusion[v][std::size_t(h)] = (*ao)[std::size_t(h)]->values[v];
   });
   if (!arc) {  // measured here when the lines come without it
     for (std::size_t l = 0; l < lines.line_count(); ++l)

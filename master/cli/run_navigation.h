@@ -45,7 +45,6 @@ class RunNavigation {
               const std::optional<SimulatedWand>& wand = {}, const std::optional<HeadPose>& moved_head = {});
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
-  bool has_input() const { return session_ != nullptr; }
   // The scene picking reads (and the lines as numbered in it, when it holds them unsplit).
   void set_scene(std::shared_ptr<const Scene> scene, const LineSet* lines) { scene_ = std::move(scene), lines_ = lines; }
   std::optional<std::uint64_t> playback_frames() const;

@@ -128,7 +128,6 @@ void HotplugDevice::poll(Clock::time_point now, const std::function<void(const s
     if (n == 0) return;
     if (n < 0) {
       handle_.reset();
-      ++disconnects_;
       last_scan_ = now;
       said_missing_ = true;
       log_(match_.kind + ": " + name_ + " disconnected; going on without it");

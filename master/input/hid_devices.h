@@ -62,8 +62,6 @@ class HotplugDevice {
   // appeared (at most every rescan interval) and letting it go when it has disappeared.
   void poll(Clock::time_point now, const std::function<void(const std::uint8_t*, std::size_t)>& on_report);
   bool connected() const { return handle_ != nullptr; }
-  int connects() const { return connects_; }
-  int disconnects() const { return disconnects_; }
 
  private:
   void try_open(Clock::time_point now);
@@ -76,7 +74,7 @@ class HotplugDevice {
   std::string name_;
   std::optional<Clock::time_point> last_scan_;
   bool said_missing_ = false, said_permission_ = false;
-  int connects_ = 0, disconnects_ = 0;
+  int connects_ = 0;
 };
 
 }  // namespace fc

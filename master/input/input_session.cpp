@@ -140,8 +140,6 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
 
 InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys, const std::optional<SimulatedWand>& wand,
                               const std::optional<HeadPose>& head) {
-  frame_ = frame;
-  time_ = time;
   if (recording_) {
     const std::vector<InputEvent>& events = recording_->events;
     for (; next_event_ < events.size() && events[next_event_].frame <= frame; ++next_event_) apply(events[next_event_], std::nullopt);

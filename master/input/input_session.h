@@ -87,8 +87,6 @@ class InputSession {
   std::optional<std::chrono::steady_clock::time_point> arrival_;
   bool said_silent_ = false;
   std::uint32_t held_before_ = 0;  // actions held in the last frame (bit per InputAction)
-  std::uint64_t frame_ = 0;
-  double time_ = 0.0;
 };
 
 }  // namespace fc

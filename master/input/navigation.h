@@ -42,7 +42,6 @@ class Navigation {
   glm::mat4 room_from_world() const { return navigation_ * home_; }
   const glm::mat4& navigation() const { return navigation_; }
   NavigationMode mode() const { return mode_; }
-  void set_mode(NavigationMode m) { mode_ = m; }
   void reset() { navigation_ = glm::mat4(1.f), grab_start_.reset(); }
 
  private:
