@@ -6,7 +6,6 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_precision.hpp>
@@ -184,6 +183,7 @@ struct MergedStencil {
   std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
   std::vector<std::uint16_t> set_bins;
   std::array<int, 7> bin_base{};        // hemisphere h owns bins bin_base[h] .. bin_base[h + 1]
+  std::vector<std::uint8_t> hemisphere_of;  // per bin
 
   std::size_t row(int dz, int dy) const { return std::size_t(dz + reach) * std::size_t(2 * reach + 1) + std::size_t(dy + reach); }
   std::int32_t entry(const glm::ivec3& o) const {
@@ -202,6 +202,7 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
   for (std::size_t h = 0; h < 6; ++h) {
     const std::vector<RayBin> stencil = hemisphere_stencil(kAoDirections[h], max_distance, subdivisions);
     m.bin_base[h + 1] = m.bin_base[h] + int(stencil.size());
+    m.hemisphere_of.resize(std::size_t(m.bin_base[h + 1]), std::uint8_t(h));
     for (std::size_t b = 0; b < stencil.size(); ++b)
       for (const glm::ivec3& o : stencil[b].offsets) bins_of[cube(o)].push_back(std::uint16_t(m.bin_base[h] + int(b)));
   }
@@ -259,9 +260,91 @@ struct OpenLog {
   double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[std::size_t(q) * (max_count + 1) + n]; }
 };
 
+// 1 - exp(x) for x <= 0, to about 1e-15 absolute: a polynomial the compiler vectorizes, where
+// libm's expm1 was an eighth of the whole run (one call per bin and voxel).
+inline double one_minus_exp(double x) {
+  x = std::max(x, -700.0);  // exp(-700) is below what 1 - exp(x) can show
+  // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series to r^12, 2^k by exponent bits.
+  constexpr double kLog2e = 1.4426950408889634, kLn2Hi = 0.693147180369123816490, kLn2Lo = 1.90821492927058770002e-10;
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer in the low bits
+  const double shifted = x * kLog2e + kShift;
+  const double k = shifted - kShift;
+  const double r = (x - k * kLn2Hi) - k * kLn2Lo;
+  double poly = 1.0 / 479001600.0;  // 1/12!
+  constexpr double kInverseFactorials[12] = {1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0,
+                                             1.0 / 120.0,      1.0 / 24.0,      1.0 / 6.0,      0.5,          1.0,          1.0};
+  for (double c : kInverseFactorials) poly = poly * r + c;
+  const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShift);
+  const double scale = std::bit_cast<double>((exponent + 1023) << 52);
+  return 1.0 - poly * scale;
+}
+
 // An occlusion below this (as -log(1 - o)) is 0: far below what a float stores next to 1, and
 // above the rounding left when a line's own passes are taken out of a bin only it occupies.
 constexpr double kNegligibleLog = 1e-12;
+
+// What step 5 reads around a voxel: the stencil and the grid's occupied voxels, row by row.
+struct Neighbourhood {
+  const MergedStencil* stencil;
+  const std::uint64_t* occupancy;  // per (z, y) row: `words` 64-bit masks of occupied x
+  std::size_t words;
+  int size;
+  float r2;
+};
+
+// Step 5's sums for a run of N centre voxels c, c + (1, 0, 0), ...: per centre j, set_log[j][s]
+// += value(row, x, entry) over the occupied neighbours within r whose entry is in bin set s.
+// The neighbourhood is read row by row, each row's occupied voxels once for the whole run
+// (centre j sees x at entry e - j); N is a constant so the run's accumulators stay in
+// registers.
+template <int N, class Value>
+void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* const* set_log, const Value& value) {
+  const MergedStencil& st = *nb.stencil;
+  const int reach = st.reach;
+  std::array<double*, N> acc;
+  for (int j = 0; j < N; ++j) acc[std::size_t(j)] = set_log[j];
+  const std::uint16_t* bin_set = st.bin_set.data();
+  for (int dz = -reach; dz <= reach; ++dz) {
+    const int z = c.z + dz;
+    if (z < 0 || z >= nb.size) continue;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      const int y = c.y + dy;
+      if (y < 0 || y >= nb.size || float(dy * dy + dz * dz) > nb.r2) continue;
+      const std::size_t srow = st.row(dz, dy);
+      const int rx = st.row_reach[srow];
+      const std::uint32_t base = st.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
+      const std::size_t row = std::size_t(z) * std::size_t(nb.size) + std::size_t(y);
+      const int lo = std::max(0, c.x - rx), hi = std::min(nb.size - 1, c.x + N - 1 + rx);
+      const int all_lo = c.x + N - 1 - rx, all_hi = c.x + rx;  // x within reach of every centre
+      for (int w = lo / 64; w <= hi / 64; ++w) {
+        std::uint64_t bits = nb.occupancy[row * nb.words + std::size_t(w)];
+        if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
+        if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
+        for (; bits; bits &= bits - 1) {
+          const int x = w * 64 + std::countr_zero(bits);
+          const std::uint32_t e = base + std::uint32_t(x);
+          if (x >= all_lo && x <= all_hi) {
+            for (int j = 0; j < N; ++j) acc[std::size_t(j)][bin_set[e - std::uint32_t(j)]] += value(row, x, e - std::uint32_t(j));
+          } else {
+            const int j0 = std::max(0, x - c.x - rx), j1 = std::min(N - 1, x - c.x + rx);
+            for (int j = j0; j <= j1; ++j) acc[std::size_t(j)][bin_set[e - std::uint32_t(j)]] += value(row, x, e - std::uint32_t(j));
+          }
+        }
+      }
+    }
+  }
+}
+
+// Calls f.template operator()<N>() with N = run, for runs of 1 to 4.
+template <class F>
+void dispatch_run(int run, F&& f) {
+  switch (run) {
+    case 1: f.template operator()<1>(); break;
+    case 2: f.template operator()<2>(); break;
+    case 3: f.template operator()<3>(); break;
+    default: f.template operator()<4>(); break;
+  }
+}
 
 // Steps 2-6 on the density g.
 LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p, const OpenLog& open_log, const Backend& backend,
@@ -277,24 +360,27 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back(glm::i16vec3(v)); });
   }
   path_first[lines.line_count()] = std::uint32_t(path.size());
-  // Only (voxel, line) pairs that hold a vertex, each once, grouped by voxel.
-  std::unordered_map<std::uint64_t, std::uint32_t> slot;
+  // Only (voxel, line) pairs that hold a vertex, each once, ordered by voxel and then line:
+  // every vertex keyed by its pair, sorted (cheaper than hashing 600k keys).
+  const std::uint64_t line_count = std::max<std::uint64_t>(1, lines.line_count());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(lines.vertex_count());  // (voxel * lines + line, vertex)
+  for (std::size_t l = 0; l < lines.line_count(); ++l)
+    for (std::uint32_t v = lines.offsets[l]; v < lines.offsets[l + 1]; ++v)
+      keyed[v] = {std::uint64_t(voxel_index(g.voxel_of(lines.positions[v]))) * line_count + l, v};
+  std::sort(keyed.begin(), keyed.end());
   std::vector<std::pair<glm::ivec3, std::uint32_t>> occupied;
   std::vector<std::uint32_t> slot_of_vertex(lines.vertex_count());
-  for (std::size_t l = 0; l < lines.line_count(); ++l)
-    for (std::uint32_t v = lines.offsets[l]; v < lines.offsets[l + 1]; ++v) {
-      const glm::ivec3 c = g.voxel_of(lines.positions[v]);
-      auto [it, added] = slot.emplace(std::uint64_t(voxel_index(c)) * std::uint64_t(lines.line_count()) + l, std::uint32_t(occupied.size()));
-      if (added) occupied.push_back({c, std::uint32_t(l)});
-      slot_of_vertex[v] = it->second;
+  std::vector<std::uint32_t> group_first;  // occupied[group_first[k]] starts the k-th voxel's lines
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    const auto [key, v] = keyed[k];
+    if (k == 0 || key != keyed[k - 1].first) {
+      const std::uint64_t voxel = key / line_count;
+      if (occupied.empty() || voxel != keyed[k - 1].first / line_count) group_first.push_back(std::uint32_t(occupied.size()));
+      occupied.push_back({glm::ivec3(int(voxel % size), int(voxel / size % size), int(voxel / size / size)), std::uint32_t(key % line_count)});
     }
-  std::vector<std::uint32_t> by_voxel(occupied.size());
-  for (std::uint32_t i = 0; i < by_voxel.size(); ++i) by_voxel[i] = i;
-  std::stable_sort(by_voxel.begin(), by_voxel.end(), [&](std::uint32_t a, std::uint32_t b) { return voxel_index(occupied[a].first) < voxel_index(occupied[b].first); });
-  std::vector<std::uint32_t> group_first;
-  for (std::uint32_t k = 0; k < by_voxel.size(); ++k)
-    if (k == 0 || occupied[by_voxel[k]].first != occupied[by_voxel[k - 1]].first) group_first.push_back(k);
-  group_first.push_back(std::uint32_t(by_voxel.size()));
+    slot_of_vertex[v] = std::uint32_t(occupied.size() - 1);
+  }
+  group_first.push_back(std::uint32_t(occupied.size()));
   // The density is sparse (most voxels hold no line), so each x row has a bit mask of its
   // occupied voxels and a neighbourhood is read row by row, skipping the empty space.
   const std::size_t words = (size + 63) / 64;
@@ -320,16 +406,17 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   constexpr int kRun = 4;
   std::vector<std::pair<std::uint32_t, int>> items;  // (first group, how many at x, x + 1, ...)
   for (std::uint32_t k = 0; k + 1 < group_first.size();) {
-    const glm::ivec3 c = occupied[by_voxel[group_first[k]]].first;
+    const glm::ivec3 c = occupied[group_first[k]].first;
     int n = 1;
-    while (n < kRun && k + std::uint32_t(n) + 1 < group_first.size() && occupied[by_voxel[group_first[k + std::uint32_t(n)]]].first == c + glm::ivec3(n, 0, 0)) ++n;
+    while (n < kRun && k + std::uint32_t(n) + 1 < group_first.size() && occupied[group_first[k + std::uint32_t(n)]].first == c + glm::ivec3(n, 0, 0)) ++n;
     items.push_back({k, n});
     k += std::uint32_t(n);
   }
+  const Neighbourhood neighbourhood{&stencil, occupancy.data(), words, g.size, r2};
   parallel_for(backend, std::int64_t(items.size()), 4, [&](std::int64_t item) {
     const std::uint32_t first = items[std::size_t(item)].first;
     const int run = items[std::size_t(item)].second;
-    const glm::ivec3 c = occupied[by_voxel[group_first[first]]].first;
+    const glm::ivec3 c = occupied[group_first[first]].first;
     // Per bin-set and per bin: the sum of log(1 - a); per line, the change when its own passes
     // are taken out.
     thread_local std::array<std::vector<double>, kRun> run_log;  // per centre of the run: set_log
@@ -345,45 +432,14 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     set_changed.assign(set_count, 0u);
     bin_changed.assign(bin_count, 0u);
     own_passes.resize(stencil.squared.size(), 0u);
-    for (int dz = -reach; dz <= reach; ++dz) {
-      const int z = c.z + dz;
-      if (z < 0 || z >= g.size) continue;
-      for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c.y + dy;
-        if (y < 0 || y >= g.size || float(dy * dy + dz * dz) > r2) continue;
-        const std::size_t srow = stencil.row(dz, dy);
-        const int rx = stencil.row_reach[srow];
-        const std::uint32_t base = stencil.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
-        const std::size_t row = std::size_t(z) * size + std::size_t(y);
-        const int lo = std::max(0, c.x - rx), hi = std::min(g.size - 1, c.x + run - 1 + rx);
-        for (int w = lo / 64; w <= hi / 64; ++w) {
-          std::uint64_t bits = occupancy[row * words + std::size_t(w)];
-          if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
-          if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
-          if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
-            const std::uint8_t* counts = small_counts + row * size;
-            for (; bits; bits &= bits - 1) {
-              const int x = w * 64 + std::countr_zero(bits);
-              // Centre j of the run sees x at entry base + x - j, when x is within its reach.
-              const int j0 = std::max(0, x - c.x - rx), j1 = std::min(run - 1, x - c.x + rx);
-              for (int j = j0; j <= j1; ++j) {
-                const std::uint32_t e = base + std::uint32_t(x - j);
-                run_log[std::size_t(j)][stencil.bin_set[e]] += table[stencil.log_row[e] + counts[x]];
-              }
-            }
-          } else {
-            const std::uint32_t* counts = g.counts.data() + row * size;
-            for (; bits; bits &= bits - 1) {
-              const int x = w * 64 + std::countr_zero(bits);
-              const int j0 = std::max(0, x - c.x - rx), j1 = std::min(run - 1, x - c.x + rx);
-              for (int j = j0; j <= j1; ++j) {
-                const std::uint32_t e = base + std::uint32_t(x - j);
-                run_log[std::size_t(j)][stencil.bin_set[e]] += open_log(counts[x], stencil.squared[e]);
-              }
-            }
-          }
-        }
-      }
+    std::array<double*, kRun> set_logs{};
+    for (int j = 0; j < run; ++j) set_logs[std::size_t(j)] = run_log[std::size_t(j)].data();
+    if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
+      auto value = [&](std::size_t row, int x, std::uint32_t e) { return table[stencil.log_row[e] + small_counts[row * size + std::size_t(x)]]; };
+      dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
+    } else {
+      auto value = [&](std::size_t row, int x, std::uint32_t e) { return open_log(g.counts[row * size + std::size_t(x)], stencil.squared[e]); };
+      dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
     }
     // Per centre: the sets into bins, then each line's own passes out of them.
     auto finish = [&](std::uint32_t group, const glm::ivec3& c, const std::vector<double>& set_log) {
@@ -393,9 +449,17 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         if (set_log[set] == 0.0) continue;  // no neighbour: every one adds a log below 0
         for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) bin_log[stencil.set_bins[s]] += set_log[set];
       }
-      for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = bin_log[b] < 0.0 ? -std::expm1(bin_log[b]) : 0.0;  // 1 - prod(1 - a)
+      for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = one_minus_exp(bin_log[b]);  // 1 - prod(1 - a)
+      // Per hemisphere: the sum of its bins and how many are not open; a line changes a few.
+      std::array<double, 6> hemisphere_sum{};
+      std::array<int, 6> hemisphere_closed{};
+      for (std::size_t h = 0; h < 6; ++h)
+        for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
+          hemisphere_sum[h] += bin_open[std::size_t(b)];
+          hemisphere_closed[h] += bin_log[std::size_t(b)] < 0.0;
+        }
       for (std::uint32_t k = g0; k < g1; ++k) {
-        const std::uint32_t i = by_voxel[k], l = occupied[i].second;
+        const std::uint32_t i = k, l = occupied[i].second;
         touched.clear();
         changed_sets.clear();
         changed_bins.clear();
@@ -420,21 +484,23 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
           }
           set_delta[set] = 0.0, set_changed[set] = 0u;
         }
+        // The changed bins replace their share of the hemisphere's sum. When they were all its
+        // closed bins, the rest is exactly 0 (no subtraction left to round).
+        std::array<double, 6> removed{}, added{};
+        std::array<int, 6> reopened{};
+        for (std::uint16_t b : changed_bins) {
+          const std::size_t h = std::size_t(stencil.hemisphere_of[b]);
+          removed[h] += bin_open[b];
+          reopened[h] += bin_log[b] < 0.0;
+          // What the line's own passes leave. Where nothing else is in the bin this is 0 up to
+          // rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
+          const double left = bin_log[b] + bin_delta[b];
+          if (left < -kNegligibleLog) added[h] += one_minus_exp(left);
+        }
         for (std::size_t h = 0; h < 6; ++h) {
-          double sum = 0.0;
-          for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
-            const std::size_t u = std::size_t(b);
-            if (!bin_changed[u]) {
-              sum += bin_open[u];
-            } else {
-              // What the line's own passes leave. Where nothing else is in the bin this is 0 up
-              // to rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
-              const double left = bin_log[u] + bin_delta[u];
-              if (left < -kNegligibleLog) sum += -std::expm1(left);
-            }
-          }
+          const double rest = reopened[h] == hemisphere_closed[h] ? 0.0 : hemisphere_sum[h] - removed[h];
           const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
-          per_voxel[i][h] = bins ? float(sum / double(bins)) : 0.f;
+          per_voxel[i][h] = bins ? float((rest + added[h]) / double(bins)) : 0.f;
         }
         for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_changed[b] = 0u;
       }
