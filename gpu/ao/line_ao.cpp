@@ -182,6 +182,8 @@ struct MergedStencil {
   std::vector<std::uint32_t> log_row;   // per entry: where its squared distance starts in OpenLog's table
   std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
   std::vector<std::uint16_t> set_bins;
+  std::vector<std::uint32_t> bin_first;  // per bin: where its sets start in `bin_sets` (ascending)
+  std::vector<std::uint16_t> bin_sets;
   std::array<int, 7> bin_base{};        // hemisphere h owns bins bin_base[h] .. bin_base[h + 1]
   std::vector<std::uint8_t> hemisphere_of;  // per bin
 
@@ -232,6 +234,14 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
     }
   if (sets.size() > 65535) throw std::invalid_argument("line AO: too many distinct ray-bin sets");
   m.set_first.push_back(std::uint32_t(m.set_bins.size()));
+  std::vector<std::vector<std::uint16_t>> sets_of(std::size_t(m.bin_base[6]));
+  for (std::size_t set = 0; set + 1 < m.set_first.size(); ++set)
+    for (std::uint32_t k = m.set_first[set]; k < m.set_first[set + 1]; ++k) sets_of[m.set_bins[k]].push_back(std::uint16_t(set));
+  for (const std::vector<std::uint16_t>& of : sets_of) {
+    m.bin_first.push_back(std::uint32_t(m.bin_sets.size()));
+    m.bin_sets.insert(m.bin_sets.end(), of.begin(), of.end());
+  }
+  m.bin_first.push_back(std::uint32_t(m.bin_sets.size()));
   return m;
 }
 
@@ -260,23 +270,31 @@ struct OpenLog {
   double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[std::size_t(q) * (max_count + 1) + n]; }
 };
 
-// 1 - exp(x) for x <= 0, to about 1e-15 absolute: a polynomial the compiler vectorizes, where
-// libm's expm1 was an eighth of the whole run (one call per bin and voxel).
+// exp(-700) is below what 1 - exp(x) shows next to 1; clamping there keeps 2^k in range.
+constexpr double kLowestLog = -700.0;
+
+// 1 - exp(x) for kLowestLog <= x <= 0, to about 3e-16 absolute: a polynomial the compiler
+// vectorizes, where libm's expm1 was an eighth of the whole run (a call per bin and voxel).
 inline double one_minus_exp(double x) {
-  x = std::max(x, -700.0);  // exp(-700) is below what 1 - exp(x) can show
   // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series to r^12, 2^k by exponent bits.
   constexpr double kLog2e = 1.4426950408889634, kLn2Hi = 0.693147180369123816490, kLn2Lo = 1.90821492927058770002e-10;
   constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer in the low bits
   const double shifted = x * kLog2e + kShift;
   const double k = shifted - kShift;
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
-  double poly = 1.0 / 479001600.0;  // 1/12!
-  constexpr double kInverseFactorials[12] = {1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0,
-                                             1.0 / 120.0,      1.0 / 24.0,      1.0 / 6.0,      0.5,          1.0,          1.0};
-  for (double c : kInverseFactorials) poly = poly * r + c;
+  // Horner's scheme over 1/n!, n = 12 .. 0.
+  const double poly =
+      1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 +
+      r * (1.0 / 362880 + r * (1.0 / 3628800 + r * (1.0 / 39916800 + r * (1.0 / 479001600))))))))))));
   const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShift);
   const double scale = std::bit_cast<double>((exponent + 1023) << 52);
   return 1.0 - poly * scale;
+}
+
+// out[i] = 1 - exp(in[i]) for in[i] in [kLowestLog, 0]. (The clamp stays outside: inside, it
+// keeps GCC from vectorizing the loop.)
+void one_minus_exp(const double* __restrict in, double* __restrict out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = one_minus_exp(in[i]);
 }
 
 // An occlusion below this (as -log(1 - o)) is 0: far below what a float stores next to 1, and
@@ -420,7 +438,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     // Per bin-set and per bin: the sum of log(1 - a); per line, the change when its own passes
     // are taken out.
     thread_local std::array<std::vector<double>, kRun> run_log;  // per centre of the run: set_log
-    thread_local std::vector<double> bin_log, bin_open, set_delta, bin_delta;
+    thread_local std::vector<double> bin_log, bin_clamped, bin_open, set_delta, bin_delta;
     thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
     thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
@@ -428,6 +446,8 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count, 0.0);
     set_delta.assign(set_count, 0.0);
     bin_open.resize(bin_count);
+    bin_log.resize(bin_count);
+    bin_clamped.resize(bin_count);
     bin_delta.assign(bin_count, 0.0);
     set_changed.assign(set_count, 0u);
     bin_changed.assign(bin_count, 0u);
@@ -444,12 +464,13 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     // Per centre: the sets into bins, then each line's own passes out of them.
     auto finish = [&](std::uint32_t group, const glm::ivec3& c, const std::vector<double>& set_log) {
       const std::uint32_t g0 = group_first[group], g1 = group_first[group + 1];
-      bin_log.assign(bin_count, 0.0);
-    for (std::size_t set = 0; set < set_count; ++set) {
-        if (set_log[set] == 0.0) continue;  // no neighbour: every one adds a log below 0
-        for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) bin_log[stencil.set_bins[s]] += set_log[set];
+      for (std::size_t b = 0; b < bin_count; ++b) {
+        double sum = 0.0;
+        for (std::uint32_t s = stencil.bin_first[b]; s < stencil.bin_first[b + 1]; ++s) sum += set_log[stencil.bin_sets[s]];
+        bin_log[b] = sum;
+        bin_clamped[b] = std::max(sum, kLowestLog);
       }
-      for (std::size_t b = 0; b < bin_count; ++b) bin_open[b] = one_minus_exp(bin_log[b]);  // 1 - prod(1 - a)
+      one_minus_exp(bin_clamped.data(), bin_open.data(), bin_count);  // 1 - prod(1 - a)
       // Per hemisphere: the sum of its bins and how many are not open; a line changes a few.
       std::array<double, 6> hemisphere_sum{};
       std::array<int, 6> hemisphere_closed{};
@@ -465,7 +486,13 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         changed_bins.clear();
         for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
           const glm::ivec3 o = glm::ivec3(path[q]) - c;
-          if (std::abs(o.x) > reach) continue;
+          // A path moves at most one voxel along each axis per step, so the next `beyond - 1`
+          // steps are out of reach too.
+          const int beyond = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) - reach;
+          if (beyond > 0) {
+            q += std::uint32_t(beyond - 1);
+            continue;
+          }
           const std::int32_t e = stencil.entry(o);
           if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
         }
@@ -495,7 +522,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
           // What the line's own passes leave. Where nothing else is in the bin this is 0 up to
           // rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
           const double left = bin_log[b] + bin_delta[b];
-          if (left < -kNegligibleLog) added[h] += one_minus_exp(left);
+          if (left < -kNegligibleLog) added[h] += one_minus_exp(std::max(left, kLowestLog));
         }
         for (std::size_t h = 0; h < 6; ++h) {
           const double rest = reopened[h] == hemisphere_closed[h] ? 0.0 : hemisphere_sum[h] - removed[h];
