@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <map>
+#include <utility>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -353,15 +354,13 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
   }
 }
 
-// Calls f.template operator()<N>() with N = run, for runs of 1 to 4.
+// Runs of up to this many centres share their rows (8 was 6% faster than 4, 16 slower).
+constexpr int kLongestRun = 8;
+
+// Calls f.template operator()<N>() with N = run, for runs of 1 to kLongestRun.
 template <class F>
 void dispatch_run(int run, F&& f) {
-  switch (run) {
-    case 1: f.template operator()<1>(); break;
-    case 2: f.template operator()<2>(); break;
-    case 3: f.template operator()<3>(); break;
-    default: f.template operator()<4>(); break;
-  }
+  [&]<int... N>(std::integer_sequence<int, N...>) { ((run == N + 1 ? (f.template operator()<N + 1>(), 0) : 0), ...); }(std::make_integer_sequence<int, kLongestRun>{});
 }
 
 // Steps 2-6 on the density g.
@@ -421,7 +420,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   // Centre voxels next to each other along x share their neighbourhood's rows: a run of up to
   // kRun of them reads each row's occupied voxels once for all (most of the cost is per row,
   // not per neighbour).
-  constexpr int kRun = 4;
+  constexpr int kRun = kLongestRun;
   std::vector<std::pair<std::uint32_t, int>> items;  // (first group, how many at x, x + 1, ...)
   for (std::uint32_t k = 0; k + 1 < group_first.size();) {
     const glm::ivec3 c = occupied[group_first[k]].first;
