@@ -180,7 +180,7 @@ struct MergedStencil {
   // Few entries differ in the set of bins they belong to (291 sets for 33,401 entries at
   // r = 20, 2 subdivisions), so neighbours are summed per set, then the sets into bins.
   std::vector<std::uint16_t> bin_set;   // per entry
-  std::vector<std::uint32_t> log_row;   // per entry: where its squared distance starts in OpenLog's table
+  std::vector<std::uint32_t> packed;    // per entry: bin_set | squared << 16, one load in step 5's loop
   std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
   std::vector<std::uint16_t> set_bins;
   std::vector<std::uint32_t> bin_first;  // per bin: where its sets start in `bin_sets` (ascending)
@@ -235,6 +235,7 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
     }
   if (sets.size() > 65535) throw std::invalid_argument("line AO: too many distinct ray-bin sets");
   m.set_first.push_back(std::uint32_t(m.set_bins.size()));
+  for (std::size_t e = 0; e < m.squared.size(); ++e) m.packed.push_back(std::uint32_t(m.bin_set[e]) | std::uint32_t(m.squared[e]) << 16);
   std::vector<std::vector<std::uint16_t>> sets_of(std::size_t(m.bin_base[6]));
   for (std::size_t set = 0; set + 1 < m.set_first.size(); ++set)
     for (std::uint32_t k = m.set_first[set]; k < m.set_first[set + 1]; ++k) sets_of[m.set_bins[k]].push_back(std::uint16_t(set));
@@ -256,19 +257,21 @@ struct OpenLog {
   float inverse_max = 0.f, r = 1.f;
   double layers = 1.0;
   std::uint32_t max_count = 0;
-  std::vector<double> table;  // [q * (max_count + 1) + n]
+  std::size_t squares = 0;
+  std::vector<double> table;  // [n * squares + q]: a neighbour's logs by distance are adjacent
   OpenLog(std::uint32_t most, float max_distance, float scale, double layers_per_voxel)
       : inverse_max(scale), r(max_distance), layers(layers_per_voxel), max_count(most) {
-    const std::size_t squares = std::size_t(std::floor(max_distance * max_distance)) + 1;  // every offset within r
+    squares = std::size_t(std::floor(max_distance * max_distance)) + 1;  // every offset within r
     if (squares * (std::size_t(most) + 1) > (std::size_t(1) << 22)) return;
     table.resize(squares * (std::size_t(most) + 1));
-    for (std::size_t q = 0; q < squares; ++q)
-      for (std::uint32_t n = 0; n <= most; ++n) table[q * (most + 1) + n] = direct(n, std::uint16_t(q));
+    for (std::uint32_t n = 0; n <= most; ++n)
+      for (std::size_t q = 0; q < squares; ++q) table[column(n) + q] = direct(n, std::uint16_t(q));
   }
   double direct(std::uint32_t n, std::uint16_t q) const {
     return layers * std::log1p(-std::min(1.0 - 1e-7, double(float(n) * inverse_max * ao_weight(std::sqrt(float(q)), r))));
   }
-  double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[std::size_t(q) * (max_count + 1) + n]; }
+  std::size_t column(std::uint32_t n) const { return std::size_t(n) * squares; }
+  double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[column(n) + q]; }
 };
 
 // exp(-700) is below what 1 - exp(x) shows next to 1; clamping there keeps 2^k in range.
@@ -322,7 +325,7 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
   const int reach = st.reach;
   std::array<double*, N> acc;
   for (int j = 0; j < N; ++j) acc[std::size_t(j)] = set_log[j];
-  const std::uint16_t* bin_set = st.bin_set.data();
+  const std::uint32_t* packed = st.packed.data();
   for (int dz = -reach; dz <= reach; ++dz) {
     const int z = c.z + dz;
     if (z < 0 || z >= nb.size) continue;
@@ -342,11 +345,16 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
         for (; bits; bits &= bits - 1) {
           const int x = w * 64 + std::countr_zero(bits);
           const std::uint32_t e = base + std::uint32_t(x);
+          const auto log_at = value(row, x);  // log(1 - a) of this neighbour by squared distance
+          auto add = [&](int j) {
+            const std::uint32_t entry = packed[e - std::uint32_t(j)];
+            acc[std::size_t(j)][entry & 0xffffu] += log_at(entry >> 16);
+          };
           if (x >= all_lo && x <= all_hi) {
-            for (int j = 0; j < N; ++j) acc[std::size_t(j)][bin_set[e - std::uint32_t(j)]] += value(row, x, e - std::uint32_t(j));
+            for (int j = 0; j < N; ++j) add(j);
           } else {
             const int j0 = std::max(0, x - c.x - rx), j1 = std::min(N - 1, x - c.x + rx);
-            for (int j = j0; j <= j1; ++j) acc[std::size_t(j)][bin_set[e - std::uint32_t(j)]] += value(row, x, e - std::uint32_t(j));
+            for (int j = j0; j <= j1; ++j) add(j);
           }
         }
       }
@@ -415,8 +423,6 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   std::vector<std::uint8_t> byte_counts;
   if (table && open_log.max_count <= 255) byte_counts.assign(g.counts.begin(), g.counts.end());
   const std::uint8_t* small_counts = byte_counts.empty() ? nullptr : byte_counts.data();
-  stencil.log_row.resize(stencil.squared.size());
-  for (std::size_t e = 0; e < stencil.squared.size(); ++e) stencil.log_row[e] = std::uint32_t(stencil.squared[e]) * (open_log.max_count + 1);
   // Centre voxels next to each other along x share their neighbourhood's rows: a run of up to
   // kRun of them reads each row's occupied voxels once for all (most of the cost is per row,
   // not per neighbour).
@@ -454,10 +460,16 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     std::array<double*, kRun> set_logs{};
     for (int j = 0; j < run; ++j) set_logs[std::size_t(j)] = run_log[std::size_t(j)].data();
     if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
-      auto value = [&](std::size_t row, int x, std::uint32_t e) { return table[stencil.log_row[e] + small_counts[row * size + std::size_t(x)]]; };
+      auto value = [&](std::size_t row, int x) {
+        const double* column = table + open_log.column(small_counts[row * size + std::size_t(x)]);
+        return [column](std::uint32_t q) { return column[q]; };
+      };
       dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
     } else {
-      auto value = [&](std::size_t row, int x, std::uint32_t e) { return open_log(g.counts[row * size + std::size_t(x)], stencil.squared[e]); };
+      auto value = [&](std::size_t row, int x) {
+        const std::uint32_t n = g.counts[row * size + std::size_t(x)];
+        return [&open_log, n](std::uint32_t q) { return open_log(n, std::uint16_t(q)); };
+      };
       dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
     }
     // Per centre: the sets into bins, then each line's own passes out of them.
