@@ -176,6 +176,7 @@ struct MergedStencil {
   int reach = 0;                        // floor(r)
   std::vector<int> row_reach;           // per (dz, dy) row: the largest |dx| within r, or -1
   std::vector<std::uint32_t> row_base;  // per row: the entry of dx = -row_reach
+  std::vector<int> column_reach;        // per dz: the largest |dy| of a row with entries
   std::vector<std::uint16_t> squared;   // per entry: |offset|^2, which fixes its weight
   // Few entries differ in the set of bins they belong to (291 sets for 33,401 entries at
   // r = 20, 2 subdivisions), so neighbours are summed per set, then the sets into bins.
@@ -214,6 +215,7 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
   std::map<std::vector<std::uint16_t>, std::uint16_t> sets;
   m.row_reach.assign(std::size_t(side) * std::size_t(side), -1);
   m.row_base.assign(m.row_reach.size(), 0u);
+  m.column_reach.assign(std::size_t(side), -1);
   for (int dz = -m.reach; dz <= m.reach; ++dz)
     for (int dy = -m.reach; dy <= m.reach; ++dy) {
       int rx = -1;
@@ -221,6 +223,7 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
         if (!bins_of[cube({dx, dy, dz})].empty() || (dx == 0 && dy == 0 && dz == 0)) rx = dx;
       const std::size_t r = m.row(dz, dy);
       m.row_reach[r] = rx;
+      if (rx >= 0 && dy >= 0) m.column_reach[std::size_t(dz + m.reach)] = dy;
       m.row_base[r] = std::uint32_t(m.squared.size());
       for (int dx = -rx; dx <= rx; ++dx) {
         const std::vector<std::uint16_t>& in = bins_of[cube({dx, dy, dz})];
@@ -311,7 +314,6 @@ struct Neighbourhood {
   const std::uint64_t* occupancy;  // per (z, y) row: `words` 64-bit masks of occupied x
   std::size_t words;
   int size;
-  float r2;
 };
 
 // Step 5's sums for a run of N centre voxels c, c + (1, 0, 0), ...: per centre j, set_log[j][s]
@@ -326,12 +328,10 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
   std::array<double*, N> acc;
   for (int j = 0; j < N; ++j) acc[std::size_t(j)] = set_log[j];
   const std::uint32_t* packed = st.packed.data();
-  for (int dz = -reach; dz <= reach; ++dz) {
-    const int z = c.z + dz;
-    if (z < 0 || z >= nb.size) continue;
-    for (int dy = -reach; dy <= reach; ++dy) {
+  for (int dz = std::max(-reach, -c.z); dz <= std::min(reach, nb.size - 1 - c.z); ++dz) {
+    const int z = c.z + dz, ry = st.column_reach[std::size_t(dz + reach)];
+    for (int dy = std::max(-ry, -c.y); dy <= std::min(ry, nb.size - 1 - c.y); ++dy) {
       const int y = c.y + dy;
-      if (y < 0 || y >= nb.size || float(dy * dy + dz * dz) > nb.r2) continue;
       const std::size_t srow = st.row(dz, dy);
       const int rx = st.row_reach[srow];
       const std::uint32_t base = st.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
@@ -414,7 +414,6 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     if (g.counts[i]) occupancy[(i / size) * words + (i % size) / 64] |= std::uint64_t(1) << ((i % size) % 64);
   const std::size_t bin_count = std::size_t(stencil.bin_base[6]);
   const int reach = stencil.reach;
-  const float r2 = p.max_distance * p.max_distance;
   std::vector<std::array<float, 6>> per_voxel(occupied.size());
   // Step 5, per voxel: the bins' sums with all lines counted, once; then each line with
   // vertices there takes its own passes back out of the few bins they fall in.
@@ -435,7 +434,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     items.push_back({k, n});
     k += std::uint32_t(n);
   }
-  const Neighbourhood neighbourhood{&stencil, occupancy.data(), words, g.size, r2};
+  const Neighbourhood neighbourhood{&stencil, occupancy.data(), words, g.size};
   parallel_for(backend, std::int64_t(items.size()), 4, [&](std::int64_t item) {
     const std::uint32_t first = items[std::size_t(item)].first;
     const int run = items[std::size_t(item)].second;
