@@ -167,6 +167,11 @@ void set_line_ao_attributes(LineSet& lines, const LineAo& ao) {
 
 namespace {
 
+// Runs of up to this many centre voxels along x share their neighbourhood's rows (8 was 6%
+// faster than 4, 16 slower).
+constexpr int kLongestRun = 8;
+constexpr std::size_t kRunPad = kLongestRun - 1;
+
 // The six hemispheres' ray bins merged into one ball of offsets within r. Front-to-back
 // blending of occlusion values a_k is o' = o + (1 - o) a_k, so a bin's occlusion is
 // 1 - prod(1 - a_k): the distance order fixes nothing but the order of a product. So every
@@ -181,7 +186,11 @@ struct MergedStencil {
   // Few entries differ in the set of bins they belong to (291 sets for 33,401 entries at
   // r = 20, 2 subdivisions), so neighbours are summed per set, then the sets into bins.
   std::vector<std::uint16_t> bin_set;   // per entry
-  std::vector<std::uint32_t> packed;    // per entry: bin_set | squared << 16, one load in step 5's loop
+  // Step 5's loop reads the entries as one word each, bin_set | squared << 16, with kRunPad
+  // entries of an unused set (set_count) before and after each row: a run of centres then
+  // reads past a row's ends without bounds.
+  std::vector<std::uint32_t> packed;
+  std::vector<std::uint32_t> packed_base;  // per row: where dx = -row_reach is in `packed`
   std::vector<std::uint32_t> set_first; // per set: where its bins start in `set_bins`
   std::vector<std::uint16_t> set_bins;
   std::vector<std::uint32_t> bin_first;  // per bin: where its sets start in `bin_sets` (ascending)
@@ -236,9 +245,20 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
         m.bin_set.push_back(it->second);
       }
     }
-  if (sets.size() > 65535) throw std::invalid_argument("line AO: too many distinct ray-bin sets");
+  if (sets.size() > 65534) throw std::invalid_argument("line AO: too many distinct ray-bin sets");
   m.set_first.push_back(std::uint32_t(m.set_bins.size()));
-  for (std::size_t e = 0; e < m.squared.size(); ++e) m.packed.push_back(std::uint32_t(m.bin_set[e]) | std::uint32_t(m.squared[e]) << 16);
+  const std::uint32_t unused_set = std::uint32_t(sets.size());
+  m.packed_base.assign(m.row_reach.size(), 0u);
+  for (std::size_t r = 0; r < m.row_reach.size(); ++r) {
+    if (m.row_reach[r] < 0) continue;
+    m.packed.insert(m.packed.end(), kRunPad, unused_set);
+    m.packed_base[r] = std::uint32_t(m.packed.size());
+    for (int k = 0; k <= 2 * m.row_reach[r]; ++k) {
+      const std::size_t e = m.row_base[r] + std::size_t(k);
+      m.packed.push_back(std::uint32_t(m.bin_set[e]) | std::uint32_t(m.squared[e]) << 16);
+    }
+    m.packed.insert(m.packed.end(), kRunPad, unused_set);
+  }
   std::vector<std::vector<std::uint16_t>> sets_of(std::size_t(m.bin_base[6]));
   for (std::size_t set = 0; set + 1 < m.set_first.size(); ++set)
     for (std::uint32_t k = m.set_first[set]; k < m.set_first[set + 1]; ++k) sets_of[m.set_bins[k]].push_back(std::uint16_t(set));
@@ -334,10 +354,9 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
       const int y = c.y + dy;
       const std::size_t srow = st.row(dz, dy);
       const int rx = st.row_reach[srow];
-      const std::uint32_t base = st.row_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
+      const std::uint32_t base = st.packed_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
       const std::size_t row = std::size_t(z) * std::size_t(nb.size) + std::size_t(y);
       const int lo = std::max(0, c.x - rx), hi = std::min(nb.size - 1, c.x + N - 1 + rx);
-      const int all_lo = c.x + N - 1 - rx, all_hi = c.x + rx;  // x within reach of every centre
       for (int w = lo / 64; w <= hi / 64; ++w) {
         std::uint64_t bits = nb.occupancy[row * nb.words + std::size_t(w)];
         if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
@@ -346,24 +365,15 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
           const int x = w * 64 + std::countr_zero(bits);
           const std::uint32_t e = base + std::uint32_t(x);
           const auto log_at = value(row, x);  // log(1 - a) of this neighbour by squared distance
-          auto add = [&](int j) {
+          for (int j = 0; j < N; ++j) {  // out of centre j's reach, entry e - j is padding
             const std::uint32_t entry = packed[e - std::uint32_t(j)];
             acc[std::size_t(j)][entry & 0xffffu] += log_at(entry >> 16);
-          };
-          if (x >= all_lo && x <= all_hi) {
-            for (int j = 0; j < N; ++j) add(j);
-          } else {
-            const int j0 = std::max(0, x - c.x - rx), j1 = std::min(N - 1, x - c.x + rx);
-            for (int j = j0; j <= j1; ++j) add(j);
           }
         }
       }
     }
   }
 }
-
-// Runs of up to this many centres share their rows (8 was 6% faster than 4, 16 slower).
-constexpr int kLongestRun = 8;
 
 // Calls f.template operator()<N>() with N = run, for runs of 1 to kLongestRun.
 template <class F>
@@ -447,7 +457,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
     thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
     thread_local std::vector<std::uint8_t> set_changed, bin_changed;
-    for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count, 0.0);
+    for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count + 1, 0.0);  // + the padding's set
     set_delta.assign(set_count, 0.0);
     bin_open.resize(bin_count);
     bin_log.resize(bin_count);

@@ -174,20 +174,17 @@ TEST(LineAo, ALineInADenseBundleIsStronglyOccluded) {
 // The paper's step 5 as written, bin by bin: walk each bin's sorted voxels, blend
 // o' = o + (1 - o) w a front to back, average the bins of a hemisphere. Lines along z with
 // vertices closer than a voxel pass each voxel once, so a line's own passes are its vertices' voxels.
-TEST(LineAo, SparseSumsMatchTheBinByBinFrontToBackBlend) {
-  std::vector<glm::vec2> at;
-  std::uint64_t state = 12345;
-  auto next = [&] { state = state * 6364136223846793005ull + 1442695040888963407ull; return float(state >> 40) / float(1 << 24); };
-  for (int i = 0; i < 60; ++i) at.push_back({0.3f + 0.4f * next(), 0.3f + 0.4f * next()});
-  const LineSet s = lines_along_z(at);
-  const LineAoParams p = small_params();
-  const LineAo ao = compute_line_ao(s, p, cpu());
+// Returns the largest difference from `ao` over every seventh vertex of the lines first, first + 3, ...
+struct BlendDifference {
+  double worst = 0.0, mean = 0.0;
+  int checked = 0;
+};
+BlendDifference difference_from_bin_by_bin_blend(const LineSet& s, const LineAoParams& p, const LineAo& ao, std::size_t first) {
   const LineDensity g = rasterize_lines(s, p.voxels, cpu());
   std::array<std::vector<RayBin>, 6> bins;
   for (std::size_t h = 0; h < 6; ++h) bins[h] = hemisphere_stencil(kAoDirections[h], p.max_distance, p.subdivisions);
-  double worst = 0.0, mean = 0.0;
-  int checked = 0;
-  for (std::size_t l = 2; l < s.line_count(); l += 3) {
+  BlendDifference d;
+  for (std::size_t l = first; l < s.line_count(); l += 3) {
     std::set<std::tuple<int, int, int>> own;
     for (std::uint32_t v = s.offsets[l]; v < s.offsets[l + 1]; ++v) {
       const glm::ivec3 c = g.voxel_of(s.positions[v]);
@@ -208,14 +205,42 @@ TEST(LineAo, SparseSumsMatchTheBinByBinFrontToBackBlend) {
           sum += o;
         }
         const double expected = sum / double(bins[h].size()), diff = std::abs(expected - double(ao.per_vertex[v][h]));
-        worst = std::max(worst, diff);
-        mean += diff;
-        ++checked;
+        d.worst = std::max(d.worst, diff);
+        d.mean += diff;
+        ++d.checked;
       }
     }
   }
-  ASSERT_GT(checked, 100);
-  EXPECT_LT(worst, 1e-5) << "mean " << mean / checked;
+  if (d.checked) d.mean /= d.checked;
+  return d;
+}
+
+TEST(LineAo, SparseSumsMatchTheBinByBinFrontToBackBlend) {
+  std::vector<glm::vec2> at;
+  std::uint64_t state = 12345;
+  auto next = [&] { state = state * 6364136223846793005ull + 1442695040888963407ull; return float(state >> 40) / float(1 << 24); };
+  for (int i = 0; i < 60; ++i) at.push_back({0.3f + 0.4f * next(), 0.3f + 0.4f * next()});
+  const LineSet s = lines_along_z(at);
+  const LineAoParams p = small_params();
+  const BlendDifference d = difference_from_bin_by_bin_blend(s, p, compute_line_ao(s, p, cpu()), 2);
+  ASSERT_GT(d.checked, 100);
+  EXPECT_LT(d.worst, 1e-5) << "mean " << d.mean;
+}
+
+// Centre voxels next to each other along x are summed as runs (of up to 8) that share rows and
+// read past their rows' ends: rows of 1 to 13 neighbouring lines, near the grid's edge too.
+TEST(LineAo, RunsOfNeighbouringCentresMatchTheBinByBinBlend) {
+  std::vector<glm::vec2> at;
+  const float voxel = 1.f / 32.f;  // lines_along_z spans the unit cube: one voxel per 1/32
+  for (int run = 1; run <= 13; ++run)
+    for (int k = 0; k < run; ++k) at.push_back({(0.5f + float(k + (run % 3) * 5)) * voxel, (0.5f + float(2 * run)) * voxel});
+  const LineSet s = lines_along_z(at);
+  for (std::size_t first = 2; first < 5; ++first) {
+    const LineAoParams p = small_params();
+    const BlendDifference d = difference_from_bin_by_bin_blend(s, p, compute_line_ao(s, p, cpu()), first);
+    ASSERT_GT(d.checked, 100);
+    EXPECT_LT(d.worst, 1e-5) << "lines from " << first << ", mean " << d.mean;
+  }
 }
 
 TEST(LineAo, TheCoarseApproximationStaysNearTheExactMethod) {
