@@ -389,10 +389,14 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   auto voxel_index = [&](const glm::ivec3& c) { return (std::size_t(c.z) * size + std::size_t(c.y)) * size + std::size_t(c.x); };
   // Each line's voxels in order, as step 1 counts them: the line's own passes near a voxel.
   std::vector<std::uint32_t> path_first(lines.line_count() + 1, 0);
-  std::vector<glm::i16vec3> path;
+  struct PathVoxel {
+    glm::i16vec3 at;
+    std::uint32_t lines;  // passing it, as counted in step 1 (read here, not from the grid, which would miss the cache)
+  };
+  std::vector<PathVoxel> path;
   for (std::size_t l = 0; l < lines.line_count(); ++l) {
     path_first[l] = std::uint32_t(path.size());
-    walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back(glm::i16vec3(v)); });
+    walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back({glm::i16vec3(v), g.counts[voxel_index(v)]}); });
   }
   path_first[lines.line_count()] = std::uint32_t(path.size());
   // Only (voxel, line) pairs that hold a vertex, each once, ordered by voxel and then line:
@@ -505,7 +509,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         changed_sets.clear();
         changed_bins.clear();
         for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
-          const glm::ivec3 o = glm::ivec3(path[q]) - c;
+          const glm::ivec3 o = glm::ivec3(path[q].at) - c;
           // A path moves at most one voxel along each axis per step, so the next `beyond - 1`
           // steps are out of reach too.
           const int beyond = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) - reach;
@@ -514,7 +518,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
             continue;
           }
           const std::int32_t e = stencil.entry(o);
-          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
+          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), path[q].lines});
         }
         for (const auto& [e, all] : touched) {
           const std::uint32_t rest = all - std::min(all, own_passes[e]);
