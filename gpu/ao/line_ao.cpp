@@ -331,13 +331,14 @@ constexpr double kNegligibleLog = 1e-12;
 // What step 5 reads around a voxel: the stencil and the grid's occupied voxels, row by row.
 struct Neighbourhood {
   const MergedStencil* stencil;
-  const std::uint64_t* occupancy;  // per (z, y) row: `words` 64-bit masks of occupied x
+  const std::uint64_t* occupancy;  // per (z, y) row: `words` 64-bit masks of occupied x, the last one 0
   std::size_t words;
   int size;
 };
 
 // Step 5's sums for a run of N centre voxels c, c + (1, 0, 0), ...: per centre j, set_log[j][s]
-// += value(row, x, entry) over the occupied neighbours within r whose entry is in bin set s.
+// += value(row, x)(squared distance) over the occupied neighbours within r whose entry is in
+// bin set s.
 // The neighbourhood is read row by row, each row's occupied voxels once for the whole run
 // (centre j sees x at entry e - j); N is a constant so the run's accumulators stay in
 // registers.
@@ -348,6 +349,7 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
   std::array<double*, N> acc;
   for (int j = 0; j < N; ++j) acc[std::size_t(j)] = set_log[j];
   const std::uint32_t* packed = st.packed.data();
+  const bool one_window = 2 * reach + N <= 64;  // every row's span fits one word's width
   for (int dz = std::max(-reach, -c.z); dz <= std::min(reach, nb.size - 1 - c.z); ++dz) {
     const int z = c.z + dz, ry = st.column_reach[std::size_t(dz + reach)];
     for (int dy = std::max(-ry, -c.y); dy <= std::min(ry, nb.size - 1 - c.y); ++dy) {
@@ -357,18 +359,28 @@ void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* co
       const std::uint32_t base = st.packed_base[srow] + std::uint32_t(rx - c.x);  // + neighbour x: its entry from c
       const std::size_t row = std::size_t(z) * std::size_t(nb.size) + std::size_t(y);
       const int lo = std::max(0, c.x - rx), hi = std::min(nb.size - 1, c.x + N - 1 + rx);
-      for (int w = lo / 64; w <= hi / 64; ++w) {
-        std::uint64_t bits = nb.occupancy[row * nb.words + std::size_t(w)];
-        if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
-        if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
+      const std::uint64_t* words = nb.occupancy + row * nb.words;
+      auto visit = [&](std::uint64_t bits, int x0) {
         for (; bits; bits &= bits - 1) {
-          const int x = w * 64 + std::countr_zero(bits);
+          const int x = x0 + std::countr_zero(bits);
           const std::uint32_t e = base + std::uint32_t(x);
           const auto log_at = value(row, x);  // log(1 - a) of this neighbour by squared distance
           for (int j = 0; j < N; ++j) {  // out of centre j's reach, entry e - j is padding
             const std::uint32_t entry = packed[e - std::uint32_t(j)];
             acc[std::size_t(j)][entry & 0xffffu] += log_at(entry >> 16);
           }
+        }
+      };
+      if (one_window) {  // the row's span, read as one 64-bit window from bit lo
+        const int w = lo / 64, shift = lo % 64, span = hi - lo + 1;
+        const std::uint64_t bits = (words[w] >> shift) | ((words[w + 1] << 1) << (63 - shift));
+        visit(span == 64 ? bits : bits & ((std::uint64_t(1) << span) - 1), lo);
+      } else {
+        for (int w = lo / 64; w <= hi / 64; ++w) {
+          std::uint64_t bits = words[w];
+          if (w == lo / 64) bits &= ~std::uint64_t(0) << (lo % 64);
+          if (w == hi / 64) bits &= ~std::uint64_t(0) >> (63 - hi % 64);
+          visit(bits, w * 64);
         }
       }
     }
@@ -422,7 +434,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   group_first.push_back(std::uint32_t(occupied.size()));
   // The density is sparse (most voxels hold no line), so each x row has a bit mask of its
   // occupied voxels and a neighbourhood is read row by row, skipping the empty space.
-  const std::size_t words = (size + 63) / 64;
+  const std::size_t words = (size + 63) / 64 + 1;  // + a word of 0, so a 64-bit window can start anywhere
   std::vector<std::uint64_t> occupancy(size * size * words, 0);
   for (std::size_t i = 0; i < g.counts.size(); ++i)
     if (g.counts[i]) occupancy[(i / size) * words + (i % size) / 64] |= std::uint64_t(1) << ((i % size) % 64);

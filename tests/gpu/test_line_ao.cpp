@@ -110,15 +110,16 @@ TEST(LineAo, ASheetAboveOccludesFromAboveOnly) {
   EXPECT_LT(*std::max_element(corner.begin(), corner.end()), 1e-6f);
 }
 
-// Straight lines along z at (x, y) in the unit cube, 40 vertices each.
-LineSet lines_along_z(const std::vector<glm::vec2>& at) {
+// Lines from z = 0.2 to 0.8 at each (x, y), with `vertices` each, and two single vertices at
+// the unit cube's corners so that the grid spans the cube.
+LineSet lines_along_z(const std::vector<glm::vec2>& at, int vertices = 40) {
   LineSet s;
   const glm::vec3 corners[] = {{0, 0, 0}, {1, 1, 1}};
   append_line(s, &corners[0], 1);
   append_line(s, &corners[1], 1);
   for (const glm::vec2& p : at) {
     std::vector<glm::vec3> pts;
-    for (int i = 0; i < 40; ++i) pts.push_back({p.x, p.y, 0.2f + 0.6f * float(i) / 39.f});
+    for (int i = 0; i < vertices; ++i) pts.push_back({p.x, p.y, 0.2f + 0.6f * float(i) / float(vertices - 1)});
     append_line(s, pts.data(), pts.size());
   }
   return s;
@@ -174,17 +175,17 @@ TEST(LineAo, ALineInADenseBundleIsStronglyOccluded) {
 // The paper's step 5 as written, bin by bin: walk each bin's sorted voxels, blend
 // o' = o + (1 - o) w a front to back, average the bins of a hemisphere. Lines along z with
 // vertices closer than a voxel pass each voxel once, so a line's own passes are its vertices' voxels.
-// Returns the largest difference from `ao` over every seventh vertex of the lines first, first + 3, ...
+// The differences from `ao` over every seventh vertex of lines first, first + step, ...
 struct BlendDifference {
   double worst = 0.0, mean = 0.0;
   int checked = 0;
 };
-BlendDifference difference_from_bin_by_bin_blend(const LineSet& s, const LineAoParams& p, const LineAo& ao, std::size_t first) {
+BlendDifference difference_from_bin_by_bin_blend(const LineSet& s, const LineAoParams& p, const LineAo& ao, std::size_t first, std::size_t step = 3) {
   const LineDensity g = rasterize_lines(s, p.voxels, cpu());
   std::array<std::vector<RayBin>, 6> bins;
   for (std::size_t h = 0; h < 6; ++h) bins[h] = hemisphere_stencil(kAoDirections[h], p.max_distance, p.subdivisions);
   BlendDifference d;
-  for (std::size_t l = first; l < s.line_count(); l += 3) {
+  for (std::size_t l = first; l < s.line_count(); l += step) {
     std::set<std::tuple<int, int, int>> own;
     for (std::uint32_t v = s.offsets[l]; v < s.offsets[l + 1]; ++v) {
       const glm::ivec3 c = g.voxel_of(s.positions[v]);
@@ -228,18 +229,25 @@ TEST(LineAo, SparseSumsMatchTheBinByBinFrontToBackBlend) {
 }
 
 // Centre voxels next to each other along x are summed as runs (of up to 8) that share rows and
-// read past their rows' ends: rows of 1 to 13 neighbouring lines, near the grid's edge too.
+// read past their rows' ends, from 64-bit occupancy masks: rows of 1 to 13 neighbouring lines
+// at both edges of a 96-voxel grid and across x = 64, where the masks' words meet; with reaches
+// whose rows fit one 64-bit window (6; 28, exactly 64 for a run of 8) and do not (29).
 TEST(LineAo, RunsOfNeighbouringCentresMatchTheBinByBinBlend) {
+  constexpr int kVoxels = 96;
   std::vector<glm::vec2> at;
-  const float voxel = 1.f / 32.f;  // lines_along_z spans the unit cube: one voxel per 1/32
-  for (int run = 1; run <= 13; ++run)
-    for (int k = 0; k < run; ++k) at.push_back({(0.5f + float(k + (run % 3) * 5)) * voxel, (0.5f + float(2 * run)) * voxel});
-  const LineSet s = lines_along_z(at);
-  for (std::size_t first = 2; first < 5; ++first) {
-    const LineAoParams p = small_params();
-    const BlendDifference d = difference_from_bin_by_bin_blend(s, p, compute_line_ao(s, p, cpu()), first);
+  for (int run = 1; run <= 13; ++run) {
+    const int x0 = run % 4 == 0 ? 0 : (run % 4 == 1 ? kVoxels - run : 58 + (run % 3) * 2);
+    for (int k = 0; k < run; ++k) at.push_back({(0.5f + float(x0 + k)) / kVoxels, (10.5f + float(2 * run)) / kVoxels});
+  }
+  const LineSet s = lines_along_z(at, 100);  // voxel i holds x = (i + 0.5) / 96; vertices 0.58 voxels apart
+  for (float reach : {6.f, 28.f, 29.f}) {
+    LineAoParams p = small_params();
+    p.voxels = kVoxels;
+    p.max_distance = reach;
+    const LineAo ao = compute_line_ao(s, p, cpu());
+    const BlendDifference d = difference_from_bin_by_bin_blend(s, p, ao, 2, 2);
     ASSERT_GT(d.checked, 100);
-    EXPECT_LT(d.worst, 1e-5) << "lines from " << first << ", mean " << d.mean;
+    EXPECT_LT(d.worst, 1e-5) << "reach " << reach << ", mean " << d.mean;
   }
 }
 
