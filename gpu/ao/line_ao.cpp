@@ -67,8 +67,9 @@ void walk_line(const LineSet& lines, const LineDensity& g, std::size_t l, Count&
     last = v;
     count(v);
   };
-  if (e - b == 1) once(g.voxel_of(lines.positions[b]));
-  for (std::uint32_t i = b; i + 1 < e; ++i) bresenham(g.voxel_of(lines.positions[i]), g.voxel_of(lines.positions[i + 1]), once);
+  const auto& at = g.vertex_voxel;
+  if (e - b == 1) once(glm::ivec3(at[b]));
+  for (std::uint32_t i = b; i + 1 < e; ++i) bresenham(glm::ivec3(at[i]), glm::ivec3(at[i + 1]), once);
 }
 
 }  // namespace
@@ -88,6 +89,10 @@ LineDensity rasterize_lines(const LineSet& lines, int voxels, const Backend& bac
   const std::size_t n = std::size_t(voxels) * std::size_t(voxels) * std::size_t(voxels);
   std::vector<std::uint32_t> counts(n, 0);
   const std::size_t size = std::size_t(voxels);
+  g.vertex_voxel.resize(lines.vertex_count());
+  parallel_for(backend, std::int64_t(lines.line_count()), 16, [&](std::int64_t l) {
+    for (std::uint32_t v = lines.offsets[std::size_t(l)]; v < lines.offsets[std::size_t(l) + 1]; ++v) g.vertex_voxel[v] = glm::i16vec3(g.voxel_of(lines.positions[v]));
+  });
   parallel_for(backend, std::int64_t(lines.line_count()), 16, [&](std::int64_t l) {
     walk_line(lines, g, std::size_t(l), [&](const glm::ivec3& v) {
       std::atomic_ref<std::uint32_t>(counts[(std::size_t(v.z) * size + std::size_t(v.y)) * size + std::size_t(v.x)]).fetch_add(1, std::memory_order_relaxed);
@@ -411,24 +416,26 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back({glm::i16vec3(v), g.counts[voxel_index(v)]}); });
   }
   path_first[lines.line_count()] = std::uint32_t(path.size());
-  // Only (voxel, line) pairs that hold a vertex, each once, ordered by voxel and then line:
-  // every vertex keyed by its pair, sorted (cheaper than hashing 600k keys).
-  const std::uint64_t line_count = std::max<std::uint64_t>(1, lines.line_count());
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(lines.vertex_count());  // (voxel * lines + line, vertex)
+  // Only (voxel, line) pairs that hold a vertex, each once, ordered by voxel and then line: the
+  // vertices sorted by voxel (counting sort, stable, so each voxel's vertices stay in line order).
+  std::vector<std::uint32_t> voxel_first(g.counts.size() + 1, 0), by_voxel(lines.vertex_count());
+  for (const glm::i16vec3& c : g.vertex_voxel) ++voxel_first[voxel_index(glm::ivec3(c)) + 1];
+  for (std::size_t i = 1; i < voxel_first.size(); ++i) voxel_first[i] += voxel_first[i - 1];
+  {
+    std::vector<std::uint32_t> next(voxel_first.begin(), voxel_first.end() - 1);
+    for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) by_voxel[next[voxel_index(glm::ivec3(g.vertex_voxel[v]))]++] = v;
+  }
+  std::vector<std::uint32_t> line_of_vertex(lines.vertex_count());
   for (std::size_t l = 0; l < lines.line_count(); ++l)
-    for (std::uint32_t v = lines.offsets[l]; v < lines.offsets[l + 1]; ++v)
-      keyed[v] = {std::uint64_t(voxel_index(g.voxel_of(lines.positions[v]))) * line_count + l, v};
-  std::sort(keyed.begin(), keyed.end());
+    std::fill(line_of_vertex.begin() + lines.offsets[l], line_of_vertex.begin() + lines.offsets[l + 1], std::uint32_t(l));
   std::vector<std::pair<glm::ivec3, std::uint32_t>> occupied;
   std::vector<std::uint32_t> slot_of_vertex(lines.vertex_count());
   std::vector<std::uint32_t> group_first;  // occupied[group_first[k]] starts the k-th voxel's lines
-  for (std::size_t k = 0; k < keyed.size(); ++k) {
-    const auto [key, v] = keyed[k];
-    if (k == 0 || key != keyed[k - 1].first) {
-      const std::uint64_t voxel = key / line_count;
-      if (occupied.empty() || voxel != keyed[k - 1].first / line_count) group_first.push_back(std::uint32_t(occupied.size()));
-      occupied.push_back({glm::ivec3(int(voxel % size), int(voxel / size % size), int(voxel / size / size)), std::uint32_t(key % line_count)});
-    }
+  for (std::size_t k = 0; k < by_voxel.size(); ++k) {
+    const std::uint32_t v = by_voxel[k], l = line_of_vertex[v];
+    const bool new_voxel = k == 0 || g.vertex_voxel[by_voxel[k - 1]] != g.vertex_voxel[v];
+    if (new_voxel) group_first.push_back(std::uint32_t(occupied.size()));
+    if (new_voxel || line_of_vertex[by_voxel[k - 1]] != l) occupied.push_back({glm::ivec3(g.vertex_voxel[v]), l});
     slot_of_vertex[v] = std::uint32_t(occupied.size() - 1);
   }
   group_first.push_back(std::uint32_t(occupied.size()));

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 #include "core/line_set.h"
 #include "gpu/backend/backend.h"
@@ -50,6 +51,7 @@ struct LineDensity {
   std::vector<float> density;         // counts / max_count
   std::vector<std::uint32_t> counts;  // lines passing each voxel
   std::uint32_t max_count = 0;
+  std::vector<glm::i16vec3> vertex_voxel;  // per vertex of the lines: voxel_of(its position)
   glm::vec3 origin{0.f};  // world position of voxel (0, 0, 0)'s corner
   float voxel = 1.f;      // world size of a voxel
   glm::ivec3 voxel_of(const glm::vec3& p) const;

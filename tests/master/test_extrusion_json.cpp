@@ -29,7 +29,9 @@ TEST(SceneFiles, EveryShippedSceneParses) {
     // A scene of illuminated lines needs no extrusion; every other one does.
     const bool drawn = j.contains("render") && j["render"].contains("lines");
     ASSERT_TRUE(j.contains("extrusion") || drawn);
-    if (j.contains("extrusion")) EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
+    if (j.contains("extrusion")) {
+      EXPECT_NO_THROW(parse_extrusion(j["extrusion"], "/extrusion"));
+    }
     RenderSettings settings;
     if (j.contains("render")) {
       EXPECT_NO_THROW(apply_render_settings(j["render"], "/render", settings));
