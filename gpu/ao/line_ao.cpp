@@ -345,8 +345,9 @@ struct Neighbourhood {
 // += value(row, x)(squared distance) over the occupied neighbours within r whose entry is in
 // bin set s.
 // The neighbourhood is read row by row, each row's occupied voxels once for the whole run
-// (centre j sees x at entry e - j); N is a constant so the run's accumulators stay in
-// registers.
+// (centre j sees x at entry e - j). N is a constant and the rows are padded, so the loop over
+// the run is unrolled and has no branch: mispredicted bounds had cost more than the padding's
+// extra adds.
 template <int N, class Value>
 void sum_neighbourhoods(const Neighbourhood& nb, const glm::ivec3& c, double* const* set_log, const Value& value) {
   const MergedStencil& st = *nb.stencil;
@@ -456,8 +457,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   if (table && open_log.max_count <= 255) byte_counts.assign(g.counts.begin(), g.counts.end());
   const std::uint8_t* small_counts = byte_counts.empty() ? nullptr : byte_counts.data();
   // Centre voxels next to each other along x share their neighbourhood's rows: a run of up to
-  // kRun of them reads each row's occupied voxels once for all (most of the cost is per row,
-  // not per neighbour).
+  // kRun of them reads each row's occupied voxels once for all.
   constexpr int kRun = kLongestRun;
   std::vector<std::pair<std::uint32_t, int>> items;  // (first group, how many at x, x + 1, ...)
   for (std::uint32_t k = 0; k + 1 < group_first.size();) {
