@@ -305,7 +305,7 @@ struct OpenLog {
 // exp(-700) is below what 1 - exp(x) shows next to 1; clamping there keeps 2^k in range.
 constexpr double kLowestLog = -700.0;
 
-// 1 - exp(x) for kLowestLog <= x <= 0, to about 3e-16 absolute: a polynomial the compiler
+// 1 - exp(x) for kLowestLog <= x <= 0, to about 2e-13 absolute: a polynomial the compiler
 // vectorizes, where libm's expm1 was an eighth of the whole run (a call per bin and voxel).
 inline double one_minus_exp(double x) {
   // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series to r^12, 2^k by exponent bits.
@@ -314,10 +314,10 @@ inline double one_minus_exp(double x) {
   const double shifted = x * kLog2e + kShift;
   const double k = shifted - kShift;
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
-  // Horner's scheme over 1/n!, n = 12 .. 0.
+  // Horner's scheme over 1/n!, n = 10 .. 0 (the next term is below 3e-13; two more cost 3%).
   const double poly =
       1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 +
-      r * (1.0 / 362880 + r * (1.0 / 3628800 + r * (1.0 / 39916800 + r * (1.0 / 479001600))))))))))));
+      r * (1.0 / 362880 + r * (1.0 / 3628800))))))))));
   const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShift);
   const double scale = std::bit_cast<double>((exponent + 1023) << 52);
   return 1.0 - poly * scale;
