@@ -308,7 +308,7 @@ constexpr double kLowestLog = -700.0;
 // 1 - exp(x) for kLowestLog <= x <= 0, to about 2e-13 absolute: a polynomial the compiler
 // vectorizes, where libm's expm1 was an eighth of the whole run (a call per bin and voxel).
 inline double one_minus_exp(double x) {
-  // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series to r^12, 2^k by exponent bits.
+  // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series, 2^k by exponent bits.
   constexpr double kLog2e = 1.4426950408889634, kLn2Hi = 0.693147180369123816490, kLn2Lo = 1.90821492927058770002e-10;
   constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer in the low bits
   const double shifted = x * kLog2e + kShift;
