@@ -13,8 +13,10 @@
 //   6. copy each voxel's six values to its vertices.
 // A line does not occlude itself: step 5 sums each voxel's neighbourhood once with all lines
 // counted, then each line that has vertices there takes its own passes back out of the bins
-// they fall in. The sums read only occupied neighbours (row bit masks), per set of bins. Occlusion is 0 for open space and
-// approaches 1 behind dense lines. The lines are scaled uniformly to fit the grid's cube.
+// they fall in. The sums read only occupied neighbours (row bit masks), per set of bins, and
+// up to 8 centre voxels next to each other along x read each row once. Occlusion is 0 for
+// open space and approaches 1 behind dense lines. The lines are scaled uniformly to fit the
+// grid's cube.
 #include <optional>
 #include <array>
 #include <cstdint>
