@@ -186,3 +186,6 @@ add_test(NAME cli.trace_ao COMMAND ${fc} trace --field tornado --dims 24 --seeds
 set_tests_properties(cli.trace_ao PROPERTIES PASS_REGULAR_EXPRESSION "ambient occlusion of [0-9]+ voxels \\(32\\^3, r 6, 1 subdivisions\\)")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)
 set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"line_ao\"")
+# A row of the paper's tables carries the paper's time for it.
+add_test(NAME cli.bench_ao_paper_row COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 8 --radius 2 --subdiv 2)
+set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "\"paper_seconds\":0\\.14")

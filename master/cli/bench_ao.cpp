@@ -17,6 +17,19 @@
 namespace fc {
 
 namespace {
+// The dense-lines paper's run times (Tables 1-3: its own line set, a dual-core 1.6 GHz laptop).
+struct PaperRow {
+  int voxels;
+  float radius;
+  int subdivisions;
+  double seconds;
+};
+constexpr PaperRow kPaperRows[] = {
+    {8, 2.f, 2, 0.14},     {16, 4.f, 2, 0.16},    {32, 8.f, 2, 0.88},    {64, 16.f, 2, 27.93},  {128, 32.f, 2, 1313.24},
+    {128, 20.f, 0, 374.27}, {128, 20.f, 1, 420.63}, {128, 20.f, 2, 490.62}, {128, 20.f, 3, 530.42}, {128, 1.f, 2, 1.47},
+    {128, 2.f, 2, 2.55},   {128, 4.f, 2, 8.76},   {128, 8.f, 2, 46.22},  {128, 16.f, 2, 282.06},
+};
+
 struct BenchAo {
   TraceOptions trace;
   int voxels = 128, subdivisions = 2, coarsen = 1;
@@ -65,6 +78,11 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
       nlohmann::json row{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions}, {"coarsen", p.coarsen},
                          {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
                          {"seconds", secs[secs.size() / 2]}, {"threads", backend.threads()}};
+      for (const PaperRow& paper : kPaperRows)
+        if (p.coarsen == 1 && paper.voxels == p.voxels && paper.radius == p.max_distance && paper.subdivisions == p.subdivisions) {
+          row["paper_seconds"] = paper.seconds;
+          row["paper_over_ours"] = paper.seconds / secs[secs.size() / 2];
+        }
       if (p.coarsen > 1) {  // how far the approximation is from the exact method (untimed)
         LineAoParams exact_params = p;
         exact_params.coarsen = 1;
