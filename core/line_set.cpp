@@ -64,6 +64,12 @@ void check_attributes(const std::vector<Attribute>& list, std::size_t expected, 
 
 }  // namespace
 
+std::vector<std::uint32_t> LineSet::line_of_vertex() const {
+  std::vector<std::uint32_t> line(vertex_count());
+  for (std::size_t l = 0; l < line_count(); ++l) std::fill(line.begin() + offsets[l], line.begin() + offsets[l + 1], std::uint32_t(l));
+  return line;
+}
+
 const Attribute* LineSet::find_vertex_attribute(std::string_view name) const {
   return find(vertex_attributes, name);
 }

@@ -40,6 +40,7 @@ struct LineSet {
   std::size_t vertex_count() const { return positions.size(); }
   std::uint32_t line_begin(std::size_t i) const { return offsets[i]; }
   std::uint32_t line_size(std::size_t i) const { return offsets[i + 1] - offsets[i]; }
+  std::vector<std::uint32_t> line_of_vertex() const;  // which line each vertex belongs to
 
   const Attribute* find_vertex_attribute(std::string_view name) const;
   const Attribute* find_line_attribute(std::string_view name) const;

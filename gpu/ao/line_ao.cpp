@@ -407,14 +407,10 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   auto voxel_index = [&](const glm::ivec3& c) { return (std::size_t(c.z) * size + std::size_t(c.y)) * size + std::size_t(c.x); };
   // Each line's voxels in order, as step 1 counts them: the line's own passes near a voxel.
   std::vector<std::uint32_t> path_first(lines.line_count() + 1, 0);
-  struct PathVoxel {
-    glm::i16vec3 at;
-    std::uint32_t lines;  // passing it, as counted in step 1 (read here, not from the grid, which would miss the cache)
-  };
-  std::vector<PathVoxel> path;
+  std::vector<glm::i16vec3> path;
   for (std::size_t l = 0; l < lines.line_count(); ++l) {
     path_first[l] = std::uint32_t(path.size());
-    walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back({glm::i16vec3(v), g.counts[voxel_index(v)]}); });
+    walk_line(lines, g, l, [&](const glm::ivec3& v) { path.push_back(glm::i16vec3(v)); });
   }
   path_first[lines.line_count()] = std::uint32_t(path.size());
   // Only (voxel, line) pairs that hold a vertex, each once, ordered by voxel and then line: the
@@ -426,9 +422,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     std::vector<std::uint32_t> next(voxel_first.begin(), voxel_first.end() - 1);
     for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) by_voxel[next[voxel_index(glm::ivec3(g.vertex_voxel[v]))]++] = v;
   }
-  std::vector<std::uint32_t> line_of_vertex(lines.vertex_count());
-  for (std::size_t l = 0; l < lines.line_count(); ++l)
-    std::fill(line_of_vertex.begin() + lines.offsets[l], line_of_vertex.begin() + lines.offsets[l + 1], std::uint32_t(l));
+  const std::vector<std::uint32_t> line_of_vertex = lines.line_of_vertex();
   std::vector<std::pair<glm::ivec3, std::uint32_t>> occupied;
   std::vector<std::uint32_t> slot_of_vertex(lines.vertex_count());
   std::vector<std::uint32_t> group_first;  // occupied[group_first[k]] starts the k-th voxel's lines
@@ -457,13 +451,12 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   if (table && open_log.max_count <= 255) byte_counts.assign(g.counts.begin(), g.counts.end());
   const std::uint8_t* small_counts = byte_counts.empty() ? nullptr : byte_counts.data();
   // Centre voxels next to each other along x share their neighbourhood's rows: a run of up to
-  // kRun of them reads each row's occupied voxels once for all.
-  constexpr int kRun = kLongestRun;
+  // kLongestRun of them reads each row's occupied voxels once for all.
   std::vector<std::pair<std::uint32_t, int>> items;  // (first group, how many at x, x + 1, ...)
   for (std::uint32_t k = 0; k + 1 < group_first.size();) {
     const glm::ivec3 c = occupied[group_first[k]].first;
     int n = 1;
-    while (n < kRun && k + std::uint32_t(n) + 1 < group_first.size() && occupied[group_first[k + std::uint32_t(n)]].first == c + glm::ivec3(n, 0, 0)) ++n;
+    while (n < kLongestRun && k + std::uint32_t(n) + 1 < group_first.size() && occupied[group_first[k + std::uint32_t(n)]].first == c + glm::ivec3(n, 0, 0)) ++n;
     items.push_back({k, n});
     k += std::uint32_t(n);
   }
@@ -474,7 +467,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     const glm::ivec3 c = occupied[group_first[first]].first;
     // Per bin-set and per bin: the sum of log(1 - a); per line, the change when its own passes
     // are taken out.
-    thread_local std::array<std::vector<double>, kRun> run_log;  // per centre of the run: set_log
+    thread_local std::array<std::vector<double>, kLongestRun> run_log;  // per centre of the run: set_log
     thread_local std::vector<double> bin_log, bin_clamped, bin_open, set_delta, bin_delta;
     thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
     thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
@@ -489,7 +482,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     set_changed.assign(set_count, 0u);
     bin_changed.assign(bin_count, 0u);
     own_passes.resize(stencil.squared.size(), 0u);
-    std::array<double*, kRun> set_logs{};
+    std::array<double*, kLongestRun> set_logs{};
     for (int j = 0; j < run; ++j) set_logs[std::size_t(j)] = run_log[std::size_t(j)].data();
     if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
       auto value = [&](std::size_t row, int x) {
@@ -528,7 +521,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
         changed_sets.clear();
         changed_bins.clear();
         for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
-          const glm::ivec3 o = glm::ivec3(path[q].at) - c;
+          const glm::ivec3 o = glm::ivec3(path[q]) - c;
           // A path moves at most one voxel along each axis per step, so the next `beyond - 1`
           // steps are out of reach too.
           const int beyond = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) - reach;
@@ -537,7 +530,7 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
             continue;
           }
           const std::int32_t e = stencil.entry(o);
-          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), path[q].lines});
+          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
         }
         for (const auto& [e, all] : touched) {
           const std::uint32_t rest = all - std::min(all, own_passes[e]);

@@ -153,14 +153,6 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
   m.ring_ao.assign(rings, 1.f);
 }
 
-// Which line each vertex belongs to.
-std::unique_ptr<std::uint32_t[]> line_of_vertex(const LineSet& lines) {
-  auto l = scratch_array<std::uint32_t>(lines.vertex_count());
-  for (std::size_t i = 0; i < lines.line_count(); ++i)
-    for (std::uint32_t v = lines.offsets[i]; v < lines.offsets[i + 1]; ++v) l[v] = std::uint32_t(i);
-  return l;
-}
-
 }  // namespace
 
 Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
@@ -176,7 +168,7 @@ void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
   VertexInputs in = vertex_inputs(lines, p, backend);
   if (p.glyphs.mode == MorphMode::Instant) std::fill(in.value.begin(), in.value.end(), p.glyphs.instant);
   const LineFrames frames = compute_frames(lines, p.frames, backend);
-  const auto line = line_of_vertex(lines);
+  const auto line = lines.line_of_vertex();
   const std::size_t nv = lines.vertex_count();
   const std::uint32_t* offsets = lines.offsets.data();
   const float* x = in.value.data();
@@ -281,7 +273,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
   validate(lines);
   const VertexInputs in = vertex_inputs(lines, p, backend);
   const LineFrames frames = compute_frames(lines, p.frames, backend);
-  const auto line = line_of_vertex(lines);
+  const auto line = lines.line_of_vertex();
   const std::size_t nv = lines.vertex_count();
   std::size_t segments = 0;
   for (std::size_t l = 0; l < lines.line_count(); ++l) segments += lines.line_size(l) > 1 ? lines.line_size(l) - 1 : 0;

@@ -32,9 +32,7 @@ PerVertex attribute(const LineSet& lines, const std::string& name, const char* r
 }  // namespace
 
 LineGeometry line_geometry(const LineSet& lines, const std::string& color_attribute, const std::string& opacity_attribute, const Backend& backend) {
-  std::vector<std::uint32_t> line_of_vertex(lines.vertex_count());
-  for (std::size_t l = 0; l < lines.line_count(); ++l)
-    std::fill(line_of_vertex.begin() + lines.offsets[l], line_of_vertex.begin() + lines.offsets[l + 1], std::uint32_t(l));
+  const std::vector<std::uint32_t> line_of_vertex = lines.line_of_vertex();
   const PerVertex color = attribute(lines, color_attribute, "colour", line_of_vertex);
   const PerVertex opacity = attribute(lines, opacity_attribute, "opacity", line_of_vertex);
   const Attribute* arc = lines.find_vertex_attribute("arc_length");

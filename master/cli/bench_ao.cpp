@@ -17,17 +17,21 @@
 namespace fc {
 
 namespace {
-// The dense-lines paper's run times (Tables 1-3: its own line set, a dual-core 1.6 GHz laptop).
+// The dense-lines paper's run times (its own line set, a dual-core 1.6 GHz laptop). Tables 1
+// (voxels and distance together) and 2 (subdivisions) are the `--paper-rows`; Table 3 varies
+// the distance alone.
 struct PaperRow {
+  int table;
   int voxels;
   float radius;
   int subdivisions;
   double seconds;
 };
 constexpr PaperRow kPaperRows[] = {
-    {8, 2.f, 2, 0.14},     {16, 4.f, 2, 0.16},    {32, 8.f, 2, 0.88},    {64, 16.f, 2, 27.93},  {128, 32.f, 2, 1313.24},
-    {128, 20.f, 0, 374.27}, {128, 20.f, 1, 420.63}, {128, 20.f, 2, 490.62}, {128, 20.f, 3, 530.42}, {128, 1.f, 2, 1.47},
-    {128, 2.f, 2, 2.55},   {128, 4.f, 2, 8.76},   {128, 8.f, 2, 46.22},  {128, 16.f, 2, 282.06},
+    {1, 8, 2.f, 2, 0.14},      {1, 16, 4.f, 2, 0.16},     {1, 32, 8.f, 2, 0.88},     {1, 64, 16.f, 2, 27.93},
+    {1, 128, 32.f, 2, 1313.24}, {2, 128, 20.f, 0, 374.27}, {2, 128, 20.f, 1, 420.63}, {2, 128, 20.f, 2, 490.62},
+    {2, 128, 20.f, 3, 530.42},  {3, 128, 1.f, 2, 1.47},    {3, 128, 2.f, 2, 2.55},    {3, 128, 4.f, 2, 8.76},
+    {3, 128, 8.f, 2, 46.22},    {3, 128, 16.f, 2, 282.06},
 };
 
 struct BenchAo {
@@ -59,8 +63,8 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
     const LineSet lines = trace_with_attributes(field, place_seeds(c.trace.seeds, field), c.trace.trace, c.trace.filters, backend).lines;
     std::vector<LineAoParams> rows;
     if (c.paper_rows) {
-      for (auto [v, r] : {std::pair{8, 2.f}, {16, 4.f}, {32, 8.f}, {64, 16.f}, {128, 32.f}}) rows.push_back({v, r, 2});
-      for (int s = 0; s <= 3; ++s) rows.push_back({128, 20.f, s});
+      for (const PaperRow& paper : kPaperRows)
+        if (paper.table <= 2) rows.push_back({paper.voxels, paper.radius, paper.subdivisions});
     } else {
       rows.push_back({c.voxels, c.radius, c.subdivisions});
     }

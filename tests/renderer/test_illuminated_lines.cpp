@@ -217,7 +217,9 @@ TEST(IlluminatedLines, JointsNeitherOverlapNorGap) {
     for (int x = 0; x < 64; ++x) {
       const float a = img.at(x, y).a;
       covered += a > 0.f;
-      if (a > 0.f) ASSERT_NEAR(a, 0.5f, 1e-3f) << x << "," << y;
+      if (a > 0.f) {
+        ASSERT_NEAR(a, 0.5f, 1e-3f) << x << "," << y;
+      }
     }
   // The apex (x = -0.2, y = 0: column 25.6, row 32) and the inside of both bends are covered.
   EXPECT_NEAR(img.at(25, 33).a, 0.5f, 1e-3f);
