@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FLOWCAVE_BUILD_TESTS "Build the test suite" ON)
 option(FLOWCAVE_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+option(FLOWCAVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any report is fatal)" OFF)
 
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
@@ -26,6 +27,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(FLOWCAVE_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(FLOWCAVE_SANITIZE)
+  # -fno-sanitize-recover: undefined behaviour ends the program, so a test that hits it fails.
+  # float-cast-overflow is not part of "undefined" in GCC: a float too large for its int is UB too.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 add_subdirectory(core)

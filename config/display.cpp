@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -115,8 +117,8 @@ Window parse_window(const nlohmann::json& j, const std::string& path, const std:
   if (j.contains("node")) w.node = integer(j["node"], path + "/node", 0, 4095);
   if (j.contains("gpu")) w.gpu = integer(j["gpu"], path + "/gpu", -1, 63);
   if (j.contains("position")) {
-    const glm::vec2 p = vec2_of(j["position"], path + "/position");
-    w.position = glm::ivec2(p);
+    if (!j["position"].is_array() || j["position"].size() != 2) throw ConfigError(path + "/position", "expected [x, y] in pixels");
+    w.position = {integer(j["position"][0], path + "/position/0", -65536, 65536), integer(j["position"][1], path + "/position/1", -65536, 65536)};
   }
   if (j.contains("size")) w.size = size_of(j["size"], path + "/size");
   if (j.contains("fullscreen")) w.fullscreen = boolean(j["fullscreen"], path + "/fullscreen");
@@ -237,6 +239,16 @@ Display parse_display(const nlohmann::json& j) {
   } else {
     throw ConfigError("/windows", "missing: which window shows which screen");
   }
+  // Each window is a thread with a GL context of its own: a node with hundreds would exhaust
+  // the machine long before it drew a frame.
+  std::map<int, int> per_node;
+  for (const Window& w : d.windows) {
+    if (++per_node[w.node] > kMaxWindowsPerNode) {
+      throw ConfigError(j.contains("windows") ? "/windows" : "/wall/nodes",
+                        "node " + std::to_string(w.node) + " drives more than " + std::to_string(kMaxWindowsPerNode) +
+                            " windows; spread them over more nodes (a window's \"node\", a wall's \"nodes\")");
+    }
+  }
   if (j.contains("stereo")) {
     const auto& s = j["stereo"];
     if (!s.is_object()) throw ConfigError("/stereo", "an object {\"mode\", \"eye_separation\"}");
@@ -295,6 +307,10 @@ Display scaled_display(Display d, float factor) {
 }
 
 Display load_display(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError("", "cannot open the display file: not a regular file (a folder or a pipe?)", path);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("", "cannot open the display file", path);
   std::stringstream text;
@@ -302,7 +318,7 @@ Display load_display(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range (1e999)
     throw ConfigError("", std::string("invalid JSON: ") + e.what(), path);
   }
   try {

@@ -97,6 +97,10 @@ std::optional<WallPlane> wall_plane(const WallLayout& wall);
 // scaled by `factor` (> 0), for previews and tests at a fraction of the pixels.
 Display scaled_display(Display display, float factor);
 
+// The most windows one node (MPI rank, or this process) may drive: each is a render thread
+// with a GL context of its own.
+inline constexpr int kMaxWindowsPerNode = 64;
+
 // Parses and validates a display file's JSON; throws ConfigError naming the JSON path.
 Display parse_display(const nlohmann::json& j);
 // Reads, parses and validates; errors name the file too.

@@ -114,6 +114,8 @@ GamepadConfig parse_gamepad(const nlohmann::json& j, const std::string& path) {
   }
   if (j.contains("buttons")) {
     if (!j["buttons"].is_array()) throw ConfigError(path + "/buttons", "a list of buttons");
+    // Button states travel as one 32-bit mask.
+    if (j["buttons"].size() > 32) throw ConfigError(path + "/buttons", std::to_string(j["buttons"].size()) + " buttons; at most 32");
     for (std::size_t i = 0; i < j["buttons"].size(); ++i) {
       const auto& b = j["buttons"][i];
       const std::string at = path + "/buttons/" + std::to_string(i);

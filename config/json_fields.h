@@ -13,7 +13,8 @@
 namespace fc::json_fields {
 
 inline float number(const nlohmann::json& j, const std::string& path) {
-  if (!j.is_number() || !std::isfinite(j.get<double>())) throw ConfigError(path, "must be a finite number");
+  // Finite as a float too: 1e300 is a finite double but an infinite float.
+  if (!j.is_number() || !std::isfinite(j.get<double>()) || !std::isfinite(j.get<float>())) throw ConfigError(path, "must be a finite number");
   return j.get<float>();
 }
 

@@ -1,9 +1,13 @@
 #include "core/scene.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include <glm/geometric.hpp>
+
+#include "core/colormap.h"
 
 namespace fc {
 
@@ -47,6 +51,19 @@ Bounds bounds_where(const Scene& scene, int transparent) {
 Bounds bounds_of(const Scene& scene) { return bounds_where(scene, -1); }
 Bounds bounds_of(const Scene& scene, bool transparent) { return bounds_where(scene, transparent ? 1 : 0); }
 
+namespace {
+// The colormap is one the renderer knows; maps and colour hold finite values.
+void validate_material_maps(const Material& m, const std::string& at) {
+  const auto& names = colormap_names();
+  if (std::find(names.begin(), names.end(), m.colormap) == names.end()) throw std::invalid_argument(at + "unknown colormap '" + m.colormap + "'");
+  for (const std::vector<float>* map : {&m.opacity_map, &m.ao_opacity_map})
+    for (float v : *map)
+      if (!(v >= 0.f && v <= 1.f)) throw std::invalid_argument(at + "an opacity map entry is outside [0, 1]");
+  if (m.color && !(std::isfinite(m.color->x) && std::isfinite(m.color->y) && std::isfinite(m.color->z))) throw std::invalid_argument(at + "colour is not finite");
+  if (!std::isfinite(m.ao_strength)) throw std::invalid_argument(at + "AO strength is not finite");
+}
+}  // namespace
+
 void validate(const Scene& scene) {
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const Surface& s = scene.surfaces[i];
@@ -67,6 +84,8 @@ void validate(const Scene& scene) {
     }
     if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
     if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
+    if (m.transparent && m.sigma > 0.f && t.size == 0) throw std::invalid_argument(at + "a volumetric material (sigma > 0) needs the surface's distance table");
+    validate_material_maps(m, at);
   }
   for (std::size_t i = 0; i < scene.lines.size(); ++i) {
     const LineSurface& s = scene.lines[i];
@@ -83,6 +102,7 @@ void validate(const Scene& scene) {
     if (!(y.halo_depth >= 0.f && y.halo_depth <= 1.f)) throw std::invalid_argument(at + "halo depth must be in [0, 1]");
     if (!(s.material.alpha >= 0.f && s.material.alpha <= 1.f)) throw std::invalid_argument(at + "alpha must be in [0, 1]");
     if (s.material.opacity_map.size() == 1 || s.material.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+    validate_material_maps(s.material, at);
   }
   if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
 }

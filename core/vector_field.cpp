@@ -1,13 +1,20 @@
 #include "core/vector_field.h"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
 namespace fc {
 
 std::size_t sample_count(glm::ivec3 d) {
-  return std::size_t(d.x) * std::size_t(d.y) * std::size_t(d.z);
+  if (d.x < 0 || d.y < 0 || d.z < 0) return 0;
+  std::uint64_t n = 0;
+  if (__builtin_mul_overflow(std::uint64_t(d.x), std::uint64_t(d.y), &n) || __builtin_mul_overflow(n, std::uint64_t(d.z), &n) ||
+      n > kMaxFieldSamples) {
+    return 0;
+  }
+  return std::size_t(n);
 }
 
 Box bounds(const VectorField& f) {
@@ -55,6 +62,10 @@ void validate(const VectorField& f, bool allow_non_finite) {
       << ": must be finite and positive";
   } else if (!std::isfinite(f.origin.x + f.origin.y + f.origin.z)) {
     e << "origin is not finite";
+  } else if (sample_count(f.dims) == 0) {
+    e << "dims " << f.dims.x << "x" << f.dims.y << "x" << f.dims.z << ": more than " << kMaxFieldSamples << " samples";
+  } else if (!std::isfinite(bounds(f).upper.x + bounds(f).upper.y + bounds(f).upper.z)) {
+    e << "origin + (dims - 1) * spacing is not finite";
   } else if (f.samples.size() != sample_count(f.dims)) {
     e << "has " << f.samples.size() << " samples, dims " << f.dims.x << "x" << f.dims.y << "x"
       << f.dims.z << " need " << sample_count(f.dims);

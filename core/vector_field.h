@@ -25,6 +25,11 @@ struct VectorField {
   bool operator==(const VectorField&) const = default;
 };
 
+// The most samples a grid may hold: the kernels index samples in 32 bits (core/field_view.h).
+inline constexpr std::size_t kMaxFieldSamples = 0x7fffffff;
+
+// dims.x * dims.y * dims.z, or 0 when a dimension is negative or the product exceeds
+// kMaxFieldSamples (so a bad size can never wrap into a small one).
 std::size_t sample_count(glm::ivec3 dims);
 Box bounds(const VectorField& f);
 bool contains(const VectorField& f, glm::vec3 p);

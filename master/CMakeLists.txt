@@ -11,9 +11,11 @@ add_library(fc_master STATIC
   input/hid_reports.cpp
   io/base64.cpp
   io/field_file.cpp
+  io/field_samples.cpp
   io/file_bytes.cpp
   io/obj_lines.cpp
   io/raw_field.cpp
+  io/read_limits.cpp
   io/seed_file.cpp
   io/vti.cpp
   io/vtk_legacy.cpp
@@ -21,6 +23,7 @@ add_library(fc_master STATIC
   extrusion_json.cpp
   render_json.cpp
   scene_cache.cpp
+  scene_file.cpp
   scene_pipeline.cpp
   trace_job.cpp
   transport/frame_transport.cpp

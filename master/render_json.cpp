@@ -16,6 +16,7 @@ using json_fields::number;
 using json_fields::text;
 using json_fields::boolean;
 using json_fields::number_in;
+using json_fields::integer;
 
 namespace {
 glm::vec3 rgb_of(const nlohmann::json& c, const std::string& path) {
@@ -164,13 +165,13 @@ void apply_render_settings(const nlohmann::json& j, const std::string& path, Ren
       }
     }
     LineAoParams p;
-    if (a.contains("voxels")) p.voxels = int(number(a["voxels"], at + "/voxels"));
+    if (a.contains("voxels")) p.voxels = integer(a["voxels"], at + "/voxels", 2, 1024);
     if (a.contains("distance")) p.max_distance = number(a["distance"], at + "/distance");
-    if (a.contains("subdivisions")) p.subdivisions = int(number(a["subdivisions"], at + "/subdivisions"));
+    if (a.contains("subdivisions")) p.subdivisions = integer(a["subdivisions"], at + "/subdivisions", 0, 5);
     if (p.voxels < 2 || p.voxels > 1024) throw ConfigError(at + "/voxels", "must be in 2..1024");
     if (!(p.max_distance >= 1.f && p.max_distance <= 128.f)) throw ConfigError(at + "/distance", "must be in 1..128 voxels");
     if (p.subdivisions < 0 || p.subdivisions > 5) throw ConfigError(at + "/subdivisions", "must be in 0..5");
-    if (a.contains("coarsen")) p.coarsen = int(number(a["coarsen"], at + "/coarsen"));
+    if (a.contains("coarsen")) p.coarsen = integer(a["coarsen"], at + "/coarsen", 1, 16);
     if (p.coarsen < 1 || p.coarsen > 16) throw ConfigError(at + "/coarsen", "must be in 1..16 (1: the exact method)");
     if (a.contains("strength")) {
       settings.material.ao_strength = number(a["strength"], at + "/strength");

@@ -1,6 +1,7 @@
 #include "master/trace_job.h"
 
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "gpu/attributes/curve_attributes.h"
@@ -8,6 +9,7 @@
 #include "gpu/seed/seeding.h"
 #include "master/fields/analytic_fields.h"
 #include "master/io/field_file.h"
+#include "master/io/field_samples.h"
 #include "master/io/seed_file.h"
 
 namespace fc {
@@ -20,7 +22,14 @@ VectorField load_field(const FieldSource& s) {
     for (const auto& n : analytic_field_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("--field '" + s.name_or_path + "': no such file, and not a built-in field (" + known + ")");
   }
-  return read_field_file(s.name_or_path, s.read);
+  std::vector<std::string> notes;
+  VectorField f = read_field_file(s.name_or_path, s.read, &notes);
+  for (const std::string& n : notes) std::fprintf(stderr, "flowcave: %s: %s\n", s.name_or_path.c_str(), n.c_str());
+  if (const std::size_t nan = nan_sample_count(f)) {
+    std::fprintf(stderr, "flowcave: %s: %zu of %zu samples (%.2f %%) are NaN: masked, lines stop there (--nan-as-zero reads them as zero)\n",
+                 s.name_or_path.c_str(), nan, f.samples.size(), 100.0 * double(nan) / double(f.samples.size()));
+  }
+  return f;
 }
 
 std::vector<glm::vec3> place_seeds(const SeedSpec& s, const VectorField& field) {

@@ -15,6 +15,13 @@ glm::vec3 eye_position(const HeadPose& head, Eye eye, float separation) {
   return head.position + (eye == Eye::Left ? -0.5f : 0.5f) * separation * right;
 }
 
+float eye_distance(const Screen& s, const glm::vec3& eye) { return glm::dot(eye - s.bottom_left, s.normal()); }
+
+glm::vec3 eye_in_front(const Screen& s, const glm::vec3& eye, float min_distance) {
+  const float d = eye_distance(s, eye);
+  return d >= min_distance ? eye : eye + (min_distance - d) * s.normal();
+}
+
 ChannelFrustum off_axis_frustum(const Screen& s, const glm::vec3& eye, float near, float far) {
   const glm::vec3 vr = s.right(), vu = s.up(), vn = s.normal();
   const glm::vec3 va = s.bottom_left - eye, vb = s.bottom_right - eye, vc = s.top_left - eye;

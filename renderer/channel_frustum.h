@@ -23,6 +23,15 @@ struct ChannelFrustum {
 // Where an eye is: the head position, offset by half the separation along the head's right.
 glm::vec3 eye_position(const HeadPose& head, Eye eye, float separation);
 
+// How close to a screen's plane an eye may come: closer (or behind it: people walk out of
+// CAVEs) the eye is moved to this distance in front, so every channel keeps a frustum.
+inline constexpr float kMinEyeDistance = 0.01f;  // metres
+
+// The eye's distance in front of the screen's plane (negative behind it).
+float eye_distance(const Screen& screen, const glm::vec3& eye);
+// The eye, moved along the screen's normal to at least `min_distance` in front of its plane.
+glm::vec3 eye_in_front(const Screen& screen, const glm::vec3& eye, float min_distance = kMinEyeDistance);
+
 // The frustum through `screen` from `eye` (room), clipped at near and far along the screen's
 // normal. The eye must be in front of the screen (on its normal's side).
 ChannelFrustum off_axis_frustum(const Screen& screen, const glm::vec3& eye, float near, float far);

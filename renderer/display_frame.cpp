@@ -41,7 +41,9 @@ std::vector<EyeView> eye_views(const Window& w, const Stereo& stereo) {
 namespace {
 ChannelFrustum frustum_through(const Screen& screen, const Display& d, const EyeView& v, const HeadPose& head, const glm::mat4& room_from_world,
                                const Bounds& world_bounds) {
-  const glm::vec3 eye = eye_position(head, v.eye, d.stereo.eye_separation);
+  // A head behind a screen or on it (people walk out of CAVEs) sees through it from just in
+  // front: the session goes on (the master says so, once per screen).
+  const glm::vec3 eye = eye_in_front(screen, eye_position(head, v.eye, d.stereo.eye_separation));
   const glm::vec3 center = world_bounds.empty ? glm::vec3(0.f) : glm::vec3(room_from_world * glm::vec4(world_bounds.center(), 1.f));
   const float radius = (world_bounds.empty ? 1.f : world_bounds.radius()) * glm::length(glm::vec3(room_from_world[0]));
   const glm::vec2 range = depth_range(screen, eye, center, radius);

@@ -106,6 +106,26 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
     }
   }
   for (std::size_t i = 0; i < windows_.size(); ++i) {
+    try {
+      start_thread(i);
+    } catch (const std::exception& e) {
+      // The threads that did start wait at `go`: arrive for the ones that did not, let the
+      // others see `stop`, join them all, and say which window could not start.
+      s.stop = true;
+      for (std::size_t k = i; k < windows_.size(); ++k) s.go.arrive_and_drop();
+      s.go.arrive_and_wait();
+      for (std::thread& t : s.threads) t.join();
+      s.threads.clear();
+      const Window& w = display.windows[std::size_t(windows_[i])];
+      throw std::runtime_error("window '" + (w.name.empty() ? std::to_string(windows_[i]) : w.name) + "': its render thread could not start (" +
+                               e.what() + "; " + std::to_string(i) + " of " + std::to_string(windows_.size()) + " started)");
+    }
+  }
+}
+
+void DisplayThreads::start_thread(std::size_t i) {
+  Shared& s = *shared_;
+  {
     s.threads.emplace_back([&s, i, index = windows_[i]] {
       std::unique_ptr<HeadlessContext> headless;
       std::unique_ptr<Renderer> renderer;
@@ -148,15 +168,8 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
           }
         }
         s.rendered.arrive_and_wait();  // every window has drawn this frame: swap together
-        if (!failed && !s.contexts.empty()) {
-          s.contexts[i]->swap_buffers();
-          if (s.contexts[i]->should_close()) s.closed = true;
-          if (i == 0) {
-            const DesktopInput in = read_desktop_input(*s.contexts[i]);
-            std::lock_guard lock(s.mutex);
-            s.desktop = in;
-          }
-        }
+        // Swapping may happen on any thread; input is read on the main thread (draw_frame).
+        if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
         {
           std::lock_guard lock(s.mutex);
           s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0});
@@ -171,6 +184,7 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
 
 DisplayThreads::~DisplayThreads() {
   Shared& s = *shared_;
+  if (s.threads.empty()) return;
   s.stop = true;
   s.go.arrive_and_wait();
   for (std::thread& t : s.threads) t.join();
@@ -183,7 +197,17 @@ void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const S
   s.go.arrive_and_wait();
   if (windows_.empty() && s.before_swap) s.before_swap();  // no window here: still keep step with the others
   s.done.arrive_and_wait();
-  if (s.glfw) s.glfw->poll_events();
+  if (s.glfw) {
+    // GLFW reads events and input on the main thread only.
+    s.glfw->poll_events();
+    for (const auto& c : s.contexts)
+      if (c->should_close()) s.closed = true;
+    if (!s.contexts.empty()) {
+      const DesktopInput in = read_desktop_input(*s.contexts[0]);
+      std::lock_guard lock(s.mutex);
+      s.desktop = in;
+    }
+  }
   std::lock_guard lock(s.mutex);
   if (s.error) std::rethrow_exception(s.error);
 }

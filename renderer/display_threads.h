@@ -56,6 +56,7 @@ class DisplayThreads {
 
  private:
   struct Shared;
+  void start_thread(std::size_t i);  // the render thread of windows_[i]
   std::vector<int> windows_;
   std::unique_ptr<Shared> shared_;
 };

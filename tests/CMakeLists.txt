@@ -31,6 +31,7 @@ add_executable(flowcave_tests
   master/test_field_readers.cpp
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
+  master/test_hostile_inputs.cpp
   master/test_reader_fuzz.cpp
   renderer/test_renderer.cpp
   renderer/test_illuminated_lines.cpp

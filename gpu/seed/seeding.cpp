@@ -9,26 +9,42 @@ namespace fc {
 
 glm::ivec3 stratified_grid(const Box& box, std::size_t count) {
   if (count == 0) return glm::ivec3(0);
-  glm::vec3 ext = glm::max(box.size(), glm::vec3(0.f));
-  const float maxe = std::max({ext.x, ext.y, ext.z});
-  if (!(maxe > 0.f)) return glm::ivec3(1, 1, int(std::min<std::size_t>(count, 1)));
+  const glm::vec3 size = box.size();
+  if (!std::isfinite(size.x) || !std::isfinite(size.y) || !std::isfinite(size.z) || !std::isfinite(box.lower.x + box.lower.y + box.lower.z)) {
+    throw std::invalid_argument("seed box is not finite");
+  }
+  // In double: a box thin in one axis (a plane region) or a very anisotropic grid must not
+  // overflow the strata count or divide by zero.
+  glm::dvec3 ext = glm::max(glm::dvec3(size), glm::dvec3(0.0));
+  const double maxe = std::max({ext.x, ext.y, ext.z});
+  if (!(maxe > 0.0)) return glm::ivec3(1);  // a point: one stratum
   // Flat axes get one stratum; the others share count by extent.
-  ext = glm::max(ext, glm::vec3(maxe * 1e-6f));
-  const float cell = std::cbrt(ext.x * ext.y * ext.z / float(count));
-  glm::ivec3 k = glm::max(glm::ivec3(glm::floor(ext / cell)), glm::ivec3(1));
-  auto product = [&] { return std::size_t(k.x) * std::size_t(k.y) * std::size_t(k.z); };
+  bool flat[3];
+  double volume = 1.0;
+  int open_axes = 0;
+  for (int a = 0; a < 3; ++a) {
+    flat[a] = ext[a] <= maxe * 1e-6;
+    if (!flat[a]) volume *= ext[a], ++open_axes;
+  }
+  const double cell = std::pow(volume / double(count), 1.0 / double(open_axes));
+  glm::ivec3 k(1);
+  for (int a = 0; a < 3; ++a)
+    if (!flat[a]) k[a] = int(std::clamp(std::floor(ext[a] / cell), 1.0, double(std::min<std::size_t>(count, 1u << 30))));
+  ext = glm::max(ext, glm::dvec3(maxe * 1e-6));
+  auto product = [&] { return std::uint64_t(k.x) * std::uint64_t(k.y) * std::uint64_t(k.z); };
   while (product() > count) {  // shrink the axis with the most strata per extent
-    int a = 0;
-    for (int i = 1; i < 3; ++i)
-      if (float(k[i]) / ext[i] > float(k[a]) / ext[a] && k[i] > 1) a = i;
-    if (k[a] == 1) break;
+    int a = -1;
+    for (int i = 0; i < 3; ++i)
+      if (k[i] > 1 && (a < 0 || double(k[i]) / ext[i] > double(k[a]) / ext[a])) a = i;
+    if (a < 0) break;
     --k[a];
   }
   for (bool grew = true; grew;) {  // grow while it still fits: fewer leftovers
     grew = false;
     int order[3] = {0, 1, 2};
-    std::sort(order, order + 3, [&](int a, int b) { return float(k[a]) / ext[a] < float(k[b]) / ext[b]; });
+    std::sort(order, order + 3, [&](int a, int b) { return double(k[a]) / ext[a] < double(k[b]) / ext[b]; });
     for (int a : order) {
+      if (flat[a]) continue;
       ++k[a];
       if (product() <= count) {
         grew = true;
@@ -44,23 +60,25 @@ std::vector<glm::vec3> seed_stratified(const Box& box, std::size_t count, std::u
   std::vector<glm::vec3> out;
   if (count == 0) return out;
   const glm::ivec3 k = stratified_grid(box, count);
-  const std::size_t strata = std::size_t(k.x) * k.y * k.z;
+  const std::size_t strata = std::size_t(k.x) * std::size_t(k.y) * std::size_t(k.z);
   out.reserve(count);
   const glm::vec3 cell = box.size() / glm::vec3(k);
   SplitMix64 rng{seed};
   auto point_in = [&](std::size_t s) {
-    const std::size_t ix = s % k.x, iy = (s / k.x) % k.y, iz = s / (std::size_t(k.x) * k.y);
+    const std::size_t ix = s % std::size_t(k.x), iy = (s / std::size_t(k.x)) % std::size_t(k.y), iz = s / (std::size_t(k.x) * std::size_t(k.y));
     const glm::vec3 j(rng.uniform(), rng.uniform(), rng.uniform());
-    return box.lower + (glm::vec3(float(ix), float(iy), float(iz)) + j) * cell;
+    return glm::clamp(box.lower + (glm::vec3(float(ix), float(iy), float(iz)) + j) * cell, box.lower, box.upper);
   };
   for (std::size_t s = 0; s < strata; ++s) out.push_back(point_in(s));
-  // Leftovers: a partial Fisher-Yates shuffle picks distinct strata.
+  // Leftovers: a partial Fisher-Yates shuffle picks distinct strata (a new shuffle for each
+  // pass when there are more leftovers than strata, as in a flat or point-like box).
   std::vector<std::size_t> pick(strata);
   std::iota(pick.begin(), pick.end(), std::size_t(0));
-  for (std::size_t i = 0; i < count - strata; ++i) {
-    const std::size_t j = i + std::size_t(rng.next() % (strata - i));
-    std::swap(pick[i], pick[j]);
-    out.push_back(point_in(pick[i]));
+  for (std::size_t i = 0, left = count - strata; i < left; ++i) {
+    const std::size_t at = i % strata;
+    const std::size_t j = at + std::size_t(rng.next() % (strata - at));
+    std::swap(pick[at], pick[j]);
+    out.push_back(point_in(pick[at]));
   }
   return out;
 }

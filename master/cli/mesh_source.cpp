@@ -13,6 +13,7 @@
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 #include "master/progress_bar.h"
+#include "master/scene_file.h"
 
 namespace fc {
 
@@ -45,12 +46,13 @@ std::string lines_key(const MeshSource& s) {
   if (!s.lines_file.empty()) {
     k << "lines file " << s.lines_file << " " << std::filesystem::file_size(s.lines_file) << " "
       << std::filesystem::last_write_time(s.lines_file).time_since_epoch().count() << "\n";
+    for (const LineFilter& l : s.trace.filters) k << "filter " << l.attribute << " " << int(l.op) << " " << l.value << "\n";
     if (s.ao) k << ao_key(s.ao_params);
     return k.str();
   }
   const TraceOptions& t = s.trace;
   const FieldSource& f = t.field;
-  k << "field " << f.name_or_path << " " << f.dims.x << "x" << f.dims.y << "x" << f.dims.z << " time " << f.time << " array " << f.read.array << "\n";
+  k << "field " << f.name_or_path << " " << f.dims.x << "x" << f.dims.y << "x" << f.dims.z << " time " << f.time << " array " << f.read.array << " nan_as_zero " << f.read.nan_as_zero << "\n";
   std::error_code ec;
   if (std::filesystem::is_regular_file(f.name_or_path, ec)) {
     k << "field file " << std::filesystem::file_size(f.name_or_path) << " " << std::filesystem::last_write_time(f.name_or_path).time_since_epoch().count() << "\n";
@@ -73,24 +75,10 @@ std::string lines_key(const MeshSource& s) {
 SceneRecipe mesh_recipe(MeshSource& s) {
   finish_trace_options(s.trace);
   SceneRecipe r;
-  std::string text;
   if (!s.scene.empty()) {
-    text = read_file(s.scene);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(s.scene, std::string("invalid JSON: ") + e.what());
-    }
-    // Drawn as illuminated lines, a scene needs no extrusion (its attributes are the defaults).
-    const bool drawn = j.is_object() && j.contains("render") && j["render"].is_object() && j["render"].contains("lines");
-    if (!j.is_object() || (!j.contains("extrusion") && !drawn)) throw InputError(s.scene, "/extrusion: missing");
-    try {
-      if (j.contains("extrusion")) r.extrusion = parse_extrusion(j["extrusion"], "/extrusion");
-    } catch (const std::exception& e) {
-      throw InputError(s.scene, e.what());
-    }
-    r.extrusion_key = "extrusion " + (j.contains("extrusion") ? j["extrusion"].dump() : std::string("default"));
+    SceneFile file = read_scene_file(s.scene);
+    if (file.extrusion) r.extrusion = std::move(*file.extrusion);
+    r.extrusion_key = std::move(file.extrusion_key);
   } else {
     r.extrusion.params.radius = s.radius;
     r.extrusion.params.glyphs.stops[0].glyph = parse_glyph(nlohmann::json{{"shape", s.glyph}, {"vertices", s.glyph_vertices}}, "--glyph");
@@ -115,6 +103,8 @@ SceneRecipe mesh_recipe(MeshSource& s) {
       lines = read_line_file(s.lines_file);
       compute_curve_attributes(lines, backend);
       compute_feature_selections(lines, backend);
+      // --filter applies to file lines as to traced ones (and names an unknown attribute).
+      if (!s.trace.filters.empty()) lines = filter_lines(lines, s.trace.filters, backend).lines;
     } else {
       const VectorField field = load_field(s.trace.field);
       lines = trace_with_attributes(field, place_seeds(s.trace.seeds, field), s.trace.trace, s.trace.filters, backend).lines;

@@ -19,7 +19,7 @@ std::pair<double, double> median_and_p99(std::vector<double> s) {
 }
 
 RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, const Bounds& bounds, double turns_per_frame)
-    : turns_per_frame_(turns_per_frame) {
+    : turns_per_frame_(turns_per_frame), screens_(display.screens), stereo_(display.stereo), head_outside_(display.screens.size(), false) {
   home_ = fit_scene_to_room(bounds, display);
   const glm::vec3 centre = bounds.empty ? glm::vec3(0.f) : bounds.center();
   pivot_ = glm::vec3(home_ * glm::vec4(centre, 1.f));
@@ -66,6 +66,28 @@ std::optional<std::uint64_t> RunNavigation::playback_frames() const {
 
 RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
                                           const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head) {
+  Frame out = frame_of_input(frame, time, phase, head, keys, wand, moved_head);
+  check_head_inside(out.head);
+  return out;
+}
+
+void RunNavigation::check_head_inside(const HeadPose& head) {
+  for (std::size_t i = 0; i < screens_.size(); ++i) {
+    float nearest = eye_distance(screens_[i], head.position);
+    if (stereo_.mode != StereoMode::Mono) {
+      for (Eye e : {Eye::Left, Eye::Right}) nearest = std::min(nearest, eye_distance(screens_[i], eye_position(head, e, stereo_.eye_separation)));
+    }
+    const bool outside = !(nearest >= kMinEyeDistance);
+    if (outside && !head_outside_[i]) {  // said once per screen: people walk in and out
+      head_outside_[i] = true;
+      std::fprintf(stderr, "flowcave: the head is %s screen '%s' (%.3f m in front of it): its channels see from %.0f cm in front of it while it is there (said once)\n",
+                   nearest < 0.f ? "behind" : "on", screens_[i].name.c_str(), double(nearest), double(kMinEyeDistance * 100.f));
+    }
+  }
+}
+
+RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
+                                                   const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head) {
   Frame out;
   out.head = head;
   if (!session_) {  // the demo: the scene turning about the vertical through its centre

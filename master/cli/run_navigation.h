@@ -72,6 +72,14 @@ class RunNavigation {
   glm::vec3 centre_{0.f};
   InputConfig config_;
   Latencies latencies_;
+  // A head behind a screen or on it: said once per screen (the renderers see from just in
+  // front of it, renderer/channel_frustum.h).
+  void check_head_inside(const HeadPose& head);
+  Frame frame_of_input(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
+                       const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head);
+  std::vector<Screen> screens_;
+  Stereo stereo_;
+  std::vector<bool> head_outside_;
 };
 
 // The median and the 99th percentile of `samples` (0 when empty).

@@ -12,6 +12,7 @@
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 #include "master/scene_cache.h"
+#include "master/scene_file.h"
 #include "core/serialize.h"
 
 namespace fc {
@@ -83,16 +84,7 @@ View finish_style(View style, const SceneSource& s) {
 
 BuiltScene build_scene(SceneSource& s, const Backend& backend) {
   RenderSettings settings;
-  if (!s.mesh.scene.empty()) {
-    const auto j = nlohmann::json::parse(read_file(s.mesh.scene), nullptr, false);  // build_mesh reports bad JSON
-    if (j.is_object() && j.contains("render")) {
-      try {
-        apply_render_settings(j["render"], "/render", settings);
-      } catch (const std::exception& e) {
-        throw InputError(s.mesh.scene, e.what());
-      }
-    }
-  }
+  if (!s.mesh.scene.empty()) settings = read_scene_file(s.mesh.scene).render;
   BuiltScene out;
   std::optional<SceneCache> cache;
   if (s.cache != "none") cache.emplace(s.cache.empty() ? default_cache_dir() : std::filesystem::path(s.cache));

@@ -1,6 +1,7 @@
 #include "master/cli/trace_options.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace fc {
 
@@ -48,6 +49,7 @@ void add_trace_options(CLI::App& app, TraceOptions& o) {
   app.add_option("--dims", o.dims, "grid size of a built-in field: N or NXxNYxNZ")->capture_default_str();
   app.add_option("--time", o.field.time, "tornado time parameter")->capture_default_str();
   app.add_option("--array", o.field.read.array, "point array to read from a field file (default: the vectors)");
+  app.add_flag("--nan-as-zero", o.field.read.nan_as_zero, "read NaN vectors in a field file as zero (default: masked, lines stop there)");
   app.add_option("--seeding", o.seeding, "random (stratified), line, plane or file")->capture_default_str();
   app.add_option("--seeds", o.seeds.count, "number of seeds (random, line)")->capture_default_str();
   app.add_option("--random-seed", o.seeds.random_seed, "seed number for random seeding")->capture_default_str();
@@ -88,18 +90,25 @@ void finish_trace_options(TraceOptions& o) {
                                   {{"linearized", FrameMode::Linearized}, {"companion", FrameMode::Companion}, {"none", FrameMode::None}});
   if (!o.box.empty()) {
     const Box b{vec3_at(o.box, 0), vec3_at(o.box, 3)};
-    if (!(b.lower.x < b.upper.x && b.lower.y < b.upper.y && b.lower.z < b.upper.z)) {
-      throw CLI::ValidationError("--seed-box", "lower corner must be below the upper corner on every axis");
+    for (float v : o.box)
+      if (!std::isfinite(v)) throw CLI::ValidationError("--seed-box", "every number must be finite");
+    // A flat box is fine (seeds on a plane region); an inverted one is a mistake.
+    if (!(b.lower.x <= b.upper.x && b.lower.y <= b.upper.y && b.lower.z <= b.upper.z)) {
+      throw CLI::ValidationError("--seed-box", "lower corner must not be above the upper corner on any axis");
     }
     o.seeds.box = b;
   }
   if (o.seeds.placement == SeedPlacement::LineRake) {
     if (o.rake.empty()) throw CLI::ValidationError("--rake", "--seeding line needs --rake x0,y0,z0,x1,y1,z1");
+    for (float v : o.rake)
+      if (!std::isfinite(v)) throw CLI::ValidationError("--rake", "every number must be finite");
     o.seeds.rake_from = vec3_at(o.rake, 0);
     o.seeds.rake_to = vec3_at(o.rake, 3);
   }
   if (o.seeds.placement == SeedPlacement::PlaneRake) {
     if (o.plane.empty()) throw CLI::ValidationError("--plane", "--seeding plane needs --plane origin,u,v (9 numbers)");
+    for (float v : o.plane)
+      if (!std::isfinite(v)) throw CLI::ValidationError("--plane", "every number must be finite");
     o.seeds.plane_origin = vec3_at(o.plane, 0);
     o.seeds.plane_u = vec3_at(o.plane, 3);
     o.seeds.plane_v = vec3_at(o.plane, 6);

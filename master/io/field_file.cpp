@@ -15,10 +15,10 @@ std::string lower_extension(const std::filesystem::path& p) {
 }
 }  // namespace
 
-VectorField read_field_file(const std::filesystem::path& path, const FieldReadOptions& options) {
+VectorField read_field_file(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
   const std::string e = lower_extension(path);
-  if (e == ".vtk") return read_vtk_structured_points(path, options);
-  if (e == ".vti") return read_vti(path, options);
+  if (e == ".vtk") return read_vtk_structured_points(path, options, notes);
+  if (e == ".vti") return read_vti(path, options, notes);
   if (e == ".json") return read_raw_field(path, options);
   throw InputError(path, "unknown vector-field format '" + e + "' (use .vtk, .vti or a .json raw header)");
 }

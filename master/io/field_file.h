@@ -3,6 +3,8 @@
 // fields .vtk (legacy STRUCTURED_POINTS), .vti (XML ImageData), .json (raw + header);
 // lines .vtk (legacy POLYDATA), .obj.
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/line_set.h"
 #include "core/vector_field.h"
@@ -10,7 +12,9 @@
 
 namespace fc {
 
-VectorField read_field_file(const std::filesystem::path& path, const FieldReadOptions& options = {});
+// `notes` collects what the reader did that the user should know (cell data averaged to points).
+VectorField read_field_file(const std::filesystem::path& path, const FieldReadOptions& options = {},
+                            std::vector<std::string>* notes = nullptr);
 void write_field_file(const std::filesystem::path& path, const VectorField& field);
 LineSet read_line_file(const std::filesystem::path& path);
 

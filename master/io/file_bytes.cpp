@@ -2,25 +2,48 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
-#include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "master/io/input_error.h"
+#include "master/io/read_limits.h"
 
 namespace fc {
 
+namespace {
+// Closes a POSIX file descriptor at scope end.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+}  // namespace
+
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string s;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(path, "cannot determine the file size");
-  s.resize(std::size_t(size));
-  in.seekg(0);
-  in.read(s.data(), size);
-  if (!in) throw InputError(path, "read failed");
+  // O_NONBLOCK: a FIFO (or a device) at the path must not hang the open; only regular files
+  // are read at all, so a directory or a pipe gets a message instead of a hang or bad_alloc.
+  Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(f.fd, &st) != 0) throw InputError(path, std::string("cannot read: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw InputError(path, "is a folder, not a file");
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "is not a regular file (a pipe, socket or device?)");
+  check_allocation(path, std::uint64_t(st.st_size), "reading the file");
+  // Reads blocking from here on (a regular file never blocks, but clear the flag anyway).
+  ::fcntl(f.fd, F_SETFL, ::fcntl(f.fd, F_GETFL) & ~O_NONBLOCK);
+  std::string s(std::size_t(st.st_size), '\0');
+  std::size_t at = 0;
+  while (at < s.size()) {
+    const ssize_t n = ::read(f.fd, s.data() + at, s.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path, std::string("read failed: ") + std::strerror(errno));
+    if (n == 0) break;  // shrank while we read
+    at += std::size_t(n);
+  }
+  s.resize(at);
   return s;
 }
 

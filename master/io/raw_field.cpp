@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "master/io/field_samples.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
 
@@ -22,6 +23,8 @@ VectorField read_raw_field(const std::filesystem::path& path, const FieldReadOpt
     // e.byte is the offset where parsing failed: turn it into a line.
     const std::size_t line = std::size_t(std::count(text.begin(), text.begin() + std::min(e.byte, text.size()), '\n')) + 1;
     throw InputError(path, line, std::string("invalid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number out of range: 1e999
+    throw InputError(path, std::string("invalid JSON: ") + e.what());
   }
   auto fail = [&](const std::string& pointer, const std::string& msg) -> InputError {
     return InputError(path, pointer + ": " + msg);
@@ -44,6 +47,7 @@ VectorField read_raw_field(const std::filesystem::path& path, const FieldReadOpt
     for (int k = 0; k < 3; ++k) {
       if (!a[k].is_number()) throw fail(std::string("/") + key + "/" + std::to_string(k), "must be a number");
       v[k] = a[k].get<float>();
+      if (!std::isfinite(v[k])) throw fail(std::string("/") + key + "/" + std::to_string(k), "must be finite");
     }
     return v;
   };
@@ -58,7 +62,7 @@ VectorField read_raw_field(const std::filesystem::path& path, const FieldReadOpt
     if (v > (1 << 20)) throw fail("/dims/" + std::to_string(k), std::to_string(v) + " is absurd");
     f.dims[k] = int(v);
   }
-  if (sample_count(f.dims) > (std::size_t(1) << 31)) throw fail("/dims", "grid is absurdly large");
+  if (sample_count(f.dims) == 0) throw fail("/dims", "grid is absurdly large (more than " + std::to_string(kMaxFieldSamples) + " samples)");
   f.origin = vec3("origin", false, glm::vec3(0.f));
   f.spacing = vec3("spacing", false, glm::vec3(1.f));
   for (int k = 0; k < 3; ++k)
@@ -85,14 +89,7 @@ VectorField read_raw_field(const std::filesystem::path& path, const FieldReadOpt
     auto* u = reinterpret_cast<std::uint32_t*>(f.samples.data());
     for (std::size_t i = 0; i < f.samples.size() * 3; ++i) u[i] = byte_swap(u[i]);
   }
-  if (!options.allow_non_finite) {
-    for (std::size_t i = 0; i < f.samples.size(); ++i) {
-      const glm::vec3 s = f.samples[i];
-      if (!(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z))) {
-        throw InputError(data, "sample " + std::to_string(i) + " (byte offset " + std::to_string(i * 12) + ") is not finite");
-      }
-    }
-  }
+  check_samples(data, 0, "float32 x 3", f, options);
   return f;
 }
 

@@ -14,13 +14,17 @@
 #include <zlib.h>
 
 #include "master/io/base64.h"
+#include "master/io/field_samples.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
+#include "master/io/read_limits.h"
 
 namespace fc {
 namespace {
 
-constexpr std::size_t kMaxSamples = std::size_t(1) << 31;
+// zlib's deflate expands at most 1032-fold (RFC 1951's longest match per bit), so a block
+// that claims more is a lie, refused before anything is allocated.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
 
 struct Context {
   std::filesystem::path path;
@@ -124,8 +128,27 @@ std::vector<std::uint8_t> unpack(const Context& c, const pugi::xml_node& n, cons
   need((3 + blocks) * w, "the block sizes");
   if (blocks > 0 && block_size == 0) c.fail(n, "array '" + name + "': compression header has block size 0");
   if (blocks > 0 && (blocks - 1) > expected / block_size) check_size(blocks * block_size);  // overflow-safe reject
+  if (blocks > 0 && last_size > block_size) c.fail(n, "array '" + name + "': compression header's last block (" + std::to_string(last_size) +
+                                                       " bytes) is larger than its block size (" + std::to_string(block_size) + ")");
   const std::uint64_t total = blocks == 0 ? 0 : (blocks - 1) * block_size + (last_size ? last_size : block_size);
   check_size(total);
+  // The compressed blocks must be there, and able to hold what they claim, before the
+  // uncompressed array is allocated.
+  std::uint64_t compressed = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t csize = read_uint(p + (3 + b) * w, c.header64, c.big_endian);
+    if (csize > size) {
+      c.fail(n, "array '" + name + "': compressed block " + std::to_string(b) + " claims " + std::to_string(csize) + " bytes, the data has " +
+                    std::to_string(size));
+    }
+    compressed += csize;
+  }
+  need((3 + blocks) * w + compressed, "the compressed blocks");
+  if (total > compressed * kMaxDeflateRatio + 64 * blocks) {
+    c.fail(n, "array '" + name + "': " + std::to_string(compressed) + " compressed bytes cannot hold the " + std::to_string(total) +
+                  " bytes the header claims (zlib expands at most " + std::to_string(kMaxDeflateRatio) + "-fold)");
+  }
+  check_allocation(c.path, total, "array '" + name + "'");
   out.resize(total);
   std::size_t in_at = (3 + blocks) * w, out_at = 0;
   for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -158,9 +181,10 @@ ArrayData read_array(const Context& c, const pugi::xml_node& n, std::size_t tupl
   if (ss == 0) c.fail(n, "array '" + a.name + "': unsupported type '" + type + "'");
   if (a.components < 1 || a.components > 16) c.fail(n, "array '" + a.name + "': NumberOfComponents " + std::to_string(a.components));
   const std::size_t count = tuples * std::size_t(a.components);
+  check_allocation(c.path, std::uint64_t(count) * sizeof(double), "array '" + a.name + "'");
   if (format == "ascii") {
     std::string_view v(n.child_value());
-    a.values.reserve(count);
+    a.values.reserve(std::min(count, v.size() / 2 + 1));  // each value takes at least two characters
     while (true) {
       while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
       if (v.empty()) break;
@@ -209,7 +233,7 @@ ArrayData read_array(const Context& c, const pugi::xml_node& n, std::size_t tupl
 
 }  // namespace
 
-VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options) {
+VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
   const std::string text = read_file(path);
   Context c;
   c.path = path;
@@ -260,23 +284,32 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   float origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
   if (image.attribute("Origin") && !parse_list(image.attribute("Origin").value(), origin, 3)) c.fail(image, "Origin must be three numbers");
   if (image.attribute("Spacing") && !parse_list(image.attribute("Spacing").value(), spacing, 3)) c.fail(image, "Spacing must be three numbers");
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(origin[k])) c.fail(image, "Origin must be finite");
+    if (!std::isfinite(spacing[k])) c.fail(image, "Spacing must be finite");
+  }
   if (image.attribute("Direction")) {
     float d[9];
     if (!parse_list(image.attribute("Direction").value(), d, 9)) c.fail(image, "Direction must be nine numbers");
     for (int i = 0; i < 9; ++i)
       if (d[i] != (i % 4 == 0 ? 1.f : 0.f)) c.fail(image, "a rotated grid (Direction not identity) is not supported");
   }
+  std::int64_t d[3];  // in 64 bits: an extent near INT_MAX must not overflow
   for (int k = 0; k < 3; ++k) {
-    f.dims[k] = whole[2 * k + 1] - whole[2 * k] + 1;
+    d[k] = std::int64_t(whole[2 * k + 1]) - std::int64_t(whole[2 * k]) + 1;
     if (!(spacing[k] > 0)) c.fail(image, "Spacing must be positive");
     f.spacing[k] = spacing[k];
     f.origin[k] = origin[k] + float(whole[2 * k]) * spacing[k];
+    if (!std::isfinite(f.origin[k])) c.fail(image, "Origin + WholeExtent * Spacing is not finite");
   }
-  if (f.dims.x < 2 || f.dims.y < 2 || f.dims.z < 2) {
-    c.fail(image, "extent gives " + std::to_string(f.dims.x) + "x" + std::to_string(f.dims.y) + "x" + std::to_string(f.dims.z) +
-                      " samples; a vector field needs at least 2 along each axis");
+  const std::string extent_text = std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+  if (d[0] < 2 || d[1] < 2 || d[2] < 2) c.fail(image, "extent gives " + extent_text + " samples; a vector field needs at least 2 along each axis");
+  const std::optional<std::uint64_t> samples = checked_product({std::uint64_t(d[0]), std::uint64_t(d[1]), std::uint64_t(d[2])});
+  if (!samples || *samples > kMaxFieldSamples) {
+    c.fail(image, "extent " + extent_text + " is absurdly large (" + (samples ? std::to_string(*samples) : std::string("over 2^64")) +
+                      " samples; at most " + std::to_string(kMaxFieldSamples) + ")");
   }
-  if (sample_count(f.dims) > kMaxSamples) c.fail(image, "extent is absurdly large");
+  for (int k = 0; k < 3; ++k) f.dims[k] = int(d[k]);
 
   const auto pieces = image.children("Piece");
   const std::size_t piece_count = std::size_t(std::distance(pieces.begin(), pieces.end()));
@@ -293,37 +326,52 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   }
   std::sort(c.appended_offsets.begin(), c.appended_offsets.end());
 
-  const pugi::xml_node pd = piece.child("PointData");
-  if (!pd) c.fail(piece, "no <PointData>: the file has no point arrays");
-  const std::string active = pd.attribute("Vectors").as_string("");
-  pugi::xml_node pick;
-  std::string found;
-  for (pugi::xml_node a : pd.children("DataArray")) {
-    const std::string name = a.attribute("Name").as_string();
-    found += (found.empty() ? "" : ", ") + name + "(" + std::to_string(a.attribute("NumberOfComponents").as_int(1)) + ")";
-    if (pick) continue;
-    if (!options.array.empty() ? name == options.array : (!active.empty() && name == active)) pick = a;
-  }
-  if (!pick && options.array.empty()) {
-    for (pugi::xml_node a : pd.children("DataArray"))
-      if (a.attribute("NumberOfComponents").as_int(1) == 3) { pick = a; break; }
-  }
-  if (!pick) {
-    c.fail(pd, options.array.empty() ? "no 3-component point array (found: " + (found.empty() ? std::string("none") : found) + ")"
-                                     : "no point array named '" + options.array + "' (found: " + found + ")");
-  }
-  if (pick.attribute("NumberOfComponents").as_int(1) != 3) {
-    c.fail(pick, std::string("array '") + pick.attribute("Name").as_string() + "' has " +
-                     std::to_string(pick.attribute("NumberOfComponents").as_int(1)) + " components, a vector field needs 3");
-  }
-  const ArrayData a = read_array(c, pick, sample_count(f.dims));
-  f.samples.resize(sample_count(f.dims));
-  for (std::size_t i = 0; i < f.samples.size(); ++i) {
-    f.samples[i] = glm::vec3(float(a.values[3 * i]), float(a.values[3 * i + 1]), float(a.values[3 * i + 2]));
-    if (!options.allow_non_finite && !(std::isfinite(f.samples[i].x) && std::isfinite(f.samples[i].y) && std::isfinite(f.samples[i].z))) {
-      c.fail(pick, "array '" + a.name + "' has a non-finite value at tuple " + std::to_string(i));
+  // The named array, else the active vectors, else the first with 3 components; in the
+  // point data, else (averaged to the points) in the cell data.
+  auto choose = [&](const pugi::xml_node& data, const char* active_attribute, std::string& found) {
+    pugi::xml_node pick;
+    const std::string active = data.attribute(active_attribute).as_string("");
+    for (pugi::xml_node a : data.children("DataArray")) {
+      const std::string name = a.attribute("Name").as_string();
+      found += (found.empty() ? "" : ", ") + name + "(" + std::to_string(a.attribute("NumberOfComponents").as_int(1)) + ")";
+      if (pick) continue;
+      if (!options.array.empty() ? name == options.array : (!active.empty() && name == active)) pick = a;
     }
+    if (!pick && options.array.empty()) {
+      for (pugi::xml_node a : data.children("DataArray"))
+        if (a.attribute("NumberOfComponents").as_int(1) == 3) { pick = a; break; }
+    }
+    return pick;
+  };
+  const pugi::xml_node pd = piece.child("PointData"), cd = piece.child("CellData");
+  std::string found, cell_found;
+  pugi::xml_node pick = choose(pd, "Vectors", found);
+  const pugi::xml_node cell_pick = pick ? pugi::xml_node() : choose(cd, "Vectors", cell_found);
+  if (!pick && !cell_pick) {
+    const std::string cells = cell_found.empty() ? "" : "; cell arrays: " + cell_found;
+    const std::string list = (found.empty() ? std::string("no point arrays") : found) + cells;
+    c.fail(pd ? pd : piece, options.array.empty() ? "no 3-component point array (found: " + list + ")"
+                                                  : "no point array named '" + options.array + "' (found: " + list + ")");
   }
+  const pugi::xml_node chosen = pick ? pick : cell_pick;
+  if (chosen.attribute("NumberOfComponents").as_int(1) != 3) {
+    c.fail(chosen, std::string("array '") + chosen.attribute("Name").as_string() + "' has " +
+                       std::to_string(chosen.attribute("NumberOfComponents").as_int(1)) + " components, a vector field needs 3");
+  }
+  const std::size_t tuples = pick ? sample_count(f.dims) : sample_count(f.dims - 1);
+  const ArrayData a = read_array(c, chosen, tuples);
+  std::vector<glm::vec3> values(tuples);
+  for (std::size_t i = 0; i < tuples; ++i) values[i] = glm::vec3(float(a.values[3 * i]), float(a.values[3 * i + 1]), float(a.values[3 * i + 2]));
+  const std::size_t line = c.line_of(chosen.offset_debug());
+  if (pick) {
+    f.samples = std::move(values);
+  } else {
+    for (const glm::vec3& v : values)  // an infinite cell is an error, as a point would be
+      if (std::isinf(v.x) || std::isinf(v.y) || std::isinf(v.z)) c.fail(chosen, "array '" + a.name + "' has an infinite value");
+    f.samples = cell_to_point_average(f.dims, values);
+    if (notes) notes->push_back("cell array '" + a.name + "' converted to point data (each point the mean of the cells around it)");
+  }
+  check_samples(path, line, a.name, f, options);
   return f;
 }
 

@@ -12,13 +12,15 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "master/io/field_samples.h"
 #include "master/io/file_bytes.h"
+#include "master/io/read_limits.h"
 #include "master/io/text_cursor.h"
 
 namespace fc {
 namespace {
 
-constexpr std::size_t kMaxSamples = std::size_t(1) << 31;  // larger grids are absurd here
+constexpr std::size_t kMaxSamples = kMaxFieldSamples;  // per array: larger ones are absurd here
 
 struct LegacyArray {
   LegacyArray(std::string n, std::string k, int c = 1) : name(std::move(n)), kind(std::move(k)), components(c) {}
@@ -232,7 +234,10 @@ std::string read_attribute_block(TextCursor& c, bool binary, std::size_t tuples,
     } else if (kw == "LOOKUP_TABLE") {
       if (t.size() < 3) c.fail("LOOKUP_TABLE needs a name and a size");
       const std::size_t n = parse_count(c, t[2], "a table size");
-      if (binary) c.raw(n * 4, "lookup table");  // unsigned char RGBA
+      if (binary) {
+        if (n > c.remaining() / 4) c.fail("file is truncated: LOOKUP_TABLE declares " + t[2] + " entries");
+        c.raw(n * 4, "lookup table");  // unsigned char RGBA
+      }
       else read_values(c, false, "float", n * 4, tmp, "lookup table");
     } else {
       c.fail("unsupported section '" + t[0] + "'");
@@ -284,13 +289,25 @@ glm::vec3 parse_vec3(TextCursor& c, const std::vector<std::string>& t, const cha
     if (ec != std::errc() || end != t[k + 1].data() + t[k + 1].size()) {
       c.fail(std::string(what) + ": '" + t[k + 1] + "' is not a number");
     }
+    if (!std::isfinite(v[k])) c.fail(std::string(what) + ": '" + t[k + 1] + "' is not finite");
   }
   return v;
 }
 
+// A point index read as a number (VTK writes them as int or vtkIdType): integral, not negative,
+// and small enough for 32 bits; else the line fails, naming `what`.
+std::uint32_t point_index(TextCursor& c, double v, const std::string& what) {
+  if (!(v >= 0.0 && v <= 4294967295.0) || v != std::floor(v)) {
+    std::ostringstream s;
+    s << what << ": " << v << " is not a point index (a whole number from 0)";
+    c.fail(s.str());
+  }
+  return std::uint32_t(v);
+}
+
 }  // namespace
 
-VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options) {
+VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
   const std::string text = read_file(path);
   TextCursor c(text, path);
   const Header h = read_header(c);
@@ -307,15 +324,16 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
     const std::string kw = upper(t[0]);
     if (kw == "DIMENSIONS") {
       if (t.size() < 4) c.fail("DIMENSIONS needs three integers");
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t d = parse_count(c, t[k + 1], "an integer dimension");
-        if (d > kMaxSamples) c.fail("DIMENSIONS " + t[k + 1] + " is absurd");
-        f.dims[k] = int(d);
+      std::size_t d[3];
+      for (int k = 0; k < 3; ++k) d[k] = parse_count(c, t[k + 1], "an integer dimension");
+      const std::string dims = t[1] + " " + t[2] + " " + t[3];
+      if (d[0] < 2 || d[1] < 2 || d[2] < 2) c.fail("DIMENSIONS " + dims + ": a vector field needs at least 2 samples along each axis");
+      const std::optional<std::uint64_t> n = checked_product({d[0], d[1], d[2]});
+      if (!n || *n > kMaxFieldSamples) {
+        c.fail("DIMENSIONS " + dims + " is absurdly large (" + (n ? std::to_string(*n) : std::string("over 2^64")) +
+               " samples; at most " + std::to_string(kMaxFieldSamples) + ")");
       }
-      if (f.dims.x < 2 || f.dims.y < 2 || f.dims.z < 2) {
-        c.fail("DIMENSIONS " + t[1] + " " + t[2] + " " + t[3] + ": a vector field needs at least 2 samples along each axis");
-      }
-      if (sample_count(f.dims) > kMaxSamples) c.fail("DIMENSIONS " + t[1] + " " + t[2] + " " + t[3] + " is absurdly large");
+      for (int k = 0; k < 3; ++k) f.dims[k] = int(d[k]);
       have_dims = true;
     } else if (kw == "ORIGIN") {
       f.origin = parse_vec3(c, t, "ORIGIN");
@@ -332,7 +350,9 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
   if (!have_dims) c.fail("no DIMENSIONS before the data");
   if (!have_origin) f.origin = glm::vec3(0.f);
   if (!have_spacing) f.spacing = glm::vec3(1.f);
-  std::vector<LegacyArray> point_arrays, ignored;
+  std::vector<LegacyArray> point_arrays, cell_arrays;
+  const std::size_t cells = sample_count(f.dims - 1);
+  bool have_cell_data = false;
   while (!next.empty()) {
     const auto t = split(next);
     const std::size_t n = parse_count(c, t[1], "a count");
@@ -343,35 +363,44 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
       }
       next = read_attribute_block(c, h.binary, n, point_arrays);
     } else {
-      next = read_attribute_block(c, h.binary, n, ignored);
+      if (n != cells) c.fail("CELL_DATA " + t[1] + " does not match DIMENSIONS (" + std::to_string(cells) + " cells)");
+      have_cell_data = true;
+      next = read_attribute_block(c, h.binary, n, cell_arrays);
     }
   }
-  if (point_count == 0) c.fail("no POINT_DATA section");
-  const LegacyArray* pick = nullptr;
-  for (const auto& a : point_arrays) {
-    if (!options.array.empty() ? a.name == options.array : (a.kind == "VECTORS")) { pick = &a; break; }
+  if (point_count == 0 && !have_cell_data) c.fail("no POINT_DATA section");
+  // The named array, else the VECTORS, else the first with 3 components.
+  auto choose = [&](const std::vector<LegacyArray>& arrays) -> const LegacyArray* {
+    for (const auto& a : arrays)
+      if (!options.array.empty() ? a.name == options.array : (a.kind == "VECTORS")) return &a;
+    if (options.array.empty())
+      for (const auto& a : arrays)
+        if (a.components == 3) return &a;
+    return nullptr;
+  };
+  const LegacyArray* pick = choose(point_arrays);
+  const LegacyArray* cell_pick = pick ? nullptr : choose(cell_arrays);
+  if (!pick && !cell_pick) {
+    const std::string cell_list = cell_arrays.empty() ? "" : "; cell arrays: " + describe(cell_arrays);
+    throw InputError(path, options.array.empty() ? "no 3-component point array (found: " + describe(point_arrays) + cell_list + ")"
+                                                 : "no point array named '" + options.array + "' (found: " + describe(point_arrays) + cell_list + ")");
   }
-  if (!pick && options.array.empty()) {
-    for (const auto& a : point_arrays)
-      if (a.components == 3) { pick = &a; break; }
+  const LegacyArray& a = pick ? *pick : *cell_pick;
+  if (a.components != 3) {
+    throw InputError(path, a.line, "array '" + a.name + "' has " + std::to_string(a.components) + " components, a vector field needs 3");
   }
-  if (!pick) {
-    throw InputError(path, options.array.empty() ? "no 3-component point array (found: " + describe(point_arrays) + ")"
-                                                 : "no point array named '" + options.array + "' (found: " + describe(point_arrays) + ")");
+  if (pick) {
+    f.samples.resize(sample_count(f.dims));
+    std::memcpy(f.samples.data(), a.values.data(), f.samples.size() * sizeof(glm::vec3));
+  } else {
+    std::vector<glm::vec3> cell_values(cells);
+    std::memcpy(cell_values.data(), a.values.data(), cells * sizeof(glm::vec3));
+    for (glm::vec3& v : cell_values)  // an infinite cell is an error, as a point would be
+      if (std::isinf(v.x) || std::isinf(v.y) || std::isinf(v.z)) throw InputError(path, a.line, "array '" + a.name + "' has an infinite value");
+    f.samples = cell_to_point_average(f.dims, cell_values);
+    if (notes) notes->push_back("cell array '" + a.name + "' converted to point data (each point the mean of the cells around it)");
   }
-  if (pick->components != 3) {
-    throw InputError(path, pick->line, "array '" + pick->name + "' has " + std::to_string(pick->components) + " components, a vector field needs 3");
-  }
-  f.samples.resize(sample_count(f.dims));
-  std::memcpy(f.samples.data(), pick->values.data(), f.samples.size() * sizeof(glm::vec3));
-  if (!options.allow_non_finite) {
-    for (std::size_t i = 0; i < pick->values.size(); ++i) {
-      if (!std::isfinite(pick->values[i])) {
-        throw InputError(path, pick->line, "array '" + pick->name + "' has a non-finite value (" +
-                                               std::to_string(pick->values[i]) + ") at tuple " + std::to_string(i / 3));
-      }
-    }
-  }
+  check_samples(path, a.line, a.name, f, options);
   return f;
 }
 
@@ -408,18 +437,30 @@ LineSet read_vtk_polydata(const std::filesystem::path& path) {
         const auto k = keyword_line(c);
         if (k.size() < 2 || upper(k[0]) != "CONNECTIVITY") c.fail("expected 'CONNECTIVITY <type>' after OFFSETS");
         read_values(c, h.binary, k[1], b, conn, "CONNECTIVITY");
-        for (std::size_t i = 0; i + 1 < offs.size(); ++i) {
-          if (!(offs[i] <= offs[i + 1] && offs[i + 1] <= double(conn.size()))) c.fail(kw + " offsets are not increasing or exceed the connectivity");
-          cells.emplace_back(conn.begin() + std::ptrdiff_t(offs[i]), conn.begin() + std::ptrdiff_t(offs[i + 1]));
+        // Offsets start at 0, never decrease and end within the connectivity.
+        std::vector<std::uint32_t> at(offs.size());
+        for (std::size_t i = 0; i < offs.size(); ++i) {
+          at[i] = point_index(c, offs[i], kw + " OFFSETS[" + std::to_string(i) + "]");
+          if (at[i] > conn.size()) c.fail(kw + " OFFSETS[" + std::to_string(i) + "] = " + std::to_string(at[i]) + " lies beyond the " +
+                                          std::to_string(conn.size()) + " CONNECTIVITY entries");
+          if (i > 0 && at[i] < at[i - 1]) c.fail(kw + " OFFSETS[" + std::to_string(i) + "] = " + std::to_string(at[i]) + " is below the offset before it");
+        }
+        if (!at.empty() && at[0] != 0) c.fail(kw + " OFFSETS[0] must be 0, not " + std::to_string(at[0]));
+        for (std::size_t i = 0; i + 1 < at.size(); ++i) {
+          std::vector<std::uint32_t>& cell = cells.emplace_back();
+          cell.reserve(at[i + 1] - at[i]);
+          for (std::uint32_t j = at[i]; j < at[i + 1]; ++j) cell.push_back(point_index(c, conn[j], kw + " CONNECTIVITY[" + std::to_string(j) + "]"));
         }
       } else {
         read_values(c, h.binary, "int", b, tmp, kw.c_str());
         std::size_t at = 0;
         for (std::size_t i = 0; i < a; ++i) {
           if (at >= tmp.size()) c.fail(kw + ": cell " + std::to_string(i) + " lies beyond the declared size " + t[2]);
-          const std::size_t k = std::size_t(tmp[at++]);
+          const std::size_t k = point_index(c, tmp[at++], kw + ": the point count of cell " + std::to_string(i));
           if (k > tmp.size() - at) c.fail(kw + ": cell " + std::to_string(i) + " has " + std::to_string(k) + " points, more than the data left");
-          cells.emplace_back(tmp.begin() + std::ptrdiff_t(at), tmp.begin() + std::ptrdiff_t(at + k));
+          std::vector<std::uint32_t>& cell = cells.emplace_back();
+          cell.reserve(k);
+          for (std::size_t j = 0; j < k; ++j) cell.push_back(point_index(c, tmp[at + j], kw + ": cell " + std::to_string(i) + " point " + std::to_string(j)));
           at += k;
         }
       }

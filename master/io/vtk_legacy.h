@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/line_set.h"
 #include "core/vector_field.h"
@@ -13,11 +14,15 @@ namespace fc {
 
 struct FieldReadOptions {
   std::string array;  // point array to read; empty: the VECTORS array, else the first 3-component one
-  bool allow_non_finite = false;  // NaN/Inf samples are an error unless allowed
+  // NaN vectors are masked samples (lines stop there); with this they read as zero. Infinite
+  // values are always an error.
+  bool nan_as_zero = false;
 };
 
-// Throws InputError (file, line, what) for anything malformed.
-VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options = {});
+// Throws InputError (file, line, what) for anything malformed. A file with only cell data has
+// it averaged to the points, and says so in `notes`.
+VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options = {},
+                                       std::vector<std::string>* notes = nullptr);
 
 // Point data arrays become vertex attributes (3-component ones named normals/ribbon_normal
 // become LineSet::normals, others one attribute per component: name_x, name_y, name_z); cell

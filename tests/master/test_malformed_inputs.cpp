@@ -63,9 +63,9 @@ TEST(MalformedVtk, TruncatedAsciiAndBinary) {
   expect_input_error([&] { read_field_file(q); }, q, "file is truncated: v declares 24 float values (96 bytes), only 50 left");
 }
 
-TEST(MalformedVtk, NanSample) {
-  const auto p = write("f.vtk", kHeader + "DIMENSIONS 2 2 2\nPOINT_DATA 8\nVECTORS v float\n" + "0 0 0 0 0 0 0 nan 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n");
-  expect_input_error([&] { read_field_file(p); }, p, "non-finite value (nan) at tuple 2");
+TEST(MalformedVtk, InfiniteSampleNamesTheTuple) {
+  const auto p = write("f.vtk", kHeader + "DIMENSIONS 2 2 2\nPOINT_DATA 8\nVECTORS v float\n" + "0 0 0 0 0 0 0 inf 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0\n");
+  expect_input_error([&] { read_field_file(p); }, p, ":7: array 'v' has an infinite value at tuple 2 (grid index 0,1,0)");
 }
 
 TEST(MalformedVtk, MissingVectorArray) {
@@ -147,12 +147,12 @@ TEST(MalformedRaw, JsonPathsAndDataSize) {
   expect_input_error([&] { read_raw_field(u); }, u, "/colour: unknown key");
 }
 
-TEST(MalformedRaw, NanSample) {
+TEST(MalformedRaw, InfiniteSample) {
   const auto s = write("n.json", "{\"dims\": [2, 2, 2], \"data\": \"n.raw\"}");
   std::vector<float> v(24, 0.f);
-  v[7] = NAN;
+  v[7] = INFINITY;
   write("n.raw", std::string(reinterpret_cast<const char*>(v.data()), 96));
-  expect_input_error([&] { read_raw_field(s); }, "n.raw", "sample 2 (byte offset 24) is not finite");
+  expect_input_error([&] { read_raw_field(s); }, "n.raw", "has an infinite value at tuple 2");
 }
 
 TEST(MalformedText, ObjAndSeedFilesNameTheLine) {
