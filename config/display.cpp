@@ -21,6 +21,7 @@ using json_fields::text;
 using json_fields::boolean;
 using json_fields::integer;
 using json_fields::vec3_of;
+using json_fields::number_in;
 
 glm::vec3 Screen::right() const { return glm::normalize(bottom_right - bottom_left); }
 glm::vec3 Screen::up() const { return glm::normalize(top_left - bottom_left); }
@@ -203,8 +204,10 @@ std::optional<WallPlane> wall_plane(const WallLayout& w) {
 
 Display parse_display(const nlohmann::json& j) {
   if (!j.is_object()) throw ConfigError("", "a display file is a JSON object");
-  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head", "input"});
+  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head", "input", "frame_timeout", "scene_timeout"});
   Display d;
+  if (j.contains("frame_timeout")) d.frame_timeout = number_in(j["frame_timeout"], "/frame_timeout", 0.1f, 3600.f);
+  if (j.contains("scene_timeout")) d.scene_timeout = number_in(j["scene_timeout"], "/scene_timeout", 1.f, 86400.f);
   if (j.contains("screens")) {
     if (!j["screens"].is_object()) throw ConfigError("/screens", "an object of named screens");
     for (const auto& [name, s] : j["screens"].items()) d.screens.push_back(parse_screen(name, s, "/screens/" + name));

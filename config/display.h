@@ -4,6 +4,7 @@
 // corners; a window (on a node, i.e. an MPI rank, and a GPU) holds channels, each a screen seen
 // by one eye in a viewport of the window. A tiled wall is generated from rows, columns, tile
 // size, bezels and resolution. Parsing names the JSON path of every error.
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,6 +81,13 @@ struct Display {
   HeadPose head;  // the default head; a tracked pose replaces it per frame
   std::optional<WallLayout> wall;
   InputConfig input;  // devices, tracking, navigation
+  // The watchdog of a wall over MPI ranks: a rank that has not reached a frame's barrier
+  // within frame_timeout seconds ends the job, named (the first frame and frames that bring
+  // a new scene wait first_frame_timeout()); renderers wait scene_timeout for the master to
+  // build the scene it starts with.
+  float frame_timeout = 10.f;
+  float scene_timeout = 3600.f;
+  float first_frame_timeout() const { return std::max(120.f, 12.f * frame_timeout); }
 };
 
 // A wall as one virtual screen (outer bezels included when compensated) of full_size pixels

@@ -89,6 +89,30 @@ void append_line(LineSet& s, const glm::vec3* points, std::size_t count) {
   s.offsets.push_back(std::uint32_t(s.positions.size()));
 }
 
+LineSet keep_vertices(const LineSet& s, const std::vector<std::uint8_t>& keep) {
+  LineSet out;
+  out.offsets.reserve(s.offsets.size());
+  std::vector<std::uint32_t> kept;
+  for (std::size_t l = 0; l < s.line_count(); ++l) {
+    for (std::uint32_t v = s.offsets[l]; v < s.offsets[l + 1]; ++v)
+      if (keep[v]) kept.push_back(v);
+    out.offsets.push_back(std::uint32_t(kept.size()));
+  }
+  out.positions.reserve(kept.size());
+  for (std::uint32_t v : kept) out.positions.push_back(s.positions[v]);
+  if (!s.normals.empty()) {
+    out.normals.reserve(kept.size());
+    for (std::uint32_t v : kept) out.normals.push_back(s.normals[v]);
+  }
+  for (const Attribute& a : s.vertex_attributes) {
+    Attribute& b = out.vertex_attributes.emplace_back(Attribute{a.name, {}, a.min, a.max});
+    b.values.reserve(kept.size());
+    for (std::uint32_t v : kept) b.values.push_back(a.values[v]);
+  }
+  out.line_attributes = s.line_attributes;
+  return out;
+}
+
 void validate(const LineSet& s) {
   std::ostringstream e;
   if (s.offsets.empty() || s.offsets.front() != 0) {

@@ -54,6 +54,10 @@ struct LineSet {
 // Appends one line (positions only; attributes must be added for the whole set afterwards).
 void append_line(LineSet& set, const glm::vec3* points, std::size_t count);
 
+// The vertices whose `keep` is non-zero, with their normals and attributes; every line stays
+// (line attributes unchanged), shorter where vertices were dropped.
+LineSet keep_vertices(const LineSet& set, const std::vector<std::uint8_t>& keep);
+
 // Throws std::invalid_argument naming the first inconsistency (offsets not starting at 0 or
 // not increasing, sizes that do not match, duplicate attribute names, non-finite positions).
 void validate(const LineSet& set);

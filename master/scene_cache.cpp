@@ -30,6 +30,8 @@ CacheLookup SceneCache::load(std::uint64_t key) const {
   return out;
 }
 
+std::size_t SceneCache::remove_stale_temporaries() const { return fc::remove_stale_temporaries(dir_); }
+
 void SceneCache::store(std::uint64_t key, const Scene& scene) const {
   std::filesystem::create_directories(dir_);
   const std::vector<std::byte> bytes = serialize(scene);

@@ -24,7 +24,7 @@ void FrameTargets::resize(int w, int h) {
   width = w;
   height = h;
   color = target(GL_RGBA32F, w, h);
-  normal = target(GL_RGBA16F, w, h);
+  normal = target(GL_RGBA32F, w, h);  // viewer-facing normal and eye distance, for outlines
   depth = target(GL_DEPTH_COMPONENT32F, w, h);  // a texture: outlines and peeling read it
   fbo = GlFramebuffer::create();
   glNamedFramebufferTexture(fbo.get(), GL_COLOR_ATTACHMENT0, color.get(), 0);

@@ -33,7 +33,10 @@ SplitComparison compare_wall_split(Renderer& renderer, Display display, const He
   one.channels.push_back(Channel{int(whole.screens.size()) - 1, glm::ivec4(0, 0, out.width, out.height), Eye::Mono});
   whole.windows = {one};
   whole.stereo.mode = StereoMode::Mono;
-  out.whole = render_window(renderer, whole, 0, head, room_from_world, world_bounds, style).image;
+  // The whole wall in exact mode, as its tiles are drawn (renderer/view.h View::exact).
+  View exact_style = style;
+  exact_style.exact = true;
+  out.whole = render_window(renderer, whole, 0, head, room_from_world, world_bounds, exact_style).image;
   // (b) Every tile's window on its own, stitched.
   out.stitched.width = out.width;
   out.stitched.height = out.height;
@@ -54,6 +57,7 @@ SplitComparison compare_wall_split(Renderer& renderer, Display display, const He
   for (std::size_t i = 0; i < out.whole.pixels.size(); ++i) {
     const glm::vec4 d = glm::abs(out.whole.pixels[i] - out.stitched.pixels[i]);
     const float m = std::max(std::max(d.r, d.g), std::max(d.b, d.a));
+    if (m > out.max_abs_diff) out.worst_pixel = {int(i % std::size_t(out.width)), int(i / std::size_t(out.width))};
     out.max_abs_diff = std::max(out.max_abs_diff, m);
     out.mismatched_pixels += m > 1.f / 255.f;
   }

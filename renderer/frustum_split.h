@@ -18,6 +18,7 @@ struct SplitComparison {
   int tiles = 0, width = 0, height = 0;
   float max_abs_diff = 0.f;             // over every pixel and channel
   std::size_t mismatched_pixels = 0;    // pixels off by more than 1/255 in any channel
+  glm::ivec2 worst_pixel{-1};           // where max_abs_diff is (x, y from the top left); -1 when none differs
   bool passes = false;
   Image whole, stitched;
 };

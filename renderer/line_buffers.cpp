@@ -19,6 +19,7 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   b.material = surface.material;
   b.style = surface.style;
   b.vao = GlVertexArray::create();
+  b.halo_vao = GlVertexArray::create();
   const bool occlusion = g.occlusion.size() == g.positions.size();
   std::vector<glm::vec4> packed(3 * g.positions.size());  // see line.vert
   for (std::size_t i = 0; i < g.positions.size(); ++i) {
@@ -41,6 +42,13 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
     for (std::uint32_t c = 0; c < 6; ++c) corners[6 * k + c] = 4 * k + std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}[c];
   b.corners = upload_buffer(corners.data(), corners.size() * sizeof(std::uint32_t));
   glVertexArrayElementBuffer(b.vao.get(), b.corners.get());
+  if (surface.style.halo != HaloMode::None) {  // two strips of four corners each
+    std::vector<std::uint32_t> halo(12 * starts.size());
+    for (std::uint32_t k = 0; k < starts.size(); ++k)
+      for (std::uint32_t c = 0; c < 12; ++c) halo[12 * k + c] = 8 * k + std::array<std::uint32_t, 12>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}[c];
+    b.halo_corners = upload_buffer(halo.data(), halo.size() * sizeof(std::uint32_t));
+    glVertexArrayElementBuffer(b.halo_vao.get(), b.halo_corners.get());
+  }
   const int n = surface.style.shading.texture_size;
   const std::vector<glm::vec2> texels = line_shading_texture(surface.style.shading);
   b.shading = GlTexture::create_texture(GL_TEXTURE_2D);
@@ -71,8 +79,8 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1i(glGetUniformLocation(prog, "u_shading"), 14);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
-  glBindVertexArray(vao.get());
-  glDrawElements(GL_TRIANGLES, GLsizei(6 * segment_count), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(halo ? halo_vao.get() : vao.get());
+  glDrawElements(GL_TRIANGLES, GLsizei((halo ? 12 : 6) * segment_count), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 

@@ -13,8 +13,8 @@
 namespace fc {
 
 struct LineBuffers {
-  GlVertexArray vao;  // no attributes: the strip is made from gl_VertexID; the corner indices
-  GlBuffer vertices, segments, corners;
+  GlVertexArray vao, halo_vao;  // no attributes: the strips are made from gl_VertexID; corner indices
+  GlBuffer vertices, segments, corners, halo_corners;
   GlTexture shading;  // RG32F, (ambient + diffuse, specular) over (L.T, V.T)
   MaterialTextures textures;
   std::size_t segment_count = 0;

@@ -18,7 +18,7 @@ void draw_opaque_pass(const PassInputs& in) {
   if (!in.opaque.empty()) {
     const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
     set_frame_uniforms(prog, in.frame);
-    for (const SurfaceBuffers* s : in.opaque) s->draw(prog);
+    for (const SurfaceBuffers* s : in.opaque) s->draw(prog, in.frame.exact);
   }
   draw_opaque_lines(in);
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);

@@ -1,4 +1,4 @@
-// Silhouette and crease outlines (§4.1, [ND03]) from the opaque pass's depth and normals,
+// Silhouette and crease outlines (§4.1, [ND03]) from the opaque pass's normals and eye distances,
 // blended over the colour. It reads neighbours up to the outline width away, which the guard
 // band supplies at the image edges.
 #include <cmath>
@@ -19,13 +19,8 @@ void draw_outline_pass(const PassInputs& in) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   const GLuint o = in.programs.get({"fullscreen.vert", "outline.frag"});
   glUseProgram(o);
-  glBindTextureUnit(6, in.targets.depth.get());
   glBindTextureUnit(7, in.targets.normal.get());
-  glUniform1i(glGetUniformLocation(o, "u_depth"), 6);
   glUniform1i(glGetUniformLocation(o, "u_normal"), 7);
-  const glm::mat4 inverse_projection = glm::inverse(in.frame.projection);
-  glUniformMatrix4fv(glGetUniformLocation(o, "u_inverse_projection"), 1, GL_FALSE, glm::value_ptr(inverse_projection));
-  glUniform4fv(glGetUniformLocation(o, "u_pixel_to_ndc"), 1, glm::value_ptr(in.frame.pixel_to_ndc));
   glUniform1f(glGetUniformLocation(o, "u_width"), v.outline_width);
   glUniform1f(glGetUniformLocation(o, "u_depth_jump"), v.outline_depth_jump);
   glUniform1f(glGetUniformLocation(o, "u_crease_cos"), std::cos(glm::radians(v.crease_degrees)));

@@ -17,6 +17,8 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform1i(glGetUniformLocation(prog, "u_orthographic"), f.orthographic);
   glUniform2fv(glGetUniformLocation(prog, "u_moment_range"), 1, glm::value_ptr(f.moment_range));
   glUniform2fv(glGetUniformLocation(prog, "u_viewport_size"), 1, glm::value_ptr(f.viewport_size));
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_inverse_view_projection"), 1, GL_FALSE, glm::value_ptr(f.inverse_view_projection));
+  glUniform2fv(glGetUniformLocation(prog, "u_pixel_origin"), 1, glm::value_ptr(f.pixel_origin));
   glUniform1f(glGetUniformLocation(prog, "u_depth_cutoff"), f.depth_cutoff);
   glUniform1fv(glGetUniformLocation(prog, "u_depth_opacity"), 4, f.depth_opacity.data());
   glUniform2fv(glGetUniformLocation(prog, "u_depth_range"), 1, glm::value_ptr(f.moment_range));

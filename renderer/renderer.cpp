@@ -15,6 +15,10 @@
 
 namespace fc {
 
+namespace {
+constexpr int kClipMargin = 256;  // pixels beyond the guard band where triangles are clipped
+}  // namespace
+
 struct Renderer::State {
   std::shared_ptr<const Scene> scene;
   std::uint64_t version = 0;
@@ -110,15 +114,23 @@ void Renderer::draw(const View& v) {
   if (v.full_size.x > 0 && (v.image_offset.x < 0 || v.image_offset.y < 0 || v.image_offset.x + v.width > full.x || v.image_offset.y + v.height > full.y)) {
     throw std::invalid_argument("view tile is not inside its full image");
   }
-  s.last_projection = with_guard_band(v.projection, full.x, full.y, g);
-  // Target pixel i is pixel i + image_offset of the full image with its guard band.
-  s.pixel_to_ndc = glm::vec4(2.f / float(full.x + 2 * g), 2.f / float(full.y + 2 * g), 2.f * float(v.image_offset.x) / float(full.x + 2 * g) - 1.f,
-                             2.f * float(v.image_offset.y) / float(full.y + 2 * g) - 1.f);
+  // The clip planes sit kClipMargin pixels beyond the guard band, outside every target:
+  // llvmpipe clips triangles at them (it has no guard band), and the vertices it makes there
+  // round differently in a tile and in the whole image, whose viewports differ by an offset.
+  // Out there they cannot change a pixel that is drawn. The targets stay their size.
+  GLint max_viewport[2] = {16384, 16384};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  const int k = std::max(0, std::min({kClipMargin, (max_viewport[0] - full.x - 2 * g) / 2, (max_viewport[1] - full.y - 2 * g) / 2}));
+  const int m = g + k;  // pixels from the image's edge to the clip planes
+  s.last_projection = with_guard_band(v.projection, full.x, full.y, m);
+  // Target pixel i is pixel i + image_offset + k of the full image with its margins.
+  s.pixel_to_ndc = glm::vec4(2.f / float(full.x + 2 * m), 2.f / float(full.y + 2 * m), 2.f * float(v.image_offset.x + k) / float(full.x + 2 * m) - 1.f,
+                             2.f * float(v.image_offset.y + k) / float(full.y + 2 * m) - 1.f);
 
   FrameUniforms frame;
   frame.projection = s.last_projection;
   frame.pixel_to_ndc = s.pixel_to_ndc;
-  frame.viewport_size = glm::vec2(full.x + 2 * g, full.y + 2 * g);
+  frame.viewport_size = glm::vec2(full.x + 2 * m, full.y + 2 * m);
   frame.view_projection = frame.projection * v.view;
   frame.eye = v.eye;
   frame.view_dir = -glm::vec3(v.view[0][2], v.view[1][2], v.view[2][2]);
@@ -129,7 +141,11 @@ void Renderer::draw(const View& v) {
   frame.depth_opacity = v.depth_opacity;
   frame.features = std::string("#define FC_AO ") + (s.any_occlusion ? "1" : "0") + "\n#define FC_PULSE " + (v.pulse_enabled ? "1" : "0") +
                    "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n#define FC_DEPTH_OPACITY " +
-                   (v.depth_opacity_enabled ? "1" : "0") + "\n#define FC_DEPTH_COLOR " + (v.color_by_depth ? "1" : "0") + "\n";
+                   (v.depth_opacity_enabled ? "1" : "0") + "\n#define FC_DEPTH_COLOR " + (v.color_by_depth ? "1" : "0") + "\n#define FC_EXACT " +
+                   (v.exact ? "1" : "0") + "\n";
+  frame.exact = v.exact;
+  frame.inverse_view_projection = glm::inverse(frame.view_projection);
+  frame.pixel_origin = glm::vec2(v.image_offset + k);
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;
@@ -168,12 +184,19 @@ void Renderer::draw(const View& v) {
     opaque_lines.push_back(&*s.wand);
   }
 
+  if (v.exact) {  // the triangles' planes fragments decide from (renderer/view.h)
+    const GLuint planes = s.programs.get({"triangle_planes.comp"}, frame.features);
+    set_frame_uniforms(planes, frame);
+    for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
+      for (const SurfaceBuffers* b : *list) b->update_planes(planes, v.pulse_enabled && v.pulse_width);
+  }
   FrameTargets& t = *s.current;
-  glViewport(-v.image_offset.x, -v.image_offset.y, full.x + 2 * g, full.y + 2 * g);
+  glViewport(-v.image_offset.x - k, -v.image_offset.y - k, full.x + 2 * m, full.y + 2 * m);
   const float no_normal[4] = {0, 0, 0, 0};
   const float far_depth = 1.f;
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
-  glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 1, no_normal);
+  // The normal target directly: the framebuffer's draw buffers may name the colour alone.
+  glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
   const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get()};
   const bool opaque_depth = writes_opaque_depth(in);

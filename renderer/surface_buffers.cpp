@@ -91,7 +91,7 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   return s;
 }
 
-void SurfaceBuffers::draw(GLuint prog) const {
+void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   glUniform1f(glGetUniformLocation(prog, "u_roughness"), material.roughness);
   glUniform1f(glGetUniformLocation(prog, "u_sigma"), material.sigma);
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
@@ -105,9 +105,38 @@ void SurfaceBuffers::draw(GLuint prog) const {
   glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
   glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
+  // Exact mode: the rasterizer's winding test rounds like its interpolation, so the shader
+  // culls, by the triangle's plane.
+  const bool cull = exact && glIsEnabled(GL_CULL_FACE);
+  if (exact) {
+    glUniform1i(glGetUniformLocation(prog, "u_cull_back"), cull);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
+  }
+  if (cull) glDisable(GL_CULL_FACE);
   glBindVertexArray(vao.get());
   glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+  if (cull) glEnable(GL_CULL_FACE);
+}
+
+void SurfaceBuffers::update_planes(GLuint prog, bool moving) const {
+  if (planes_current && !moving) return;
+  const std::size_t triangles = index_count / 3;
+  if (!planes) planes = upload_buffer(nullptr, std::max<std::size_t>(triangles, 1) * sizeof(glm::vec4));
+  glUseProgram(prog);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, indices.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, positions.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, rings.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
+  glUniform1ui(glGetUniformLocation(prog, "u_triangles"), GLuint(triangles));
+  constexpr std::size_t group = 64, max_groups = 65535;
+  for (std::size_t first = 0; first < triangles; first += group * max_groups) {
+    glUniform1ui(glGetUniformLocation(prog, "u_first"), GLuint(first));
+    glDispatchCompute(GLuint(std::min(max_groups, (triangles - first + group - 1) / group)), 1, 1);
+  }
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  planes_current = true;
 }
 
 }  // namespace fc

@@ -11,6 +11,10 @@ namespace fc {
 
 struct SurfaceBuffers {
   GlVertexArray vao;
+  // Exact mode (renderer/view.h View::exact): each triangle's plane (triangle_planes.comp),
+  // made on first use and again every frame while width pulses move the vertices.
+  mutable GlBuffer planes;
+  mutable bool planes_current = false;
   GlBuffer positions, normals, rings, indices, ring_data;
   MaterialTextures textures;
   GlTexture distance, layer_of_value;    // volumetric opacity; empty without a table
@@ -21,8 +25,12 @@ struct SurfaceBuffers {
 
   static SurfaceBuffers upload(const Surface& surface);
   // Binds the surface's buffers and textures and sets its material uniforms on `program`
-  // (current), then draws it.
-  void draw(GLuint program) const;
+  // (current), then draws it; `exact`: for a program built with FC_EXACT, with the triangles'
+  // planes, back faces culled by the shader where culling is on.
+  void draw(GLuint program, bool exact) const;
+  // Exact mode: the planes, made with `planes_program` (triangle_planes.comp, its frame
+  // uniforms set) unless they are current; `moving`: width pulses move the vertices.
+  void update_planes(GLuint planes_program, bool moving) const;
 };
 
 }  // namespace fc

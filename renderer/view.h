@@ -25,6 +25,13 @@ struct View {
   // full_size image drawn with `projection` (zero: the view is the whole image). Tiles drawn so
   // share the whole image's viewport transform, so they rasterize exactly as it does.
   glm::ivec2 image_offset{0}, full_size{0};
+  // Exact mode: every fragment of a surface decided from its triangle's plane and its pixel's
+  // place in the whole image (depth, facing, the outline pass's inputs), never from values the
+  // rasterizer interpolated, which round relative to each target's origin. A tile then renders
+  // bit for bit as its part of the whole image: on for the tiles of a wall (and the whole wall
+  // the frustum-split check compares them with). It draws without indices (each vertex reads
+  // its triangle) and writes depth from the fragment shader: slower, so off elsewhere.
+  bool exact = false;
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   // The technique for transparent surfaces: Blended composites "over" in draw order (exact for
   // one layer); Mboit order-independently from moments; Exact by depth peeling to completion

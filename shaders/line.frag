@@ -106,8 +106,6 @@ float line_alpha() {
 }
 
 void main() {
-  // A halo is the ring around its line: inside, the line itself is drawn (or seen through).
-  if (u_halo && abs(v_side) * u_width_scale < 1.0) discard;
 #if LINE_PASS == 0
   if (cut_off(v_world, u_eye, u_view_dir)) discard;
   if (!pulse_width() && line_pulse() <= 0.0) discard;  // a dash: opaque lines (and their halos) are there or not
@@ -118,7 +116,7 @@ void main() {
   vec3 t = normalize(v_tangent);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   vec3 n = v - t * dot(v, t);
-  out_normal = vec4(dot(n, n) > 1e-12 ? normalize(n) : v, 1.0);
+  out_normal = vec4(dot(n, n) > 1e-12 ? normalize(n) : v, eye_distance(v_world, u_eye, u_view_dir, u_orthographic));
 #elif LINE_PASS == 1
   float alpha = line_alpha();
   if (alpha <= 0.0) discard;

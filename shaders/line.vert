@@ -4,8 +4,10 @@
 // meet, both put their corners on the same miter (the bisector of their screen normals), so
 // the strip has neither gaps nor overlaps: transparent lines blend once per pixel, and short
 // segments cost no more fragments than the line covers. Line ends get square caps. The width
-// is in pixels, or in world units scaled by depth (dense-lines paper §7). Halos are the same
-// strips, wider by the halo ratio and pushed back along the view ray.
+// is in pixels, or in world units scaled by depth (dense-lines paper §7). Halos are the ring
+// outside the line: two strips per segment beside it, from the line's edge out to the halo
+// ratio, pushed back along the view ray. The ring's inner edge is geometry, not a threshold on
+// an interpolated value, so a wall's tile and the whole wall cover the same pixels with it.
 #include "pulse.glsl"
 
 // Per line vertex, three vec4s: (position, arc length), (colour value, opacity value, AO +z,
@@ -24,6 +26,7 @@ uniform float u_pixels_per_unit;  // projection[1][1] * height / 2: pixels per w
 uniform float u_width;            // pixels, or world units with u_world_width
 uniform bool u_world_width;
 uniform float u_width_scale;      // 1 for a line, the halo ratio for its halo
+uniform bool u_halo;              // eight corners per segment: the two strips beside the line
 uniform float u_depth_push;       // world units along the view ray (halos sit behind their line)
 uniform bool u_pulse_per_segment; // the paper's unit: one value per segment (else per vertex)
 
@@ -43,11 +46,15 @@ vec3 pushed(vec3 p) {
 
 void main() {
   // Four corners per segment, two triangles (0 1 2, 0 2 3) from the index buffer, so the
-  // vertex cache shades each corner once.
-  const uint ends[4] = uint[](0u, 1u, 1u, 0u);
-  const float sides[4] = float[](-1.0, -1.0, 1.0, 1.0);
-  uint corner = uint(gl_VertexID) % 4u;
-  uint flags = segment_start[uint(gl_VertexID) / 4u];
+  // vertex cache shades each corner once; a halo has eight, its two strips (0-3 and 4-7), the
+  // inner corners at the line's own edge (the halo's width over its ratio).
+  const uint ends[8] = uint[](0u, 1u, 1u, 0u, 0u, 1u, 1u, 0u);
+  float inner = 1.0 / u_width_scale;
+  float sides[8] = float[](-1.0, -1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0);
+  if (u_halo) sides = float[](-1.0, -1.0, -inner, -inner, inner, inner, 1.0, 1.0);
+  uint per_segment = u_halo ? 8u : 4u;
+  uint corner = uint(gl_VertexID) % per_segment;
+  uint flags = segment_start[uint(gl_VertexID) / per_segment];
   uint i0 = flags & ~(FIRST_OF_LINE | LAST_OF_LINE);
   uint end = ends[corner];
   vec4 a = vertex_data[3u * i0], b = vertex_data[3u * (i0 + 1u)];

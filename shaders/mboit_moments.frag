@@ -11,6 +11,7 @@ layout(location = 1) out vec4 out_b;
 layout(location = 2) out vec4 out_b_extra;  // moments 5-8; unused with four
 
 void main() {
+  if (!begin_exact_fragment(fragment_depth())) discard;
   float alpha = fragment_alpha(view_ray());
   if (alpha <= 0.0) discard;
   float a = absorbance_of(alpha);

@@ -13,6 +13,7 @@ uniform sampler2D u_b_extra;
 layout(location = 0) out vec4 out_accum;
 
 void main() {
+  if (!begin_exact_fragment(fragment_depth())) discard;
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
   if (alpha <= 0.0) discard;

@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+flat in float v_facing;
 #if FC_AO
 in float v_occlusion;
 #define OCCLUSION v_occlusion
@@ -17,16 +18,32 @@ uniform vec3 u_view_dir;      // orthographic views: the one viewing direction
 uniform bool u_orthographic;
 uniform sampler1D u_transfer;
 uniform float u_roughness;
+#include "exact_fragment.glsl"
 
 layout(location = 0) out vec4 out_color;
-layout(location = 1) out vec4 out_normal;  // facing the viewer, for the outline pass
+layout(location = 1) out vec4 out_normal;  // facing the viewer and the eye distance, for the outline pass
 
 void main() {
+#if FC_EXACT
+  bool front;
+  vec4 plane = exact_plane(front);
+  vec3 exact = exact_point(plane);
+  gl_FragDepth = exact_depth(exact);
+  if (cut_off(exact, u_eye, u_view_dir)) discard;
+  float facing = front ? 1.0 : -1.0;
+#else
   if (cut_off(v_world, u_eye, u_view_dir)) discard;
-  vec3 n = normalize(v_normal);
+  float facing = v_facing;
+#endif
+  // Two-sided (ribbons, caps seen from inside), by the triangle's facing.
+  vec3 n = facing * normalize(v_normal);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
-  if (dot(n, v) < 0.0) n = -n;  // two-sided (ribbons, caps seen from inside)
   vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   out_color = vec4(occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION), 1.0);
-  out_normal = vec4(n, 1.0);
+#if FC_EXACT
+  // The outline pass decides from the triangle's own plane: the face normal and the exact point.
+  out_normal = vec4(plane.xyz, eye_distance(exact, u_eye, u_view_dir, u_orthographic));
+#else
+  out_normal = vec4(n, eye_distance(v_world, u_eye, u_view_dir, u_orthographic));
+#endif
 }

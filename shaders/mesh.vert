@@ -31,6 +31,10 @@ out vec3 v_frame_normal;
 out vec3 v_frame_binormal;
 out float v_radius;
 out float v_opacity;
+// +1 where the provoking vertex's normal faces the eye, else -1: which side of a triangle is
+// seen, decided from vertex data alone (the rasterizer's interpolation and winding test round
+// relative to the target's origin; exact mode decides from the triangle's plane instead).
+flat out float v_facing;
 #if FC_AO
 out float v_occlusion;  // line AO of the three hemispheres facing the viewer (§6.3.2)
 #endif
@@ -50,6 +54,7 @@ void main() {
   vec3 position = a.xyz + (in_position - a.xyz) * width;
   v_world = position;
   v_normal = in_normal;
+  v_facing = dot(in_normal, u_orthographic ? -u_view_dir : u_eye - position) >= 0.0 ? 1.0 : -1.0;
 #if FC_AO
   // The view direction's squared components weigh the hemispheres facing it.
   vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - position);

@@ -1,13 +1,11 @@
 #version 450 core
 // Silhouette and crease outlines in screen space (geometric-flow paper §4.1, [ND03]) from the
-// opaque pass's depth and normals: a pixel is on an outline when, within `u_width` pixels, a
-// neighbour is much farther or nearer (a depth discontinuity, relative to the pixel's own
-// distance) or its normal turns by more than the crease angle. The outline is blended over
+// opaque pass's normals and eye distances (the normal target's w; 0: background): a pixel is
+// on an outline when, within `u_width` pixels, a neighbour is much farther or nearer (a depth
+// discontinuity, relative to the pixel's own distance) or its normal turns by more than the
+// crease angle. The outline is blended over
 // the colour; flat interiors have neither, so they stay untouched.
-uniform sampler2D u_depth;
 uniform sampler2D u_normal;
-uniform mat4 u_inverse_projection;
-uniform vec4 u_pixel_to_ndc;    // NDC of a target pixel: (pixel + 0.5) * xy + zw
 uniform float u_width;          // pixels
 uniform float u_depth_jump;     // relative depth difference that counts as a silhouette
 uniform float u_crease_cos;     // cosine of the crease angle
@@ -16,16 +14,13 @@ uniform vec4 u_outline_color;
 layout(location = 0) out vec4 out_color;
 
 float view_distance(ivec2 px) {
-  float d = texelFetch(u_depth, px, 0).r;
-  if (d >= 1.0) return 1e30;  // background
-  vec2 ndc = (vec2(px) + 0.5) * u_pixel_to_ndc.xy + u_pixel_to_ndc.zw;
-  vec4 p = u_inverse_projection * vec4(ndc, 2.0 * d - 1.0, 1.0);
-  return -p.z / p.w;
+  float d = texelFetch(u_normal, px, 0).w;
+  return d > 0.0 ? d : 1e30;  // 0: the background
 }
 
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
-  ivec2 size = textureSize(u_depth, 0);
+  ivec2 size = textureSize(u_normal, 0);
   float z = view_distance(px);
   vec3 n = texelFetch(u_normal, px, 0).xyz;
   int r = int(ceil(u_width));

@@ -12,7 +12,9 @@ layout(location = 0) out vec4 out_layer;  // premultiplied
 
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
-  if (gl_FragCoord.z <= texelFetch(u_previous_depth, px, 0).r || gl_FragCoord.z >= texelFetch(u_opaque_depth, px, 0).r) discard;
+  float z = fragment_depth();
+  if (!begin_exact_fragment(z)) discard;
+  if (z <= texelFetch(u_previous_depth, px, 0).r || z >= texelFetch(u_opaque_depth, px, 0).r) discard;
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
   if (alpha < 0.0) discard;

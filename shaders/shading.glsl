@@ -43,6 +43,13 @@ uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
 #define FC_CUTOFF 0
 #endif
 
+// The distance from the eye (for orthographic views, along the viewing direction): what the
+// outline pass compares between neighbours. From the interpolated world position, in full
+// float precision (depth-buffer values reconstructed through the projection are coarser).
+float eye_distance(vec3 world, vec3 eye, vec3 view_dir, bool orthographic) {
+  return orthographic ? dot(world - eye, view_dir) : length(world - eye);
+}
+
 // The depth cut-off: true for a fragment at `world` nearer than u_depth_cutoff to the camera
 // plane through `eye` facing `view_dir`.
 #if FC_CUTOFF

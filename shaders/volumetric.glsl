@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+flat in float v_facing;
 in float v_glyph_value;
 in vec3 v_glyph_position;
 in vec3 v_frame_normal;
@@ -46,12 +47,57 @@ uniform float u_depth_opacity[4];  // opacity at four eye distances over u_depth
 uniform vec2 u_depth_range;
 #endif
 
+#include "exact_fragment.glsl"
+
+// Which side of its triangle a fragment shows (+1: the front): in exact mode from the
+// triangle's plane, else from the provoking vertex (mesh.vert).
+float fragment_facing() {
+#if FC_EXACT
+  bool front;
+  exact_plane(front);
+  return front ? 1.0 : -1.0;
+#else
+  return v_facing;
+#endif
+}
+
+// The fragment's depth: in exact mode from its triangle's plane (to be written to
+// gl_FragDepth first thing: begin_exact_fragment), else the rasterizer's.
+float fragment_depth() {
+#if FC_EXACT
+  bool front;
+  return exact_depth(exact_point(exact_plane(front)));
+#else
+  return gl_FragCoord.z;
+#endif
+}
+
+// Exact mode: back faces culled where the pass culls them, and the depth written. False:
+// the fragment is discarded.
+bool begin_exact_fragment(float depth) {
+#if FC_EXACT
+  gl_FragDepth = depth;
+  return !(u_cull_back && fragment_facing() < 0.0);
+#else
+  return true;
+#endif
+}
+
 const float MAX_INV_SIN = 5.0;
 
 vec3 view_ray() { return u_orthographic ? u_view_dir : normalize(v_world - u_eye); }
 
-// Distance from the eye along the view ray (orthographic: along the view direction).
-float moment_distance() { return u_orthographic ? dot(v_world - u_eye, u_view_dir) : length(v_world - u_eye); }
+// Distance from the eye along the view ray (orthographic: along the view direction); in exact
+// mode to the point on the triangle's plane, so the moments are the same in a tile.
+float moment_distance() {
+#if FC_EXACT
+  bool front;
+  vec3 p = exact_point(exact_plane(front));
+#else
+  vec3 p = v_world;
+#endif
+  return u_orthographic ? dot(p - u_eye, u_view_dir) : length(p - u_eye);
+}
 
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
@@ -93,9 +139,8 @@ float fragment_alpha(vec3 ray) {
 }
 
 vec3 fragment_color(vec3 ray) {
-  vec3 n = normalize(v_normal);
+  vec3 n = fragment_facing() * normalize(v_normal);  // by the triangle's facing, as in mesh.frag
   vec3 v = -ray;
-  if (dot(n, v) < 0.0) n = -n;
   vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   return occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION);
 }

@@ -177,6 +177,14 @@ set_tests_properties(mpi.killed_renderer_ends_the_job PROPERTIES PASS_REGULAR_EX
 add_test(NAME mpi.killed_master_ends_the_renderers COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/killed_rank.sh $<TARGET_FILE:flowcave>
          ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_killed_master 0)
 set_tests_properties(mpi.killed_master_ends_the_renderers PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 0 was killed" TIMEOUT 120)
+# A stopped rank (SIGSTOP: hung, a stuck driver, a frozen node) ends the job within seconds of
+# the display's frame_timeout, named by rank 0; a stopped master is named by the renderers.
+add_test(NAME mpi.hung_renderer_ends_the_job COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/hung_rank.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_hung_renderer 2)
+set_tests_properties(mpi.hung_renderer_ends_the_job PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 2 was stopped" TIMEOUT 150)
+add_test(NAME mpi.hung_master_ends_the_renderers COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/hung_rank.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_hung_master 0)
+set_tests_properties(mpi.hung_master_ends_the_renderers PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 0 was stopped" TIMEOUT 150)
 add_test(NAME mpi.bench_broadcast COMMAND bash -c "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun --oversubscribe -np 2 '$<TARGET_FILE:flowcave>' bench broadcast --sizes 1 --runs 1")
 set_tests_properties(mpi.bench_broadcast PROPERTIES PASS_REGULAR_EXPRESSION "\"frame_state_us\"" TIMEOUT 120)
 add_test(NAME mpi.mixed_builds_refuse COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/mixed_builds.sh $<TARGET_FILE:flowcave>

@@ -1,12 +1,15 @@
 #include "gpu/extrude/extrude.h"
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "gpu/ao/line_ao.h"
 #include "gpu/extrude/extrude_kernels.h"
+
+#include <glm/geometric.hpp>
 
 namespace fc {
 
@@ -153,6 +156,32 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
   m.ring_ao.assign(rings, 1.f);
 }
 
+// Segments far shorter than the tube is wide (a boundary hit just past the last step) have a
+// tangent of rounding noise: their rings tilt against their neighbours' and the side quads
+// between them fold. Such vertices are merged into the one before (at a line's end, the one
+// before gives way, so the line still ends where it ended).
+constexpr float kMinSegmentShareOfRadius = 0.1f;
+
+std::optional<LineSet> merge_short_segments(const LineSet& lines, float min_length) {
+  std::vector<std::uint8_t> keep(lines.vertex_count(), 1);
+  bool dropped = false;
+  const float min2 = min_length * min_length;
+  for (std::size_t l = 0; l < lines.line_count(); ++l) {
+    const std::uint32_t b = lines.offsets[l], e = lines.offsets[l + 1];
+    if (e - b < 3) continue;  // a line of one segment keeps both ends
+    std::uint32_t last = b;   // the last vertex kept
+    for (std::uint32_t v = b + 1; v + 1 < e; ++v) {
+      const glm::vec3 d = lines.positions[v] - lines.positions[last];
+      if (glm::dot(d, d) < min2) keep[v] = 0, dropped = true;
+      else last = v;
+    }
+    const glm::vec3 d = lines.positions[e - 1] - lines.positions[last];
+    if (glm::dot(d, d) < min2 && last != b) keep[last] = 0, dropped = true;
+  }
+  if (!dropped) return std::nullopt;
+  return keep_vertices(lines, keep);
+}
+
 }  // namespace
 
 Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
@@ -161,8 +190,10 @@ Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& 
   return mesh;
 }
 
-void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
-  validate(lines);
+void extrude_lines(const LineSet& original, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
+  validate(original);
+  const std::optional<LineSet> merged = merge_short_segments(original, kMinSegmentShareOfRadius * p.radius);
+  const LineSet& lines = merged ? *merged : original;
   const FlatGlyphs glyphs = flatten(p.glyphs);
   const GlyphTfView g = glyphs.view();
   VertexInputs in = vertex_inputs(lines, p, backend);

@@ -1,6 +1,7 @@
 // flowcave bench trace: times tracing and prints one JSON line (median of several runs).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -49,6 +50,7 @@ struct BenchRender {
   std::string only;        // just this mode
   int line_seeds = 1000, line_steps = 300;  // the dense-lines rows: traced both ways
   std::string halo = "invisible";
+  bool exact_mode = false;  // every frame in exact mode, as wall tiles draw (View::exact)
 };
 
 struct BenchExtrude {
@@ -150,6 +152,7 @@ CommandRun add_bench_command(CLI::App& app) {
   render->add_option("--halo", rb->halo, "dense-lines rows: none, invisible, opaque or colored")
       ->capture_default_str()->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
+  render->add_flag("--exact-mode", rb->exact_mode, "draw in exact mode, as the tiles of a wall are drawn (bit for bit their part of the whole wall)");
   const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
                    ao = add_bench_ao_command(*bench), input = add_bench_input_command(*bench);
   return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao, input]() -> int {
@@ -180,9 +183,27 @@ CommandRun add_bench_command(CLI::App& app) {
         int moments;
         bool trigonometric;
       };
+      v.exact = rb->exact_mode;
+      // Depth peeling to completion is the reference every transparent mode's error is measured
+      // against (RMSE and largest difference over the image's colour channels).
+      View reference_view = v;
+      reference_view.transparency = View::Transparency::Exact;
+      const Image reference = renderer.render(reference_view);
+      auto error_against_reference = [&](const Image& img) {
+        double sum = 0.0, worst = 0.0;
+        for (std::size_t i = 0; i < img.pixels.size(); ++i)
+          for (int c = 0; c < 3; ++c) {
+            const double d = double(img.pixels[i][c]) - double(reference.pixels[i][c]);
+            sum += d * d;
+            worst = std::max(worst, std::abs(d));
+          }
+        return std::pair{std::sqrt(sum / double(3 * std::max<std::size_t>(img.pixels.size(), 1))), worst};
+      };
       for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 4, false}, Mode{"mboit4", View::Transparency::Mboit, 4, false},
                             Mode{"mboit6", View::Transparency::Mboit, 6, false}, Mode{"mboit8", View::Transparency::Mboit, 8, false},
                             Mode{"mboit4_trigonometric", View::Transparency::Mboit, 4, true},
+                            Mode{"mboit6_trigonometric", View::Transparency::Mboit, 6, true},
+                            Mode{"mboit8_trigonometric", View::Transparency::Mboit, 8, true},
                             Mode{"blended", View::Transparency::Blended, 4, false}, Mode{"exact", View::Transparency::Exact, 4, false}}) {
         if (!rb->only.empty() && rb->only != m.name) continue;
         v.transparency = m.transparency;
@@ -193,9 +214,14 @@ CommandRun add_bench_command(CLI::App& app) {
           renderer.draw(v);
           glFinish();
         });
-        std::printf("%s\n", nlohmann::json{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height},
-                                            {"triangles", triangles}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
-                                            {"renderer", context->info().renderer}}.dump().c_str());
+        nlohmann::json row{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height}, {"triangles", triangles},
+                           {"median_ms", med * 1e3}, {"min_ms", mn * 1e3}, {"exact_mode", v.exact}, {"renderer", context->info().renderer}};
+        if (m.transparency != View::Transparency::Opaque && m.transparency != View::Transparency::Exact) {
+          const auto [rmse, worst] = error_against_reference(renderer.render(v));
+          row["rmse_vs_exact"] = rmse;
+          row["max_error_vs_exact"] = worst;
+        }
+        std::printf("%s\n", row.dump().c_str());
       }
       if (rb->only.empty() || rb->only.starts_with("dense_lines")) bench_dense_lines(*rb, field, context->info().renderer, backend);
       return 0;

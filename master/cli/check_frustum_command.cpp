@@ -66,11 +66,19 @@ CommandRun add_check_frustum_command(CLI::App& app) {
       for (std::size_t i = 0; i < diff.pixels.size(); ++i) diff.pixels[i] = glm::vec4(glm::vec3(glm::abs(r.whole.pixels[i] - r.stitched.pixels[i])) * 50.f, 1.f);
       write_png(std::filesystem::path(c.out) / "diff.png", diff);
     }
+    // The mismatched pixels (at most 8), whole against stitched, for finding the cause.
+    nlohmann::json mismatches = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.whole.pixels.size() && mismatches.size() < 8; ++i) {
+      const glm::vec4 a = r.whole.pixels[i], b = r.stitched.pixels[i], d = glm::abs(a - b);
+      if (std::max(std::max(d.r, d.g), std::max(d.b, d.a)) <= 1.f / 255.f) continue;
+      mismatches.push_back({{"x", i % std::size_t(r.width)}, {"y", i / std::size_t(r.width)}, {"whole", {a.r, a.g, a.b, a.a}}, {"stitched", {b.r, b.g, b.b, b.a}}});
+    }
     const char* modes[] = {"opaque", "blended", "mboit", "exact"};
     std::printf("%s\n", nlohmann::json{{"check", "frustum_split"}, {"display", c.display}, {"tiles", r.tiles}, {"width", r.width},
                                        {"height", r.height}, {"transparency", modes[int(built.style.transparency)]},
                                        {"outlines", built.style.outlines}, {"guard_band", c.no_guard_band ? 0 : built.style.guard_band},
-                                       {"max_abs_diff", r.max_abs_diff}, {"mismatched_pixels", r.mismatched_pixels}, {"passes", r.passes}}
+                                       {"max_abs_diff", r.max_abs_diff}, {"mismatched_pixels", r.mismatched_pixels},
+                                       {"worst_pixel", {r.worst_pixel.x, r.worst_pixel.y}}, {"mismatches", mismatches}, {"passes", r.passes}}
                             .dump()
                             .c_str());
     return r.passes ? 0 : 1;

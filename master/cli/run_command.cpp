@@ -251,7 +251,7 @@ CommandRun add_run_command(CLI::App& app) {
       if (c.node < 0 || display.windows[i].node == c.node) windows.push_back(int(i));
     if (windows.empty() && !mpi) throw std::runtime_error(c.display + ": no window belongs to node " + std::to_string(c.node));
     std::unique_ptr<FrameTransport> transport;
-    if (mpi) transport = std::make_unique<MpiTransport>(*mpi, c.compress);
+    if (mpi) transport = std::make_unique<MpiTransport>(*mpi, c.compress, MpiTimeouts{display.frame_timeout, display.first_frame_timeout(), display.scene_timeout});
     else transport = std::make_unique<LocalTransport>();
     const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
     BuiltScene built;

@@ -89,6 +89,9 @@ BuiltScene build_scene(SceneSource& s, const Backend& backend) {
   std::optional<SceneCache> cache;
   if (s.cache != "none") cache.emplace(s.cache.empty() ? default_cache_dir() : std::filesystem::path(s.cache));
   if (cache) {
+    if (const std::size_t n = cache->remove_stale_temporaries()) std::fprintf(stderr, "flowcave: cache: removed %zu temporaries of writers that died\n", n);
+  }
+  if (cache) {
     out.cache_key = scene_key(s);
     CacheLookup hit = cache->load(out.cache_key);
     if (!hit.problem.empty()) std::fprintf(stderr, "flowcave: cache: %s; recomputing\n", hit.problem.c_str());

@@ -1,6 +1,8 @@
 #include "master/io/file_bytes.h"
 
 #include <cerrno>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
@@ -47,9 +49,36 @@ std::string read_file(const std::filesystem::path& path) {
   return s;
 }
 
+std::string temporary_suffix() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0 || !host[0]) std::snprintf(host, sizeof host, "localhost");
+  for (char* c = host; *c; ++c)
+    if (*c == '/' || *c == '-') *c = '_';
+  return ".tmp-" + std::string(host) + "-" + std::to_string(::getpid());
+}
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::size_t removed = 0;
+  const std::string mine = temporary_suffix();
+  const std::string prefix = mine.substr(0, mine.rfind('-') + 1);  // ".tmp-HOST-"
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::size_t at = name.rfind(prefix);
+    if (at == std::string::npos) continue;
+    const std::string pid_text = name.substr(at + prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos || pid_text.size() > 9) continue;
+    const pid_t pid = pid_t(std::stol(pid_text));
+    // Only this machine's writers can be asked whether they live (a shared folder may hold
+    // another machine's files, with another prefix).
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH && std::filesystem::remove(e.path(), ec)) ++removed;
+  }
+  return removed;
+}
+
 void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill) {
   std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
+  tmp += temporary_suffix();
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -15,4 +15,10 @@ std::string read_file(const std::filesystem::path& path);
 // std::runtime_error naming the path on failure.
 void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill);
 
+// The temporary write_file_atomic writes beside its file: ".tmp-HOST-PID".
+std::string temporary_suffix();
+// Removes the temporaries in `dir` that writers on this machine left when they died (killed
+// mid-write); returns how many.
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
 }  // namespace fc

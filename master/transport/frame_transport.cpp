@@ -10,11 +10,12 @@ namespace fc {
 
 bool MpiTransport::is_master() const { return mpi_.rank() == 0; }
 
-void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene) {
+void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene, double first_wait) {
   std::vector<std::byte> bytes;
   if (is_master()) bytes = serialize(*scene);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::span<const std::byte> view = mpi_.broadcast_view(bytes, compress_);
+  const std::span<const std::byte> view =
+      mpi_.broadcast_view(bytes, compress_, {first_wait, "the scene"}, {timeouts_.first_frame, "the rest of the scene"});
   if (!is_master()) {
     scene = std::make_shared<const Scene>(deserialize_scene(view));  // checked: a garbled image is an error, not a scene
   } else {
@@ -25,17 +26,26 @@ void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene) {
 }
 
 void MpiTransport::share_scene(std::shared_ptr<const Scene>& scene, View& style) {
-  broadcast_scene(scene);
-  mpi_.broadcast_raw(&style, sizeof style);
+  broadcast_scene(scene, timeouts_.scene);  // the master may still be tracing, extruding, ...
+  mpi_.broadcast_raw(&style, sizeof style, {timeouts_.first_frame, "the view settings"});
 }
 
 void MpiTransport::share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) {
-  mpi_.broadcast_raw(&message, sizeof message);
-  if (message.new_scene) broadcast_scene(scene);
+  // A renderer waits for the master's next frame while the master draws and writes its own.
+  const double wait = frames_ == 0 ? timeouts_.first_frame : 2.0 * timeouts_.frame + 1.0;
+  mpi_.broadcast_raw(&message, sizeof message, {wait, "the next frame's state"});
+  ++frames_;
+  if (message.new_scene) {
+    broadcast_scene(scene, timeouts_.first_frame);
+    long_barrier_ = true;  // every rank uploads it before the swap
+  }
 }
 
 std::function<void()> MpiTransport::before_swap() {
-  return [this] { mpi_.barrier(); };
+  return [this] {
+    mpi_.frame_barrier(frames_, {long_barrier_ ? timeouts_.first_frame : timeouts_.frame, "the frame barrier"});
+    long_barrier_ = false;
+  };
 }
 
 }  // namespace fc

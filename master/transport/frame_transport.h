@@ -48,19 +48,29 @@ class LocalTransport final : public FrameTransport {
   std::function<void()> before_swap() override { return {}; }
 };
 
+// How long ranks wait for each other before a hung one ends the job (config/display.h).
+struct MpiTimeouts {
+  double frame = 10.0;          // a frame's barrier
+  double first_frame = 120.0;   // the first frame's, and those of frames with a new scene
+  double scene = 3600.0;        // the master building the scene it starts with
+};
+
 // Ranks of an MPI job; `compress` LZ4-compresses scene broadcasts.
 class MpiTransport final : public FrameTransport {
  public:
-  MpiTransport(const MpiSession& mpi, bool compress) : mpi_(mpi), compress_(compress) {}
+  MpiTransport(const MpiSession& mpi, bool compress, MpiTimeouts timeouts = {}) : mpi_(mpi), compress_(compress), timeouts_(timeouts) {}
   bool is_master() const override;
   void share_scene(std::shared_ptr<const Scene>& scene, View& style) override;
   void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) override;
   std::function<void()> before_swap() override;
 
  private:
-  void broadcast_scene(std::shared_ptr<const Scene>& scene);
+  void broadcast_scene(std::shared_ptr<const Scene>& scene, double first_wait);
   const MpiSession& mpi_;
   bool compress_;
+  MpiTimeouts timeouts_;
+  std::uint64_t frames_ = 0;    // frames shared so far
+  bool long_barrier_ = true;    // the next barrier waits first_frame (first frame, new scene)
 };
 
 }  // namespace fc

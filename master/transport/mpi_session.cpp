@@ -16,20 +16,35 @@
 namespace fc {
 
 namespace {
-// Waits for a request by testing it: for the first 200 microseconds without pause (a frame's
+constexpr int kArrivedTag = 7301;  // a renderer's check-in at the frame barrier
+
+// Waits for requests by testing them: for the first 200 microseconds without pause (a frame's
 // state and barrier take about that long), then sleeping a little longer each time, up to
-// 2 ms, so that a rank waiting for the next frame or scene uses almost no CPU.
-void wait_sleeping(MPI_Request& request) {
-  const auto t0 = std::chrono::steady_clock::now();
+// 2 ms, so that a rank waiting for the next frame or scene uses almost no CPU. False when
+// `seconds` (> 0) passed first.
+bool wait_sleeping(MPI_Request* requests, int count, double seconds) {
+  using clock = std::chrono::steady_clock;
+  const auto limit = std::chrono::duration<double>(seconds);
+  auto t0 = clock::now(), last = t0;
   int done = 0;
   auto pause = std::chrono::microseconds(50);
   for (;;) {
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-    if (done) break;
-    if (std::chrono::steady_clock::now() - t0 < std::chrono::microseconds(200)) continue;
+    MPI_Testall(count, requests, &done, MPI_STATUSES_IGNORE);
+    if (done) return true;
+    const auto now = clock::now();
+    // Polls are at most 2 ms apart: a far longer gap means this rank itself was stopped, and
+    // the others get their full time again (if they died meanwhile, MPI ends this rank too).
+    if (seconds > 0.0 && now - last > 0.5 * limit) t0 = now;
+    last = now;
+    if (seconds > 0.0 && now - t0 > limit) return false;
+    if (now - t0 < std::chrono::microseconds(200)) continue;
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(2000));
   }
+}
+
+void wait_for(const MpiSession& mpi, MPI_Request& request, const MpiWait& wait) {
+  if (!wait_sleeping(&request, 1, wait.seconds)) mpi.end_hung(wait);
 }
 
 // A chunk of a transfer that has begun: blocking, so MPI progresses it at full speed (progress
@@ -72,6 +87,13 @@ std::unique_ptr<MpiSession> MpiSession::start_if_launched() {
   // FLOWCAVE_MPI_SHARED_MEMORY=0 sends everything through MPI_Bcast, as between machines (tests).
   const char* shared = std::getenv("FLOWCAVE_MPI_SHARED_MEMORY");
   s->one_machine_ = all_here != 0 && !(shared && std::string(shared) == "0");
+  // Every rank's host, for the messages that name a hung rank's node.
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  int length = 0;
+  MPI_Get_processor_name(host, &length);
+  std::vector<char> all(std::size_t(s->size_) * MPI_MAX_PROCESSOR_NAME);
+  MPI_Allgather(host, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, all.data(), MPI_MAX_PROCESSOR_NAME, MPI_CHAR, MPI_COMM_WORLD);
+  for (int r = 0; r < s->size_; ++r) s->nodes_.emplace_back(all.data() + std::size_t(r) * MPI_MAX_PROCESSOR_NAME);
   return s;
 }
 
@@ -80,9 +102,9 @@ MpiSession::~MpiSession() {
   MPI_Finalize();
 }
 
-std::span<const std::byte> MpiSession::share_on_machine(const std::byte* data, std::size_t size) const {
+std::span<const std::byte> MpiSession::share_on_machine(const std::byte* data, std::size_t size, const MpiWait& wait) const {
   SharedWindow& w = *window_;
-  barrier();  // nobody still reads the window's last contents
+  barrier(wait);  // nobody still reads the window's last contents
   if (size > w.capacity) {  // every rank knows the size: growing is collective
     if (w.window != MPI_WIN_NULL) MPI_Win_free(&w.window);
     const std::size_t capacity = std::max(size, w.capacity * 2);
@@ -97,34 +119,35 @@ std::span<const std::byte> MpiSession::share_on_machine(const std::byte* data, s
     w.capacity = capacity;
   }
   if (rank_ == 0 && size) std::memcpy(w.base, data, size);
-  barrier();  // written
+  barrier(wait);  // written
   return {w.base, size};
 }
 
-std::span<const std::byte> MpiSession::broadcast_view(const std::vector<std::byte>& bytes, bool compress) const {
+std::span<const std::byte> MpiSession::broadcast_view(const std::vector<std::byte>& bytes, bool compress, const MpiWait& first,
+                                                      const MpiWait& wait) const {
   std::uint64_t size = bytes.size();
-  broadcast_raw(&size, sizeof size);
-  if (one_machine_ && size >= (std::uint64_t(1) << 20)) return share_on_machine(bytes.data(), std::size_t(size));
+  broadcast_raw(&size, sizeof size, first);
+  if (one_machine_ && size >= (std::uint64_t(1) << 20)) return share_on_machine(bytes.data(), std::size_t(size), wait);
   // Rank 0 only reads its bytes: broadcast() changes the vector on the other ranks alone.
   std::vector<std::byte>& buffer = rank_ == 0 ? const_cast<std::vector<std::byte>&>(bytes) : inbox_;
-  broadcast(buffer, compress);
+  broadcast(buffer, compress, std::size_t(32) << 20, wait);
   return {buffer.data(), buffer.size()};
 }
 
-void MpiSession::broadcast_raw(void* data, std::size_t size) const {
+void MpiSession::broadcast_raw(void* data, std::size_t size, const MpiWait& wait) const {
   MPI_Request r;
   MPI_Ibcast(data, int(size), MPI_BYTE, 0, MPI_COMM_WORLD, &r);
-  wait_sleeping(r);
+  wait_for(*this, r, wait);
 }
 
-void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::size_t chunk) const {
+void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::size_t chunk, const MpiWait& wait) const {
   std::uint64_t header[3] = {bytes.size(), compress ? 1u : 0u, chunk};
-  broadcast_raw(header, sizeof header);
+  broadcast_raw(header, sizeof header, wait);
   const std::uint64_t total = header[0];
   compress = header[1] != 0;
   chunk = std::size_t(header[2]);
   if (one_machine_ && total >= (std::uint64_t(1) << 20)) {
-    const std::span<const std::byte> view = share_on_machine(bytes.data(), std::size_t(total));
+    const std::span<const std::byte> view = share_on_machine(bytes.data(), std::size_t(total), wait);
     if (rank_ != 0) bytes.assign(view.begin(), view.end());
     return;
   }
@@ -149,10 +172,54 @@ void MpiSession::broadcast(std::vector<std::byte>& bytes, bool compress, std::si
   }
 }
 
-void MpiSession::barrier() const {
+void MpiSession::barrier(const MpiWait& wait) const {
   MPI_Request r;
   MPI_Ibarrier(MPI_COMM_WORLD, &r);
-  wait_sleeping(r);
+  wait_for(*this, r, wait);
+}
+
+void MpiSession::frame_barrier(std::uint64_t frame, const MpiWait& wait) const {
+  std::uint8_t go = 1;
+  if (rank_ == 0) {
+    // Check-ins by point-to-point messages, so rank 0 knows exactly who has not arrived.
+    std::vector<MPI_Request> arrived(std::size_t(size_ - 1));
+    std::vector<std::uint64_t> frames(std::size_t(size_ - 1));
+    for (int r = 1; r < size_; ++r)
+      MPI_Irecv(&frames[std::size_t(r - 1)], 1, MPI_UINT64_T, r, kArrivedTag, MPI_COMM_WORLD, &arrived[std::size_t(r - 1)]);
+    if (!wait_sleeping(arrived.data(), size_ - 1, wait.seconds)) {
+      std::string late;
+      for (int r = 1; r < size_; ++r) {
+        int done = 0;
+        MPI_Test(&arrived[std::size_t(r - 1)], &done, MPI_STATUS_IGNORE);
+        if (!done) late += (late.empty() ? "" : ", ") + std::string("rank ") + std::to_string(r) + " (node " + node_of(r) + ")";
+      }
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%.1f", wait.seconds);
+      abort(late + " did not reach the barrier of frame " + std::to_string(frame) + " within " + seconds +
+            " s (the display's \"frame_timeout\"): stopped, a stuck driver or a frozen node? Ending the job");
+    }
+    MPI_Request r;
+    MPI_Ibcast(&go, 1, MPI_BYTE, 0, MPI_COMM_WORLD, &r);
+    wait_for(*this, r, {wait.seconds, "the renderers to hear the frame barrier end"});
+    return;
+  }
+  MPI_Request sent;
+  MPI_Isend(&frame, 1, MPI_UINT64_T, 0, kArrivedTag, MPI_COMM_WORLD, &sent);
+  MPI_Request r;
+  MPI_Ibcast(&go, 1, MPI_BYTE, 0, MPI_COMM_WORLD, &r);
+  // Rank 0 names the late ranks first; only a master that is itself stopped leaves this wait
+  // to run out.
+  const MpiWait master{2.0 * wait.seconds + 1.0, "the end of the frame barrier"};
+  if (!wait_sleeping(&sent, 1, master.seconds)) end_hung(master);
+  wait_for(*this, r, master);
+}
+
+void MpiSession::end_hung(const MpiWait& wait) const {
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", wait.seconds);
+  if (rank_ == 0) abort(std::string("waited ") + seconds + " s for " + wait.what + " in vain: a renderer is not responding; ending the job");
+  abort("no word from the master (rank 0, node " + node_of(0) + ") for " + seconds + " s while waiting for " + wait.what +
+        ": it (or a rank relaying for it) has stopped: a hung process, a stuck driver or a frozen node? Ending the job");
 }
 
 std::vector<std::string> MpiSession::gather(const std::string& text) const {
@@ -171,7 +238,8 @@ std::vector<std::string> MpiSession::gather(const std::string& text) const {
 }
 
 void MpiSession::abort(const std::string& why) const {
-  std::fprintf(stderr, "flowcave: rank %d: %s\n", rank_, why.c_str());
+  if (nodes_.empty()) std::fprintf(stderr, "flowcave: rank %d: %s\n", rank_, why.c_str());
+  else std::fprintf(stderr, "flowcave: rank %d (node %s): %s\n", rank_, nodes_[std::size_t(rank_)].c_str(), why.c_str());
   std::fflush(stderr);
   MPI_Abort(MPI_COMM_WORLD, 1);
   std::abort();

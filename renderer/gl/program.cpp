@@ -36,9 +36,11 @@ GLenum stage_of(std::string_view name) {
   throw std::invalid_argument("shader '" + std::string(name) + "': unknown stage (use .vert, .frag or .comp)");
 }
 
-// Replaces each `#include "name"` line with that embedded shader, followed by a #line directive
-// so the driver's line numbers still count lines of the including file.
-std::string expand_includes(const ShaderSource& s, std::string_view defines) {
+// Replaces each `#include "name"` line with that embedded shader (its own includes expanded
+// too, to a small depth), followed by a #line directive so the driver's line numbers still
+// count lines of the including file.
+std::string expand_includes(const ShaderSource& s, std::string_view defines, int depth = 0) {
+  if (depth > 8) throw std::runtime_error("shader '" + std::string(s.name) + "': includes nest deeper than 8 (a cycle?)");
   std::string out;
   std::size_t line = 1, at = 0;
   while (at < s.text.size()) {
@@ -48,8 +50,8 @@ std::string expand_includes(const ShaderSource& s, std::string_view defines) {
     constexpr std::string_view directive = "#include \"";
     if (l.starts_with(directive) && l.size() > directive.size() && l.back() == '"') {
       const std::string_view name = l.substr(directive.size(), l.size() - directive.size() - 1);
-      out += embedded_shader(name).text;
-      out += "\n#line " + std::to_string(line + 1) + "\n";
+      out += expand_includes(embedded_shader(name), {}, depth + 1);
+      out += "#line " + std::to_string(line + 1) + "\n";
     } else {
       out += l;
       out += '\n';

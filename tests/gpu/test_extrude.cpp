@@ -87,6 +87,41 @@ TEST(Extrude, StraightCircleTubeIsClosedWithTheRightVolumeAndCounts) {
   for (std::size_t i = 0; i < m.vertex_count(); ++i) EXPECT_NEAR(glm::length(m.normals[i]), 1.f, 1e-5f);
 }
 
+// Side triangles whose winding disagrees with their vertices' normals: a folded tube.
+int folded_triangles(const Mesh& m) {
+  int folded = 0;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const std::uint32_t a = m.indices[3 * t], b = m.indices[3 * t + 1], c = m.indices[3 * t + 2];
+    const glm::vec3 face = glm::cross(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]);
+    if (glm::length(face) < 1e-12f) continue;
+    folded += glm::dot(face, m.normals[a] + m.normals[b] + m.normals[c]) < 0.f;
+  }
+  return folded;
+}
+
+// A boundary hit a hair past the last vertex (here 1e-6, sideways) gives a tangent of noise;
+// the vertex before gives way, so the rings do not fold and the line still ends there.
+TEST(Extrude, ATinyLastSegmentDoesNotFoldTheTube) {
+  std::vector<glm::vec3> line;
+  for (int i = 0; i <= 10; ++i) line.push_back({0.1f * float(i), 0, 0});
+  line.push_back(line.back() + glm::vec3(0, 1e-6f, 0));
+  std::vector<glm::vec3> inner = line;  // and one in the middle of a line
+  inner.insert(inner.begin() + 5, inner[4] + glm::vec3(0, 0, 2e-6f));
+  for (const auto& points : {line, inner}) {
+    const LineSet s = with_attributes({points});
+    ExtrudeParams p;
+    p.radius = 0.02f;
+    p.glyphs = {{{0.f, make_circle(16)}}, MorphMode::Continuous, 0.f};
+    const Mesh m = extrude_lines(s, p, cpu());
+    EXPECT_EQ(folded_triangles(m), 0);
+    EXPECT_EQ(m.ring_count(), 11u) << "one vertex of the tiny segment merged away";
+    EXPECT_GT(expect_closed_and_oriented(m), 0.0);
+    float end = 0.f;
+    for (const glm::vec3& c : m.ring_center) end = std::max(end, c.x);
+    EXPECT_FLOAT_EQ(end, 1.f) << "the line still ends where it ended";
+  }
+}
+
 TEST(Extrude, EveryGlyphGivesClosedOutwardSegments) {
   const LineSet s = with_attributes({helix_points(40), {{0, 0, 3}, {0.3f, 0.1f, 3}, {0.6f, 0, 3.2f}}});
   for (const Glyph& g : {make_circle(12), make_quad(12), make_star(12), make_triangle(12), make_ellipse(12, 1, 0.3f)}) {
