@@ -71,7 +71,7 @@ Screen parse_screen(const std::string& name, const nlohmann::json& j, const std:
 
 WallLayout parse_wall(const nlohmann::json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "a wall is an object");
-  allow_keys(j, path, {"rows", "columns", "tile_size", "bezel", "tile_resolution", "origin", "right", "up", "bezel_compensation", "nodes"});
+  allow_keys(j, path, {"rows", "columns", "tile_size", "bezel", "tile_resolution", "origin", "right", "up", "bezel_compensation", "exact_tiles", "nodes"});
   WallLayout w;
   if (j.contains("rows")) w.rows = integer(j["rows"], path + "/rows", 1, 64);
   if (j.contains("columns")) w.columns = integer(j["columns"], path + "/columns", 1, 64);
@@ -99,6 +99,7 @@ WallLayout parse_wall(const nlohmann::json& j, const std::string& path) {
   w.up_dir = glm::normalize(w.up_dir);
   if (std::fabs(glm::dot(w.right_dir, w.up_dir)) > 1e-3f) throw ConfigError(path + "/up", "must be orthogonal to \"right\"");
   if (j.contains("bezel_compensation")) w.bezel_compensation = boolean(j["bezel_compensation"], path + "/bezel_compensation");
+  if (j.contains("exact_tiles")) w.exact_tiles = boolean(j["exact_tiles"], path + "/exact_tiles");
   return w;
 }
 

@@ -80,7 +80,7 @@ View eye_view(const Display& d, const Window& w, const EyeView& v, const HeadPos
                                v.viewport[3], style);
       tile.full_size = plane->full_size;
       tile.image_offset = plane->tile_offsets[std::size_t(screen - d.wall->first_screen)];
-      tile.exact = true;  // bit for bit its part of the whole wall (renderer/view.h)
+      tile.exact = d.wall->exact_tiles;  // bit for bit its part of the whole wall (renderer/view.h)
       return tile;
     }
   }

@@ -111,6 +111,9 @@ void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   if (exact) {
     glUniform1i(glGetUniformLocation(prog, "u_cull_back"), cull);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, indices.get());  // the MBOIT moments read corners
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, positions.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, rings.get());
   }
   if (cull) glDisable(GL_CULL_FACE);
   glBindVertexArray(vao.get());

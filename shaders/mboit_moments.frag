@@ -1,6 +1,8 @@
 #version 450 core
 // MBOIT pass 1: each transparent fragment adds its absorbance moments (additive blending into
 // an R32F and one or two RGBA32F targets).
+// Exact mode: the moments from the triangle's corners (volumetric.glsl EXACT_INPUTS).
+#define EXACT_INPUTS 1
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"
@@ -12,6 +14,7 @@ layout(location = 2) out vec4 out_b_extra;  // moments 5-8; unused with four
 
 void main() {
   if (!begin_exact_fragment(fragment_depth())) discard;
+  load_exact_inputs();
   float alpha = fragment_alpha(view_ray());
   if (alpha <= 0.0) discard;
   float a = absorbance_of(alpha);

@@ -1,6 +1,7 @@
 #version 450 core
 // MBOIT pass 2: each fragment's colour weighted by its alpha and the transmittance the moments
 // reconstruct in front of it (additive into an RGBA32F target: rgb = sum c a T, a = sum a T).
+#define EXACT_INPUTS 1
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"
@@ -14,6 +15,7 @@ layout(location = 0) out vec4 out_accum;
 
 void main() {
   if (!begin_exact_fragment(fragment_depth())) discard;
+  load_exact_inputs();
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
   if (alpha <= 0.0) discard;

@@ -14,15 +14,9 @@ in float v_radius;
 in float v_opacity;
 #if FC_AO
 in float v_occlusion;
-#define OCCLUSION v_occlusion
-#else
-#define OCCLUSION 0.0
 #endif
 #if FC_PULSE
 in float v_arc;
-#define ARC v_arc
-#else
-#define ARC 0.0
 #endif
 
 uniform vec3 u_eye;
@@ -48,6 +42,99 @@ uniform vec2 u_depth_range;
 #endif
 
 #include "exact_fragment.glsl"
+
+// What a fragment's opacity is made of. Interpolated by the rasterizer; in exact mode, where
+// the pass sums what it computes (the MBOIT moments: EXACT_INPUTS), interpolated here from
+// the triangle's corners by the exact point's barycentric coordinates, so that a tile sums the
+// same moments as the whole wall (six and eight power moments magnify any difference).
+#ifndef EXACT_INPUTS
+#define EXACT_INPUTS 0
+#endif
+#if FC_EXACT && EXACT_INPUTS
+layout(std430, binding = 0) readonly buffer Rings { vec4 ring[]; };
+layout(std430, binding = 1) readonly buffer Indices { uint mesh_index[]; };
+layout(std430, binding = 2) readonly buffer Positions { float mesh_position[]; };
+layout(std430, binding = 4) readonly buffer RingIds { uint mesh_ring[]; };
+struct TubeInputs {
+  vec3 world, glyph_position, frame_normal, frame_binormal;
+  float value, glyph_value, radius, opacity, occlusion, arc;
+};
+TubeInputs exact_inputs;
+
+// One corner's inputs as mesh.vert makes them.
+TubeInputs corner_inputs(uint v) {
+  vec3 position = vec3(mesh_position[3u * v], mesh_position[3u * v + 1u], mesh_position[3u * v + 2u]);
+  uint at = 5u * mesh_ring[v];
+  vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
+  float width = pulse_width() ? max(pulse_factor(d.y), 0.15) : 1.0;
+  TubeInputs t;
+  t.world = a.xyz + (position - a.xyz) * width;
+  t.glyph_position = a.w > 0.0 ? (position - a.xyz) / a.w : vec3(0.0);
+  t.frame_normal = b.xyz;
+  t.frame_binormal = c.xyz;
+  t.value = d.x;
+  t.glyph_value = b.w;
+  t.radius = a.w * width;
+  t.opacity = c.w;
+  vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - t.world);
+  vec3 w = to_eye * to_eye;
+  t.occlusion = w.x * (to_eye.x >= 0.0 ? e.x : e.y) + w.y * (to_eye.y >= 0.0 ? e.z : e.w) + w.z * (to_eye.z >= 0.0 ? d.z : d.w);
+  t.arc = d.y;
+  return t;
+}
+
+// Fills exact_inputs for this fragment; call first.
+void load_exact_inputs() {
+  uint k = 3u * uint(gl_PrimitiveID);
+  TubeInputs c0 = corner_inputs(mesh_index[k]), c1 = corner_inputs(mesh_index[k + 1u]), c2 = corner_inputs(mesh_index[k + 2u]);
+  bool front;
+  vec3 x = exact_point(exact_plane(front));
+  vec3 e1 = c1.world - c0.world, e2 = c2.world - c0.world, q = x - c0.world;
+  float d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2), q1 = dot(q, e1), q2 = dot(q, e2);
+  float den = d11 * d22 - d12 * d12;
+  float l1 = den != 0.0 ? (d22 * q1 - d12 * q2) / den : 0.0, l2 = den != 0.0 ? (d11 * q2 - d12 * q1) / den : 0.0, l0 = 1.0 - l1 - l2;
+  exact_inputs.world = x;
+  exact_inputs.glyph_position = l0 * c0.glyph_position + l1 * c1.glyph_position + l2 * c2.glyph_position;
+  exact_inputs.frame_normal = l0 * c0.frame_normal + l1 * c1.frame_normal + l2 * c2.frame_normal;
+  exact_inputs.frame_binormal = l0 * c0.frame_binormal + l1 * c1.frame_binormal + l2 * c2.frame_binormal;
+  exact_inputs.value = l0 * c0.value + l1 * c1.value + l2 * c2.value;
+  exact_inputs.glyph_value = l0 * c0.glyph_value + l1 * c1.glyph_value + l2 * c2.glyph_value;
+  exact_inputs.radius = l0 * c0.radius + l1 * c1.radius + l2 * c2.radius;
+  exact_inputs.opacity = l0 * c0.opacity + l1 * c1.opacity + l2 * c2.opacity;
+  exact_inputs.occlusion = l0 * c0.occlusion + l1 * c1.occlusion + l2 * c2.occlusion;
+  exact_inputs.arc = l0 * c0.arc + l1 * c1.arc + l2 * c2.arc;
+}
+#define F_WORLD exact_inputs.world
+#define F_GLYPH_POSITION exact_inputs.glyph_position
+#define F_FRAME_NORMAL exact_inputs.frame_normal
+#define F_FRAME_BINORMAL exact_inputs.frame_binormal
+#define F_VALUE exact_inputs.value
+#define F_GLYPH_VALUE exact_inputs.glyph_value
+#define F_RADIUS exact_inputs.radius
+#define F_OPACITY exact_inputs.opacity
+#define OCCLUSION (FC_AO != 0 ? exact_inputs.occlusion : 0.0)
+#define ARC (FC_PULSE != 0 ? exact_inputs.arc : 0.0)
+#else
+void load_exact_inputs() {}
+#define F_WORLD v_world
+#define F_GLYPH_POSITION v_glyph_position
+#define F_FRAME_NORMAL v_frame_normal
+#define F_FRAME_BINORMAL v_frame_binormal
+#define F_VALUE v_value
+#define F_GLYPH_VALUE v_glyph_value
+#define F_RADIUS v_radius
+#define F_OPACITY v_opacity
+#if FC_AO
+#define OCCLUSION v_occlusion
+#else
+#define OCCLUSION 0.0
+#endif
+#if FC_PULSE
+#define ARC v_arc
+#else
+#define ARC 0.0
+#endif
+#endif
 
 // Which side of its triangle a fragment shows (+1: the front): in exact mode from the
 // triangle's plane, else from the provoking vertex (mesh.vert).
@@ -85,7 +172,7 @@ bool begin_exact_fragment(float depth) {
 
 const float MAX_INV_SIN = 5.0;
 
-vec3 view_ray() { return u_orthographic ? u_view_dir : normalize(v_world - u_eye); }
+vec3 view_ray() { return u_orthographic ? u_view_dir : normalize(F_WORLD - u_eye); }
 
 // Distance from the eye along the view ray (orthographic: along the view direction); in exact
 // mode to the point on the triangle's plane, so the moments are the same in a tile.
@@ -102,7 +189,7 @@ float moment_distance() {
 // -1 when the projected ray misses the bounding circle (the fragment is discarded).
 float modulated(float alpha) {
   float pulse = pulse_width() ? 1.0 : pulse_factor(ARC);  // per fragment: the smooth variant
-  float by_value = texture(u_opacity_map, clamp(v_value, 0.0, 1.0)).r;
+  float by_value = texture(u_opacity_map, clamp(F_VALUE, 0.0, 1.0)).r;
 #if FC_AO
   by_value *= texture(u_ao_opacity_map, clamp(OCCLUSION, 0.0, 1.0)).r;
 #endif
@@ -111,20 +198,20 @@ float modulated(float alpha) {
   int k = min(int(t), 2);
   by_value *= mix(u_depth_opacity[k], u_depth_opacity[k + 1], t - float(k));
 #endif
-  return alpha * v_opacity * pulse * by_value;
+  return alpha * F_OPACITY * pulse * by_value;
 }
 
 float fragment_alpha(vec3 ray) {
-  if (cut_off(v_world, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
+  if (cut_off(F_WORLD, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
   if (!(u_sigma > 0.0)) return modulated(u_alpha);
-  vec3 nrm = normalize(v_frame_normal);
-  vec3 bin = normalize(v_frame_binormal - dot(v_frame_binormal, nrm) * nrm);
+  vec3 nrm = normalize(F_FRAME_NORMAL);
+  vec3 bin = normalize(F_FRAME_BINORMAL - dot(F_FRAME_BINORMAL, nrm) * nrm);
   vec3 tangent = cross(nrm, bin);
   vec3 across = ray - dot(ray, tangent) * tangent;
   float sin_angle = length(across);
   float inv_sin = sin_angle > 1.0 / MAX_INV_SIN ? 1.0 / sin_angle : MAX_INV_SIN;
   if (!(sin_angle > 0.0)) return -1.0;
-  vec3 rel = v_glyph_position;  // centre and position are close: their difference, not each, is interpolated
+  vec3 rel = F_GLYPH_POSITION;  // centre and position are close: their difference, not each, is interpolated
   vec2 o = vec2(dot(rel, nrm), dot(rel, bin));
   vec2 d = normalize(vec2(dot(across, nrm), dot(across, bin)));
   float b = dot(o, d), c = dot(o, o) - u_table_radius * u_table_radius;
@@ -133,9 +220,9 @@ float fragment_alpha(vec3 ray) {
   float s = sqrt(disc);
   vec2 p_in = o + (-b - s) * d, p_out = o + (-b + s) * d;
   float psi_in = atan(p_in.y, p_in.x), psi_out = atan(p_out.y, p_out.x);
-  float layer = texture(u_layer_of_value, clamp(v_glyph_value, 0.0, 1.0)).r;
+  float layer = texture(u_layer_of_value, clamp(F_GLYPH_VALUE, 0.0, 1.0)).r;
   float in_plane = texture(u_distance, vec3((psi_in + PI) / (2.0 * PI), (psi_out + PI) / (2.0 * PI), layer)).r;
-  return modulated(1.0 - exp(-u_sigma * in_plane * v_radius * inv_sin));
+  return modulated(1.0 - exp(-u_sigma * in_plane * F_RADIUS * inv_sin));
 }
 
 vec3 fragment_color(vec3 ray) {

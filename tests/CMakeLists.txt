@@ -120,6 +120,31 @@ add_test(NAME cli.check_frustum_without_guard_band_fails COMMAND ${fc} check-fru
 set_tests_properties(cli.check_frustum_without_guard_band_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.check_frustum_without_guard_band_says_so COMMAND ${fc} check-frustum ${check_scene} --outlines --no-guard-band)
 set_tests_properties(cli.check_frustum_without_guard_band_says_so PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":false")
+# At full resolution: the shipped 3 x 2 wall (6 tiles of 1920 x 1080) and a 4 x 3 wall turned
+# 30 degrees, tilted 10, with bezels of four widths and odd tiles (481 x 271). Tiles draw in
+# exact mode (renderer/view.h), so every pixel matches the whole wall's.
+set(full_scene --field tornado --dims 32 --seeds 120 --max-steps 150)
+set(turned ${PROJECT_SOURCE_DIR}/tests/data/wall4x3_turned.json)
+set(wall3x2 ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json)
+set(full_res_checks
+    "wall3x2_mboit_outlines_focus|${wall3x2}|--outlines --sigma 60 --focus length>=0.3"
+    "wall3x2_mboit8|${wall3x2}|--sigma 60 --moments 8"
+    "wall3x2_lines_halos|${wall3x2}|--illuminated --halo opaque --outlines"
+    "turned_outlines|${turned}|--outlines"
+    "turned_mboit4|${turned}|--sigma 60"
+    "turned_mboit6|${turned}|--sigma 60 --moments 6"
+    "turned_trigonometric8|${turned}|--sigma 60 --moments 8 --trigonometric"
+    "turned_exact_peeling_focus|${turned}|--outlines --sigma 60 --focus length>=0.3 --transparency exact"
+    "turned_transparent_lines_colored_halos|${turned}|--illuminated --halo colored --transparency mboit")
+foreach(check ${full_res_checks})
+  string(REPLACE "|" ";" parts "${check}")
+  list(GET parts 0 name)
+  list(GET parts 1 wall)
+  list(GET parts 2 options)
+  separate_arguments(options)
+  add_test(NAME cli.check_frustum_full_${name} COMMAND ${fc} check-frustum ${full_scene} --display ${wall} ${options})
+  set_tests_properties(cli.check_frustum_full_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true" TIMEOUT 300)
+endforeach()
 add_test(NAME cli.check_frustum_needs_a_wall COMMAND ${fc} check-frustum --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json)
 set_tests_properties(cli.check_frustum_needs_a_wall PROPERTIES PASS_REGULAR_EXPRESSION "needs a display with a \"wall\"")
 add_test(NAME cli.check_frustum_bad_display COMMAND ${fc} check-frustum --display ${scratch}/no_such_display.json)
