@@ -32,7 +32,7 @@ add_executable(flowcave_tests
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
   master/test_hostile_inputs.cpp
-  master/test_reader_fuzz.cpp
+  fuzz/test_fuzz_inputs.cpp
   renderer/test_renderer.cpp
   renderer/test_illuminated_lines.cpp
   renderer/test_moment_passes.cpp
@@ -76,6 +76,19 @@ add_test(NAME cli.extrude_scene COMMAND ${fc} extrude --field tornado --dims 24 
 set_tests_properties(cli.extrude_scene PROPERTIES PASS_REGULAR_EXPRESSION "extruded 20 lines .* triangles")
 add_test(NAME cli.extrude_bad_glyph COMMAND ${fc} extrude --glyph blob)
 set_tests_properties(cli.extrude_bad_glyph PROPERTIES PASS_REGULAR_EXPRESSION "unknown shape 'blob'")
+# --filter keeps file lines as it keeps traced ones, and names an unknown attribute.
+add_test(NAME cli.extrude_file_lines_filtered COMMAND ${fc} extrude --lines ${PROJECT_SOURCE_DIR}/tests/data/lines_ascii.vtk --filter length>=1.5
+         -o ${scratch}/cli_filtered_mesh.vtk)
+set_tests_properties(cli.extrude_file_lines_filtered PROPERTIES PASS_REGULAR_EXPRESSION "extruded 1 lines \\(3 vertices\\)")
+add_test(NAME cli.extrude_file_lines_unknown_filter COMMAND ${fc} extrude --lines ${PROJECT_SOURCE_DIR}/tests/data/lines_ascii.vtk --filter bogus>=1
+         -o ${scratch}/cli_filtered_mesh_bad.vtk)
+set_tests_properties(cli.extrude_file_lines_unknown_filter PROPERTIES PASS_REGULAR_EXPRESSION "filter on 'bogus': no such line attribute")
+# A field with masked (NaN) samples traces, says how many there are, and --nan-as-zero reads them as zero.
+add_test(NAME cli.trace_masked_field COMMAND bash -c
+         "printf '# vtk DataFile Version 3.0\\nmasked\\nASCII\\nDATASET STRUCTURED_POINTS\\nDIMENSIONS 3 2 2\\nPOINT_DATA 12\\nVECTORS v float\\n1 0 0 1 0 0 nan nan nan 1 0 0 1 0 0 nan 0 0\\n1 0 0 1 0 0 nan nan nan 1 0 0 1 0 0 nan nan nan\\n' > '${scratch}/masked.vtk' && '$<TARGET_FILE:flowcave>' trace --field '${scratch}/masked.vtk' --seeds 4 -q -o '${scratch}/masked_lines.vtk' 2>&1 && '$<TARGET_FILE:flowcave>' trace --field '${scratch}/masked.vtk' --nan-as-zero --seeds 4 -q -o '${scratch}/masked_zero.vtk' 2>&1")
+set_tests_properties(cli.trace_masked_field PROPERTIES PASS_REGULAR_EXPRESSION
+                     "masked.vtk: 4 of 12 samples \\(33.33 %\\) are NaN: masked, lines stop there.*traced 4 seeds.*traced 4 seeds")
+set_tests_properties(cli.trace_masked_field PROPERTIES FAIL_REGULAR_EXPRESSION "are NaN.*are NaN")
 add_test(NAME cli.render_tornado COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 30 --max-steps 80
          --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --width 160 --height 120 --out ${scratch}/cli_render)
 set_tests_properties(cli.render_tornado PROPERTIES PASS_REGULAR_EXPRESSION "rendered [0-9]+ triangles, 1 frame at 160x120 headless")
@@ -185,6 +198,12 @@ set_tests_properties(cli.run_playback_is_deterministic PROPERTIES PASS_REGULAR_E
 add_test(NAME cli.run_playback_bad_file COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene} --window no
          --playback ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json)
 set_tests_properties(cli.run_playback_bad_file PROPERTIES PASS_REGULAR_EXPRESSION "wall3x1.json: line 1: not a JSON object|wall3x1.json: line 1: not a flowcave input recording")
+# People walk out of CAVEs: the head behind the front screen (then on it) is said once and the
+# session goes on, every channel drawn.
+add_test(NAME cli.run_head_walks_out_of_the_cave COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene}
+         --window no --cache none --playback ${PROJECT_SOURCE_DIR}/tests/data/head_walks_out.jsonl --out ${scratch}/cli_head_out)
+set_tests_properties(cli.run_head_walks_out_of_the_cave PROPERTIES PASS_REGULAR_EXPRESSION
+                     "the head is behind screen 'front' \\(-1.000 m in front of it\\).*4 windows, 8 eye views, 4 frames headless")
 add_test(NAME cli.bench_input COMMAND ${fc} bench input --display ${PROJECT_SOURCE_DIR}/config/displays/cave4_tracked.json --dims 24 --seeds 40 --max-steps 80 --scale 0.0625 --frames 20 --cache none)
 set_tests_properties(cli.bench_input PROPERTIES PASS_REGULAR_EXPRESSION "\"packet_to_swap_ms\":{\"median\":[0-9.]+.*\"tracker_dropped\":0")
 # The geometry cache: a second run with the same inputs loads; a damaged cache file is reported

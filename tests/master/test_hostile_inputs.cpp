@@ -252,6 +252,20 @@ TEST(HostileInputs, DisplaysRefuseTooManyWindowsPerNodeAndTooManyButtons) {
   }
   wall["wall"]["nodes"] = 2;
   EXPECT_EQ(parse_display(wall).windows.size(), 100u);
+  // The watchdog's timeouts: the first frame waits longer; out-of-range values name their path.
+  wall["frame_timeout"] = 2.5;
+  const Display timed = parse_display(wall);
+  EXPECT_FLOAT_EQ(timed.frame_timeout, 2.5f);
+  EXPECT_FLOAT_EQ(timed.first_frame_timeout(), 120.f);
+  EXPECT_TRUE(timed.wall->exact_tiles);
+  wall["frame_timeout"] = 0;
+  try {
+    parse_display(wall);
+    FAIL() << "a frame timeout of 0 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path, "/frame_timeout");
+  }
+  wall.erase("frame_timeout");
   nlohmann::json pad = {{"vendor", 1}, {"product", 2}, {"report_size", 8}, {"buttons", nlohmann::json::array()}};
   for (int b = 0; b < 40; ++b) pad["buttons"].push_back({{"byte", b % 8}, {"bit", b % 8}, {"role", "grab"}});
   try {

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "renderer/channel_frustum.h"
+#include "renderer/display_frame.h"
 #include "tests/test_paths.h"
 
 namespace fc {
@@ -45,6 +46,30 @@ TEST(ChannelFrustum, OffCentreHeadGivesTheFrustumComputedByHand) {
   EXPECT_NEAR(project_to_channel(f, front.bottom_left).x, -1.f, 1e-5f);
   EXPECT_NEAR(project_to_channel(f, front.top_right()).y, 1.f, 1e-5f);
   EXPECT_THROW(off_axis_frustum(front, glm::vec3(0.f, 1.f, -2.f), n, 20.f), std::invalid_argument);  // behind the wall
+}
+
+// People walk out of CAVEs: a head behind a screen (or on it) sees through it from 1 cm in
+// front, and every channel still gets a frustum.
+TEST(ChannelFrustum, AHeadBehindAScreenSeesFromJustInFrontOfIt) {
+  const Display d = cave();
+  const Screen& front = d.screens[1];
+  EXPECT_NEAR(eye_distance(front, glm::vec3(0.f, 1.f, -1.f)), 0.5f, 1e-6f);
+  EXPECT_NEAR(eye_distance(front, glm::vec3(0.f, 1.f, -2.f)), -0.5f, 1e-6f);
+  const glm::vec3 moved = eye_in_front(front, glm::vec3(0.2f, 1.f, -2.f));
+  EXPECT_NEAR(eye_distance(front, moved), kMinEyeDistance, 1e-6f);
+  EXPECT_NEAR(moved.x, 0.2f, 1e-6f) << "moved along the screen's normal only";
+  EXPECT_EQ(eye_in_front(front, glm::vec3(0.f, 1.f, 0.f)), glm::vec3(0.f, 1.f, 0.f)) << "an eye in front stays where it is";
+  // Every eye view of the CAVE renders with the head outside it.
+  HeadPose out;
+  out.position = glm::vec3(0.f, 1.7f, -2.5f);  // a metre behind the front screen
+  Bounds world;
+  world.add(glm::vec3(-1.f));
+  world.add(glm::vec3(1.f));
+  for (std::size_t w = 0; w < d.windows.size(); ++w)
+    for (const EyeView& v : eye_views_of(d, int(w))) {
+      const ChannelFrustum f = eye_view_frustum(d, d.windows[w], v, out, fit_scene_to_room(world, d), world);
+      EXPECT_TRUE(std::isfinite(f.left) && std::isfinite(f.right) && std::isfinite(f.top) && f.near > 0.f) << "window " << w;
+    }
 }
 
 TEST(ChannelFrustum, EyesSitHalfTheSeparationAlongTheHeadsRight) {

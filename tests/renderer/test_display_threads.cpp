@@ -65,5 +65,25 @@ TEST(DisplayThreads, EveryWindowSwapsTheSameFrameAndMatchesOneThread) {
   EXPECT_LT(bright2, bright1);
 }
 
+// A window whose context cannot be made (a GPU that is not there) is reported by the first
+// frame, naming the reason, and the threads end cleanly: no std::terminate, no hang.
+TEST(DisplayThreads, AContextThatCannotBeMadeIsReportedAndTheThreadsJoin) {
+  FC_REQUIRE_GL();
+  Display cave = scaled_display(load_display((std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/displays/cave4.json").string()), 1.f / 16.f);
+  cave.windows[2].gpu = 63;
+  auto scene = std::make_shared<const Scene>(single_surface_scene(straight_tube(1.f, make_circle(8), 0.3f), grey(), {}, 1));
+  for (int attempt = 0; attempt < 2; ++attempt) {  // twice: nothing is left behind
+    DisplayThreads threads(cave, {0, 1, 2, 3}, View{});
+    FrameState s;
+    s.room_from_world = fit_scene_to_room(bounds_of(scene->surfaces[0].mesh), cave);
+    try {
+      threads.draw_frame(s, scene);
+      FAIL() << "a window on a missing GPU drew";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("no EGL device 63"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fc
