@@ -242,3 +242,16 @@ set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":
 # A row of the paper's tables carries the paper's time for it.
 add_test(NAME cli.bench_ao_paper_row COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 8 --radius 2 --subdiv 2)
 set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "\"paper_seconds\":0\\.14")
+
+# Under the sanitizers (scripts/test.sh), the tests that open windows (GLX under Xvfb) or run
+# MPI jobs check memory errors and undefined behaviour but not leaks: the window system's
+# drivers and Open MPI's components are unloaded before exit, and what they leak cannot be
+# told from ours (tests/sanitizers/lsan.supp holds the libraries that can).
+if(FLOWCAVE_SANITIZE)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${all_tests})
+    if(t MATCHES "^mpi\\." OR t STREQUAL "cli.render_window" OR t STREQUAL "cli.run_cave_windows" OR t STREQUAL "cli.run_simulate_window")
+      set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endif()
+  endforeach()
+endif()
