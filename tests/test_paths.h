@@ -1,6 +1,7 @@
 #pragma once
 // Where tests find checked-in data and write their scratch files.
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,6 +21,13 @@ inline std::filesystem::path scratch_dir() {
     std::filesystem::create_directories(p);
     last = p;
   }
+  return p;
+}
+
+// Writes `content` to `name` in the running test's scratch folder; returns its path.
+inline std::filesystem::path scratch_file(const std::string& name, const std::string& content) {
+  const std::filesystem::path p = scratch_dir() / name;
+  std::ofstream(p, std::ios::binary) << content;
   return p;
 }
 

@@ -27,6 +27,7 @@
 #include "master/io/input_error.h"
 #include "master/io/seed_file.h"
 #include "master/scene_file.h"
+#include "tests/renderer/render_fixtures.h"
 #include "tests/test_paths.h"
 
 namespace fc {
@@ -280,21 +281,7 @@ std::string resealed(std::string image) {
 }
 
 TEST(Fuzz, SceneImages) {
-  Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  m.normals.assign(3, {0, 0, 1});
-  m.ring_of_vertex.assign(3, 0);
-  m.indices = {0, 1, 2};
-  m.ring_line = {0};
-  m.ring_center = {{0, 0, 0}};
-  m.ring_normal = {{0, 1, 0}};
-  m.ring_binormal = {{1, 0, 0}};
-  m.ring_t = {0};
-  m.ring_value = {0.5f};
-  m.ring_radius = {1};
-  m.ring_opacity = {1};
-  m.ring_ao = {1};
-  Scene scene = single_surface_scene(m);
+  Scene scene = single_surface_scene(test::straight_tube(0.5f, make_circle(6), 0.1f));
   LineSurface lines;
   lines.lines.positions = {{0, 0, 0}, {1, 1, 1}};
   lines.lines.offsets = {0, 2};

@@ -26,11 +26,7 @@
 namespace fc {
 namespace {
 
-std::filesystem::path write(const std::string& name, const std::string& content) {
-  const auto p = test::scratch_dir() / name;
-  std::ofstream(p, std::ios::binary) << content;
-  return p;
-}
+std::filesystem::path write(const std::string& name, const std::string& content) { return test::scratch_file(name, content); }
 
 // The error names the file and holds `fragment`.
 template <class Error = InputError>

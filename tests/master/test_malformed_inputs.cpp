@@ -17,11 +17,7 @@
 namespace fc {
 namespace {
 
-std::filesystem::path write(const std::string& name, const std::string& content) {
-  const auto p = test::scratch_dir() / name;
-  std::ofstream(p, std::ios::binary) << content;
-  return p;
-}
+std::filesystem::path write(const std::string& name, const std::string& content) { return test::scratch_file(name, content); }
 
 void expect_input_error(const std::function<void()>& read, const std::filesystem::path& file,
                         const std::string& fragment) {

@@ -4,6 +4,7 @@
 # message naming the stopped rank and its node. Usage: hung_rank.sh FLOWCAVE DISPLAY SCRATCH RANK
 set -uo pipefail
 fc=$1 display=$2 out=$3 rank=${4:-1}
+. "$(dirname "$0")/rank_rendering.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 rm -rf "$out" && mkdir -p "$out"
 # The display with a 2-second frame timeout.
@@ -11,14 +12,7 @@ sed '0,/{/s//{"frame_timeout": 2,/' "$display" > "$out/display.json"
 timeout 90 mpirun --oversubscribe -np 3 "$fc" run --display "$out/display.json" --window no --dims 24 --seeds 20 --max-steps 40 \
   --frames 1000000 --cache none --out "$out/frames" > "$out/log" 2>&1 &
 job=$!
-victim=""
-for _ in $(seq 1 150); do  # until rank 1 is rendering
-  for p in $(pgrep -f -- "--out $out/frames"); do
-    if tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then victim=$p; fi
-  done
-  [ -n "$victim" ] && [ -n "$(ls "$out/frames" 2>/dev/null | grep tile_0_1 | head -1)" ] && break
-  sleep 0.2
-done
+victim=$(rank_rendering "$out" "$rank")
 [ -n "$victim" ] || { echo "rank $rank never started"; cat "$out/log"; kill $job; exit 1; }
 start=$(date +%s%N)
 kill -STOP "$victim"

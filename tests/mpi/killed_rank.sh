@@ -3,19 +3,13 @@
 # message naming the rank (no hang). Usage: killed_rank.sh FLOWCAVE DISPLAY SCRATCH RANK
 set -uo pipefail
 fc=$1 display=$2 out=$3 rank=${4:-1}
+. "$(dirname "$0")/rank_rendering.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 rm -rf "$out" && mkdir -p "$out"
 timeout 60 mpirun --oversubscribe -np 3 "$fc" run --display "$display" --window no --dims 24 --seeds 20 --max-steps 40 \
   --frames 1000000 --cache none --out "$out/frames" > "$out/log" 2>&1 &
 job=$!
-victim=""
-for _ in $(seq 1 100); do  # until rank 1 is rendering
-  for p in $(pgrep -f -- "--out $out/frames"); do
-    if tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then victim=$p; fi
-  done
-  [ -n "$victim" ] && [ -n "$(ls "$out/frames" 2>/dev/null | grep tile_0_1 | head -1)" ] && break
-  sleep 0.2
-done
+victim=$(rank_rendering "$out" "$rank")
 [ -n "$victim" ] || { echo "rank $rank never started"; cat "$out/log"; exit 1; }
 start=$(date +%s%N)
 kill -9 "$victim"
