@@ -72,7 +72,7 @@ struct WallLayout {
   glm::vec3 origin{0.f}, right_dir{1.f, 0.f, 0.f}, up_dir{0.f, 1.f, 0.f};
   bool bezel_compensation = true;    // the image skips what the bezels hide
   // Tiles drawn in exact mode (renderer/view.h View::exact): bit for bit their part of the
-  // whole wall, at about 1.5 (opaque) to 2.4 (MBOIT) times the cost on llvmpipe.
+  // whole wall, at about 1.7 (opaque) to 2 (MBOIT) times the cost on llvmpipe.
   bool exact_tiles = true;
   int first_screen = 0;              // screens[first_screen + row * columns + column]
 };

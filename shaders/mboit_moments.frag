@@ -1,8 +1,7 @@
 #version 450 core
 // MBOIT pass 1: each transparent fragment adds its absorbance moments (additive blending into
 // an R32F and one or two RGBA32F targets).
-// Exact mode: the moments from the triangle's corners (volumetric.glsl EXACT_INPUTS).
-#define EXACT_INPUTS 1
+#define EXACT_INPUTS 1  // exact mode: opacity inputs from the triangle's corners
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"

@@ -1,7 +1,7 @@
 #version 450 core
 // MBOIT pass 2: each fragment's colour weighted by its alpha and the transmittance the moments
 // reconstruct in front of it (additive into an RGBA32F target: rgb = sum c a T, a = sum a T).
-#define EXACT_INPUTS 1
+#define EXACT_INPUTS 1  // exact mode: opacity inputs from the triangle's corners
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"

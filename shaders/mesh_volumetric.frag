@@ -1,6 +1,7 @@
 #version 450 core
 // Transparent tubes blended "over" in draw order (premultiplied): the simple mode, and the
 // reference for a single layer. MBOIT (mboit_*.frag) composites any number of layers.
+#define EXACT_INPUTS 1  // exact mode: opacity inputs from the triangle's corners
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"
@@ -9,6 +10,7 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
   if (!begin_exact_fragment(fragment_depth())) discard;
+  load_exact_inputs();
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
   if (alpha < 0.0) discard;

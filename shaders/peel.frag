@@ -1,6 +1,7 @@
 #version 450 core
 // Exact transparency by depth peeling: each pass keeps, per pixel, the nearest transparent
 // fragment behind the previous pass's layer (the depth test picks the nearest of those left).
+#define EXACT_INPUTS 1  // exact mode: opacity inputs from the triangle's corners
 #include "shading.glsl"
 #include "pulse.glsl"
 #include "volumetric.glsl"
@@ -14,6 +15,7 @@ void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   float z = fragment_depth();
   if (!begin_exact_fragment(z)) discard;
+  load_exact_inputs();
   if (z <= texelFetch(u_previous_depth, px, 0).r || z >= texelFetch(u_opaque_depth, px, 0).r) discard;
   vec3 ray = view_ray();
   float alpha = fragment_alpha(ray);
