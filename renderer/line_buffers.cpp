@@ -62,7 +62,7 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   return b;
 }
 
-void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::vec4& background) const {
+void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::vec4& background, bool exact) const {
   if (!segment_count) return;
   const glm::vec4 halo_color = style.halo == HaloMode::Colored ? glm::vec4(style.halo_color, 1.f) : background;
   glUniform1f(glGetUniformLocation(prog, "u_width"), style.width);
@@ -70,6 +70,8 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1f(glGetUniformLocation(prog, "u_width_scale"), halo ? style.halo_ratio : 1.f);
   glUniform1f(glGetUniformLocation(prog, "u_depth_push"), halo ? style.halo_depth * scene_radius : 0.f);
   glUniform1i(glGetUniformLocation(prog, "u_halo"), halo);
+  const bool strips = halo && exact;
+  glUniform1i(glGetUniformLocation(prog, "u_halo_strips"), strips);
   glUniform4fv(glGetUniformLocation(prog, "u_halo_color"), 1, glm::value_ptr(halo_color));
   glUniform1f(glGetUniformLocation(prog, "u_ambient"), style.shading.ambient);
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
@@ -79,8 +81,8 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1i(glGetUniformLocation(prog, "u_shading"), 14);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
-  glBindVertexArray(halo ? halo_vao.get() : vao.get());
-  glDrawElements(GL_TRIANGLES, GLsizei((halo ? 12 : 6) * segment_count), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(strips ? halo_vao.get() : vao.get());
+  glDrawElements(GL_TRIANGLES, GLsizei((strips ? 12 : 6) * segment_count), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 

@@ -26,8 +26,11 @@ struct LineBuffers {
 
   // Sets the line's uniforms on `program` (current) and draws its strips: the line itself, or
   // its halo (wider by the halo ratio, `halo_depth` behind; its colour is the halo colour, or
-  // `background` for opaque halos). `scene_radius` scales the halo depth.
-  void draw(GLuint program, bool halo, float scene_radius, const glm::vec4& background) const;
+  // `background` for opaque halos). `scene_radius` scales the halo depth. A halo is one strip
+  // whose inside the shader discards, or with `exact` (renderer/view.h View::exact) the two
+  // strips beside the line, whose inner edges are geometry: a wall's tile and the whole wall
+  // then cover the same pixels with it (the discard tests an interpolated value).
+  void draw(GLuint program, bool halo, float scene_radius, const glm::vec4& background, bool exact = false) const;
 };
 
 }  // namespace fc

@@ -24,7 +24,7 @@ void draw_line_halos(const PassInputs& in) {
       if (!prog) prog = use_line_program(in, 0);
       const bool invisible = l->style.halo == HaloMode::Invisible;
       if (invisible) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      l->draw(prog, true, in.scene_radius, in.view.background);
+      l->draw(prog, true, in.scene_radius, in.view.background, in.frame.exact);
       if (invisible) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
 }

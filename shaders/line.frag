@@ -28,6 +28,7 @@ uniform sampler1D u_transfer;
 uniform sampler1D u_opacity_map;
 uniform float u_alpha;
 uniform bool u_halo;              // drawing the halo strip: its colour, the line's opacity
+uniform bool u_halo_strips;       // the halo as the two strips beside the line (exact mode)
 uniform vec4 u_halo_color;       // opaque halos: the background, its alpha included
 uniform float u_width_scale;     // the halo ratio while drawing halos
 uniform bool u_pulse_per_segment;
@@ -106,6 +107,8 @@ float line_alpha() {
 }
 
 void main() {
+  // A halo is the ring around its line: inside, the line itself is drawn (or seen through).
+  if (u_halo && !u_halo_strips && abs(v_side) * u_width_scale < 1.0) discard;
 #if LINE_PASS == 0
   if (cut_off(v_world, u_eye, u_view_dir)) discard;
   if (!pulse_width() && line_pulse() <= 0.0) discard;  // a dash: opaque lines (and their halos) are there or not

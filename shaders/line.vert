@@ -5,9 +5,10 @@
 // the strip has neither gaps nor overlaps: transparent lines blend once per pixel, and short
 // segments cost no more fragments than the line covers. Line ends get square caps. The width
 // is in pixels, or in world units scaled by depth (dense-lines paper §7). Halos are the ring
-// outside the line: two strips per segment beside it, from the line's edge out to the halo
-// ratio, pushed back along the view ray. The ring's inner edge is geometry, not a threshold on
-// an interpolated value, so a wall's tile and the whole wall cover the same pixels with it.
+// outside the line, pushed back along the view ray: one strip wider by the halo ratio whose
+// inside line.frag discards, or in exact mode two strips beside the line, from its edge out,
+// whose inner edge is geometry, not a threshold on an interpolated value, so that a wall's tile
+// and the whole wall cover the same pixels with it.
 #include "pulse.glsl"
 
 // Per line vertex, three vec4s: (position, arc length), (colour value, opacity value, AO +z,
@@ -26,7 +27,7 @@ uniform float u_pixels_per_unit;  // projection[1][1] * height / 2: pixels per w
 uniform float u_width;            // pixels, or world units with u_world_width
 uniform bool u_world_width;
 uniform float u_width_scale;      // 1 for a line, the halo ratio for its halo
-uniform bool u_halo;              // eight corners per segment: the two strips beside the line
+uniform bool u_halo_strips;       // a halo of eight corners per segment: the two strips beside the line
 uniform float u_depth_push;       // world units along the view ray (halos sit behind their line)
 uniform bool u_pulse_per_segment; // the paper's unit: one value per segment (else per vertex)
 
@@ -51,8 +52,8 @@ void main() {
   const uint ends[8] = uint[](0u, 1u, 1u, 0u, 0u, 1u, 1u, 0u);
   float inner = 1.0 / u_width_scale;
   float sides[8] = float[](-1.0, -1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0);
-  if (u_halo) sides = float[](-1.0, -1.0, -inner, -inner, inner, inner, 1.0, 1.0);
-  uint per_segment = u_halo ? 8u : 4u;
+  if (u_halo_strips) sides = float[](-1.0, -1.0, -inner, -inner, inner, inner, 1.0, 1.0);
+  uint per_segment = u_halo_strips ? 8u : 4u;
   uint corner = uint(gl_VertexID) % per_segment;
   uint flags = segment_start[uint(gl_VertexID) / per_segment];
   uint i0 = flags & ~(FIRST_OF_LINE | LAST_OF_LINE);
