@@ -246,11 +246,14 @@ set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "
 # Under the sanitizers (scripts/test.sh), the tests that open windows (GLX under Xvfb) or run
 # MPI jobs check memory errors and undefined behaviour but not leaks: the window system's
 # drivers and Open MPI's components are unloaded before exit, and what they leak cannot be
-# told from ours (tests/sanitizers/lsan.supp holds the libraries that can).
+# told from ours (tests/sanitizers/lsan.supp holds the libraries that can). So do the
+# full-resolution frustum checks: LeakSanitizer's own tracer thread has crashed (signal 11) at
+# the exit of one, with llvmpipe's many threads; their code is leak-checked by the smaller ones.
 if(FLOWCAVE_SANITIZE)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   foreach(t ${all_tests})
-    if(t MATCHES "^mpi\\." OR t STREQUAL "cli.render_window" OR t STREQUAL "cli.run_cave_windows" OR t STREQUAL "cli.run_simulate_window")
+    if(t MATCHES "^mpi\\." OR t MATCHES "^cli\\.check_frustum_full_" OR t STREQUAL "cli.render_window" OR t STREQUAL "cli.run_cave_windows"
+       OR t STREQUAL "cli.run_simulate_window")
       set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
     endif()
   endforeach()
