@@ -125,61 +125,59 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
 
 void DisplayThreads::start_thread(std::size_t i) {
   Shared& s = *shared_;
-  {
-    s.threads.emplace_back([&s, i, index = windows_[i]] {
-      std::unique_ptr<HeadlessContext> headless;
-      std::unique_ptr<Renderer> renderer;
-      bool failed = false;
-      auto fail = [&] {
-        std::lock_guard lock(s.mutex);
-        if (!s.error) s.error = std::current_exception();
-        failed = true;
-      };
-      try {
-        if (s.contexts.empty()) headless = HeadlessContext::create(s.display.windows[std::size_t(index)].gpu);
-        else s.contexts[i]->make_current();
-        renderer = std::make_unique<Renderer>();
-      } catch (...) {
-        fail();
-      }
-      Bounds bounds;  // of the current scene, computed once per version
-      for (;;) {
-        s.go.arrive_and_wait();
-        if (s.stop) break;
-        if (!failed) {
-          try {
-            if (s.scene && (renderer->uploads() == 0 || s.scene->version != renderer->scene_version())) {
-              renderer->set_scene(s.scene);
-              bounds = bounds_of(*s.scene);
-            }
-            const Window& w = s.display.windows[std::size_t(index)];
-            const View style = frame_style(s.style, s.state);
-            if (s.contexts.empty()) {
-              WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
-                                            s.state.room_from_world, bounds, style);
-              std::lock_guard lock(s.mutex);
-              s.frames[i] = std::move(f);
-            } else {
-              present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, style);
-              glFlush();
-            }
-          } catch (...) {
-            fail();
+  s.threads.emplace_back([&s, i, index = windows_[i]] {
+    std::unique_ptr<HeadlessContext> headless;
+    std::unique_ptr<Renderer> renderer;
+    bool failed = false;
+    auto fail = [&] {
+      std::lock_guard lock(s.mutex);
+      if (!s.error) s.error = std::current_exception();
+      failed = true;
+    };
+    try {
+      if (s.contexts.empty()) headless = HeadlessContext::create(s.display.windows[std::size_t(index)].gpu);
+      else s.contexts[i]->make_current();
+      renderer = std::make_unique<Renderer>();
+    } catch (...) {
+      fail();
+    }
+    Bounds bounds;  // of the current scene, computed once per version
+    for (;;) {
+      s.go.arrive_and_wait();
+      if (s.stop) break;
+      if (!failed) {
+        try {
+          if (s.scene && (renderer->uploads() == 0 || s.scene->version != renderer->scene_version())) {
+            renderer->set_scene(s.scene);
+            bounds = bounds_of(*s.scene);
           }
+          const Window& w = s.display.windows[std::size_t(index)];
+          const View style = frame_style(s.style, s.state);
+          if (s.contexts.empty()) {
+            WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
+                                          s.state.room_from_world, bounds, style);
+            std::lock_guard lock(s.mutex);
+            s.frames[i] = std::move(f);
+          } else {
+            present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, style);
+            glFlush();
+          }
+        } catch (...) {
+          fail();
         }
-        s.rendered.arrive_and_wait();  // every window has drawn this frame: swap together
-        // Swapping may happen on any thread; input is read on the main thread (draw_frame).
-        if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
-        {
-          std::lock_guard lock(s.mutex);
-          s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0});
-        }
-        s.done.arrive_and_wait();
       }
-      renderer.reset();  // GL objects go while the context is current
-      if (!s.contexts.empty()) s.contexts[i]->release_current();
-    });
-  }
+      s.rendered.arrive_and_wait();  // every window has drawn this frame: swap together
+      // Swapping may happen on any thread; input is read on the main thread (draw_frame).
+      if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
+      {
+        std::lock_guard lock(s.mutex);
+        s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0});
+      }
+      s.done.arrive_and_wait();
+    }
+    renderer.reset();  // GL objects go while the context is current
+    if (!s.contexts.empty()) s.contexts[i]->release_current();
+  });
 }
 
 DisplayThreads::~DisplayThreads() {

@@ -40,7 +40,7 @@ struct FrameUniforms {
   bool pulse_per_segment = false;  // lines: one pulse value per segment (else per fragment)
   glm::vec2 color_depth_range{1.f, 2.f};  // eye distances colour by depth spans (all geometry)
   float pixels_per_unit = 1.f;  // pixels per world unit at clip w = 1 (world-width lines)
-  // Exact mode (View::exact): fragments decided from per-triangle data, drawn unindexed.
+  // Exact mode (View::exact): fragments decided from per-triangle data (their planes).
   bool exact = false;
   glm::mat4 inverse_view_projection{1.f};
   glm::vec2 pixel_origin{0.f};  // where target pixel (0, 0) lies in the viewport (whole pixels)

@@ -40,6 +40,7 @@ struct Renderer::State {
   View last;  // the last view drawn, for capture
   glm::mat4 last_projection{1.f};
   glm::vec4 pixel_to_ndc{0.f};  // ndc = (pixel + 0.5) * xy + zw
+  GLint max_viewport[2] = {0, 0};  // GL_MAX_VIEWPORT_DIMS, asked once
 };
 
 Renderer::Renderer() : state_(std::make_unique<State>()) { state_->fullscreen_vao = GlVertexArray::create(); }
@@ -118,9 +119,8 @@ void Renderer::draw(const View& v) {
   // llvmpipe clips triangles at them (it has no guard band), and the vertices it makes there
   // round differently in a tile and in the whole image, whose viewports differ by an offset.
   // Out there they cannot change a pixel that is drawn. The targets stay their size.
-  GLint max_viewport[2] = {16384, 16384};
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
-  const int k = std::max(0, std::min({kClipMargin, (max_viewport[0] - full.x - 2 * g) / 2, (max_viewport[1] - full.y - 2 * g) / 2}));
+  if (!s.max_viewport[0]) glGetIntegerv(GL_MAX_VIEWPORT_DIMS, s.max_viewport);
+  const int k = std::max(0, std::min({kClipMargin, (s.max_viewport[0] - full.x - 2 * g) / 2, (s.max_viewport[1] - full.y - 2 * g) / 2}));
   const int m = g + k;  // pixels from the image's edge to the clip planes
   s.last_projection = with_guard_band(v.projection, full.x, full.y, m);
   // Target pixel i is pixel i + image_offset + k of the full image with its margins.

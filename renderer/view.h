@@ -29,8 +29,8 @@ struct View {
   // place in the whole image (depth, facing, the outline pass's inputs), never from values the
   // rasterizer interpolated, which round relative to each target's origin. A tile then renders
   // bit for bit as its part of the whole image: on for the tiles of a wall (and the whole wall
-  // the frustum-split check compares them with). It draws without indices (each vertex reads
-  // its triangle) and writes depth from the fragment shader: slower, so off elsewhere.
+  // the frustum-split check compares them with). It reads each triangle's plane and corners in
+  // the fragment shader and writes depth there: slower, so off elsewhere.
   bool exact = false;
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   // The technique for transparent surfaces: Blended composites "over" in draw order (exact for

@@ -42,16 +42,16 @@ out float v_occlusion;  // line AO of the three hemispheres facing the viewer (Â
 out float v_arc;        // arc length along the line
 #endif
 
+#include "ring_placement.glsl"
+
 void main() {
   uint at = 5u * in_ring;
   vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
 #if FC_PULSE
   v_arc = d.y;
 #endif
-  // A width pulse scales the cross-section about its centre, per ring (the dash keeps a thin
-  // tube rather than none).
   float width = pulse_width() ? max(pulse_factor(d.y), 0.15) : 1.0;
-  vec3 position = a.xyz + (in_position - a.xyz) * width;
+  vec3 position = placed(in_position, in_ring);
   v_world = position;
   v_normal = in_normal;
   v_facing = dot(in_normal, u_orthographic ? -u_view_dir : u_eye - position) >= 0.0 ? 1.0 : -1.0;

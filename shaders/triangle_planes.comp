@@ -13,14 +13,9 @@ layout(std430, binding = 5) writeonly buffer Planes { vec4 triangle_plane[]; };
 uniform uint u_triangles;
 uniform uint u_first;  // dispatches hold at most 65535 groups: later ones start here
 
-// As mesh.vert: a width pulse scales the cross-section about its ring's centre.
-vec3 placed(uint v) {
-  vec3 p = vec3(mesh_position[3u * v], mesh_position[3u * v + 1u], mesh_position[3u * v + 2u]);
-  uint r = mesh_ring[v];
-  vec4 centre = ring[5u * r];
-  float width = pulse_width() ? max(pulse_factor(ring[5u * r + 3u].y), 0.15) : 1.0;
-  return centre.xyz + (p - centre.xyz) * width;
-}
+#include "ring_placement.glsl"
+
+vec3 placed(uint v) { return placed(vec3(mesh_position[3u * v], mesh_position[3u * v + 1u], mesh_position[3u * v + 2u]), mesh_ring[v]); }
 
 void main() {
   uint t = u_first + gl_GlobalInvocationID.x;

@@ -60,6 +60,7 @@ struct TubeInputs {
   float value, glyph_value, radius, opacity, occlusion, arc;
 };
 TubeInputs exact_inputs;
+#include "ring_placement.glsl"
 
 // One corner's inputs as mesh.vert makes them.
 TubeInputs corner_inputs(uint v) {
@@ -68,7 +69,7 @@ TubeInputs corner_inputs(uint v) {
   vec4 a = ring[at], b = ring[at + 1u], c = ring[at + 2u], d = ring[at + 3u], e = ring[at + 4u];
   float width = pulse_width() ? max(pulse_factor(d.y), 0.15) : 1.0;
   TubeInputs t;
-  t.world = a.xyz + (position - a.xyz) * width;
+  t.world = placed(position, mesh_ring[v]);
   t.glyph_position = a.w > 0.0 ? (position - a.xyz) / a.w : vec3(0.0);
   t.frame_normal = b.xyz;
   t.frame_binormal = c.xyz;

@@ -123,6 +123,7 @@ void read_values(TextCursor& c, bool binary, const std::string& type, std::size_
              " values (" + std::to_string(count * size) + " bytes), only " + std::to_string(c.remaining()) + " left");
     }
     const std::string_view b = c.raw(count * size, what);
+    check_allocation(c.file(), std::uint64_t(count) * sizeof(double), what);  // held as doubles: up to 8x the file's bytes
     out.resize(count);
     std::string t = type;
     for (char& ch : t) ch = char(std::tolower(static_cast<unsigned char>(ch)));
@@ -144,6 +145,7 @@ void read_values(TextCursor& c, bool binary, const std::string& type, std::size_
       c.fail(std::string("file is truncated: ") + what + " declares " + std::to_string(count) +
              " values, the file has only " + std::to_string(c.remaining()) + " bytes left");
     }
+    check_allocation(c.file(), std::uint64_t(count) * sizeof(double), what);
     out.resize(count);
     for (std::size_t i = 0; i < count; ++i) out[i] = c.number<double>(what);
   }
