@@ -2,6 +2,7 @@
 add_library(fc_config STATIC
   display.cpp
   glyph_json.cpp
+  scene_spec.cpp
   input_config.cpp
 )
 target_link_libraries(fc_config PUBLIC fc_core nlohmann_json::nlohmann_json)

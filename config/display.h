@@ -12,11 +12,13 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "config/input_config.h"
+#include "core/scene.h"
 
 namespace fc {
 
@@ -122,5 +124,23 @@ std::vector<Screen> wall_screens(const WallLayout& wall);
 // Checks a screen: corners finite, edges non-degenerate and orthogonal within 1e-3 (cosine).
 // Throws ConfigError at `path`.
 void validate_screen(const Screen& s, const std::string& path);
+
+// Where an eye is: the head position, offset by half the separation along the head's right.
+glm::vec3 eye_position(const HeadPose& head, Eye eye, float separation);
+
+// How close to a screen's plane an eye may come: closer (or behind it: people walk out of
+// CAVEs) the eye is moved to this distance in front, so every channel keeps a frustum.
+inline constexpr float kMinEyeDistance = 0.01f;  // metres
+
+// The eye's distance in front of the screen's plane (negative behind it).
+float eye_distance(const Screen& screen, const glm::vec3& eye);
+// The eye, moved along the screen's normal to at least `min_distance` in front of its plane.
+glm::vec3 eye_in_front(const Screen& screen, const glm::vec3& eye, float min_distance = kMinEyeDistance);
+
+
+// The default navigation (room from world): the scene's bounding sphere centred in the box
+// around all screens, its radius 0.35 of the box's largest extent, world z up turned to room y
+// up.
+glm::mat4 fit_scene_to_room(const Bounds& world, const Display& display);
 
 }  // namespace fc

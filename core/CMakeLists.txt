@@ -1,10 +1,14 @@
 # Plain data shared by every part of flowcave. Depends on GLM only.
 add_library(fc_core STATIC
   bytes.cpp
+  line_filter.cpp
+  longitudinal_kernel.cpp
+  trace_params.cpp
   colormap.cpp
   distance_table.cpp
   moment_oit.cpp
   scene.cpp
+  scene_style.cpp
   illuminated_lines.cpp
   glyph.cpp
   line_set.cpp

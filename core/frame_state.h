@@ -22,6 +22,7 @@ struct FrameState {
   glm::vec3 wand_position{0.f};
   glm::quat wand_orientation{1.f, 0.f, 0.f, 0.f};
   std::uint64_t scene_version = 0;  // the scene this frame draws
+  std::uint64_t style_version = 0;  // and the style it draws it with
 };
 
 }  // namespace fc

@@ -4,6 +4,7 @@
 // (§5; dense-lines paper §7) and everything the transfer functions read per vertex.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -62,5 +63,13 @@ struct LineGeometry {
 };
 // Throws std::invalid_argument saying which array disagrees.
 void validate(const LineGeometry& lines);
+
+// Lines drawn as illuminated lines instead of extruded tubes: their style, and the vertex
+// attributes the colour and the opacity transfer functions read.
+struct LineDrawing {
+  LineStyle style;
+  std::string color_attribute, opacity_attribute;
+  bool operator==(const LineDrawing&) const = default;
+};
 
 }  // namespace fc

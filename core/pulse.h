@@ -19,6 +19,7 @@ struct Pulse {
   PulseMode mode = PulseMode::StairUp;
   float length = 0.1f;   // active zone, world units
   float spacing = 0.1f;  // the rest of the period
+  bool operator==(const Pulse&) const = default;
 };
 
 // The factor at arc length s for the given phase.

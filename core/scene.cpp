@@ -64,6 +64,31 @@ void validate_material_maps(const Material& m, const std::string& at) {
 }
 }  // namespace
 
+void validate_surface_material(const Material& m, bool has_distance_table, const std::string& at) {
+  if (!(m.sigma >= 0.f) || !(m.alpha >= 0.f && m.alpha <= 1.f) || !(m.roughness > 0.f && m.roughness <= 1.f)) {
+    throw std::invalid_argument(at + "material sigma, alpha or roughness out of range");
+  }
+  if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+  if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
+  if (m.transparent && m.sigma > 0.f && !has_distance_table) throw std::invalid_argument(at + "a volumetric material (sigma > 0) needs the surface's distance table");
+  validate_material_maps(m, at);
+}
+
+void validate_line_look(const Material& m, const LineStyle& y, const std::string& at) {
+  try {
+    validate(y.shading);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(at + e.what());
+  }
+  if (!(y.width > 0.f) || !(y.width <= (y.world_width ? 1e6f : 256.f))) throw std::invalid_argument(at + "line width must be positive (at most 256 pixels)");
+  if (!(y.halo_ratio >= 1.f && y.halo_ratio <= 16.f)) throw std::invalid_argument(at + "halo ratio must be in [1, 16]");
+  if (!(y.halo_depth >= 0.f && y.halo_depth <= 1.f)) throw std::invalid_argument(at + "halo depth must be in [0, 1]");
+  if (unsigned(y.halo) > unsigned(HaloMode::Colored)) throw std::invalid_argument(at + "unknown halo mode");
+  if (!(m.alpha >= 0.f && m.alpha <= 1.f)) throw std::invalid_argument(at + "alpha must be in [0, 1]");
+  if (m.opacity_map.size() == 1 || m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
+  validate_material_maps(m, at);
+}
+
 void validate(const Scene& scene) {
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const Surface& s = scene.surfaces[i];
@@ -78,31 +103,17 @@ void validate(const Scene& scene) {
                         t.distances.size() != std::size_t(t.layers) * std::size_t(t.size) * std::size_t(t.size))) {
       throw std::invalid_argument(at + "distance table sizes disagree");
     }
-    const Material& m = s.material;
-    if (!(m.sigma >= 0.f) || !(m.alpha >= 0.f && m.alpha <= 1.f) || !(m.roughness > 0.f && m.roughness <= 1.f)) {
-      throw std::invalid_argument(at + "material sigma, alpha or roughness out of range");
-    }
-    if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
-    if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
-    if (m.transparent && m.sigma > 0.f && t.size == 0) throw std::invalid_argument(at + "a volumetric material (sigma > 0) needs the surface's distance table");
-    validate_material_maps(m, at);
+    validate_surface_material(s.material, t.size != 0, at);
   }
   for (std::size_t i = 0; i < scene.lines.size(); ++i) {
     const LineSurface& s = scene.lines[i];
     const std::string at = "scene lines " + std::to_string(i) + ": ";
     try {
       validate(s.lines);
-      validate(s.style.shading);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(at + e.what());
     }
-    const LineStyle& y = s.style;
-    if (!(y.width > 0.f) || !(y.width <= (y.world_width ? 1e6f : 256.f))) throw std::invalid_argument(at + "line width must be positive (at most 256 pixels)");
-    if (!(y.halo_ratio >= 1.f && y.halo_ratio <= 16.f)) throw std::invalid_argument(at + "halo ratio must be in [1, 16]");
-    if (!(y.halo_depth >= 0.f && y.halo_depth <= 1.f)) throw std::invalid_argument(at + "halo depth must be in [0, 1]");
-    if (!(s.material.alpha >= 0.f && s.material.alpha <= 1.f)) throw std::invalid_argument(at + "alpha must be in [0, 1]");
-    if (s.material.opacity_map.size() == 1 || s.material.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
-    validate_material_maps(s.material, at);
+    validate_line_look(s.material, s.style, at);
   }
   if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
 }

@@ -97,6 +97,10 @@ std::size_t triangle_count(const Scene& scene);
 
 // Throws std::invalid_argument naming the surface and what is wrong (mesh, table, material).
 void validate(const Scene& scene);
+// The material checks of validate, `at` starting the message: a surface's (a volumetric one
+// needs a distance table), and a line surface's with its style.
+void validate_surface_material(const Material& material, bool has_distance_table, const std::string& at);
+void validate_line_look(const Material& material, const LineStyle& style, const std::string& at);
 
 // A scene of one surface.
 Scene single_surface_scene(Mesh mesh, Material material = {}, DistanceTable table = {}, std::uint64_t version = 1);

@@ -8,6 +8,7 @@ namespace {
 constexpr char kFieldMagic[4] = {'F', 'C', 'V', 'F'};
 constexpr char kLinesMagic[4] = {'F', 'C', 'L', 'S'};
 constexpr char kSceneMagic[4] = {'F', 'C', 'S', 'C'};
+constexpr char kStyleMagic[4] = {'F', 'C', 'S', 'T'};
 constexpr std::size_t kHeaderSize = 4 + 4 + 8 + 8;
 
 std::vector<std::byte> frame(const char (&magic)[4], std::vector<std::byte> payload) {
@@ -210,6 +211,34 @@ Material read_material(ByteReader& r) {
   return m;
 }
 
+void write_line_style(ByteWriter& w, const LineStyle& y) {
+  w.f32(y.width);
+  w.u32(y.world_width ? 1u : 0u);
+  w.u32(std::uint32_t(y.halo));
+  w.f32(y.halo_ratio);
+  w.pod(y.halo_color);
+  w.f32(y.halo_depth);
+  const LineShading& k = y.shading;
+  for (float x : {k.ambient, k.diffuse, k.diffuse_exponent, k.specular, k.shininess}) w.f32(x);
+  w.u32(std::uint32_t(k.texture_size));
+}
+
+LineStyle read_line_style(ByteReader& r) {
+  LineStyle y;
+  y.width = r.f32("line width");
+  y.world_width = r.u32("world width flag") != 0;
+  const std::uint32_t halo = r.u32("halo mode");
+  if (halo > std::uint32_t(HaloMode::Colored)) throw SerializationError("halo mode " + std::to_string(halo) + " is unknown");
+  y.halo = HaloMode(halo);
+  y.halo_ratio = r.f32("halo ratio");
+  y.halo_color = r.pod<glm::vec3>("halo colour");
+  y.halo_depth = r.f32("halo depth");
+  LineShading& k = y.shading;
+  for (float* x : {&k.ambient, &k.diffuse, &k.diffuse_exponent, &k.specular, &k.shininess}) *x = r.f32("line shading");
+  k.texture_size = int(r.u32("line shading texture size"));
+  return y;
+}
+
 }  // namespace
 
 std::vector<std::byte> serialize(const Scene& scene) {
@@ -236,16 +265,7 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.array(g.arc_length);
     w.array(g.occlusion);
     write_material(w, s.material);
-    const LineStyle& y = s.style;
-    w.f32(y.width);
-    w.u32(y.world_width ? 1u : 0u);
-    w.u32(std::uint32_t(y.halo));
-    w.f32(y.halo_ratio);
-    w.pod(y.halo_color);
-    w.f32(y.halo_depth);
-    const LineShading& k = y.shading;
-    for (float x : {k.ambient, k.diffuse, k.diffuse_exponent, k.specular, k.shininess}) w.f32(x);
-    w.u32(std::uint32_t(k.texture_size));
+    write_line_style(w, s.style);
   }
   w.u32(scene.lighting.headlight ? 1u : 0u);
   w.array(scene.lighting.lights);
@@ -282,24 +302,54 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     g.arc_length = r.array<float>("line arc lengths");
     g.occlusion = r.array<std::array<float, 6>>("line occlusion");
     s.material = read_material(r);
-    LineStyle& y = s.style;
-    y.width = r.f32("line width");
-    y.world_width = r.u32("world width flag") != 0;
-    const std::uint32_t halo = r.u32("halo mode");
-    if (halo > std::uint32_t(HaloMode::Colored)) throw SerializationError("scene: halo mode " + std::to_string(halo) + " is unknown");
-    y.halo = HaloMode(halo);
-    y.halo_ratio = r.f32("halo ratio");
-    y.halo_color = r.pod<glm::vec3>("halo colour");
-    y.halo_depth = r.f32("halo depth");
-    LineShading& k = y.shading;
-    for (float* x : {&k.ambient, &k.diffuse, &k.diffuse_exponent, &k.specular, &k.shininess}) *x = r.f32("line shading");
-    k.texture_size = int(r.u32("line shading texture size"));
+    s.style = read_line_style(r);
     scene.lines.push_back(std::move(s));
   }
   scene.lighting.headlight = r.u32("headlight") != 0;
   scene.lighting.lights = r.array<PointLight>("lights");
   expect_end(r, "scene");
   return validated(std::move(scene), "scene");
+}
+
+std::vector<std::byte> serialize(const SceneStyle& style) {
+  ByteWriter w;
+  w.u64(style.version);
+  w.pod(style.view);
+  w.u32(style.lighting.headlight ? 1u : 0u);
+  w.array(style.lighting.lights);
+  w.u32(std::uint32_t(style.surfaces.size()));
+  for (const Material& m : style.surfaces) write_material(w, m);
+  w.u32(std::uint32_t(style.lines.size()));
+  for (std::size_t i = 0; i < style.lines.size(); ++i) {
+    write_material(w, style.lines[i]);
+    write_line_style(w, style.line_styles[i]);
+  }
+  return frame(kStyleMagic, std::move(w.buffer()));
+}
+
+SceneStyle deserialize_scene_style(std::span<const std::byte> bytes) {
+  ByteReader r(unframe(kStyleMagic, bytes, "style"));
+  SceneStyle s;
+  s.version = r.u64("version");
+  s.view = r.pod<RenderStyle>("render style");
+  s.lighting.headlight = r.u32("headlight") != 0;
+  s.lighting.lights = r.array<PointLight>("lights");
+  const std::uint32_t n = r.u32("surface count");
+  if (n > r.remaining()) throw SerializationError("style: surface count " + std::to_string(n) + " is absurd");
+  for (std::uint32_t i = 0; i < n; ++i) s.surfaces.push_back(read_material(r));
+  const std::uint32_t lines = r.u32("line surface count");
+  if (lines > r.remaining()) throw SerializationError("style: line surface count " + std::to_string(lines) + " is absurd");
+  for (std::uint32_t i = 0; i < lines; ++i) {
+    s.lines.push_back(read_material(r));
+    s.line_styles.push_back(read_line_style(r));
+  }
+  expect_end(r, "style");
+  try {
+    validate(s);
+  } catch (const std::invalid_argument& e) {
+    throw SerializationError(std::string("style: ") + e.what());
+  }
+  return s;
 }
 
 }  // namespace fc

@@ -9,6 +9,7 @@
 #include "core/bytes.h"
 #include "core/line_set.h"
 #include "core/scene.h"
+#include "core/scene_style.h"
 #include "core/vector_field.h"
 
 namespace fc {
@@ -18,11 +19,13 @@ inline constexpr std::uint32_t kSerializationVersion = 5;  // 2: directional lin
 std::vector<std::byte> serialize(const VectorField& f);
 std::vector<std::byte> serialize(const LineSet& s);
 std::vector<std::byte> serialize(const Scene& s);  // every surface, material and light
+std::vector<std::byte> serialize(const SceneStyle& s);
 
 // Both throw SerializationError for a wrong magic or version, a size or checksum mismatch,
 // truncation, or contents that fail validation.
 VectorField deserialize_vector_field(std::span<const std::byte> bytes);
 LineSet deserialize_line_set(std::span<const std::byte> bytes);
 Scene deserialize_scene(std::span<const std::byte> bytes);
+SceneStyle deserialize_scene_style(std::span<const std::byte> bytes);
 
 }  // namespace fc

@@ -12,7 +12,6 @@ add_library(fc_gpu STATIC
   distance/traveled_distance.cpp
   extrude/extrude.cpp
   extrude/frames.cpp
-  extrude/longitudinal_kernel.cpp
   ao/line_ao.cpp
   lines/line_geometry.cpp
 )

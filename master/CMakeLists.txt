@@ -1,4 +1,5 @@
-# The master: readers and writers, analytic fields, the trace job, and the flowcave CLI.
+# The master: readers and writers, analytic fields, the stages, the session and its transport.
+# It never includes renderer/: the flowcave executable is the one place that links both.
 add_library(fc_master STATIC
   fields/analytic_fields.cpp
   input/desktop_controls.cpp
@@ -19,12 +20,16 @@ add_library(fc_master STATIC
   io/seed_file.cpp
   io/vti.cpp
   io/vtk_legacy.cpp
+  built_scene.cpp
   progress_bar.cpp
-  extrusion_json.cpp
-  render_json.cpp
   scene_cache.cpp
   scene_file.cpp
   scene_pipeline.cpp
+  session/control_port.cpp
+  session/edit_script.cpp
+  session/run_navigation.cpp
+  session/scene_builder.cpp
+  session/session.cpp
   trace_job.cpp
   transport/frame_transport.cpp
   transport/mpi_session.cpp
@@ -33,7 +38,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
-target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_renderer fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
+target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
                       MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI)
 
 add_executable(flowcave
@@ -50,7 +55,7 @@ add_executable(flowcave
   cli/scene_source.cpp
   cli/render_command.cpp
   cli/run_command.cpp
-  cli/run_navigation.cpp
+  cli/scene_command.cpp
   cli/trace_command.cpp
   cli/trace_options.cpp
 )

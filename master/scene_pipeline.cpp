@@ -1,15 +1,51 @@
 #include "master/scene_pipeline.h"
 
+#include <filesystem>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include "core/line_filter.h"
+#include "gpu/ao/line_ao.h"
+#include "gpu/attributes/curve_attributes.h"
+#include "gpu/attributes/feature_selection.h"
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
 #include "gpu/filter/filter_lines.h"
 #include "gpu/lines/line_geometry.h"
+#include "master/io/field_file.h"
+#include "master/progress_bar.h"
+#include "master/trace_job.h"
 
 namespace fc {
 
 namespace {
+
+// Traced frames (ribbons that show the flow's rotation) need normals from tracing.
+TraceParams effective_tracing(const SceneSpec& s) {
+  TraceParams t = s.tracing;
+  if (s.data.lines.empty() && s.extrusion.params.frames == FrameSource::Traced && t.frame == FrameMode::None) t.frame = FrameMode::Linearized;
+  return t;
+}
+
+// A file's size and modification time: an edited file is a new input.
+std::string stamp(const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::is_regular_file(path, ec)) return "";
+  return " " + std::to_string(std::filesystem::file_size(path)) + " " +
+         std::to_string(std::filesystem::last_write_time(path).time_since_epoch().count());
+}
+
+bool volumetric(const SceneSpec& s) {
+  return !s.render.lines && s.render.transparency != RenderStyle::Transparency::Opaque && s.render.material.sigma > 0.f;
+}
+
+std::vector<LineFilter> parsed_filters(const std::vector<std::string>& texts) {
+  std::vector<LineFilter> f;
+  for (const std::string& t : texts) f.push_back(parse_line_filter(t));
+  return f;
+}
+
 // `make` of all the lines, or with a focus filter of the lines that pass it and of the rest.
 template <class Make>
 auto split_by_focus(const LineSet& lines, const std::string& focus, const Backend& backend, Make make) {
@@ -28,11 +64,62 @@ auto split_by_focus(const LineSet& lines, const std::string& focus, const Backen
   }
   return rest_and_focus;
 }
+
+// The progress of one long stage, to the terminal and to the hooks.
+ProgressFn stage_progress(const BuildHooks& hooks, const char* stage, ProgressBar& bar) {
+  return [&hooks, stage, &bar](std::int64_t done, std::int64_t total) {
+    bar.update(done, total);
+    if (hooks.progress) hooks.progress(stage, done, total);
+  };
+}
 }  // namespace
 
-ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& config, const std::string& focus, const Backend& backend) {
+StageKeys stage_keys(const SceneSpec& s) {
+  const nlohmann::json j = to_json(s);
+  StageKeys k;
+  nlohmann::json lines = {{"data", j["data"]}};
+  if (s.data.lines.empty()) {
+    lines["seeding"] = j["seeding"];
+    SceneSpec t;
+    t.tracing = effective_tracing(s);
+    lines["tracing"] = to_json(t)["tracing"];
+  }
+  k.lines = lines.dump() + stamp(s.data.field) + stamp(s.data.lines) + stamp(s.seeding.file);
+  k.filter = k.lines + "\nfilters " + j["filters"].dump();
+  nlohmann::json ao;
+  if (s.render.ao) ao = {j["render"]["ao"]["voxels"], j["render"]["ao"]["distance"], j["render"]["ao"]["subdivisions"], j["render"]["ao"]["coarsen"]};
+  k.ao = k.filter + "\nao " + ao.dump();
+  const std::string how = s.render.lines ? "drawn " + nlohmann::json{resolved_line_drawing(s).color_attribute, resolved_line_drawing(s).opacity_attribute}.dump()
+                                         : "extrusion " + j["extrusion"].dump();
+  k.meshes = k.ao + "\n" + how + "\nfocus " + s.render.focus;
+  k.table = volumetric(s) ? "table " + j["extrusion"]["glyphs"].dump() : "";
+  return k;
+}
+
+LineDrawing resolved_line_drawing(const SceneSpec& s) {
+  LineDrawing d = s.render.lines.value_or(LineDrawing{});
+  const ExtrudeParams& e = s.extrusion.params;
+  if (d.opacity_attribute.empty()) d.opacity_attribute = !s.data.lines.empty() ? "t" : e.glyph_attribute;
+  if (d.color_attribute.empty()) d.color_attribute = e.color_attribute.empty() ? d.opacity_attribute : e.color_attribute;
+  return d;
+}
+
+LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks) {
+  if (!s.data.lines.empty()) {
+    LineSet lines = read_line_file(s.data.lines);
+    compute_curve_attributes(lines, backend);
+    compute_feature_selections(lines, backend);
+    return lines;
+  }
+  const VectorField field = load_field(field_source(s.data));
+  ProgressBar trace_bar("tracing", !hooks.quiet), attribute_bar("attributes", !hooks.quiet);
+  TraceProgress progress{stage_progress(hooks, "trace", trace_bar), stage_progress(hooks, "attributes", attribute_bar)};
+  return trace_with_attributes(field, place_seeds(seed_spec(s.seeding), field), effective_tracing(s), {}, backend, progress).lines;
+}
+
+ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionSpec& extrusion, const std::string& focus, const Backend& backend) {
   auto [mesh, focus_mesh] = split_by_focus(lines, focus, backend, [&](const LineSet& l) {
-    return config.ribbons ? extrude_ribbons(l, config.params, backend) : extrude_lines(l, config.params, backend);
+    return extrusion.ribbons ? extrude_ribbons(l, extrusion.params, backend) : extrude_lines(l, extrusion.params, backend);
   });
   return ExtrudedLines{std::move(mesh), std::move(focus_mesh)};
 }
@@ -42,64 +129,112 @@ DrawnLines drawn_with_focus(const LineSet& lines, const LineDrawing& d, const st
   return DrawnLines{std::move(drawn), std::move(focus_drawn)};
 }
 
-std::shared_ptr<const Scene> ScenePipeline::build(const SceneRecipe& r, const Backend& backend) {
-  bool changed = false;
-  if (!scene_ || r.lines_key != lines_key_) {
-    lines_ = r.make_lines(backend);
-    lines_key_ = r.lines_key;
+std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks) {
+  const StageKeys k = stage_keys(s);
+  auto cancelled = [&] { return hooks.cancel && hooks.cancel->load(); };
+  // A stage reruns when its key differs from the one it last finished with. A stage that
+  // reruns marks every later one stale, so a cancelled or failed build leaves them to rerun.
+  auto rerun = [&](std::string& done, const std::string& key, std::initializer_list<std::string*> later) {
+    if (done == key) return false;
+    for (std::string* l : later) *l = "(stale)";
+    return true;
+  };
+  if (rerun(keys_.lines, k.lines, {&keys_.filter, &keys_.ao, &keys_.meshes})) {
+    traced_ = make_lines(s, backend, hooks);
+    keys_.lines = k.lines;
     ++runs_.lines;
-    changed = true;
+    scene_stale_ = true;
   }
-  ExtrusionConfig config = r.extrusion;
-  if (r.lines_from_file && !lines_.find_vertex_attribute(config.params.glyph_attribute)) config.params.glyph_attribute = "t";
-  const std::string mesh_key = lines_key_ + "\n" + (r.lines ? "drawn " + r.lines->color_attribute + " " + r.lines->opacity_attribute : r.extrusion_key) +
-                               "\nfocus " + r.focus;
-  if (changed || mesh_key != mesh_key_) {
-    if (r.lines) {
-      DrawnLines d = drawn_with_focus(lines_, *r.lines, r.focus, backend);
+  if (cancelled()) return nullptr;
+  if (rerun(keys_.filter, k.filter, {&keys_.ao, &keys_.meshes})) {
+    filtered_ = s.filters.empty() ? traced_ : filter_lines(traced_, parsed_filters(s.filters), backend).lines;
+    keys_.filter = k.filter;
+    ++runs_.filters;
+    scene_stale_ = true;
+  }
+  if (cancelled()) return nullptr;
+  if (rerun(keys_.ao, k.ao, {&keys_.meshes})) {
+    LineSet lines = filtered_;
+    if (s.render.ao) {
+      ProgressBar bar("ambient occlusion", !hooks.quiet);
+      set_line_ao_attributes(lines, compute_line_ao(lines, *s.render.ao, backend, stage_progress(hooks, "ao", bar)));
+      ++runs_.ao;
+    }
+    lines_ = std::make_shared<const LineSet>(std::move(lines));
+    keys_.ao = k.ao;
+    scene_stale_ = true;
+  }
+  if (cancelled()) return nullptr;
+  if (rerun(keys_.meshes, k.meshes, {})) {
+    if (s.render.lines) {
+      DrawnLines d = drawn_with_focus(*lines_, resolved_line_drawing(s), s.render.focus, backend);
       drawn_ = std::move(d.lines);
       focus_drawn_ = std::move(d.focus_lines);
       mesh_ = focus_mesh_ = Mesh{};
     } else {
-      ExtrudedLines e = extrude_with_focus(lines_, config, r.focus, backend);
-      mesh_ = std::move(e.mesh);
-      focus_mesh_ = std::move(e.focus_mesh);
+      ExtrusionSpec e = s.extrusion;
+      // Lines from a file that lack the glyph attribute morph along their parameter.
+      if (!s.data.lines.empty() && !lines_->find_vertex_attribute(e.params.glyph_attribute)) e.params.glyph_attribute = "t";
+      ExtrudedLines x = extrude_with_focus(*lines_, e, s.render.focus, backend);
+      mesh_ = std::move(x.mesh);
+      focus_mesh_ = std::move(x.focus_mesh);
       drawn_ = focus_drawn_ = LineGeometry{};
     }
-    mesh_key_ = mesh_key;
+    keys_.meshes = k.meshes;
     ++runs_.meshes;
-    changed = true;
+    scene_stale_ = true;
   }
-  const bool volumetric = !r.lines && r.material.transparent && r.material.sigma > 0.f;
-  const std::string table_key = volumetric ? r.extrusion_key : std::string();
-  if (table_key != table_key_) {
-    const GlyphTransferFunction& glyphs = config.params.glyphs;
-    table_ = !volumetric ? DistanceTable{}
+  if (cancelled()) return nullptr;
+  if (!tables_built_ || k.table != keys_.table) {  // the table depends on the glyphs alone
+    const GlyphTransferFunction& glyphs = s.extrusion.params.glyphs;
+    table_ = k.table.empty()                ? DistanceTable{}
              : glyphs.stops.size() == 1 ? build_distance_table(glyphs.stops[0].glyph, 256, backend)
                                         : build_distance_table(glyphs, 256, 8, backend);
-    table_key_ = table_key;
-    if (volumetric) ++runs_.tables;
-    changed = true;
+    keys_.table = k.table;
+    tables_built_ = true;
+    if (!k.table.empty()) ++runs_.tables;
+    scene_stale_ = true;
   }
-  const LineStyle style = r.lines ? r.lines->style : LineStyle{};
-  if (!changed && r.material == material_ && r.lighting == scene_->lighting && style == style_) return scene_;
-  material_ = r.material;
-  style_ = style;
-  Material focus = r.material;
-  focus.transparent = false;
+  if (!scene_stale_ && scene_) return scene_;
   Scene scene;
-  if (r.lines) {
-    scene.version = ++version_;
-    scene.lines.push_back(LineSurface{drawn_, r.material, style});
-    if (!focus_drawn_.positions.empty()) scene.lines.push_back(LineSurface{focus_drawn_, focus, style});
+  scene.version = ++version_;
+  if (s.render.lines) {
+    scene.lines.push_back(LineSurface{drawn_, {}, s.render.lines->style});
+    if (!focus_drawn_.positions.empty()) scene.lines.push_back(LineSurface{focus_drawn_, {}, s.render.lines->style});
   } else {
-    scene = single_surface_scene(mesh_, r.material, table_, ++version_);
-    if (!focus_mesh_.positions.empty()) scene.surfaces.push_back(Surface{focus_mesh_, {}, focus});
+    scene.surfaces.push_back(Surface{mesh_, table_, {}});
+    if (!focus_mesh_.positions.empty()) scene.surfaces.push_back(Surface{focus_mesh_, {}, {}});
   }
-  scene.lighting = r.lighting;
+  // The scene carries the look it was built with; style edits change it without a rebuild.
+  const SceneStyle look = scene_style(s, scene, 0);
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) scene.surfaces[i].material = look.surfaces[i];
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) scene.lines[i].material = look.lines[i];
+  scene.lighting = look.lighting;
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
+  scene_stale_ = false;
   return scene_;
+}
+
+SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t version) {
+  SceneStyle y;
+  y.version = version;
+  y.view = render_style(spec.render);
+  y.lighting = spec.render.lighting;
+  const Material context = surface_material(spec.render);
+  Material focus = context;
+  focus.transparent = false;
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    Material m = i == 0 ? context : focus;
+    if (m.transparent && m.sigma > 0.f && scene.surfaces[i].distance_table.size == 0) m.sigma = 0.f;
+    y.surfaces.push_back(m);
+  }
+  const LineStyle line_style = spec.render.lines ? spec.render.lines->style : LineStyle{};
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    y.lines.push_back(i == 0 ? context : focus);
+    y.line_styles.push_back(line_style);
+  }
+  return y;
 }
 
 }  // namespace fc

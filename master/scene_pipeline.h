@@ -1,65 +1,81 @@
 #pragma once
-// The master's stages, each rerun only when its inputs changed: lines (field, seeds, tracing)
-// -> meshes (extrusion, focus split; or the lines as drawn lines) -> the distance table (glyphs, when the opacity is
-// volumetric) -> the Scene (materials, lighting). Every build that changes anything gives a
-// new scene version; one that changes nothing gives the same scene back.
+// The master's stages, each rerun only when its inputs changed (a stage per step, as the
+// papers list them): lines (field, seeds, tracing; or a line file) -> filter -> line AO ->
+// meshes (extrusion and focus split; or the lines as drawn lines) -> the distance table (when
+// the opacity is volumetric) -> the Scene. A stage's key is the canonical JSON of the spec's
+// parts it reads (and the stamps of the files they name); a build that changes a key gives a
+// new scene version, one that changes none gives the same scene back. The look (materials,
+// lights, render style) is not the pipeline's: scene_style() makes it, for any scene version.
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 
+#include "config/scene_spec.h"
 #include "core/line_set.h"
 #include "core/scene.h"
+#include "core/scene_style.h"
 #include "gpu/backend/backend.h"
-#include "master/extrusion_json.h"
 
 namespace fc {
 
-// Lines drawn as illuminated lines instead of extruded tubes: their style, and the vertex
-// attributes the colour and the opacity transfer functions read.
-struct LineDrawing {
-  LineStyle style;
-  std::string color_attribute, opacity_attribute;
-  bool operator==(const LineDrawing&) const = default;
+// The canonical inputs of each stage (each includes the ones before it).
+struct StageKeys {
+  std::string lines, filter, ao, meshes, table;
+  bool operator==(const StageKeys&) const = default;
 };
+// Throws std::invalid_argument for a file that cannot be stat'ed.
+StageKeys stage_keys(const SceneSpec& spec);
 
-// What a scene is built from. Each key is the canonical text of a stage's inputs: a stage
-// reruns when its key (or an earlier stage's) differs from the last build's.
-struct SceneRecipe {
-  std::string lines_key;
-  std::function<LineSet(const Backend&)> make_lines;
-  bool lines_from_file = false;  // morph by t when the file lacks the glyph attribute
-  std::string extrusion_key;
-  ExtrusionConfig extrusion;
-  std::string focus;   // a line filter: lines that pass become an opaque surface of their own
-  Material material;   // the (context) surface's; the focus surface is the same, opaque
-  std::optional<LineDrawing> lines;  // draw the lines themselves; no extrusion
-  Lighting lighting;
+// What a long build reports, and how a newer edit stops it (at the next stage boundary).
+struct BuildHooks {
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const char* stage, std::int64_t done, std::int64_t total)> progress;
+  bool quiet = false;  // no progress bars on the terminal
 };
 
 class ScenePipeline {
  public:
-  std::shared_ptr<const Scene> build(const SceneRecipe& recipe, const Backend& backend);
+  // The scene `spec` describes. Returns null when `hooks.cancel` was set at a stage boundary;
+  // the stages that finished keep their results for the next build. Throws (with the stage's
+  // message) for inputs the stages refuse; the previous results stay.
+  std::shared_ptr<const Scene> build(const SceneSpec& spec, const Backend& backend, const BuildHooks& hooks = {});
 
   struct Runs {
-    int lines = 0, meshes = 0, tables = 0, scenes = 0;
+    int lines = 0, filters = 0, ao = 0, meshes = 0, tables = 0, scenes = 0;
   };
   const Runs& runs() const { return runs_; }
-  const LineSet& lines() const { return lines_; }
+  // The next scene it builds is numbered after `version` (a scene from the cache came first).
+  void start_versions_after(std::uint64_t version) { version_ = std::max(version_, version); }
+  // The lines the meshes were made from (filtered, with AO), shared with readers such as line
+  // picking, which keep them while the pipeline builds the next version.
+  std::shared_ptr<const LineSet> lines() const { return lines_; }
 
  private:
   Runs runs_;
-  std::string lines_key_, mesh_key_, table_key_;
-  LineSet lines_;
+  StageKeys keys_;
+  LineSet traced_, filtered_;
+  std::shared_ptr<const LineSet> lines_;
   Mesh mesh_, focus_mesh_;
-  LineGeometry drawn_, focus_drawn_;  // with LineDrawing
+  LineGeometry drawn_, focus_drawn_;  // with render.lines
   DistanceTable table_;
   std::shared_ptr<const Scene> scene_;
-  Material material_;
-  LineStyle style_;
+  bool scene_stale_ = true;    // a stage reran since scene_ was made
+  bool tables_built_ = false;
   std::uint64_t version_ = 0;
 };
+
+// The look of `scene` under `spec`: surface 0 (and line surface 0) is the context, with the
+// spec's material; the others are the focus, the same material opaque. A volumetric material
+// on a surface without a distance table (its table is still being built) is drawn with its
+// constant alpha until the new scene arrives.
+SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t version);
+
+// The line-drawing spec with its attributes resolved: the extrusion's glyph (or colour)
+// attribute, or "t" for lines read from a file.
+LineDrawing resolved_line_drawing(const SceneSpec& spec);
 
 // The illuminated-lines stage on its own: `lines` as drawn lines, split by `focus` when given.
 struct DrawnLines {
@@ -67,10 +83,14 @@ struct DrawnLines {
 };
 DrawnLines drawn_with_focus(const LineSet& lines, const LineDrawing& drawing, const std::string& focus, const Backend& backend);
 
-// The extrusion stage on its own: `lines` extruded by `config`, split by `focus` when given.
+// The extrusion stage on its own: `lines` extruded by `extrusion`, split by `focus` when given.
 struct ExtrudedLines {
   Mesh mesh, focus_mesh;
 };
-ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionConfig& config, const std::string& focus, const Backend& backend);
+ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionSpec& extrusion, const std::string& focus, const Backend& backend);
+
+// The lines stage on its own: traced through the spec's field from its seeds (or read from its
+// line file), with curve, feature and field attributes; no filters yet.
+LineSet make_lines(const SceneSpec& spec, const Backend& backend, const BuildHooks& hooks = {});
 
 }  // namespace fc

@@ -14,6 +14,30 @@
 
 namespace fc {
 
+FieldSource field_source(const DataSpec& d) {
+  FieldSource f;
+  f.name_or_path = d.field;
+  f.dims = d.dims;
+  f.time = d.time;
+  f.read.array = d.array;
+  f.read.nan_as_zero = d.nan_as_zero;
+  return f;
+}
+
+SeedSpec seed_spec(const SeedingSpec& g) {
+  auto at = [](const auto& a, std::size_t i) { return glm::vec3(a[i], a[i + 1], a[i + 2]); };
+  SeedSpec s;
+  s.placement = g.placement;
+  s.count = std::size_t(g.count);
+  s.random_seed = g.random_seed;
+  if (g.box) s.box = Box{at(*g.box, 0), at(*g.box, 3)};
+  if (g.rake) s.rake_from = at(*g.rake, 0), s.rake_to = at(*g.rake, 3);
+  if (g.plane) s.plane_origin = at(*g.plane, 0), s.plane_u = at(*g.plane, 3), s.plane_v = at(*g.plane, 6);
+  s.plane_resolution = g.plane_resolution;
+  s.file = g.file;
+  return s;
+}
+
 VectorField load_field(const FieldSource& s) {
   for (const std::string& n : analytic_field_names())
     if (s.name_or_path == n) return make_named_field(n, s.dims, s.time);

@@ -11,6 +11,7 @@
 #include <glm/ext/vector_int3.hpp>
 #include <glm/vec3.hpp>
 
+#include "config/scene_spec.h"
 #include "core/line_set.h"
 #include "core/vector_field.h"
 #include "gpu/backend/backend.h"
@@ -27,8 +28,6 @@ struct FieldSource {
   FieldReadOptions read;
 };
 
-enum class SeedPlacement { Random, LineRake, PlaneRake, File };
-
 struct SeedSpec {
   SeedPlacement placement = SeedPlacement::Random;
   std::size_t count = 1000;          // Random, LineRake
@@ -39,6 +38,10 @@ struct SeedSpec {
   glm::ivec2 plane_resolution{10, 10};
   std::filesystem::path file;        // File
 };
+
+// The field and the seeds a scene spec names.
+FieldSource field_source(const DataSpec& data);
+SeedSpec seed_spec(const SeedingSpec& seeding);
 
 VectorField load_field(const FieldSource& source);
 std::vector<glm::vec3> place_seeds(const SeedSpec& spec, const VectorField& field);

@@ -9,19 +9,6 @@
 
 namespace fc {
 
-glm::vec3 eye_position(const HeadPose& head, Eye eye, float separation) {
-  if (eye == Eye::Mono) return head.position;
-  const glm::vec3 right = head.orientation * glm::vec3(1.f, 0.f, 0.f);
-  return head.position + (eye == Eye::Left ? -0.5f : 0.5f) * separation * right;
-}
-
-float eye_distance(const Screen& s, const glm::vec3& eye) { return glm::dot(eye - s.bottom_left, s.normal()); }
-
-glm::vec3 eye_in_front(const Screen& s, const glm::vec3& eye, float min_distance) {
-  const float d = eye_distance(s, eye);
-  return d >= min_distance ? eye : eye + (min_distance - d) * s.normal();
-}
-
 ChannelFrustum off_axis_frustum(const Screen& s, const glm::vec3& eye, float near, float far) {
   const glm::vec3 vr = s.right(), vu = s.up(), vn = s.normal();
   const glm::vec3 va = s.bottom_left - eye, vb = s.bottom_right - eye, vc = s.top_left - eye;
@@ -54,19 +41,6 @@ glm::vec2 depth_range(const Screen& s, const glm::vec3& eye, const glm::vec3& ce
   return {std::min(near, 0.5f * far), far};
 }
 
-glm::mat4 fit_scene_to_room(const Bounds& world, const Display& display) {
-  Bounds room;
-  for (const Screen& s : display.screens)
-    for (const glm::vec3& p : {s.bottom_left, s.bottom_right, s.top_left, s.top_right()}) room.add(p);
-  const glm::vec3 extent = room.hi - room.lo;
-  const float target = 0.35f * std::max({extent.x, extent.y, extent.z});
-  const float radius = world.empty ? 1.f : std::max(world.radius(), 1e-6f);
-  const glm::vec3 c = world.empty ? glm::vec3(0.f) : world.center();
-  // World z up (the data's convention, as in VTK and ParaView) becomes room y up.
-  const glm::mat4 z_up_to_y_up = glm::rotate(glm::mat4(1.f), -0.5f * 3.14159265358979f, glm::vec3(1.f, 0.f, 0.f));
-  return glm::translate(glm::mat4(1.f), room.center()) * glm::scale(glm::mat4(1.f), glm::vec3(target / radius)) * z_up_to_y_up *
-         glm::translate(glm::mat4(1.f), -c);
-}
 
 View channel_view(const ChannelFrustum& f, const glm::mat4& room_from_world, int width, int height, const View& style) {
   View v = style;

@@ -20,18 +20,6 @@ struct ChannelFrustum {
   float left = 0.f, right = 0.f, bottom = 0.f, top = 0.f, near = 0.f, far = 0.f;
 };
 
-// Where an eye is: the head position, offset by half the separation along the head's right.
-glm::vec3 eye_position(const HeadPose& head, Eye eye, float separation);
-
-// How close to a screen's plane an eye may come: closer (or behind it: people walk out of
-// CAVEs) the eye is moved to this distance in front, so every channel keeps a frustum.
-inline constexpr float kMinEyeDistance = 0.01f;  // metres
-
-// The eye's distance in front of the screen's plane (negative behind it).
-float eye_distance(const Screen& screen, const glm::vec3& eye);
-// The eye, moved along the screen's normal to at least `min_distance` in front of its plane.
-glm::vec3 eye_in_front(const Screen& screen, const glm::vec3& eye, float min_distance = kMinEyeDistance);
-
 // The frustum through `screen` from `eye` (room), clipped at near and far along the screen's
 // normal. The eye must be in front of the screen (on its normal's side).
 ChannelFrustum off_axis_frustum(const Screen& screen, const glm::vec3& eye, float near, float far);
@@ -40,10 +28,6 @@ ChannelFrustum off_axis_frustum(const Screen& screen, const glm::vec3& eye, floa
 // `eye`: the same for every screen of one plane, so the tiles of a wall agree.
 glm::vec2 depth_range(const Screen& screen, const glm::vec3& eye, const glm::vec3& center, float radius);
 
-// The default navigation (room from world): the scene's bounding sphere centred in the box
-// around all screens, its radius 0.35 of the box's largest extent, world z up turned to room y
-// up.
-glm::mat4 fit_scene_to_room(const Bounds& world, const Display& display);
 
 // The renderer's View for a channel: frustum in world coordinates through `room_from_world`,
 // size width x height; technique and the rest from `style`.

@@ -32,6 +32,7 @@ struct DisplayThreads::Shared {
   // Published by draw_frame before the `go` barrier, read by the threads after it.
   FrameState state;
   std::shared_ptr<const Scene> scene;
+  std::shared_ptr<const SceneStyle> scene_style;  // null: the scene's own look and `style`
   bool stop = false;
   std::barrier<> go, done;
   std::barrier<BeforeSwap> rendered;
@@ -77,12 +78,12 @@ void present_window(Renderer& r, const Display& d, const Window& w, const Window
 
 }  // namespace
 
-DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw,
+DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows, const RenderStyle& style, GlfwSession* glfw,
                                std::function<void()> before_swap)
     : windows_(std::move(windows)), shared_(std::make_unique<Shared>(std::ptrdiff_t(windows_.size()), std::move(before_swap))) {
   Shared& s = *shared_;
   s.display = display;
-  s.style = style;
+  s.style = View(style);
   s.glfw = glfw;
   s.frames.resize(windows_.size());
   for (int w : windows_)
@@ -151,8 +152,13 @@ void DisplayThreads::start_thread(std::size_t i) {
             renderer->set_scene(s.scene);
             bounds = bounds_of(*s.scene);
           }
+          View base = s.style;
+          if (s.scene_style) {
+            renderer->set_style(*s.scene_style);
+            static_cast<RenderStyle&>(base) = s.scene_style->view;
+          }
           const Window& w = s.display.windows[std::size_t(index)];
-          const View style = frame_style(s.style, s.state);
+          const View style = frame_style(base, s.state);
           if (s.contexts.empty()) {
             WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
                                           s.state.room_from_world, bounds, style);
@@ -171,7 +177,7 @@ void DisplayThreads::start_thread(std::size_t i) {
       if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
       {
         std::lock_guard lock(s.mutex);
-        s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0});
+        s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0, s.scene_style ? s.scene_style->version : 0});
       }
       s.done.arrive_and_wait();
     }
@@ -188,10 +194,11 @@ DisplayThreads::~DisplayThreads() {
   for (std::thread& t : s.threads) t.join();
 }
 
-void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene) {
+void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style) {
   Shared& s = *shared_;
   s.state = state;
   s.scene = std::move(scene);
+  s.scene_style = std::move(style);
   s.go.arrive_and_wait();
   if (windows_.empty() && s.before_swap) s.before_swap();  // no window here: still keep step with the others
   s.done.arrive_and_wait();

@@ -14,6 +14,7 @@
 #include "config/display.h"
 #include "core/frame_state.h"
 #include "core/scene.h"
+#include "core/scene_style.h"
 #include "renderer/display_frame.h"
 #include "renderer/gl/window_context.h"
 #include "renderer/view.h"
@@ -26,6 +27,7 @@ struct SwapRecord {
   std::uint64_t frame = 0;
   float phase = 0.f;
   std::uint64_t scene_version = 0;
+  std::uint64_t style_version = 0;  // 0: the scene's own look
 };
 
 class DisplayThreads {
@@ -35,16 +37,17 @@ class DisplayThreads {
   // render headless and keep their images. Throws when a window or context cannot be made.
   // `before_swap` runs once per frame, after every window has drawn and before any swaps (the
   // MPI transport puts its barrier there, so windows on every rank swap together).
-  DisplayThreads(const Display& display, std::vector<int> windows, const View& style, GlfwSession* glfw = nullptr,
+  DisplayThreads(const Display& display, std::vector<int> windows, const RenderStyle& style, GlfwSession* glfw = nullptr,
                  std::function<void()> before_swap = {});
   ~DisplayThreads();
   DisplayThreads(const DisplayThreads&) = delete;
   DisplayThreads& operator=(const DisplayThreads&) = delete;
 
   // Every window renders `state` with `scene` and swaps; returns once all have. A scene whose
-  // version differs from the last one is uploaded first, on every thread. Throws what a
-  // render thread threw.
-  void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene);
+  // version differs from the last one is uploaded first, on every thread; a `style` (the
+  // materials and render style of a style edit) is applied without uploading geometry, and
+  // its render style replaces the constructor's. Throws what a render thread threw.
+  void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style = nullptr);
 
   // Headless: each driven window's images of the last frame (in `windows` order).
   std::vector<WindowFrame> last_frames() const;

@@ -16,8 +16,6 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   validate(g);
   validate(surface.style.shading);
   LineBuffers b;
-  b.material = surface.material;
-  b.style = surface.style;
   b.vao = GlVertexArray::create();
   b.halo_vao = GlVertexArray::create();
   const bool occlusion = g.occlusion.size() == g.positions.size();
@@ -42,24 +40,34 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
     for (std::uint32_t c = 0; c < 6; ++c) corners[6 * k + c] = 4 * k + std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}[c];
   b.corners = upload_buffer(corners.data(), corners.size() * sizeof(std::uint32_t));
   glVertexArrayElementBuffer(b.vao.get(), b.corners.get());
-  if (surface.style.halo != HaloMode::None) {  // two strips of four corners each
-    std::vector<std::uint32_t> halo(12 * starts.size());
-    for (std::uint32_t k = 0; k < starts.size(); ++k)
-      for (std::uint32_t c = 0; c < 12; ++c) halo[12 * k + c] = 8 * k + std::array<std::uint32_t, 12>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}[c];
-    b.halo_corners = upload_buffer(halo.data(), halo.size() * sizeof(std::uint32_t));
-    glVertexArrayElementBuffer(b.halo_vao.get(), b.halo_corners.get());
-  }
-  const int n = surface.style.shading.texture_size;
-  const std::vector<glm::vec2> texels = line_shading_texture(surface.style.shading);
-  b.shading = GlTexture::create_texture(GL_TEXTURE_2D);
-  glTextureStorage2D(b.shading.get(), 1, GL_RG32F, n, n);
-  glTextureSubImage2D(b.shading.get(), 0, 0, 0, n, n, GL_RG, GL_FLOAT, texels.data());
-  glTextureParameteri(b.shading.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(b.shading.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(b.shading.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(b.shading.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  b.textures = MaterialTextures::upload(surface.material);
+  b.set_look(surface.material, surface.style);
   return b;
+}
+
+void LineBuffers::set_look(const Material& m, const LineStyle& y) {
+  validate(y.shading);
+  const bool first = !shading.get();
+  if (y.halo != HaloMode::None && !halo_corners.get()) {  // two strips of four corners each
+    std::vector<std::uint32_t> halo(12 * segment_count);
+    for (std::uint32_t k = 0; k < segment_count; ++k)
+      for (std::uint32_t c = 0; c < 12; ++c) halo[12 * k + c] = 8 * k + std::array<std::uint32_t, 12>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}[c];
+    halo_corners = upload_buffer(halo.data(), halo.size() * sizeof(std::uint32_t));
+    glVertexArrayElementBuffer(halo_vao.get(), halo_corners.get());
+  }
+  if (first || y.shading != style.shading) {
+    const int n = y.shading.texture_size;
+    const std::vector<glm::vec2> texels = line_shading_texture(y.shading);
+    shading = GlTexture::create_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(shading.get(), 1, GL_RG32F, n, n);
+    glTextureSubImage2D(shading.get(), 0, 0, 0, n, n, GL_RG, GL_FLOAT, texels.data());
+    glTextureParameteri(shading.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(shading.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(shading.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(shading.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  if (first || m != material) textures = MaterialTextures::upload(m);
+  material = m;
+  style = y;
 }
 
 void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::vec4& background, bool exact) const {

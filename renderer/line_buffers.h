@@ -23,6 +23,9 @@ struct LineBuffers {
   bool has_halo() const { return style.halo != HaloMode::None; }
 
   static LineBuffers upload(const LineSurface& lines);
+  // Another material and style for the same lines (a style edit): the transfer-function and
+  // shading textures, and the halo strips' corners the first time a halo is drawn.
+  void set_look(const Material& material, const LineStyle& style);
 
   // Sets the line's uniforms on `program` (current) and draws its strips: the line itself, or
   // its halo (wider by the halo ratio, `halo_depth` behind; its colour is the halo colour, or

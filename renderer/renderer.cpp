@@ -30,6 +30,8 @@ struct Renderer::State {
   glm::vec3 wand_from{0.f}, wand_to{0.f}, wand_color{0.f};
   Bounds transparent_bounds, all_bounds;
   Lighting lighting;
+  std::uint64_t style_version = 0;
+  int restyles = 0;
   bool any_occlusion = false;  // a surface carries line AO that shades it or sets its opacity
   ProgramCache programs;
   // Targets per image size, so channels of different sizes (a window's viewports, a tile and
@@ -78,15 +80,41 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   s.transparent_bounds = bounds_of(*scene, true);
   s.all_bounds = bounds_of(*scene);
   s.lighting = scene->lighting;
-  s.any_occlusion = false;
-  for (const Surface& surface : scene->surfaces)
-    s.any_occlusion |= !surface.mesh.ring_occlusion.empty() && (surface.material.ao_strength > 0.f || !surface.material.ao_opacity_map.empty());
-  for (const LineSurface& l : scene->lines)
-    s.any_occlusion |= !l.lines.occlusion.empty() && (l.material.ao_strength > 0.f || !l.material.ao_opacity_map.empty());
   s.version = scene->version;
+  s.style_version = 0;
   s.scene = std::move(scene);
+  update_occlusion();
   ++s.uploads;
 }
+
+void Renderer::set_style(const SceneStyle& style) {
+  State& s = *state_;
+  if (!s.scene) throw std::invalid_argument("set_style: no scene");
+  if (style.version == s.style_version) return;
+  validate(style, *s.scene);
+  for (std::size_t i = 0; i < s.surfaces.size(); ++i) s.surfaces[i].set_material(style.surfaces[i]);
+  for (std::size_t i = 0; i < s.lines.size(); ++i) s.lines[i].set_look(style.lines[i], style.line_styles[i]);
+  s.lighting = style.lighting;
+  s.style_version = style.version;
+  update_occlusion();
+  ++s.restyles;
+}
+
+void Renderer::update_occlusion() {
+  State& s = *state_;
+  s.any_occlusion = false;
+  for (std::size_t i = 0; i < s.surfaces.size(); ++i) {
+    const Material& m = s.surfaces[i].material;
+    s.any_occlusion |= !s.scene->surfaces[i].mesh.ring_occlusion.empty() && (m.ao_strength > 0.f || !m.ao_opacity_map.empty());
+  }
+  for (std::size_t i = 0; i < s.lines.size(); ++i) {
+    const Material& m = s.lines[i].material;
+    s.any_occlusion |= !s.scene->lines[i].lines.occlusion.empty() && (m.ao_strength > 0.f || !m.ao_opacity_map.empty());
+  }
+}
+
+std::uint64_t Renderer::style_version() const { return state_->style_version; }
+int Renderer::restyles() const { return state_->restyles; }
 
 std::uint64_t Renderer::scene_version() const { return state_->version; }
 int Renderer::uploads() const { return state_->uploads; }

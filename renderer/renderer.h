@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/scene.h"
+#include "core/scene_style.h"
 #include "renderer/image.h"
 #include "renderer/view.h"
 
@@ -27,6 +28,13 @@ class Renderer {
   void set_scene(std::shared_ptr<const Scene> scene);
   std::uint64_t scene_version() const;
   int uploads() const;  // how many scene versions were uploaded so far
+  // Gives the current scene another look (materials, line styles, lights) unless this style
+  // version is already applied; no geometry is uploaded. The style must fit the scene
+  // (core/scene_style.h), else std::invalid_argument and nothing changes. A new scene
+  // version starts with its own materials until the next set_style.
+  void set_style(const SceneStyle& style);
+  std::uint64_t style_version() const;
+  int restyles() const;  // how many style versions were applied so far
 
   // Draws into the offscreen target (the view's size plus its guard band).
   void draw(const View& view);
@@ -44,6 +52,7 @@ class Renderer {
   void copy_color_to(unsigned texture) const;
 
  private:
+  void update_occlusion();
   struct State;
   std::unique_ptr<State> state_;
 };

@@ -91,6 +91,14 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   return s;
 }
 
+void SurfaceBuffers::set_material(const Material& m) {
+  if (m == material) return;
+  if (m.transparent && m.sigma > 0.f && !distance.get()) throw std::invalid_argument("a volumetric material (sigma > 0) needs the surface's distance table");
+  MaterialTextures textures_now = MaterialTextures::upload(m);
+  material = m;
+  textures = std::move(textures_now);
+}
+
 void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   glUniform1f(glGetUniformLocation(prog, "u_roughness"), material.roughness);
   glUniform1f(glGetUniformLocation(prog, "u_sigma"), material.sigma);

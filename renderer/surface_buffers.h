@@ -24,6 +24,9 @@ struct SurfaceBuffers {
   Bounds bounds;
 
   static SurfaceBuffers upload(const Surface& surface);
+  // Another material for the same geometry (a style edit): only its transfer-function
+  // textures are made again. Throws for a volumetric material without a distance table.
+  void set_material(const Material& material);
   // Binds the surface's buffers and textures and sets its material uniforms on `program`
   // (current), then draws it; `exact`: for a program built with FC_EXACT, with the triangles'
   // planes, back faces culled by the shader where culling is on.

@@ -1,6 +1,7 @@
 #pragma once
 // What one channel draws for one frame: the camera (any projection, off-axis included), the
-// image size and guard band, and how transparent surfaces are composited. Plain data.
+// image size, and the scene's RenderStyle (guard band, how transparent surfaces are
+// composited). Plain data.
 #include <array>
 
 #include <glm/mat4x4.hpp>
@@ -8,19 +9,17 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "core/pulse.h"
+#include "core/render_style.h"
 #include "core/scene.h"
 
 namespace fc {
 
-struct View {
+struct View : RenderStyle {
+  View() = default;
+  explicit View(const RenderStyle& style) : RenderStyle(style) {}
   int width = 640, height = 480;
   glm::mat4 view{1.f}, projection{1.f};
   glm::vec3 eye{0.f, 0.f, 1.f};
-  // Pixels rendered beyond every edge and cropped away, so screen-space passes (outlines) see
-  // the neighbourhood a larger frustum would: a tile then matches the same region of the
-  // whole wall exactly. At least the outline width.
-  int guard_band = 0;
   // A tile of a larger image: this view's pixels are [image_offset, image_offset + size) of a
   // full_size image drawn with `projection` (zero: the view is the whole image). Tiles drawn so
   // share the whole image's viewport transform, so they rasterize exactly as it does.
@@ -32,47 +31,13 @@ struct View {
   // the frustum-split check compares them with). It reads each triangle's plane and corners in
   // the fragment shader and writes depth there: slower, so off elsewhere.
   bool exact = false;
-  glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
-  // The technique for transparent surfaces: Blended composites "over" in draw order (exact for
-  // one layer); Mboit order-independently from moments; Exact by depth peeling to completion
-  // (the reference: as many geometry passes as layers). Opaque draws them as opaque surfaces.
-  enum class Transparency { Opaque, Blended, Mboit, Exact };
-  Transparency transparency = Transparency::Mboit;
-  // MBOIT: 4, 6 or 8 power moments (32-bit float), or as many reals of trigonometric moments.
-  int moments = 4;
-  bool trigonometric_moments = false;
-  // Animated pulses (core/pulse.h) along the arc length: the opacity of transparent surfaces
-  // (per fragment), or the width of every tube (per ring). The phase is the frame's, from the
-  // master's FrameState.
-  bool pulse_enabled = false;
-  Pulse pulse;
-  bool pulse_width = false;
+  // The animation phase of this frame (FrameState), for the pulses.
   float phase = 0.f;
-  // Illuminated lines take one pulse value per segment, at its middle (the illuminated-lines
-  // paper's unit), instead of the smooth per-fragment variant.
-  bool pulse_per_segment = false;
-  // Lines coloured by depth (the distance from the eye over the scene's range, near to far)
-  // instead of their colour attribute.
-  bool color_by_depth = false;
-  // The dense-lines paper's depth cut-off: fragments nearer than this distance to the camera
-  // plane (world units along the view direction) are removed, opening a view into a region of
-  // interest; 0 keeps everything.
-  float depth_cutoff = 0.f;
-  // A transfer function on depth (per frame): transparent opacity times these four values,
-  // evenly spaced over the transparent geometry's range of eye distances, near to far.
-  bool depth_opacity_enabled = false;
-  std::array<float, 4> depth_opacity{1.f, 1.f, 1.f, 1.f};
   // The wand's ray (world coordinates): from its origin along its direction, drawn opaque.
   bool wand_ray = false;
   glm::vec3 wand_origin{0.f}, wand_direction{0.f, 0.f, -1.f};
   float wand_length = 1.f;
   glm::vec3 wand_color{1.f, 0.8f, 0.15f};
-  // Silhouette and crease outlines of the opaque geometry (§4.1).
-  bool outlines = false;
-  glm::vec4 outline_color{0.f, 0.f, 0.f, 1.f};
-  float outline_width = 1.5f;        // pixels
-  float outline_depth_jump = 0.02f;  // relative depth step that makes a silhouette
-  float crease_degrees = 70.f;
 };
 
 // A perspective view of the box from the -y side, slightly above.

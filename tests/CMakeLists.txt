@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(flowcave_tests
   config/test_display.cpp
   config/test_glyph_json.cpp
+  config/test_scene_spec.cpp
   renderer/test_channel_frustum.cpp
   renderer/test_stereo.cpp
   renderer/test_display_threads.cpp
@@ -23,7 +24,6 @@ add_executable(flowcave_tests
   gpu/test_thread_pool.cpp
   gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
-  master/test_extrusion_json.cpp
   master/test_scene_cache.cpp
   master/test_frame_clock.cpp
   master/test_input.cpp

@@ -25,19 +25,11 @@
 #include <glm/vec3.hpp>
 #include <glm/gtc/type_precision.hpp>
 
+#include "core/line_ao_params.h"
 #include "core/line_set.h"
 #include "gpu/backend/backend.h"
 
 namespace fc {
-
-struct LineAoParams {
-  int voxels = 128;            // grid resolution per axis
-  float max_distance = 20.f;   // r, in voxels
-  int subdivisions = 2;        // 1 -> 4 splits of the pyramid's four tetrahedra
-  // 1: the method as above. k > 1: a faster approximation beside it, the same method on a grid
-  // k times coarser with r / k (the same world distance), about k^6 times less work.
-  int coarsen = 1;
-};
 
 // Directions of the six hemispheres, in this order.
 inline constexpr std::array<glm::ivec3, 6> kAoDirections{glm::ivec3{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};

@@ -7,12 +7,11 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/extrude_params.h"
 #include "core/line_set.h"
 #include "gpu/backend/backend.h"
 
 namespace fc {
-
-enum class FrameSource { RotationMinimizing, Traced };
 
 struct LineFrames {
   std::vector<glm::vec3> tangents, normals, binormals;  // one per vertex, unit, orthogonal

@@ -11,7 +11,7 @@
 #include "core/line_set.h"
 #include "core/vector_field.h"
 #include "gpu/backend/backend.h"
-#include "gpu/trace/trace_params.h"
+#include "core/trace_params.h"
 
 namespace fc {
 

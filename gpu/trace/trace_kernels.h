@@ -11,7 +11,7 @@
 
 #include "core/field_view.h"
 #include "core/host_device.h"
-#include "gpu/trace/trace_params.h"
+#include "core/trace_params.h"
 
 namespace fc {
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "master/cli/commands.h"
-#include "master/cli/run_navigation.h"
+#include "master/session/run_navigation.h"
 #include "master/cli/scene_source.h"
 #include "master/input/dtrack.h"
 #include "renderer/display_threads.h"

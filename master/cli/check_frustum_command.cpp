@@ -57,7 +57,7 @@ CommandRun add_check_frustum_command(CLI::App& app) {
     Renderer renderer;
     renderer.set_scene(built.scene);
     const SplitComparison r = compare_wall_split(renderer, wall_display, display.head, fit_scene_to_room(built.bounds, display), built.bounds,
-                                                 built.style, !c.no_guard_band);
+                                                 View(built.style), !c.no_guard_band);
     if (!c.out.empty()) {
       std::filesystem::create_directories(c.out);
       write_png(std::filesystem::path(c.out) / "whole.png", r.whole);

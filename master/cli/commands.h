@@ -15,6 +15,7 @@ CommandRun add_extrude_command(CLI::App& app);
 CommandRun add_render_command(CLI::App& app);
 CommandRun add_check_frustum_command(CLI::App& app);
 CommandRun add_run_command(CLI::App& app);
+CommandRun add_scene_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
 // `bench channels`, registered on the bench command by add_bench_command.
 CommandRun add_bench_channels_command(CLI::App& bench);

@@ -1,17 +1,18 @@
 #pragma once
-// Where `flowcave extrude` and `flowcave render` get their mesh: lines from a file or traced
-// with the trace options, extruded by a scene file's "extrusion" object or a built-in glyph.
+// Where `flowcave extrude`, `render`, `run` and the benches get their scene spec: a scene file
+// (config/scenes/) or the defaults, with every option given on the command line on top (an
+// option left out keeps the file's value). Without --scene, the built-in glyph options make
+// the extrusion.
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "config/scene_spec.h"
 #include "core/glyph.h"
+#include "core/line_ao_params.h"
 #include "core/mesh.h"
-#include "gpu/ao/line_ao.h"
 #include "gpu/backend/backend.h"
-#include "gpu/filter/filter_lines.h"
 #include "master/cli/trace_options.h"
-#include "master/scene_pipeline.h"
 
 namespace fc {
 
@@ -26,9 +27,15 @@ struct MeshSource {
   // Line AO on the lines before extrusion (it travels with the geometry).
   bool ao = false;
   LineAoParams ao_params;
+  const CLI::App* app = nullptr;  // where the options were added: which ones were given
 };
 
 void add_mesh_source_options(CLI::App& app, MeshSource& s);
+
+// The scene file's spec (or the defaults) with the given options on top, validated. Throws
+// CLI::ValidationError naming an option, InputError naming the scene file and JSON path, or
+// ConfigError for a combination the spec refuses (its JSON path).
+SceneSpec mesh_scene_spec(MeshSource& s);
 
 struct BuiltMesh {
   std::size_t lines = 0, line_vertices = 0;
@@ -36,12 +43,7 @@ struct BuiltMesh {
   Mesh focus_mesh;               // empty without a focus filter
   GlyphTransferFunction glyphs;  // what the mesh was extruded with (for distance tables)
 };
-// The lines and extrusion stages of the scene pipeline (master/scene_pipeline.h) for this
-// source, keyed by the canonical text of their inputs; materials and lighting left default.
-// Throws InputError / ConfigError naming the scene file and JSON path for a bad scene.
-SceneRecipe mesh_recipe(MeshSource& s);
-
-// The recipe's lines extruded (flowcave extrude); throws as mesh_recipe does.
+// The spec's lines extruded (flowcave extrude); throws as mesh_scene_spec does.
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend);
 
 }  // namespace fc

@@ -14,7 +14,6 @@
 #include "master/cli/scene_source.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
-#include "master/render_json.h"
 
 #include <nlohmann/json.hpp>
 #include "renderer/gl/headless_context.h"
@@ -86,7 +85,7 @@ CommandRun add_render_command(CLI::App& app) {
     const GlContext& context = window ? static_cast<const GlContext&>(*window) : *headless;
     std::fprintf(stderr, "flowcave: rendering %s on %s (%s)\n", window ? "in a window" : "headless", context.info().renderer.c_str(),
                  context.info().version.c_str());
-    View base = built.style;
+    View base(built.style);
     {
       const View framed = framing_view(built.bounds, c.width, c.height);
       base.width = framed.width, base.height = framed.height;

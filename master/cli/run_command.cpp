@@ -17,13 +17,13 @@
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
 #include "master/cli/size_option.h"
-#include "master/frame_clock.h"
+#include "master/session/session.h"
 #include "core/serialize.h"
 #include "master/transport/frame_transport.h"
+#include "renderer/renderer.h"
 #include "master/transport/mpi_session.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
-#include "master/cli/run_navigation.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/simulator_view.h"
 
@@ -47,20 +47,14 @@ struct RunCommand {
   float scale = 1.f;
   bool simulate = false;
   std::string simulator_size = "1280x720";
-  int recolor_at = -1;  // a new scene version (another colormap) from this frame on
+  std::string edits;      // an edits file
+  int control = -1;       // the control port; -1: none
+  std::string control_bind = "127.0.0.1";
   bool compress = false;
   RunInputOptions input;
 };
 
 
-
-// The scene as a new version with another colormap on every surface (the mid-session update).
-std::shared_ptr<const Scene> recolored(const Scene& scene) {
-  Scene next = scene;
-  ++next.version;
-  for (Surface& s : next.surfaces) s.material.colormap = s.material.colormap == "magma" ? "viridis" : "magma";
-  return std::make_shared<const Scene>(std::move(next));
-}
 
 // The simulated head and the outside camera, moved by the keyboard and mouse.
 struct SimulatorInput {
@@ -126,6 +120,10 @@ struct SimulatorInput {
   }
 };
 
+double clock_seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 std::string file_name(const std::string& name) {
   std::string s;
   for (char ch : name) s += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
@@ -139,8 +137,7 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
   write_exr(dir / (stem + suffix + ".exr"), img);
 }
 
-int simulate(const RunCommand& c, const Display& display, const BuiltScene& built, GlfwSession* glfw, int frames, const FrameClock& clock,
-             RunNavigation& navigation) {
+int simulate(const RunCommand& c, const Display& display, Session& session, GlfwSession* glfw) {
   const glm::ivec2 size = parse_size_option(c.simulator_size, "--simulator-size", 16, 8192);
   const int w = size.x, h = size.y;
   std::unique_ptr<WindowContext> window;
@@ -157,52 +154,43 @@ int simulate(const RunCommand& c, const Display& display, const BuiltScene& buil
     std::filesystem::create_directories(c.out);
   }
   Renderer renderer;
-  renderer.set_scene(built.scene);
   SimulatorView view(display, std::min(1.f, 512.f / float(std::max(display.windows[0].size.x, display.windows[0].size.y))));
   SimulatorInput input;
   input.head = display.head;
-  DesktopInput last_desktop;
   HeadPose last_head = input.head;
   double last_time = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  std::uint64_t frame = 0;
-  for (; frames < 0 || frame < std::uint64_t(frames); ++frame) {
-    if (window && window->should_close()) break;
-    FrameState f;
-    f.frame = frame;
-    f.time = clock.time(frame);
-    f.phase = clock.phase(f.time);
-    if (window) input.update(*window, float(f.time - last_time));
-    last_time = f.time;
-    DesktopInput desktop;
-    if (window) desktop = read_desktop_input(*window), desktop.dragging = false;  // the left button orbits the outside camera here
-    const std::optional<SimulatedWand> wand = window && !display.input.dtrack ? input.wand(*window) : std::nullopt;
-    std::optional<HeadPose> moved;
-    if (input.head.position != last_head.position || input.head.orientation != last_head.orientation) moved = input.head;
+  std::uint64_t frames = 0;
+  for (;; ++frames) {
+    SessionInput in;
+    in.close = window && window->should_close();
+    // GLFW input is read here, on the main thread; the session gets it as plain events.
+    if (window) input.update(*window, float(clock_seconds(t0) - last_time)), last_time = clock_seconds(t0);
+    if (window) in.desktop = read_desktop_input(*window), in.desktop.dragging = false;  // the left button orbits the outside camera here
+    if (window && !display.input.dtrack) in.wand = input.wand(*window);
+    in.head = input.head;
+    if (input.head.position != last_head.position || input.head.orientation != last_head.orientation) in.moved_head = input.head;
     last_head = input.head;
-    const RunNavigation::Frame n = navigation.frame(frame, f.time, f.phase, input.head, desktop_axes(desktop, last_desktop), wand, moved);
-    last_desktop = desktop;
-    f.head_position = n.head.position;
-    f.head_orientation = n.head.orientation;
-    f.room_from_world = n.room_from_world;
-    if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
+    const SessionFrame f = session.next_frame(in);
+    if (f.stop) break;
+    renderer.set_scene(f.scene);
+    renderer.set_style(*f.style);
+    const View style = frame_style(View(f.style->view), f.state);
     if (window) {
       int fw = 0, fh = 0;
       window->framebuffer_size(fw, fh);
-      const View style = frame_style(built.style, f);
-      if (fw > 0 && fh > 0) view.draw(renderer, f, built.bounds, style, input.camera, 0, fw, fh);
+      if (fw > 0 && fh > 0) view.draw(renderer, f.state, session.bounds(), style, input.camera, 0, fw, fh);
       window->swap_buffers();
       glfw->poll_events();
     } else {
-      const View style = frame_style(built.style, f);
-      write_image(view.render(renderer, f, built.bounds, style, input.camera, w, h), c.out, "simulator", frame);
+      write_image(view.render(renderer, f.state, session.bounds(), style, input.camera, w, h), c.out, "simulator", f.state.frame);
     }
-    navigation.swapped();
+    session.swapped();
   }
-  navigation.report();
+  session.report();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("simulated %s: %zu screens, %llu frame%s %s in %.1f ms%s%s\n", c.display.c_str(), display.screens.size(),
-              static_cast<unsigned long long>(frame), frame == 1 ? "" : "s", window ? "in a window" : "headless", ms, window ? "" : "; wrote ",
+              static_cast<unsigned long long>(frames), frames == 1 ? "" : "s", window ? "in a window" : "headless", ms, window ? "" : "; wrote ",
               window ? "" : (c.out + "/simulator_frame_0000.png").c_str());
   return 0;
 }
@@ -226,8 +214,10 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
   sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
   sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version); under MPI one file per rank, FILE.rankN");
-  sub->add_option("--recolor-at", cmd->recolor_at, "publish a new scene version (another colormap) at this frame: a scene update mid-session")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--edits", cmd->edits, "edits of the running scene: JSON lines {\"frame\": N, \"patch\": {...}} (merge patches on the scene)");
+  sub->add_option("--control", cmd->control, "listen for edits on this TCP port (0: a free one): one JSON merge patch per line, one reply line each")
+      ->check(CLI::Range(0, 65535));
+  sub->add_option("--control-bind", cmd->control_bind, "the address the control port listens on (127.0.0.1: this machine only)")->capture_default_str();
   sub->add_flag("--compress", cmd->compress, "MPI: LZ4-compress the scene broadcast");
   sub->add_option("--record", cmd->input.record, "record every input event and tracker sample (JSON lines) to play back later");
   sub->add_option("--playback", cmd->input.playback, "play back a recorded session instead of reading devices (frame-exact with --timestep)");
@@ -253,14 +243,6 @@ CommandRun add_run_command(CLI::App& app) {
     std::unique_ptr<FrameTransport> transport;
     if (mpi) transport = std::make_unique<MpiTransport>(*mpi, c.compress, MpiTimeouts{display.frame_timeout, display.first_frame_timeout(), display.scene_timeout});
     else transport = std::make_unique<LocalTransport>();
-    const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
-    BuiltScene built;
-    if (transport->is_master()) built = build_scene(c.source, backend);
-    transport->share_scene(built.scene, built.style);
-    if (!transport->is_master()) {
-      built.bounds = bounds_of(*built.scene);
-      built.triangles = triangle_count(*built.scene);
-    }
     std::unique_ptr<GlfwSession> glfw;
     if (c.window != "no") {
       std::string why;
@@ -268,19 +250,21 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
       if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
-    int frames = c.frames > 0 ? c.frames : (glfw ? -1 : 1);
-    // Only the master reads input; the renderers get its head and navigation in the frame state.
-    std::optional<RunNavigation> navigation;
-    if (transport->is_master()) {
-      navigation.emplace(c.input, display, built.bounds, glfw ? 0.0 : 1.0 / double(std::max(frames, 1)));
-      if (navigation->playback_frames() && c.frames < 0) frames = int(*navigation->playback_frames());
-    }
-    const FrameClock clock(c.timestep > 0.0 ? std::optional<double>(c.timestep) : (glfw ? std::nullopt : std::optional<double>(1.0 / 60.0)),
-                           c.period);
-    if (navigation) navigation->set_scene(built.scene, built.pipeline && built.recipe.focus.empty() ? &built.pipeline->lines() : nullptr);
-    if (c.simulate) return simulate(c, display, built, glfw.get(), frames, clock, *navigation);
-    DisplayThreads threads(display, windows, built.style, glfw.get(), transport->before_swap());
-    std::shared_ptr<const Scene> scene = built.scene;
+    SessionOptions o;
+    if (transport->is_master()) o.spec = scene_spec_of(c.source);
+    o.cache = c.source.cache;
+    o.threads = c.source.mesh.trace.threads;
+    if (c.frames > 0) o.frames = c.frames;
+    o.windows = glfw != nullptr;
+    if (c.timestep > 0.0) o.timestep = c.timestep;
+    o.period = c.period;
+    o.input = c.input;
+    o.edits = c.edits;
+    o.control_port = c.control;
+    o.control_bind = c.control_bind;
+    Session session(std::move(o), display, *transport);
+    if (c.simulate) return simulate(c, display, session, glfw.get());
+    DisplayThreads threads(display, windows, session.style()->view, glfw.get(), transport->before_swap());
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
     if (!c.swap_log.empty()) log.open(c.swap_log);
@@ -289,62 +273,37 @@ CommandRun add_run_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     std::uint64_t frame = 0;
     std::size_t logged = 0;
-    DesktopInput last_desktop;
     for (;; ++frame) {
-      // The master's clock, head and navigation make the frame; under MPI it reaches every rank.
-      FrameMessage m;
-      if (transport->is_master()) {
-        m.stop = (frames >= 0 && frame >= std::uint64_t(frames)) || threads.should_close();
-        FrameState& f = m.state;
-        f.frame = frame;
-        f.time = clock.time(frame);
-        f.phase = clock.phase(f.time);
-        const DesktopInput desktop = glfw ? threads.desktop_input() : DesktopInput{};
-        const RunNavigation::Frame n = navigation->frame(frame, f.time, f.phase, display.head, desktop_axes(desktop, last_desktop));
-        last_desktop = desktop;
-        f.head_position = n.head.position;
-        f.head_orientation = n.head.orientation;
-        f.room_from_world = n.room_from_world;
-        if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
-        if (c.recolor_at >= 0 && frame == std::uint64_t(c.recolor_at)) {
-          if (built.pipeline) {  // only the last stage reruns: the meshes and tables stay
-            built.recipe.material.colormap = built.recipe.material.colormap == "magma" ? "viridis" : "magma";
-            scene = built.pipeline->build(built.recipe, backend);
-          } else {
-            scene = recolored(*scene);
-          }
-          m.new_scene = 1;
-        }
-        f.scene_version = scene->version;
-      }
-      transport->share_frame(m, scene);
-      if (m.stop) break;
-      if (scene->version != m.state.scene_version) throw std::runtime_error("frame " + std::to_string(frame) + " names scene version " +
-                                                                            std::to_string(m.state.scene_version) + ", this rank has " +
-                                                                            std::to_string(scene->version));
-      threads.draw_frame(m.state, scene);
-      if (navigation) navigation->swapped();
+      SessionInput in;
+      in.close = threads.should_close();
+      if (glfw) in.desktop = threads.desktop_input();  // read on this, the main, thread at the last swap
+      const SessionFrame f = session.next_frame(in);
+      if (f.stop) break;
+      threads.draw_frame(f.state, f.scene, f.style);
+      session.swapped();
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
         for (std::size_t k = 0; k < windows.size(); ++k) {
           const Window& w = display.windows[std::size_t(windows[k])];
           const std::string stem = file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
-          write_image(images[k].image, c.out, stem, frame);
-          if (!images[k].right.pixels.empty()) write_image(images[k].right, c.out, stem + "_right", frame);
+          write_image(images[k].image, c.out, stem, f.state.frame);
+          if (!images[k].right.pixels.empty()) write_image(images[k].right, c.out, stem + "_right", f.state.frame);
           if (c.channels)
-            for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), frame);
+            for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), f.state.frame);
         }
       }
       if (log.is_open()) {
         const std::vector<SwapRecord> swaps = threads.swaps();
         for (; logged < swaps.size(); ++logged) {
           const SwapRecord& s = swaps[logged];
-          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}}.dump() << "\n";
+          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version}}.dump()
+              << "\n";
         }
+        log.flush();
       }
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (navigation) navigation->report();
+    session.report();
     if (mpi) std::printf("rank %d of %d: ", mpi->rank(), mpi->size());
     std::printf("ran %s: %zu window%s, %d eye view%s, %llu frame%s %s in %.1f ms (%.1f ms per frame)%s%s\n", c.display.c_str(), windows.size(),
                 windows.size() == 1 ? "" : "s", eye_views, eye_views == 1 ? "" : "s", static_cast<unsigned long long>(frame), frame == 1 ? "" : "s",

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "config/enum_names.h"
+
 namespace fc {
 
 namespace {
@@ -29,13 +31,11 @@ glm::ivec3 parse_dims(const std::string& s) {
   return d;
 }
 
-template <class E>
-E pick(const std::string& option, const std::string& value, std::initializer_list<std::pair<const char*, E>> table) {
+template <class E, std::size_t N>
+E pick(const std::string& option, const std::string& value, const NameTable<E, N>& table) {
+  if (const std::optional<E> e = value_of(table, value)) return *e;
   std::string known;
-  for (const auto& [name, e] : table) {
-    if (value == name) return e;
-    known += (known.empty() ? "" : ", ") + std::string(name);
-  }
+  for (const auto& [e, name] : table) known += (known.empty() ? "" : ", ") + std::string(name);
   throw CLI::ValidationError(option, "'" + value + "' is not one of: " + known);
 }
 
@@ -77,17 +77,13 @@ void add_trace_options(CLI::App& app, TraceOptions& o) {
   app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
 }
 
-void finish_trace_options(TraceOptions& o) {
+void finish_trace_options(TraceOptions& o, bool whole) {
   o.field.dims = parse_dims(o.dims);
-  o.seeds.placement = pick<SeedPlacement>("--seeding", o.seeding,
-                                          {{"random", SeedPlacement::Random}, {"line", SeedPlacement::LineRake},
-                                           {"plane", SeedPlacement::PlaneRake}, {"file", SeedPlacement::File}});
-  o.trace.integrator = pick<Integrator>("--integrator", o.integrator, {{"rk4", Integrator::Rk4}, {"rk45", Integrator::Rk45}});
-  o.trace.direction = pick<Direction>("--direction", o.direction,
-                                      {{"forward", Direction::Forward}, {"backward", Direction::Backward}, {"both", Direction::Both}});
-  o.trace.step_unit = pick<StepUnit>("--step-unit", o.step_unit, {{"cell", StepUnit::Cell}, {"world", StepUnit::World}});
-  o.trace.frame = pick<FrameMode>("--frame", o.frame,
-                                  {{"linearized", FrameMode::Linearized}, {"companion", FrameMode::Companion}, {"none", FrameMode::None}});
+  o.seeds.placement = pick("--seeding", o.seeding, kSeedPlacementNames);
+  o.trace.integrator = pick("--integrator", o.integrator, kIntegratorNames);
+  o.trace.direction = pick("--direction", o.direction, kDirectionNames);
+  o.trace.step_unit = pick("--step-unit", o.step_unit, kStepUnitNames);
+  o.trace.frame = pick("--frame", o.frame, kFrameModeNames);
   if (!o.box.empty()) {
     const Box b{vec3_at(o.box, 0), vec3_at(o.box, 3)};
     for (float v : o.box)
@@ -98,32 +94,34 @@ void finish_trace_options(TraceOptions& o) {
     }
     o.seeds.box = b;
   }
-  if (o.seeds.placement == SeedPlacement::LineRake) {
-    if (o.rake.empty()) throw CLI::ValidationError("--rake", "--seeding line needs --rake x0,y0,z0,x1,y1,z1");
-    for (float v : o.rake)
-      if (!std::isfinite(v)) throw CLI::ValidationError("--rake", "every number must be finite");
+  // Each option's own values are checked whatever the placement; a placement without what it
+  // needs is refused here only for a whole command line (a scene file may supply it).
+  for (float v : o.rake)
+    if (!std::isfinite(v)) throw CLI::ValidationError("--rake", "every number must be finite");
+  for (float v : o.plane)
+    if (!std::isfinite(v)) throw CLI::ValidationError("--plane", "every number must be finite");
+  if (!o.rake.empty()) {
     o.seeds.rake_from = vec3_at(o.rake, 0);
     o.seeds.rake_to = vec3_at(o.rake, 3);
   }
-  if (o.seeds.placement == SeedPlacement::PlaneRake) {
-    if (o.plane.empty()) throw CLI::ValidationError("--plane", "--seeding plane needs --plane origin,u,v (9 numbers)");
-    for (float v : o.plane)
-      if (!std::isfinite(v)) throw CLI::ValidationError("--plane", "every number must be finite");
+  if (!o.plane.empty()) {
     o.seeds.plane_origin = vec3_at(o.plane, 0);
     o.seeds.plane_u = vec3_at(o.plane, 3);
     o.seeds.plane_v = vec3_at(o.plane, 6);
-    int nu = 0, nv = 0;
-    char x = 0;
-    if (std::sscanf(o.plane_resolution.c_str(), "%d%c%d", &nu, &x, &nv) != 3 || (x != 'x' && x != ',') || nu < 1 || nv < 1) {
-      throw CLI::ValidationError("--plane-res", "'" + o.plane_resolution + "' is not NUxNV with positive counts");
+  }
+  int nu = 0, nv = 0;
+  char x = 0;
+  if (std::sscanf(o.plane_resolution.c_str(), "%d%c%d", &nu, &x, &nv) != 3 || (x != 'x' && x != ',') || nu < 1 || nv < 1) {
+    throw CLI::ValidationError("--plane-res", "'" + o.plane_resolution + "' is not NUxNV with positive counts");
+  }
+  o.seeds.plane_resolution = {nu, nv};
+  if (whole) {
+    if (o.seeds.placement == SeedPlacement::LineRake && o.rake.empty()) throw CLI::ValidationError("--rake", "--seeding line needs --rake x0,y0,z0,x1,y1,z1");
+    if (o.seeds.placement == SeedPlacement::PlaneRake && o.plane.empty()) throw CLI::ValidationError("--plane", "--seeding plane needs --plane origin,u,v (9 numbers)");
+    if (o.seeds.placement == SeedPlacement::File && o.seeds.file.empty()) throw CLI::ValidationError("--seed-file", "--seeding file needs --seed-file PATH");
+    if (o.seeds.placement != SeedPlacement::File && o.seeds.placement != SeedPlacement::PlaneRake && o.seeds.count == 0) {
+      throw CLI::ValidationError("--seeds", "must be at least 1");
     }
-    o.seeds.plane_resolution = {nu, nv};
-  }
-  if (o.seeds.placement == SeedPlacement::File && o.seeds.file.empty()) {
-    throw CLI::ValidationError("--seed-file", "--seeding file needs --seed-file PATH");
-  }
-  if (o.seeds.placement != SeedPlacement::File && o.seeds.placement != SeedPlacement::PlaneRake && o.seeds.count == 0) {
-    throw CLI::ValidationError("--seeds", "must be at least 1");
   }
   if (o.seeds.count > 100'000'000) throw CLI::ValidationError("--seeds", "more than 100 million seeds is absurd");
   for (const std::string& t : o.filter_texts) {

@@ -7,7 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "gpu/filter/filter_lines.h"
-#include "gpu/trace/trace_params.h"
+#include "core/trace_params.h"
+#include "config/enum_names.h"
 #include "master/trace_job.h"
 
 namespace fc {
@@ -33,6 +34,8 @@ struct TraceOptions {
 
 void add_trace_options(CLI::App& app, TraceOptions& o);
 // Validates and converts the raw strings; throws CLI::ValidationError naming the option.
-void finish_trace_options(TraceOptions& o);
+// `whole`: the command line alone says everything (no scene file fills in), so a placement
+// without its rake, plane or file is refused here too.
+void finish_trace_options(TraceOptions& o, bool whole = true);
 
 }  // namespace fc

@@ -4,7 +4,7 @@
 // world (about the scene in orbit, the view in fly and walk), 50 pixels per frame being full
 // deflection. The same six axes as a SpaceMouse (master/input/hid_reports.h).
 #include "master/input/hid_reports.h"
-#include "renderer/gl/window_context.h"
+#include "core/desktop_input.h"
 
 namespace fc {
 

@@ -41,6 +41,8 @@ const char* input_source_name(InputSource s) {
     case InputSource::DTrack: return "dtrack";
     case InputSource::Wand: return "wand";
     case InputSource::Head: return "head";
+    case InputSource::Edit: return "edit";
+    case InputSource::Rebuilt: return "rebuilt";
     default: return "keys";
   }
 }
@@ -93,9 +95,10 @@ InputRecording read_input_recording(const std::string& path) {
       e.time = j["time"].get<double>();
       const std::string s = j["source"].get<std::string>();
       bool known = false;
-      for (InputSource k : {InputSource::SpaceMouse, InputSource::Gamepad, InputSource::DTrack, InputSource::Keys, InputSource::Wand, InputSource::Head})
+      for (InputSource k : {InputSource::SpaceMouse, InputSource::Gamepad, InputSource::DTrack, InputSource::Keys, InputSource::Wand, InputSource::Head,
+                            InputSource::Edit, InputSource::Rebuilt})
         if (s == input_source_name(k)) e.source = k, known = true;
-      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand or head");
+      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand, head, edit or rebuilt");
       e.data = binary(e.source) ? from_hex(j["data"].get<std::string>(), where + ": /data") : j["data"].get<std::string>();
       if (!r.events.empty() && e.frame < r.events.back().frame) throw std::invalid_argument(where + ": /frame: goes back from " + std::to_string(r.events.back().frame));
       r.events.push_back(std::move(e));

@@ -6,7 +6,9 @@
 // Sources: "spacemouse" and "gamepad" (raw HID reports, hex), "dtrack" (the packet as it
 // came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"), "wand" (a
 // simulated wand in the room: "x y z qw qx qy qz buttons", flystick button numbering), "head"
-// (the simulator's head: "x y z qw qx qy qz"). Played
+// (the simulator's head: "x y z qw qx qy qz"), "edit" (an edit of the scene, a JSON merge patch)
+// and "rebuilt" (the frame a rebuilt scene was first drawn: played back, it is drawn there
+// too, so a session with geometry edits replays frame for frame). Played
 // back, the events of a frame go through the same parsers as live ones, so a session replays
 // frame for frame with the fixed-timestep clock.
 #include <cstdint>
@@ -17,7 +19,7 @@
 
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {

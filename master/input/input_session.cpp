@@ -104,6 +104,9 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
       }
       break;
     }
+    case InputSource::Edit:
+    case InputSource::Rebuilt:
+      break;  // the session's, not input (master/session/session.h)
     case InputSource::Head: {
       std::istringstream in(e.data);
       HeadPose p;

@@ -25,12 +25,19 @@ void MpiTransport::broadcast_scene(std::shared_ptr<const Scene>& scene, double f
   }
 }
 
-void MpiTransport::share_scene(std::shared_ptr<const Scene>& scene, View& style) {
-  broadcast_scene(scene, timeouts_.scene);  // the master may still be tracing, extruding, ...
-  mpi_.broadcast_raw(&style, sizeof style, {timeouts_.first_frame, "the view settings"});
+void MpiTransport::broadcast_style(std::shared_ptr<const SceneStyle>& style) {
+  std::vector<std::byte> bytes;
+  if (is_master()) bytes = serialize(*style);
+  const std::span<const std::byte> view = mpi_.broadcast_view(bytes, false, {timeouts_.first_frame, "the style"}, {timeouts_.first_frame, "the rest of the style"});
+  if (!is_master()) style = std::make_shared<const SceneStyle>(deserialize_scene_style(view));
 }
 
-void MpiTransport::share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) {
+void MpiTransport::share_scene(std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) {
+  broadcast_scene(scene, timeouts_.scene);  // the master may still be tracing, extruding, ...
+  broadcast_style(style);
+}
+
+void MpiTransport::share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) {
   // A renderer waits for the master's next frame while the master draws and writes its own.
   const double wait = frames_ == 0 ? timeouts_.first_frame : 2.0 * timeouts_.frame + 1.0;
   mpi_.broadcast_raw(&message, sizeof message, {wait, "the next frame's state"});
@@ -39,6 +46,7 @@ void MpiTransport::share_frame(FrameMessage& message, std::shared_ptr<const Scen
     broadcast_scene(scene, timeouts_.first_frame);
     long_barrier_ = true;  // every rank uploads it before the swap
   }
+  if (message.new_style) broadcast_style(style);
 }
 
 std::function<void()> MpiTransport::before_swap() {

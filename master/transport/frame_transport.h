@@ -11,7 +11,7 @@
 
 #include "core/frame_state.h"
 #include "core/scene.h"
-#include "renderer/view.h"
+#include "core/scene_style.h"
 
 namespace fc {
 
@@ -22,8 +22,9 @@ struct FrameMessage {
   FrameState state;
   std::uint32_t stop = 0;       // 1: no more frames
   std::uint32_t new_scene = 0;  // 1: `scene` is a new version, the one this frame draws
+  std::uint32_t new_style = 0;  // 1: `style` is a new version (materials, render style), applied from this frame
 };
-static_assert(std::is_trivially_copyable_v<FrameMessage> && std::is_trivially_copyable_v<View>);
+static_assert(std::is_trivially_copyable_v<FrameMessage>);
 
 class FrameTransport {
  public:
@@ -31,10 +32,10 @@ class FrameTransport {
   virtual bool is_master() const = 0;
   // The master's scene and style reach every renderer (the master's arguments are read, the
   // others' filled in).
-  virtual void share_scene(std::shared_ptr<const Scene>& scene, View& style) = 0;
-  // The master's message (and with new_scene its new scene) reach every renderer, before the
-  // frame that uses them.
-  virtual void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) = 0;
+  virtual void share_scene(std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) = 0;
+  // The master's message (and with new_scene its new scene, with new_style its new style)
+  // reach every renderer, before the frame that uses them.
+  virtual void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) = 0;
   // Runs after this process's windows have drawn and before they swap.
   virtual std::function<void()> before_swap() = 0;
 };
@@ -43,8 +44,8 @@ class FrameTransport {
 class LocalTransport final : public FrameTransport {
  public:
   bool is_master() const override { return true; }
-  void share_scene(std::shared_ptr<const Scene>&, View&) override {}
-  void share_frame(FrameMessage&, std::shared_ptr<const Scene>&) override {}
+  void share_scene(std::shared_ptr<const Scene>&, std::shared_ptr<const SceneStyle>&) override {}
+  void share_frame(FrameMessage&, std::shared_ptr<const Scene>&, std::shared_ptr<const SceneStyle>&) override {}
   std::function<void()> before_swap() override { return {}; }
 };
 
@@ -60,12 +61,13 @@ class MpiTransport final : public FrameTransport {
  public:
   MpiTransport(const MpiSession& mpi, bool compress, MpiTimeouts timeouts = {}) : mpi_(mpi), compress_(compress), timeouts_(timeouts) {}
   bool is_master() const override;
-  void share_scene(std::shared_ptr<const Scene>& scene, View& style) override;
-  void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene) override;
+  void share_scene(std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) override;
+  void share_frame(FrameMessage& message, std::shared_ptr<const Scene>& scene, std::shared_ptr<const SceneStyle>& style) override;
   std::function<void()> before_swap() override;
 
  private:
   void broadcast_scene(std::shared_ptr<const Scene>& scene, double first_wait);
+  void broadcast_style(std::shared_ptr<const SceneStyle>& style);
   const MpiSession& mpi_;
   bool compress_;
   MpiTimeouts timeouts_;

@@ -9,6 +9,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "core/desktop_input.h"
 #include "renderer/gl/gl_context.h"
 
 struct GLFWwindow;
@@ -64,16 +65,6 @@ class WindowContext : public GlContext {
   bool stereo_ = false;
 };
 
-// The desktop's navigation controls as a window saw them: keys held (DesktopKey bits), the
-// left mouse button and the cursor. Read on the thread that swaps the window.
-enum DesktopKey : std::uint32_t {
-  kKeyLeft = 1, kKeyRight = 2, kKeyDown = 4, kKeyUp = 8, kKeyForward = 16, kKeyBack = 32, kKeyTurnLeft = 64, kKeyTurnRight = 128, kKeyHome = 256
-};
-struct DesktopInput {
-  std::uint32_t keys = 0;
-  bool dragging = false;  // the left mouse button
-  glm::dvec2 cursor{0.0};
-};
 DesktopInput read_desktop_input(const WindowContext& window);
 
 }  // namespace fc

@@ -1,94 +1,126 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "master/scene_pipeline.h"
+#include "tests/test_paths.h"
 
 namespace fc {
 namespace {
 
-struct Counted {
-  int traced = 0;
-  SceneRecipe recipe() {
-    SceneRecipe r;
-    r.lines_key = "two lines";
-    r.make_lines = [this](const Backend&) {
-      ++traced;
-      LineSet s;
-      const glm::vec3 a[] = {{0, 0, 0}, {0.5f, 0.1f, 0}, {1, 0, 0}}, b[] = {{0, 1, 0}, {1, 1, 0.2f}};
-      append_line(s, a, 3);
-      append_line(s, b, 2);
-      s.set_vertex_attribute("velocity_magnitude", {0.f, 0.5f, 1.f, 0.2f, 0.4f});
-      s.set_vertex_attribute("t", {0.f, 0.5f, 1.f, 0.f, 1.f});
-      s.set_line_attribute("length", {1.5f, 0.5f});
-      return s;
-    };
-    r.extrusion.params.radius = 0.05f;
-    r.extrusion_key = "circle 16 radius 0.05";
-    return r;
-  }
-};
+// Two lines in a file: 1.02 and 0.51 long, with a vertex attribute the glyphs and colours read.
+SceneSpec two_lines() {
+  const std::filesystem::path file = test::scratch_file("two_lines.vtk", R"(# vtk DataFile Version 3.0
+two lines
+ASCII
+DATASET POLYDATA
+POINTS 5 float
+0 0 0  0.5 0.1 0  1 0 0  0 1 0  0.5 1 0.1
+LINES 2 7
+3 0 1 2
+2 3 4
+POINT_DATA 5
+SCALARS velocity_magnitude float 1
+LOOKUP_TABLE default
+0 0.5 1 0.2 0.4
+)");
+  SceneSpec s;
+  s.data.lines = file.string();
+  s.extrusion.params.radius = 0.05f;
+  return s;
+}
+
+SceneSpec patched(const SceneSpec& s, const char* patch) {
+  nlohmann::json j = to_json(s);
+  j.merge_patch(nlohmann::json::parse(patch));
+  return scene_spec_from_json(j);
+}
 
 TEST(ScenePipeline, RerunsOnlyTheStagesWhoseInputsChanged) {
   const Backend backend = Backend::cpu(1);
-  Counted c;
-  SceneRecipe r = c.recipe();
+  SceneSpec s = two_lines();
   ScenePipeline p;
-  const auto first = p.build(r, backend);
+  const auto first = p.build(s, backend);
   EXPECT_EQ(first->version, 1u);
-  EXPECT_EQ(c.traced, 1);
+  EXPECT_EQ(p.runs().lines, 1);
   EXPECT_EQ(p.runs().meshes, 1);
   EXPECT_EQ(p.runs().tables, 0);
   // Nothing changed: the same scene, nothing rerun.
-  EXPECT_EQ(p.build(r, backend), first);
+  EXPECT_EQ(p.build(s, backend), first);
   EXPECT_EQ(p.runs().scenes, 1);
-  // A new colour: only the scene is assembled again, from the same meshes.
-  r.material.colormap = "magma";
-  const auto recolored = p.build(r, backend);
-  EXPECT_EQ(recolored->version, 2u);
-  EXPECT_EQ(recolored->surfaces[0].material.colormap, "magma");
-  EXPECT_EQ(recolored->surfaces[0].mesh, first->surfaces[0].mesh);
-  EXPECT_EQ(c.traced, 1);
-  EXPECT_EQ(p.runs().meshes, 1);
+  // A new colour is the style's (scene_style), not the pipeline's: the same scene.
+  s = patched(s, R"({"render": {"colormap": "magma", "alpha": 0.5, "background": [1, 1, 1, 1]}})");
+  EXPECT_EQ(p.build(s, backend), first);
+  EXPECT_EQ(scene_style(s, *first, 2).surfaces[0].colormap, "magma");
   // Volumetric opacity: the distance table is built, the lines and meshes stay.
-  r.material.transparent = true;
-  r.material.sigma = 20.f;
-  const auto volumetric = p.build(r, backend);
+  s = patched(s, R"({"render": {"transparency": "mboit", "sigma": 20}})");
+  const auto volumetric = p.build(s, backend);
+  EXPECT_EQ(volumetric->version, 2u);
   EXPECT_EQ(p.runs().tables, 1);
   EXPECT_GT(volumetric->surfaces[0].distance_table.size, 0);
+  EXPECT_EQ(volumetric->surfaces[0].mesh, first->surfaces[0].mesh);
   EXPECT_EQ(p.runs().meshes, 1);
-  // A wider glyph: extrusion (and its table) again, no tracing.
-  r.extrusion.params.radius = 0.1f;
-  r.extrusion_key = "circle 16 radius 0.1";
-  p.build(r, backend);
+  EXPECT_TRUE(scene_style(s, *volumetric, 3).surfaces[0].transparent);
+  // A filter: no reading (or tracing) again; the meshes after it.
+  s = patched(s, R"({"filters": ["length>=0.6"]})");
+  const auto filtered = p.build(s, backend);
+  EXPECT_EQ(p.runs().lines, 1);
+  EXPECT_EQ(p.runs().filters, 2);
   EXPECT_EQ(p.runs().meshes, 2);
-  EXPECT_EQ(p.runs().tables, 2);
-  EXPECT_EQ(c.traced, 1);
-  // Other lines: everything after them too.
-  r.lines_key = "two lines, traced again";
-  const auto last = p.build(r, backend);
-  EXPECT_EQ(c.traced, 2);
+  EXPECT_EQ(p.runs().tables, 1);  // the table depends on the glyphs alone
+  EXPECT_LT(filtered->surfaces[0].mesh.ring_count(), first->surfaces[0].mesh.ring_count());
+  // A wider glyph: extrusion (and its table) again, no filtering.
+  s = patched(s, R"({"extrusion": {"radius": 0.1}})");
+  p.build(s, backend);
   EXPECT_EQ(p.runs().meshes, 3);
-  EXPECT_EQ(last->version, 5u);
+  EXPECT_EQ(p.runs().tables, 1);  // the table is of the glyph's shape, whatever its radius
+  EXPECT_EQ(p.runs().filters, 2);
   // Focus + context splits the lines into an opaque surface of their own.
-  r.focus = "length>=1.0";
-  const auto split = p.build(r, backend);
+  s = patched(s, R"({"filters": [], "render": {"focus": "length>=1.0"}})");
+  const auto split = p.build(s, backend);
   ASSERT_EQ(split->surfaces.size(), 2u);
-  EXPECT_FALSE(split->surfaces[1].material.transparent);
-  EXPECT_TRUE(split->surfaces[0].material.transparent);
+  const SceneStyle look = scene_style(s, *split, 4);
+  EXPECT_TRUE(look.surfaces[0].transparent);
+  EXPECT_FALSE(look.surfaces[1].transparent);
+  EXPECT_EQ(p.runs().lines, 1);
+}
+
+// A cancelled build stops at a stage boundary and keeps the stages it finished.
+TEST(ScenePipeline, ACancelledBuildKeepsItsFinishedStages) {
+  const Backend backend = Backend::cpu(1);
+  SceneSpec s = two_lines();
+  ScenePipeline p;
+  std::atomic<bool> cancel{true};
+  BuildHooks hooks;
+  hooks.cancel = &cancel;
+  EXPECT_EQ(p.build(s, backend, hooks), nullptr);
+  EXPECT_EQ(p.runs().lines, 1);
+  EXPECT_EQ(p.runs().meshes, 0);
+  const auto scene = p.build(s, backend);
+  ASSERT_NE(scene, nullptr);
+  EXPECT_EQ(p.runs().lines, 1);
+  EXPECT_EQ(p.runs().meshes, 1);
+  // Superseded before its first stage: it runs nothing, and the newer build does its work once.
+  s = patched(s, R"({"filters": ["length>=0.6"]})");
+  EXPECT_EQ(p.build(s, backend, hooks), nullptr);
+  EXPECT_EQ(p.runs().filters, 1);
+  s = patched(s, R"({"filters": ["length>=0.6"], "extrusion": {"radius": 0.2}})");
+  const auto next = p.build(s, backend);
+  EXPECT_EQ(p.runs().lines, 1);
+  EXPECT_EQ(p.runs().filters, 2);
+  EXPECT_EQ(p.runs().meshes, 2);
+  EXPECT_LT(next->surfaces[0].mesh.ring_count(), scene->surfaces[0].mesh.ring_count());
 }
 
 // Illuminated lines instead of tubes: the lines' own vertices with their attributes normalized,
-// no extrusion and no distance table; a new halo is a new scene from the same geometry.
+// no extrusion and no distance table; a new halo is the style's, from the same scene.
 TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
   const Backend backend = Backend::cpu(1);
-  Counted c;
-  SceneRecipe r = c.recipe();
-  r.lines = LineDrawing{{}, "velocity_magnitude", "t"};
-  r.material.transparent = true;
-  r.material.sigma = 20.f;  // volumetric opacity needs a tube: ignored for lines
+  SceneSpec s = patched(two_lines(), R"({"render": {"transparency": "mboit", "sigma": 20,
+                                          "lines": {"color_attribute": "velocity_magnitude", "opacity_attribute": "t"}}})");
   ScenePipeline p;
-  const auto first = p.build(r, backend);
+  const auto first = p.build(s, backend);
   EXPECT_TRUE(first->surfaces.empty());
   ASSERT_EQ(first->lines.size(), 1u);
   const LineGeometry& g = first->lines[0].lines;
@@ -99,25 +131,22 @@ TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
   EXPECT_NEAR(g.arc_length[2], std::hypot(0.5f, 0.1f) * 2.f, 1e-6f);  // measured: the lines have none
   EXPECT_TRUE(g.occlusion.empty());
   EXPECT_EQ(p.runs().meshes, 1);
-  EXPECT_EQ(p.runs().tables, 0);
+  EXPECT_EQ(p.runs().tables, 0);  // volumetric opacity needs a tube: ignored for lines
   EXPECT_EQ(triangle_count(*first), 2u * 3u);
-  r.lines->style.halo = HaloMode::Invisible;
-  const auto halo = p.build(r, backend);
-  EXPECT_EQ(halo->version, first->version + 1);
-  EXPECT_EQ(halo->lines[0].style.halo, HaloMode::Invisible);
-  EXPECT_EQ(p.runs().meshes, 1);
-  r.focus = "length>=1.0";
-  const auto split = p.build(r, backend);
+  s = patched(s, R"({"render": {"lines": {"halo": "invisible"}}})");
+  EXPECT_EQ(p.build(s, backend), first);
+  EXPECT_EQ(scene_style(s, *first, 2).line_styles[0].halo, HaloMode::Invisible);
+  s = patched(s, R"({"render": {"focus": "length>=1.0"}})");
+  const auto split = p.build(s, backend);
   ASSERT_EQ(split->lines.size(), 2u);
-  EXPECT_EQ(split->lines[1].lines.positions.size(), 3u);  // the 1.5 long line, opaque
-  EXPECT_FALSE(split->lines[1].material.transparent);
-  r.lines->color_attribute = "length";  // a line attribute: every vertex of the line takes it
-  r.focus.clear();
-  const auto by_length = p.build(r, backend);
+  EXPECT_EQ(split->lines[1].lines.positions.size(), 3u);  // the 1.02 long line, opaque
+  EXPECT_FALSE(scene_style(s, *split, 3).lines[1].transparent);
+  s = patched(s, R"({"render": {"focus": "", "lines": {"color_attribute": "length"}}})");  // a line attribute: every vertex takes its line's
+  const auto by_length = p.build(s, backend);
   EXPECT_EQ(by_length->lines[0].lines.color_value, (std::vector<float>{1.f, 1.f, 1.f, 0.f, 0.f}));
-  r.lines->color_attribute = "vorticity";
+  s = patched(s, R"({"render": {"lines": {"color_attribute": "vorticity"}}})");
   try {
-    p.build(r, backend);
+    p.build(s, backend);
     FAIL() << "accepted a missing attribute";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no vertex attribute 'vorticity' for the colour"), std::string::npos) << e.what();

@@ -1,4 +1,4 @@
-#include "gpu/extrude/longitudinal_kernel.h"
+#include "core/longitudinal_kernel.h"
 
 #include <cmath>
 #include <stdexcept>

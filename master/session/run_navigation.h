@@ -46,7 +46,7 @@ class RunNavigation {
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
   // The scene picking reads (and the lines as numbered in it, when it holds them unsplit).
-  void set_scene(std::shared_ptr<const Scene> scene, const LineSet* lines) { scene_ = std::move(scene), lines_ = lines; }
+  void set_scene(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines) { scene_ = std::move(scene), lines_ = std::move(lines); }
   std::optional<std::uint64_t> playback_frames() const;
   // One line on the terminal: events, drops, latencies (median, p99).
   void report() const;
@@ -56,6 +56,11 @@ class RunNavigation {
   };
   const Latencies& latencies() const { return latencies_; }
   InputSession* session() { return session_.get(); }
+  // The session's own events (edits, rebuilt scenes) go into the recording with the input, and
+  // come back from a recording played back.
+  void record(const InputEvent& event);
+  bool recording() const { return recorder_ != nullptr; }
+  const std::vector<InputEvent>& played_session_events() const { return session_events_; }
 
  private:
   std::unique_ptr<InputSession> session_;
@@ -67,7 +72,8 @@ class RunNavigation {
   double last_time_ = 0.0;
   std::optional<std::chrono::steady_clock::time_point> pending_arrival_;
   std::shared_ptr<const Scene> scene_;
-  const LineSet* lines_ = nullptr;
+  std::shared_ptr<const LineSet> lines_;
+  std::vector<InputEvent> session_events_;  // of the recording played back
   float scene_radius_ = 1.f;
   glm::vec3 centre_{0.f};
   InputConfig config_;

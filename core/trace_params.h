@@ -47,6 +47,7 @@ struct TraceParams {
   // at extrusion), so tracing leaves them off unless asked. RK45 uses Companion when not None.
   FrameMode frame = FrameMode::None;
   float frame_offset = 0.05f;    // Companion distance, in step units
+  bool operator==(const TraceParams&) const = default;
 };
 
 }  // namespace fc

@@ -1,4 +1,4 @@
-#include "master/cli/run_navigation.h"
+#include "master/session/run_navigation.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,7 +8,6 @@
 
 #include "master/input/desktop_controls.h"
 #include "master/input/line_picking.h"
-#include "renderer/channel_frustum.h"
 
 namespace fc {
 
@@ -30,6 +29,8 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   auto log = [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); };
   if (!o.playback.empty()) {
     InputRecording r = read_input_recording(o.playback);
+    for (const InputEvent& e : r.events)
+      if (e.source == InputSource::Edit || e.source == InputSource::Rebuilt) session_events_.push_back(e);
     std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
                  static_cast<unsigned long long>(r.last_frame() + 1), o.playback.c_str());
     session_ = std::make_unique<InputSession>(config, std::move(r), log);
@@ -115,7 +116,7 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
       const glm::mat4 world_from_room = glm::inverse(out.room_from_world);
       const glm::vec3 origin = glm::vec3(world_from_room * glm::vec4(in.navigation.wand->position, 1.f));
       const glm::vec3 ahead = glm::vec3(world_from_room * glm::vec4(in.navigation.wand->position + in.navigation.wand->orientation * glm::vec3(0, 0, -1), 1.f));
-      if (const std::optional<LinePick> p = pick_nearest_line(*scene_, origin, ahead - origin, 0.1f * scene_radius_)) std::printf("%s\n", describe_pick(*p, lines_).c_str());
+      if (const std::optional<LinePick> p = pick_nearest_line(*scene_, origin, ahead - origin, 0.1f * scene_radius_)) std::printf("%s\n", describe_pick(*p, lines_.get()).c_str());
       else std::printf("pick: no line within %.3g of the wand ray\n", double(0.1f * scene_radius_));
     }
     std::fflush(stdout);
@@ -123,6 +124,10 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
   if (in.tracker_latency) latencies_.tracker.push_back(*in.tracker_latency);
   pending_arrival_ = in.packet_arrival;
   return out;
+}
+
+void RunNavigation::record(const InputEvent& event) {
+  if (recorder_) recorder_->record(event);
 }
 
 void RunNavigation::swapped() {

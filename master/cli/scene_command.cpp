@@ -1,0 +1,45 @@
+// flowcave scene --print: the effective scene spec of a command line (a scene file with the
+// options given on top) written as a scene file, so any session can be saved and reopened.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "master/cli/commands.h"
+#include "master/cli/scene_source.h"
+#include "master/io/file_bytes.h"
+
+namespace fc {
+
+namespace {
+struct SceneCommand {
+  SceneSource source;
+  bool print = false;
+  std::string out;
+};
+}  // namespace
+
+CommandRun add_scene_command(CLI::App& app) {
+  auto cmd = std::make_shared<SceneCommand>();
+  CLI::App* sub = app.add_subcommand("scene", "The scene spec of a command line: --print writes it as a scene file (every key)");
+  add_scene_source_options(*sub, cmd->source);
+  sub->add_flag("--print", cmd->print, "write the effective scene as a scene file (to stdout, or -o FILE)");
+  sub->add_option("-o,--out", cmd->out, "the scene file to write (written whole or not at all)");
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    SceneCommand& c = *cmd;
+    if (!c.print && c.out.empty()) throw CLI::ValidationError("--print", "say --print (or -o FILE) to write the scene spec");
+    const std::string text = to_json(scene_spec_of(c.source)).dump(2) + "\n";
+    if (c.out.empty()) {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return 0;
+    }
+    write_file_atomic(c.out, [&](std::ostream& o) { o << text; });
+    std::fprintf(stderr, "flowcave: wrote the scene to %s\n", c.out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace fc

@@ -1,0 +1,106 @@
+#include "master/session/scene_builder.h"
+
+#include <exception>
+#include <utility>
+
+namespace fc {
+
+SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, Backend backend, bool quiet)
+    : pipeline_(std::move(pipeline)), backend_(std::move(backend)), quiet_(quiet) {
+  runs_ = pipeline_->runs();
+  thread_ = std::thread([this] { run(); });
+}
+
+SceneBuilder::~SceneBuilder() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+std::uint64_t SceneBuilder::request(const SceneSpec& spec) {
+  std::uint64_t n = 0;
+  {
+    std::lock_guard lock(mutex_);
+    n = ++requests_;
+    pending_.emplace(n, spec);
+    if (running_) cancel_ = true;  // superseded: stop at the next stage boundary
+  }
+  wake_.notify_all();
+  return n;
+}
+
+void SceneBuilder::run() {
+  for (;;) {
+    std::pair<std::uint64_t, SceneSpec> job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || pending_; });
+      if (stop_) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+      cancel_ = false;
+    }
+    const std::uint64_t request = job.first;
+    BuildHooks hooks;
+    hooks.cancel = &cancel_;
+    hooks.quiet = quiet_;
+    hooks.progress = [this, request](const char* stage, std::int64_t done, std::int64_t total) {
+      std::lock_guard lock(mutex_);
+      if (!progress_.empty() && progress_.back().request == request && progress_.back().stage == stage) progress_.back().done = done, progress_.back().total = total;
+      else progress_.push_back({request, stage, done, total});
+    };
+    Result r;
+    r.request = request;
+    r.spec = std::move(job.second);
+    try {
+      r.scene = pipeline_->build(r.spec, backend_, hooks);
+      r.lines = pipeline_->lines();
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    {
+      std::lock_guard lock(mutex_);
+      running_ = false;
+      runs_ = pipeline_->runs();
+      // A cancelled build gives nothing; the newer request is pending.
+      if (r.scene || !r.error.empty()) done_ = std::move(r);
+    }
+    idle_.notify_all();
+  }
+}
+
+std::optional<SceneBuilder::Result> SceneBuilder::take() {
+  std::lock_guard lock(mutex_);
+  std::optional<Result> r = std::move(done_);
+  done_.reset();
+  // A result older than a pending request is superseded: dropped.
+  if (r && pending_ && r->request < pending_->first) return std::nullopt;
+  return r;
+}
+
+void SceneBuilder::wait_idle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return !running_ && !pending_; });
+}
+
+bool SceneBuilder::busy() const {
+  std::lock_guard lock(mutex_);
+  return running_ || pending_;
+}
+
+std::vector<BuildProgress> SceneBuilder::take_progress() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(progress_, {});
+}
+
+ScenePipeline::Runs SceneBuilder::runs() const {
+  std::lock_guard lock(mutex_);
+  return runs_;
+}
+
+}  // namespace fc

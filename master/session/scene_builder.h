@@ -1,0 +1,74 @@
+#pragma once
+// The master's worker thread for geometry edits: rebuilds the scene of a newer spec with the
+// scene pipeline while the renderers keep drawing the current version. A newer request
+// supersedes the one in flight, which stops at its next stage boundary (its finished stages
+// are kept, so the newer build reuses what still applies).
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/scene_spec.h"
+#include "core/line_set.h"
+#include "core/scene.h"
+#include "gpu/backend/backend.h"
+#include "master/scene_pipeline.h"
+
+namespace fc {
+
+// The progress of a long stage of a rebuild (trace, attributes, ao), for a front end to show.
+struct BuildProgress {
+  std::uint64_t request = 0;
+  std::string stage;
+  std::int64_t done = 0, total = 0;
+};
+
+class SceneBuilder {
+ public:
+  // Takes the pipeline over (it must not be used elsewhere while the builder lives).
+  SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, Backend backend, bool quiet);
+  ~SceneBuilder();  // cancels the build in flight and joins the thread
+  SceneBuilder(const SceneBuilder&) = delete;
+  SceneBuilder& operator=(const SceneBuilder&) = delete;
+
+  // Builds `spec` next; returns the request's number. A build in flight is cancelled.
+  std::uint64_t request(const SceneSpec& spec);
+
+  struct Result {
+    std::uint64_t request = 0;
+    SceneSpec spec;
+    std::shared_ptr<const Scene> scene;     // null when the build failed
+    std::shared_ptr<const LineSet> lines;   // what its meshes were made from
+    std::string error;                      // why it failed
+  };
+  // The newest finished build not taken yet (older ones were superseded), if any.
+  std::optional<Result> take();
+  // Waits until no build is pending or running (playback: a rebuilt scene drawn on its frame).
+  void wait_idle();
+  bool busy() const;
+  std::vector<BuildProgress> take_progress();
+  ScenePipeline::Runs runs() const;  // of the builds finished so far
+
+ private:
+  void run();
+  std::shared_ptr<ScenePipeline> pipeline_;
+  Backend backend_;
+  bool quiet_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::optional<std::pair<std::uint64_t, SceneSpec>> pending_;
+  bool running_ = false, stop_ = false;
+  std::atomic<bool> cancel_{false};
+  std::uint64_t requests_ = 0;
+  std::optional<Result> done_;
+  std::vector<BuildProgress> progress_;
+  ScenePipeline::Runs runs_;
+  std::thread thread_;
+};
+
+}  // namespace fc

@@ -1,0 +1,244 @@
+#include "master/session/session.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "config/config_error.h"
+#include "master/built_scene.h"
+#include "master/input/desktop_controls.h"
+#include "master/session/control_port.h"
+#include "master/session/edit_script.h"
+#include "master/session/scene_builder.h"
+
+namespace fc {
+
+nlohmann::json EditOutcome::to_json() const {
+  nlohmann::json j{{"status", status == Status::Applied ? "applied" : "refused"}, {"scene_version", scene_version}, {"style_version", style_version}};
+  if (status == Status::Applied) {
+    j["changed"] = changed;
+    j["rebuild"] = rebuild;
+  } else {
+    j["path"] = path.empty() ? "/" : path;
+    j["error"] = error;
+  }
+  return j;
+}
+
+Session::Session(SessionOptions options, const Display& display, FrameTransport& transport)
+    : options_(std::move(options)),
+      display_(display),
+      transport_(transport),
+      clock_(options_.timestep ? options_.timestep : (options_.windows ? std::nullopt : std::optional<double>(1.0 / 60.0)), options_.period) {
+  if (!transport_.is_master()) {
+    transport_.share_scene(scene_, style_);
+    bounds_ = bounds_of(*scene_);
+    return;
+  }
+  spec_ = built_spec_ = options_.spec;
+  BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
+  scene_ = built.scene;
+  from_cache_ = built.from_cache;
+  style_ = std::make_shared<const SceneStyle>(scene_style(spec_, *scene_, ++style_versions_));
+  bounds_ = built.bounds;
+  transport_.share_scene(scene_, style_);
+  requested_keys_ = stage_keys(spec_);
+  if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);
+  if (options_.control_port >= 0) {
+    control_ = std::make_unique<ControlPort>(options_.control_bind, options_.control_port);
+    std::fprintf(stderr, "flowcave: control port: listening on %s:%d (one JSON merge patch per line)\n", options_.control_bind.c_str(), control_->port());
+  }
+  if (options_.frames) frame_limit_ = std::uint64_t(*options_.frames);
+  else if (!options_.windows) frame_limit_ = 1;
+  // The demo turns once over a headless run (there is no real time to turn by).
+  const double turns = options_.windows ? 0.0 : 1.0 / double(std::max<std::uint64_t>(frame_limit_.value_or(1), 1));
+  navigation_.emplace(options_.input, display_, bounds_, turns);
+  if (navigation_->playback_frames() && !options_.frames) frame_limit_ = *navigation_->playback_frames();
+  navigation_->set_scene(scene_, spec_.render.focus.empty() ? built.pipeline->lines() : nullptr);
+  builder_ = std::make_unique<SceneBuilder>(built.pipeline, Backend::cpu(options_.threads), options_.quiet);
+}
+
+Session::~Session() = default;
+
+bool Session::is_master() const { return transport_.is_master(); }
+
+void Session::say(const std::string& m) {
+  std::fprintf(stderr, "flowcave: %s\n", m.c_str());
+  messages_.push_back(m);
+}
+
+void Session::restyle() {
+  style_ = std::make_shared<const SceneStyle>(scene_style(spec_, *scene_, ++style_versions_));
+  new_style_ = true;
+}
+
+EditOutcome Session::edit(const nlohmann::json& patch) {
+  if (!is_master()) throw std::logic_error("edits go to the master (rank 0)");
+  EditOutcome out;
+  out.scene_version = scene_->version;
+  out.style_version = style_->version;
+  SceneSpec next;
+  StageKeys keys;
+  try {
+    if (!patch.is_object()) throw ConfigError("", "an edit is a JSON object: a merge patch on the scene, e.g. {\"render\": {\"colormap\": \"magma\"}}");
+    nlohmann::json j = fc::to_json(spec_);
+    j.merge_patch(patch);
+    next = scene_spec_from_json(j);
+    keys = stage_keys(next);
+  } catch (const ConfigError& e) {
+    out.path = e.path.empty() ? "/" : e.path;
+    out.error = e.message;
+    return out;
+  } catch (const std::exception& e) {  // a file the spec names that cannot be stat'ed
+    out.error = e.what();
+    return out;
+  }
+  out.status = EditOutcome::Status::Applied;
+  out.changed = next != spec_;
+  if (!out.changed) return out;
+  if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame_, clock_.time(frame_), InputSource::Edit, patch.dump()});
+  spec_ = std::move(next);
+  if (keys != requested_keys_) {
+    builder_->request(spec_);
+    requested_keys_ = keys;
+    out.rebuild = true;
+  }
+  restyle();  // the render settings show at once, on the current scene
+  out.style_version = style_->version;
+  return out;
+}
+
+void Session::apply_due_edits(std::uint64_t frame, double time) {
+  (void)time;
+  if (navigation_) {  // edits of a recording played back, at their frames
+    const std::vector<InputEvent>& played = navigation_->played_session_events();
+    for (; next_played_ < played.size() && played[next_played_].frame <= frame; ++next_played_) {
+      const InputEvent& e = played[next_played_];
+      if (e.source != InputSource::Edit) continue;
+      const nlohmann::json patch = nlohmann::json::parse(e.data, nullptr, false);
+      const EditOutcome o = patch.is_discarded() ? EditOutcome{} : edit(patch);
+      if (o.status != EditOutcome::Status::Applied) say("playback: frame " + std::to_string(e.frame) + ": the recorded edit was refused: " + o.path + ": " + o.error);
+    }
+  }
+  for (; next_script_ < script_.size() && script_[next_script_].frame <= frame; ++next_script_) {
+    const ScriptedEdit& e = script_[next_script_];
+    const EditOutcome o = edit(e.patch);
+    if (o.status != EditOutcome::Status::Applied) say(options_.edits + ":" + std::to_string(e.line) + ": edit refused: " + o.path + ": " + o.error);
+  }
+  reply_to_control_port();
+}
+
+void Session::reply_to_control_port() {
+  if (!control_) return;
+  for (const ControlPort::Line& line : control_->poll()) {
+    const nlohmann::json patch = nlohmann::json::parse(line.text, nullptr, false);
+    if (patch.is_discarded()) {
+      control_->reply(line.client, nlohmann::json{{"status", "error"}, {"error", "not a JSON line: one merge patch per line, e.g. {\"render\": {\"colormap\": \"magma\"}}"}}.dump());
+      continue;
+    }
+    control_->reply(line.client, edit(patch).to_json().dump());
+  }
+  for (const BuildProgress& p : builder_->take_progress()) {
+    control_->broadcast(nlohmann::json{{"event", "progress"}, {"stage", p.stage}, {"done", p.done}, {"total", p.total}}.dump());
+  }
+}
+
+void Session::publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built) {
+  const bool changed = scene->version != scene_->version;
+  scene_ = std::move(scene);
+  built_spec_ = built;
+  bounds_ = bounds_of(*scene_);
+  new_scene_ = new_scene_ || changed;
+  if (navigation_) navigation_->set_scene(scene_, built.render.focus.empty() ? std::move(lines) : nullptr);
+  restyle();
+}
+
+void Session::take_rebuild(std::uint64_t frame, double time) {
+  if (!builder_) return;
+  // Played back, a rebuilt scene is drawn on the frame it was drawn when recorded, however
+  // long the build takes now; live, as soon as it is ready.
+  bool due_now = true;
+  if (navigation_ && !navigation_->played_session_events().empty()) {
+    due_now = false;
+    for (const InputEvent& e : navigation_->played_session_events()) due_now |= e.source == InputSource::Rebuilt && e.frame == frame;
+    if (!due_now) return;
+    builder_->wait_idle();
+  }
+  std::optional<SceneBuilder::Result> r = builder_->take();
+  if (!r) return;
+  if (!r->scene) {
+    say("the edited scene could not be built (" + r->error + "); it stays as it was");
+    spec_ = built_spec_;
+    requested_keys_ = stage_keys(spec_);
+    restyle();
+    if (control_) control_->broadcast(nlohmann::json{{"event", "rebuild_failed"}, {"error", r->error}}.dump());
+    return;
+  }
+  publish(r->scene, r->lines, r->spec);
+  if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame, time, InputSource::Rebuilt, std::to_string(r->request)});
+  if (control_) control_->broadcast(nlohmann::json{{"event", "scene"}, {"scene_version", scene_->version}, {"frame", frame}}.dump());
+}
+
+SessionFrame Session::next_frame(const SessionInput& in) {
+  FrameMessage m;
+  if (is_master()) {
+    const std::uint64_t frame = frame_;
+    FrameState& f = m.state;
+    f.frame = frame;
+    f.time = clock_.time(frame);
+    f.phase = clock_.phase(f.time);
+    m.stop = in.close || (frame_limit_ && frame >= *frame_limit_);
+    if (!m.stop) {
+      apply_due_edits(frame, f.time);
+      take_rebuild(frame, f.time);
+    }
+    const RunNavigation::Frame n = navigation_->frame(frame, f.time, f.phase, in.head.value_or(display_.head), desktop_axes(in.desktop, last_desktop_), in.wand,
+                                                      in.moved_head);
+    last_desktop_ = in.desktop;
+    f.head_position = n.head.position;
+    f.head_orientation = n.head.orientation;
+    f.room_from_world = n.room_from_world;
+    if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
+    f.scene_version = scene_->version;
+    f.style_version = style_->version;
+    m.new_scene = new_scene_;
+    m.new_style = new_style_;
+    new_scene_ = new_style_ = false;
+  }
+  transport_.share_frame(m, scene_, style_);
+  SessionFrame out;
+  out.stop = m.stop != 0;
+  out.state = m.state;
+  out.scene = scene_;
+  out.style = style_;
+  out.new_scene = m.new_scene != 0;
+  out.new_style = m.new_style != 0;
+  if (out.stop) return out;
+  if (!is_master() && m.new_scene) bounds_ = bounds_of(*scene_);
+  if (scene_->version != m.state.scene_version || style_->version != m.state.style_version) {
+    throw std::runtime_error("frame " + std::to_string(m.state.frame) + " names scene version " + std::to_string(m.state.scene_version) + " and style " +
+                             std::to_string(m.state.style_version) + ", this rank has " + std::to_string(scene_->version) + " and " +
+                             std::to_string(style_->version));
+  }
+  ++frame_;
+  return out;
+}
+
+void Session::swapped() {
+  if (navigation_) navigation_->swapped();
+}
+
+bool Session::rebuilding() const { return builder_ && builder_->busy(); }
+
+void Session::wait_for_rebuild() {
+  if (builder_) builder_->wait_idle();
+}
+
+ScenePipeline::Runs Session::runs() const { return builder_ ? builder_->runs() : ScenePipeline::Runs{}; }
+
+int Session::control_port() const { return control_ ? control_->port() : 0; }
+
+void Session::report() const {
+  if (navigation_) navigation_->report();
+}
+
+}  // namespace fc

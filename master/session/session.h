@@ -1,0 +1,149 @@
+#pragma once
+// A running session (DESIGN.md, "Sessions change while they run"): the scene spec, the scene
+// pipeline on a worker thread, the geometry cache, the clock, the input and the transport,
+// and one next_frame() that `run`, the simulator and the benches loop over. Every setting of
+// the scene is editable while it runs: an edit is a JSON merge patch (RFC 7386) on the spec,
+// validated before it applies (refused with its JSON path otherwise, nothing changed).
+// Render-only edits reach the renderers in the next frame as a new style version (no geometry
+// is uploaded); geometry edits rerun only the stages downstream of the change, on the worker,
+// while every channel keeps drawing the current scene, and the new version is drawn by every
+// channel from the same frame on. Edits come from an edits file (--edits), the control port
+// (--control) and edit(), and are recorded and played back with the input.
+//
+// Under MPI every rank makes a Session; only rank 0's builds, reads input and takes edits, the
+// others receive what it sends.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config/display.h"
+#include "config/scene_spec.h"
+#include "core/desktop_input.h"
+#include "core/frame_state.h"
+#include "core/scene.h"
+#include "core/scene_style.h"
+#include "master/frame_clock.h"
+#include "master/scene_pipeline.h"
+#include "master/session/run_navigation.h"
+#include "master/transport/frame_transport.h"
+
+namespace fc {
+
+class ControlPort;
+class SceneBuilder;
+struct ScriptedEdit;
+
+struct SessionOptions {
+  SceneSpec spec;
+  std::string cache;             // geometry cache folder; "": the default, "none": off
+  unsigned threads = 0;          // worker threads of the stages (0: all cores)
+  std::optional<int> frames;     // frames to draw; default: until closed with windows, else one (or a playback's length)
+  bool windows = false;          // on screen: real-time clock, runs until closed
+  std::optional<double> timestep;  // seconds per frame (default: real time in windows, 1/60 headless)
+  double period = 10.0;          // seconds per animation cycle
+  RunInputOptions input;
+  std::string edits;             // an edits file (master/session/edit_script.h)
+  int control_port = -1;         // -1: none; 0: a free port
+  std::string control_bind = "127.0.0.1";
+  bool quiet = false;            // no progress bars
+};
+
+// What the window layer saw this frame (read on the main thread).
+struct SessionInput {
+  bool close = false;  // a window was closed
+  DesktopInput desktop;
+  std::optional<HeadPose> head;        // the simulator's head (else the display's)
+  std::optional<HeadPose> moved_head;  // the simulator's head, when it moved (recorded)
+  std::optional<SimulatedWand> wand;   // the simulator's wand
+};
+
+struct SessionFrame {
+  FrameState state;
+  std::shared_ptr<const Scene> scene;
+  std::shared_ptr<const SceneStyle> style;
+  bool stop = false;
+  bool new_scene = false, new_style = false;  // first drawn in this frame
+};
+
+struct EditOutcome {
+  enum class Status { Applied, Refused };
+  Status status = Status::Refused;
+  bool changed = false;   // the spec differs from the one before
+  bool rebuild = false;   // geometry: a new scene version follows when the worker has built it
+  std::string path, error;  // why it was refused (the JSON path)
+  std::uint64_t scene_version = 0, style_version = 0;  // drawn from the next frame
+  // {"status": "applied" | "refused", "changed", "rebuild", "scene_version", "style_version",
+  //  "path", "error"}: the control port's reply line.
+  nlohmann::json to_json() const;
+};
+
+class Session {
+ public:
+  // The master builds the first scene (or loads it from the cache) and shares it; the other
+  // ranks receive it. Throws what the stages, the edits file or the control port throw.
+  Session(SessionOptions options, const Display& display, FrameTransport& transport);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // The next frame: the master applies the edits due, takes a finished rebuild, reads input,
+  // and shares the frame state (and a new scene or style) with every rank.
+  SessionFrame next_frame(const SessionInput& input = {});
+  // The frame just returned has been swapped on every window here.
+  void swapped();
+
+  // Applies `patch` now (master only); the next frame shows it.
+  EditOutcome edit(const nlohmann::json& patch);
+
+  bool is_master() const;
+  const SceneSpec& spec() const { return spec_; }  // with every applied edit
+  std::shared_ptr<const Scene> scene() const { return scene_; }
+  std::shared_ptr<const SceneStyle> style() const { return style_; }
+  const Bounds& bounds() const { return bounds_; }
+  bool from_cache() const { return from_cache_; }
+  // Whether a geometry edit is still being built.
+  bool rebuilding() const;
+  // Waits for the rebuild in flight (benchmarks, tests); the next frame draws it.
+  void wait_for_rebuild();
+  ScenePipeline::Runs runs() const;  // stage runs of the builds finished so far
+  int control_port() const;  // 0 without one
+  const std::vector<std::string>& messages() const { return messages_; }  // rebuild failures, said on stderr too
+  void report() const;
+
+ private:
+  void apply_due_edits(std::uint64_t frame, double time);
+  void reply_to_control_port();
+  void take_rebuild(std::uint64_t frame, double time);
+  void publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built);
+  void restyle();
+  void say(const std::string& message);
+
+  SessionOptions options_;
+  const Display& display_;
+  FrameTransport& transport_;
+  FrameClock clock_;
+  std::optional<RunNavigation> navigation_;
+  std::unique_ptr<SceneBuilder> builder_;
+  std::unique_ptr<ControlPort> control_;
+  std::vector<ScriptedEdit> script_;
+  std::size_t next_script_ = 0, next_played_ = 0;
+
+  SceneSpec spec_, built_spec_;  // the newest applied, and the one the current scene was built from
+  StageKeys requested_keys_;     // of the newest spec the worker was asked to build
+  std::shared_ptr<const Scene> scene_;
+  std::shared_ptr<const SceneStyle> style_;
+  std::uint64_t style_versions_ = 0;
+  Bounds bounds_;
+  bool from_cache_ = false;
+  bool new_scene_ = false, new_style_ = false;
+  std::optional<std::uint64_t> frame_limit_;
+  std::uint64_t frame_ = 0;
+  DesktopInput last_desktop_;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace fc

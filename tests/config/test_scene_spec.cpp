@@ -1,0 +1,191 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "config/config_error.h"
+#include "config/scene_spec.h"
+#include "master/io/file_bytes.h"
+#include "tests/test_paths.h"
+
+namespace fc {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/scenes";
+
+SceneSpec spec_of(const std::string& text) { return scene_spec_from_json(nlohmann::json::parse(text)); }
+
+TEST(SceneSpec, ShippedSceneParses) {
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(read_file(kScenes / "tornado_ribbons.json")));
+  const ExtrudeParams& p = s.extrusion.params;
+  EXPECT_EQ(p.glyphs.stops.size(), 2u);
+  EXPECT_EQ(p.glyphs.stops[1].glyph, make_ribbon(16));
+  EXPECT_EQ(p.radius_kernel.shape, KernelShape::Ramps);
+  EXPECT_EQ(p.radius_kernel.ramps, 4);
+  EXPECT_FLOAT_EQ(p.radius_kernel.floor, 0.2f);
+  EXPECT_FLOAT_EQ(p.radius, 0.006f);
+}
+
+// Every shipped scene reads, writes and reads back to an equal spec, and its written form is
+// a fixed point (writing the spec read back gives the same text).
+TEST(SceneSpec, EveryShippedSceneRoundTrips) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kScenes)) {
+    SCOPED_TRACE(e.path().string());
+    const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(read_file(e.path())));
+    const nlohmann::json written = to_json(s);
+    const SceneSpec back = scene_spec_from_json(nlohmann::json::parse(written.dump()));
+    EXPECT_EQ(back, s);
+    EXPECT_EQ(to_json(back).dump(), written.dump());
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 8);
+}
+
+TEST(SceneSpec, EmptyObjectIsTheDefaults) {
+  EXPECT_EQ(spec_of("{}"), SceneSpec{});
+  EXPECT_EQ(scene_spec_from_json(to_json(SceneSpec{})), SceneSpec{});
+}
+
+TEST(SceneSpec, NumbersAreWrittenAsTheShortestTextThatReadsBack) {
+  EXPECT_EQ(float_json(0.004f).dump(), "0.004");
+  EXPECT_EQ(float_json(1e30f).dump(), "1e+30");
+  SceneSpec s;
+  s.extrusion.params.radius = 0.1f + 0.2f;
+  s.render.material.alpha = 1.f / 3.f;
+  EXPECT_EQ(scene_spec_from_json(to_json(s)), s);
+}
+
+TEST(SceneSpec, EveryPartReadsBack) {
+  const SceneSpec s = spec_of(R"({
+    "data": {"field": "abc", "dims": [16, 24, 32], "time": 0.5, "array": "v", "nan_as_zero": true},
+    "seeding": {"placement": "line", "count": 20, "random_seed": 7, "rake": [0, 0, 0, 1, 1, 1], "box": [0, 0, 0, 1, 1, 0]},
+    "tracing": {"integrator": "rk45", "direction": "both", "step": 0.5, "step_unit": "world", "max_steps": 50, "max_length": 3,
+                "frame": "companion", "frame_offset": 0.1},
+    "filters": ["length>=0.2", "curvature_mean<5"],
+    "render": {"transparency": "exact", "sigma": 3, "background": [0, 0, 0, 0], "moments": 8, "trigonometric": true,
+               "color": [1, 0.5, 0], "focus": "length>=1", "headlight": false, "lights": [{"position": [1, 2, 3], "intensity": 4}],
+               "pulse": {"mode": "dash", "modulate": "width"}, "depth_opacity": [1, 0.5, 0.25], "guard_band": 3,
+               "ao": {"voxels": 64, "strength": 0.5, "opacity": [1, 0.2]},
+               "lines": {"width": 0.01, "world_width": true, "halo": "colored", "halo_ratio": 3, "halo_color": [0, 0, 1],
+                         "shading": {"shininess": 12, "texture_size": 128}, "color_attribute": "curvature",
+                         "opacity_attribute": "ao_pz", "pulse_per_segment": true}, "color_by_depth": true}})");
+  EXPECT_EQ(s.data.dims, glm::ivec3(16, 24, 32));
+  EXPECT_TRUE(s.data.nan_as_zero);
+  EXPECT_EQ(s.seeding.placement, SeedPlacement::LineRake);
+  EXPECT_EQ(s.seeding.random_seed, 7u);
+  EXPECT_EQ(s.tracing.integrator, Integrator::Rk45);
+  EXPECT_EQ(s.tracing.direction, Direction::Both);
+  EXPECT_EQ(s.tracing.frame, FrameMode::Companion);
+  EXPECT_EQ(s.filters.size(), 2u);
+  const RenderSpec& r = s.render;
+  EXPECT_EQ(r.transparency, RenderStyle::Transparency::Exact);
+  EXPECT_TRUE(r.material.transparent);
+  EXPECT_EQ(r.material.sigma, 3.f);
+  EXPECT_EQ(r.material.color, glm::vec3(1.f, 0.5f, 0.f));
+  EXPECT_EQ(r.material.ao_strength, 0.5f);
+  EXPECT_EQ(r.focus, "length>=1");
+  EXPECT_FALSE(r.lighting.headlight);
+  ASSERT_EQ(r.lighting.lights.size(), 1u);
+  EXPECT_EQ(r.lighting.lights[0].intensity, 4.f);
+  ASSERT_TRUE(r.ao);
+  EXPECT_EQ(r.ao->voxels, 64);
+  ASSERT_TRUE(r.lines);
+  EXPECT_EQ(r.lines->style.halo, HaloMode::Colored);
+  EXPECT_EQ(r.lines->style.shading.texture_size, 128);
+  EXPECT_EQ(r.lines->opacity_attribute, "ao_pz");
+  const RenderStyle y = render_style(r);
+  EXPECT_EQ(y.transparency, RenderStyle::Transparency::Exact);
+  EXPECT_EQ(y.moments, 8);
+  EXPECT_TRUE(y.trigonometric_moments);
+  EXPECT_EQ(y.guard_band, 3);
+  EXPECT_TRUE(y.pulse_enabled);
+  EXPECT_TRUE(y.pulse_width);
+  EXPECT_EQ(y.pulse.mode, PulseMode::Dash);
+  EXPECT_TRUE(y.pulse_per_segment);
+  EXPECT_TRUE(y.color_by_depth);
+  EXPECT_TRUE(y.depth_opacity_enabled);
+  EXPECT_FLOAT_EQ(y.depth_opacity[0], 1.f);
+  EXPECT_FLOAT_EQ(y.depth_opacity[3], 0.25f);
+  EXPECT_EQ(scene_spec_from_json(to_json(s)), s);
+  // An opaque scene: MBOIT is the technique a transparent edit would start from; the guard band
+  // follows the outlines.
+  const RenderStyle o = render_style(spec_of(R"({"render": {"outlines": true}})").render);
+  EXPECT_EQ(o.transparency, RenderStyle::Transparency::Mboit);
+  EXPECT_EQ(o.guard_band, 2);
+  EXPECT_FALSE(surface_material(spec_of("{}").render).transparent);
+}
+
+void expect_error(const std::string& text, const std::string& path, const std::string& fragment = "") {
+  try {
+    spec_of(text);
+    FAIL() << "accepted " << text;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path, path) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneSpec, ErrorsNameTheJsonPath) {
+  for (const auto& [text, path] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"render": {"transparency": "sorted"}})", "/render/transparency"},
+           {R"({"render": {"colormap": "jet"}})", "/render/colormap"},
+           {R"({"render": {"moments": 5}})", "/render/moments"},
+           {R"({"render": {"color": [1, 0]}})", "/render/color"},
+           {R"({"render": {"color": [1, 0, 2]}})", "/render/color/2"},
+           {R"({"render": {"focus": "length=2"}})", "/render/focus"},
+           {R"({"render": {"lights": [{"color": [1, 1, 1]}]}})", "/render/lights/0/position"},
+           {R"({"render": {"lights": [{"position": [0, "a", 0]}]}})", "/render/lights/0/position/1"},
+           {R"({"render": {"headlight": 1}})", "/render/headlight"},
+           {R"({"render": {"ao": {"voxels": 1}}})", "/render/ao/voxels"},
+           {R"({"render": {"ao": {"strength": 2}}})", "/render/ao/strength"},
+           {R"({"render": {"ao": {"radius": 2}}})", "/render/ao/radius"},
+           {R"({"render": {"ao": {"opacity": [1, 2]}}})", "/render/ao/opacity/1"},
+           {R"({"render": {"depth_opacity": [1]}})", "/render/depth_opacity"},
+           {R"({"render": {"pulse": {"mode": "saw"}}})", "/render/pulse/mode"},
+           {R"({"render": {"pulse": {"length": 0}}})", "/render/pulse/length"},
+           {R"({"render": {"lines": {"width": 0}}})", "/render/lines/width"},
+           {R"({"render": {"lines": {"halo": "glow"}}})", "/render/lines/halo"},
+           {R"({"render": {"lines": {"halo_ratio": 0.5}}})", "/render/lines/halo_ratio"},
+           {R"({"render": {"lines": {"halo_color": [1, 1]}}})", "/render/lines/halo_color"},
+           {R"({"render": {"lines": {"shading": {"shininess": 0}}}})", "/render/lines/shading/shininess"},
+           {R"({"render": {"lines": {"shading": {"gloss": 1}}}})", "/render/lines/shading/gloss"},
+           {R"({"render": {"color_by_depth": "yes"}})", "/render/color_by_depth"},
+           {R"({"render": {"guard_band": 300}})", "/render/guard_band"},
+           {R"({"render": {"lines": [2]}})", "/render/lines"},
+           {R"({"data": {"dims": [1, 2, 3]}})", "/data/dims/0"},
+           {R"({"data": {"field": ""}})", "/data/field"},
+           {R"({"seeding": {"placement": "grid"}})", "/seeding/placement"},
+           {R"({"seeding": {"count": -3}})", "/seeding/count"},
+           {R"({"seeding": {"count": 2.5}})", "/seeding/count"},
+           {R"({"seeding": {"box": [0, 0, 0, -1, 1, 1]}})", "/seeding/box"},
+           {R"({"seeding": {"placement": "line"}})", "/seeding/rake"},
+           {R"({"seeding": {"placement": "plane"}})", "/seeding/plane"},
+           {R"({"seeding": {"placement": "file"}})", "/seeding/file"},
+           {R"({"seeding": {"rake": [0, 0, 0, 1, 1, "x"]}})", "/seeding/rake/5"},
+           {R"({"tracing": {"step": 0}})", "/tracing/step"},
+           {R"({"tracing": {"integrator": "euler"}})", "/tracing/integrator"},
+           {R"({"tracing": {"max_steps": 0}})", "/tracing/max_steps"},
+           {R"({"filters": ["length=3"]})", "/filters/0"},
+           {R"({"filters": "length>=3"})", "/filters"},
+           {R"({"extrusion": {"radius": -1}})", "/extrusion/radius"},
+           {R"({"tornado": 1})", "/tornado"},
+           {R"([1, 2])", "/"}}) {
+    expect_error(text, path);
+  }
+  expect_error(R"({"tracing": {"integrator": "euler"}})", "/tracing/integrator", "'euler' is not \"rk4\" or \"rk45\"");
+}
+
+TEST(SceneSpec, ExtrusionErrorsNameTheJsonPath) {
+  auto extrusion = [](const std::string& e) { return R"({"extrusion": )" + e + "}"; };
+  expect_error(extrusion(R"({"radius": -1})"), "/extrusion/radius", "positive");
+  expect_error(extrusion(R"({"radius_kernel": {"shape": "wave"}})"), "/extrusion/radius_kernel/shape", "'wave' is not");
+  expect_error(extrusion(R"({"radius_kernel": {"table": [1]}})"), "/extrusion/radius_kernel", "at least 2 values");
+  expect_error(extrusion(R"({"opacity_kernel": {"table": [0, "x"]}})"), "/extrusion/opacity_kernel/table/1", "number");
+  expect_error(extrusion(R"({"frames": "frenet"})"), "/extrusion/frames", "rmf");
+  expect_error(extrusion(R"({"glyphs": {"stops": []}})"), "/extrusion/glyphs/stops", "non-empty");
+  expect_error(extrusion(R"({"thickness": 1})"), "/extrusion/thickness", "unknown key");
+}
+
+}  // namespace
+}  // namespace fc
