@@ -49,6 +49,7 @@ Bounds bounds_where(const Scene& scene, int transparent) {
 }  // namespace
 
 Bounds bounds_of(const Scene& scene) { return bounds_where(scene, -1); }
+Bounds framing_bounds(const Scene& scene) { return scene.domain.empty ? bounds_of(scene) : scene.domain; }
 Bounds bounds_of(const Scene& scene, bool transparent) { return bounds_where(scene, transparent ? 1 : 0); }
 
 namespace {

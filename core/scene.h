@@ -77,6 +77,7 @@ struct Bounds {
   void add(const glm::vec3& p);
   glm::vec3 center() const { return 0.5f * (lo + hi); }
   float radius() const;  // of the bounding sphere around center()
+  bool operator==(const Bounds&) const = default;
 };
 
 struct Scene {
@@ -84,6 +85,10 @@ struct Scene {
   std::vector<Surface> surfaces;
   std::vector<LineSurface> lines;
   Lighting lighting;
+  // The data's domain (the field's box, or the bounds of every line read), which the view is
+  // framed by: it stays when filters, seeds or glyphs change what is drawn. Empty: the
+  // geometry's bounds.
+  Bounds domain;
   bool operator==(const Scene&) const = default;
 };
 
@@ -91,6 +96,9 @@ Bounds bounds_of(const Mesh& mesh);
 // Of every surface, or of the transparent (or the opaque) ones only.
 Bounds bounds_of(const Scene& scene);
 Bounds bounds_of(const Scene& scene, bool transparent);
+
+// What the view is framed by: the domain, else the geometry's bounds.
+Bounds framing_bounds(const Scene& scene);
 
 // Triangles drawn: the surfaces' and two per line segment (illuminated lines are strips).
 std::size_t triangle_count(const Scene& scene);

@@ -269,6 +269,9 @@ std::vector<std::byte> serialize(const Scene& scene) {
   }
   w.u32(scene.lighting.headlight ? 1u : 0u);
   w.array(scene.lighting.lights);
+  w.u32(scene.domain.empty ? 0u : 1u);
+  w.pod(scene.domain.lo);
+  w.pod(scene.domain.hi);
   return frame(kSceneMagic, std::move(w.buffer()));
 }
 
@@ -307,6 +310,9 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
   }
   scene.lighting.headlight = r.u32("headlight") != 0;
   scene.lighting.lights = r.array<PointLight>("lights");
+  scene.domain.empty = r.u32("domain flag") == 0;
+  scene.domain.lo = r.pod<glm::vec3>("domain");
+  scene.domain.hi = r.pod<glm::vec3>("domain");
   expect_end(r, "scene");
   return validated(std::move(scene), "scene");
 }

@@ -104,14 +104,24 @@ LineDrawing resolved_line_drawing(const SceneSpec& s) {
   return d;
 }
 
-LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks) {
+LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks, Bounds* domain) {
   if (!s.data.lines.empty()) {
     LineSet lines = read_line_file(s.data.lines);
+    if (domain) {
+      *domain = Bounds{};
+      for (const glm::vec3& p : lines.positions) domain->add(p);
+    }
     compute_curve_attributes(lines, backend);
     compute_feature_selections(lines, backend);
     return lines;
   }
   const VectorField field = load_field(field_source(s.data));
+  if (domain) {
+    const Box box = bounds(field);
+    *domain = Bounds{};
+    domain->add(box.lower);
+    domain->add(box.upper);
+  }
   ProgressBar trace_bar("tracing", !hooks.quiet), attribute_bar("attributes", !hooks.quiet);
   TraceProgress progress{stage_progress(hooks, "trace", trace_bar), stage_progress(hooks, "attributes", attribute_bar)};
   return trace_with_attributes(field, place_seeds(seed_spec(s.seeding), field), effective_tracing(s), {}, backend, progress).lines;
@@ -140,7 +150,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     return true;
   };
   if (rerun(keys_.lines, k.lines, {&keys_.filter, &keys_.ao, &keys_.meshes})) {
-    traced_ = make_lines(s, backend, hooks);
+    traced_ = make_lines(s, backend, hooks, &domain_);
     keys_.lines = k.lines;
     ++runs_.lines;
     scene_stale_ = true;
@@ -210,6 +220,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) scene.surfaces[i].material = look.surfaces[i];
   for (std::size_t i = 0; i < scene.lines.size(); ++i) scene.lines[i].material = look.lines[i];
   scene.lighting = look.lighting;
+  scene.domain = domain_;
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
   scene_stale_ = false;

@@ -57,6 +57,7 @@ class ScenePipeline {
   Runs runs_;
   StageKeys keys_;
   LineSet traced_, filtered_;
+  Bounds domain_;
   std::shared_ptr<const LineSet> lines_;
   Mesh mesh_, focus_mesh_;
   LineGeometry drawn_, focus_drawn_;  // with render.lines
@@ -91,6 +92,7 @@ ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionSpec& extr
 
 // The lines stage on its own: traced through the spec's field from its seeds (or read from its
 // line file), with curve, feature and field attributes; no filters yet.
-LineSet make_lines(const SceneSpec& spec, const Backend& backend, const BuildHooks& hooks = {});
+// `domain`: set to the field's box, or the bounds of the lines read.
+LineSet make_lines(const SceneSpec& spec, const Backend& backend, const BuildHooks& hooks = {}, Bounds* domain = nullptr);
 
 }  // namespace fc

@@ -177,7 +177,8 @@ void DisplayThreads::start_thread(std::size_t i) {
       if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
       {
         std::lock_guard lock(s.mutex);
-        s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0, s.scene_style ? s.scene_style->version : 0});
+        s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0, s.scene_style ? s.scene_style->version : 0,
+                           renderer ? renderer->uploads() : 0});
       }
       s.done.arrive_and_wait();
     }

@@ -28,6 +28,7 @@ struct SwapRecord {
   float phase = 0.f;
   std::uint64_t scene_version = 0;
   std::uint64_t style_version = 0;  // 0: the scene's own look
+  int uploads = 0;                  // scene versions this window's renderer has uploaded so far
 };
 
 class DisplayThreads {

@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopenexr-dev libglfw3-dev
   libopenmpi-dev openmpi-bin liblz4-dev libhidapi-dev
-  xvfb xauth procps
+  xvfb xauth procps python3 netcat-openbsd
 )
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(python3-vtk9 python3-numpy)

@@ -28,6 +28,7 @@ add_executable(flowcave_tests
   master/test_frame_clock.cpp
   master/test_input.cpp
   master/test_scene_pipeline.cpp
+  master/test_session.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp
   master/test_malformed_inputs.cpp
@@ -215,6 +216,20 @@ set_tests_properties(cli.cache_second_run_loads PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME mpi.wall_over_three_ranks COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/wall_over_ranks.sh $<TARGET_FILE:flowcave>
          ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_wall)
 set_tests_properties(mpi.wall_over_three_ranks PROPERTIES PASS_REGULAR_EXPRESSION "every tile matches" TIMEOUT 300)
+# Live edits (master/session): the 3 x 2 wall with threads and over 3 ranks switches style and
+# scenes on the same frames everywhere, and ends where a fresh session with the patched spec is.
+add_test(NAME mpi.live_edits_on_the_wall COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/live_edits.sh $<TARGET_FILE:flowcave>
+         ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json ${scratch}/live_edits)
+set_tests_properties(mpi.live_edits_on_the_wall PROPERTIES PASS_REGULAR_EXPRESSION "the last frame equals a fresh session" TIMEOUT 300)
+add_test(NAME session.record_playback COMMAND ${PROJECT_SOURCE_DIR}/tests/session/record_playback.sh $<TARGET_FILE:flowcave> ${scratch}/record_edits
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(session.record_playback PROPERTIES PASS_REGULAR_EXPRESSION "played back frame for frame" TIMEOUT 300)
+add_test(NAME session.scene_print COMMAND ${PROJECT_SOURCE_DIR}/tests/session/scene_print.sh $<TARGET_FILE:flowcave> ${scratch}/scene_print
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(session.scene_print PROPERTIES PASS_REGULAR_EXPRESSION "printed, read back and printed again the same" TIMEOUT 300)
+add_test(NAME session.control_port_with_nc COMMAND ${PROJECT_SOURCE_DIR}/tests/session/control_port.sh $<TARGET_FILE:flowcave> ${scratch}/control_port
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(session.control_port_with_nc PROPERTIES PASS_REGULAR_EXPRESSION "an edit applied and a bad line answered over nc" TIMEOUT 60)
 add_test(NAME mpi.killed_renderer_ends_the_job COMMAND ${PROJECT_SOURCE_DIR}/tests/mpi/killed_rank.sh $<TARGET_FILE:flowcave>
          ${PROJECT_SOURCE_DIR}/tests/data/wall3x1.json ${scratch}/mpi_killed_renderer 1)
 set_tests_properties(mpi.killed_renderer_ends_the_job PROPERTIES PASS_REGULAR_EXPRESSION "job ended [0-9]+ s after rank 1 was killed" TIMEOUT 120)

@@ -213,7 +213,7 @@ CommandRun add_run_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0.01, 4.0));
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
   sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
-  sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene version); under MPI one file per rank, FILE.rankN");
+  sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene and style version, uploads so far); under MPI one file per rank, FILE.rankN");
   sub->add_option("--edits", cmd->edits, "edits of the running scene: JSON lines {\"frame\": N, \"patch\": {...}} (merge patches on the scene)");
   sub->add_option("--control", cmd->control, "listen for edits on this TCP port (0: a free one): one JSON merge patch per line, one reply line each")
       ->check(CLI::Range(0, 65535));
@@ -296,7 +296,8 @@ CommandRun add_run_command(CLI::App& app) {
         const std::vector<SwapRecord> swaps = threads.swaps();
         for (; logged < swaps.size(); ++logged) {
           const SwapRecord& s = swaps[logged];
-          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version}}.dump()
+          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version},
+                              {"uploads", s.uploads}}.dump()
               << "\n";
         }
         log.flush();

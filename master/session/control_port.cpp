@@ -57,18 +57,26 @@ std::vector<ControlPort::Line> ControlPort::poll() {
       close(fd);
       continue;
     }
-    clients_.push_back(Client{fd, next_id_++, {}, {}, false, false});
+    clients_.push_back(Client{fd, next_id_++, {}, {}, false, false, false});
   }
   std::vector<Line> lines;
   char buffer[16384];
   for (Client& c : clients_) {
+    if (c.eof) {  // done sending since an earlier poll, whose lines have been answered
+      send_pending(c);
+      if (c.out.empty()) c.closed = true;
+      continue;
+    }
     for (;;) {
       const ssize_t got = recv(c.fd, buffer, sizeof buffer, 0);
       if (got > 0) {
         c.in.append(buffer, std::size_t(got));
         continue;
       }
-      if (got == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) c.closed = true;  // a half line dies with it
+      // The client is done sending (its half line, if any, dies with it) but still reads the
+      // replies to its complete lines; an error ends it at once.
+      if (got == 0) c.eof = true;
+      else if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) c.closed = true;
       break;
     }
     std::size_t start = 0;
@@ -87,7 +95,7 @@ std::vector<ControlPort::Line> ControlPort::poll() {
       reply(c.id, error_line("line longer than " + std::to_string(kMaxLineBytes) + " bytes; skipped to its end"));
       c.skipping = true;
     }
-    if (c.skipping) c.in.clear();
+    if (c.skipping || c.eof) c.in.clear();
     send_pending(c);
   }
   std::erase_if(clients_, [](const Client& c) {

@@ -43,6 +43,7 @@ class ControlPort {
     std::uint64_t id = 0;
     std::string in, out;
     bool skipping = false;  // inside an oversized line: dropped up to its newline
+    bool eof = false;       // it sent all it will; closed once its replies are out
     bool closed = false;
   };
   void send_pending(Client& c);

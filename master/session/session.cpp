@@ -51,7 +51,8 @@ Session::Session(SessionOptions options, const Display& display, FrameTransport&
   else if (!options_.windows) frame_limit_ = 1;
   // The demo turns once over a headless run (there is no real time to turn by).
   const double turns = options_.windows ? 0.0 : 1.0 / double(std::max<std::uint64_t>(frame_limit_.value_or(1), 1));
-  navigation_.emplace(options_.input, display_, bounds_, turns);
+  // Framed by the data's domain, the view stays put while edits change what is drawn.
+  navigation_.emplace(options_.input, display_, framing_bounds(*scene_), turns);
   if (navigation_->playback_frames() && !options_.frames) frame_limit_ = *navigation_->playback_frames();
   navigation_->set_scene(scene_, spec_.render.focus.empty() ? built.pipeline->lines() : nullptr);
   builder_ = std::make_unique<SceneBuilder>(built.pipeline, Backend::cpu(options_.threads), options_.quiet);

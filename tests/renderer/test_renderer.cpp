@@ -330,6 +330,48 @@ TEST(Renderer, UploadsOncePerSceneVersion) {
   EXPECT_EQ(r.render(v).at(8, 8).r, low);
 }
 
+// A style edit gives the same geometry another look without uploading it again: the colour
+// map, the opacity (opaque to transparent), the lights; a style that does not fit the scene
+// (another number of surfaces, a volumetric material without a table) is refused and changes
+// nothing.
+TEST(Renderer, AStyleChangesTheLookWithoutUploadingGeometry) {
+  FC_REQUIRE_GL();
+  Renderer r;
+  Material m = grey();
+  auto scene = std::make_shared<const Scene>(single_surface_scene(square(), m, {}, 3));
+  r.set_scene(scene);
+  View v = orthographic(16, 16);
+  v.background = {0.f, 0.f, 0.f, 1.f};
+  const glm::vec4 grey_pixel = r.render(v).at(8, 8);
+  SceneStyle y = style_of(*scene, v, 1);
+  y.surfaces[0].color = glm::vec3(1.f, 0.f, 0.f);
+  r.set_style(y);
+  const glm::vec4 red = r.render(v).at(8, 8);
+  EXPECT_GT(red.r, 0.2f);
+  EXPECT_GT(red.r, 3.f * red.g);  // red, with a white specular highlight
+  EXPECT_NE(red, grey_pixel);
+  // Transparent at alpha 0.5 over black: half the opaque colour (MBOIT of one layer, within its error).
+  y.version = 2;
+  y.surfaces[0].transparent = true;
+  y.surfaces[0].alpha = 0.5f;
+  r.set_style(y);
+  const glm::vec4 half = r.render(v).at(8, 8);
+  EXPECT_NEAR(half.r, 0.5f * red.r, 0.02f);
+  y.version = 3;
+  y.surfaces.push_back(y.surfaces[0]);
+  EXPECT_THROW(r.set_style(y), std::invalid_argument);
+  y.surfaces.pop_back();
+  y.surfaces[0].sigma = 5.f;  // volumetric, and the scene has no table for it
+  EXPECT_THROW(r.set_style(y), std::invalid_argument);
+  EXPECT_EQ(r.style_version(), 2u);
+  EXPECT_EQ(r.render(v).at(8, 8), half);
+  EXPECT_EQ(r.uploads(), 1);
+  EXPECT_EQ(r.restyles(), 2);
+  // A new scene version starts with its own materials until the next style.
+  r.set_scene(std::make_shared<const Scene>(single_surface_scene(square(), m, {}, 4)));
+  EXPECT_EQ(r.render(v).at(8, 8), grey_pixel);
+}
+
 // An opaque square at z = 0 between two transparent ones (z = 0.5 in front, z = -0.5 behind):
 // every technique shows the front layer over the opaque square and nothing of the one behind.
 TEST(Renderer, OpaqueDepthOccludesTransparentFragments) {

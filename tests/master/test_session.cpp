@@ -1,0 +1,333 @@
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "config/display.h"
+#include "master/io/input_error.h"
+#include "master/session/control_port.h"
+#include "master/session/edit_script.h"
+#include "master/session/session.h"
+#include "tests/test_paths.h"
+
+namespace fc {
+namespace {
+
+const std::string kDesktop = std::string(FC_TEST_DATA_DIR) + "/../../config/displays/desktop.json";
+
+// The tornado, small: 60 lines in a 16^3 grid.
+SessionOptions small_tornado() {
+  SessionOptions o;
+  o.spec = scene_spec_from_json(nlohmann::json::parse(R"({"data": {"dims": 16}, "seeding": {"count": 60},
+                                                          "tracing": {"max_steps": 60, "direction": "both"},
+                                                          "extrusion": {"radius": 0.01}})"));
+  o.cache = "none";
+  o.threads = 1;
+  o.frames = 1000;
+  o.quiet = true;
+  return o;
+}
+
+// Frames until the session draws what the worker rebuilt (a rebuild of these lines takes
+// milliseconds); the frame that drew it.
+SessionFrame frame_after_rebuild(Session& s) {
+  s.wait_for_rebuild();
+  return s.next_frame();
+}
+
+TEST(Session, ARenderOnlyEditIsANewStyleInTheNextFrameWithoutARebuild) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  const SessionFrame first = s.next_frame();
+  EXPECT_EQ(first.state.scene_version, 1u);
+  EXPECT_EQ(first.state.style_version, 1u);
+  const ScenePipeline::Runs runs = s.runs();
+  const EditOutcome o = s.edit(nlohmann::json::parse(R"({"render": {"colormap": "magma", "background": [1, 1, 1, 1], "outlines": true}})"));
+  EXPECT_EQ(o.status, EditOutcome::Status::Applied);
+  EXPECT_TRUE(o.changed);
+  EXPECT_FALSE(o.rebuild);
+  EXPECT_EQ(o.style_version, 2u);
+  const SessionFrame next = s.next_frame();
+  EXPECT_TRUE(next.new_style);
+  EXPECT_FALSE(next.new_scene);
+  EXPECT_EQ(next.scene, first.scene);  // the same geometry, not even copied
+  EXPECT_EQ(next.state.style_version, 2u);
+  EXPECT_EQ(next.style->surfaces[0].colormap, "magma");
+  EXPECT_EQ(next.style->view.background, glm::vec4(1.f));
+  EXPECT_TRUE(next.style->view.outlines);
+  EXPECT_EQ(next.style->view.guard_band, 2);  // follows the outlines
+  EXPECT_FALSE(s.rebuilding());
+  EXPECT_EQ(s.runs().lines, runs.lines);
+  EXPECT_EQ(s.runs().meshes, runs.meshes);
+  // An edit that changes nothing is applied and changes no version.
+  const EditOutcome same = s.edit(nlohmann::json::parse(R"({"render": {"colormap": "magma"}})"));
+  EXPECT_EQ(same.status, EditOutcome::Status::Applied);
+  EXPECT_FALSE(same.changed);
+  EXPECT_FALSE(s.next_frame().new_style);
+}
+
+TEST(Session, RefusedEditsNameTheirPathAndChangeNothing) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  s.next_frame();
+  const SceneSpec before = s.spec();
+  for (const auto& [patch, path] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"render": {"colormap": "jet"}})", "/render/colormap"},
+           {R"({"render": {"moments": 5}})", "/render/moments"},
+           {R"({"filters": ["length=3"]})", "/filters/0"},
+           {R"({"seeding": {"count": -1}})", "/seeding/count"},
+           {R"({"extrusion": {"radius": "wide"}})", "/extrusion/radius"},
+           {R"({"extrusion": {"glyphs": {"stops": []}}})", "/extrusion/glyphs/stops"},
+           {R"({"tornado": true})", "/tornado"},
+           {R"({"seeding": {"placement": "line", "rake": null}})", "/seeding/rake"},
+           {R"([1, 2])", "/"}}) {
+    SCOPED_TRACE(patch);
+    const EditOutcome o = s.edit(nlohmann::json::parse(patch));
+    EXPECT_EQ(o.status, EditOutcome::Status::Refused);
+    EXPECT_EQ(o.path, path) << o.error;
+    EXPECT_FALSE(o.error.empty());
+    const nlohmann::json reply = o.to_json();
+    EXPECT_EQ(reply["status"], "refused");
+    EXPECT_EQ(reply["path"], path);
+  }
+  EXPECT_EQ(s.spec(), before);
+  const SessionFrame f = s.next_frame();
+  EXPECT_FALSE(f.new_style);
+  EXPECT_FALSE(f.new_scene);
+  EXPECT_EQ(f.state.style_version, 1u);
+  EXPECT_FALSE(s.rebuilding());
+}
+
+TEST(Session, AFilterEditRebuildsWithoutTracingAndEveryFrameMeanwhileDrawsTheOldScene) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  const SessionFrame first = s.next_frame();
+  const std::size_t rings = first.scene->surfaces[0].mesh.ring_count();
+  const ScenePipeline::Runs before = s.runs();
+  const EditOutcome o = s.edit(nlohmann::json::parse(R"({"filters": ["length>=1.5"]})"));
+  EXPECT_EQ(o.status, EditOutcome::Status::Applied);
+  EXPECT_TRUE(o.rebuild);
+  const SessionFrame f = frame_after_rebuild(s);
+  EXPECT_TRUE(f.new_scene);
+  EXPECT_EQ(f.state.scene_version, 2u);
+  EXPECT_LT(f.scene->surfaces[0].mesh.ring_count(), rings);
+  EXPECT_EQ(s.runs().lines, before.lines);  // not traced again
+  EXPECT_EQ(s.runs().filters, before.filters + 1);
+  EXPECT_EQ(s.runs().meshes, before.meshes + 1);
+  // A glyph edit: extrusion again, no filtering.
+  s.edit(nlohmann::json::parse(R"({"extrusion": {"radius": 0.02, "glyphs": {"stops": [{"value": 0, "glyph": {"shape": "star", "vertices": 8}}]}}})"));
+  const SessionFrame g = frame_after_rebuild(s);
+  EXPECT_EQ(g.state.scene_version, 3u);
+  EXPECT_EQ(s.runs().filters, before.filters + 1);
+  EXPECT_EQ(s.runs().meshes, before.meshes + 2);
+  EXPECT_EQ(s.runs().lines, before.lines);
+  // Re-seeding traces again.
+  s.edit(nlohmann::json::parse(R"({"seeding": {"count": 30, "random_seed": 9}})"));
+  frame_after_rebuild(s);
+  EXPECT_EQ(s.runs().lines, before.lines + 1);
+}
+
+TEST(Session, ANewerGeometryEditSupersedesTheOneInFlight) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  s.next_frame();
+  for (int i = 1; i <= 5; ++i) s.edit(nlohmann::json{{"extrusion", {{"radius", 0.01 + 0.002 * i}}}});
+  const SessionFrame f = frame_after_rebuild(s);
+  EXPECT_TRUE(f.new_scene);
+  EXPECT_EQ(s.spec().extrusion.params.radius, 0.02f);
+  EXPECT_LE(s.runs().meshes, 1 + 5);
+  // What is drawn is the last edit's scene: a fresh session started with that spec builds the same.
+  SessionOptions fresh = small_tornado();
+  fresh.spec = s.spec();
+  Session t(std::move(fresh), display, transport);
+  EXPECT_EQ(t.next_frame().scene->surfaces, f.scene->surfaces);
+}
+
+TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  const SessionFrame first = s.next_frame();
+  // A filter that parses but names no attribute of these lines: only building finds out.
+  EXPECT_EQ(s.edit(nlohmann::json::parse(R"({"filters": ["bogus>=1"]})")).status, EditOutcome::Status::Applied);
+  const SessionFrame f = frame_after_rebuild(s);
+  EXPECT_EQ(f.scene, first.scene);
+  EXPECT_TRUE(s.spec().filters.empty());
+  ASSERT_FALSE(s.messages().empty());
+  EXPECT_NE(s.messages().back().find("bogus"), std::string::npos) << s.messages().back();
+}
+
+TEST(Session, EditsFromAScriptApplyAtTheirFrames) {
+  const std::filesystem::path script = test::scratch_file("edits.jsonl", R"(# a render-only edit, then a refused one, then a filter
+{"frame": 2, "patch": {"render": {"colormap": "magma"}}}
+{"frame": 3, "patch": {"render": {"colormap": "jet"}}}
+
+{"frame": 4, "patch": {"filters": ["length>=1.5"]}}
+)");
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  SessionOptions o = small_tornado();
+  o.edits = script.string();
+  o.frames = 6;
+  Session s(std::move(o), display, transport);
+  std::vector<std::uint64_t> styles, scenes;
+  for (;;) {
+    const SessionFrame f = s.next_frame();
+    if (f.stop) break;
+    styles.push_back(f.state.style_version);
+    scenes.push_back(f.state.scene_version);
+    if (f.state.frame == 4) s.wait_for_rebuild();
+  }
+  EXPECT_EQ(styles, (std::vector<std::uint64_t>{1, 1, 2, 2, 3, 4}));
+  EXPECT_EQ(scenes, (std::vector<std::uint64_t>{1, 1, 1, 1, 1, 2}));
+  ASSERT_EQ(s.messages().size(), 1u);
+  EXPECT_NE(s.messages()[0].find("edits.jsonl:3: edit refused: /render/colormap"), std::string::npos) << s.messages()[0];
+}
+
+TEST(Session, EditScriptsAreCheckedUpFront) {
+  for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"{\"frame\": 1}\n", "edits.jsonl:1: /patch: missing"},
+           {"{\"patch\": {}}\n", "edits.jsonl:1: /frame: missing"},
+           {"{\"frame\": -1, \"patch\": {}}\n", "/frame: missing, or not a frame number"},
+           {"{\"frame\": 1, \"patch\": [1]}\n", "/patch: missing, or not an object"},
+           {"\n{\"frame\": 3, \"patch\": {}}\n{\"frame\": 2, \"patch\": {}}\n", "edits.jsonl:3: /frame: 2 comes after frame 3"},
+           {"{\"frame\": 1, \"patch\": {}, \"when\": 2}\n", "/when: unknown key"},
+           {"{\"frame\": 1, \"patch\": {\n", "edits.jsonl:1: not JSON"}}) {
+    SCOPED_TRACE(text);
+    const std::filesystem::path p = test::scratch_file("edits.jsonl", text);
+    try {
+      read_edit_script(p);
+      FAIL() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A TCP client of the control port.
+class Client {
+ public:
+  explicit Client(int port) {
+    fd_ = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(std::uint16_t(port));
+    inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
+    connected_ = connect(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+  }
+  ~Client() { close(); }
+  bool connected() const { return connected_; }
+  void send_text(const std::string& s) { ASSERT_EQ(::send(fd_, s.data(), s.size(), MSG_NOSIGNAL), ssize_t(s.size())); }
+  void finish_sending() { shutdown(fd_, SHUT_WR); }  // as nc does at the end of its input
+  void close() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  // The next line, while `pump` runs the session's frames (at most 5 s).
+  template <class Pump>
+  std::string line(Pump pump) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (std::chrono::steady_clock::now() < until) {
+      if (const std::size_t nl = in_.find('\n'); nl != std::string::npos) {
+        std::string l = in_.substr(0, nl);
+        in_.erase(0, nl + 1);
+        return l;
+      }
+      pump();
+      char b[4096];
+      const ssize_t n = recv(fd_, b, sizeof b, MSG_DONTWAIT);
+      if (n > 0) in_.append(b, std::size_t(n));
+      else std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return "(no line in 5 s)";
+  }
+
+ private:
+  int fd_ = -1;
+  bool connected_ = false;
+  std::string in_;
+};
+
+TEST(Session, TheControlPortAnswersEveryLineAndNeverEndsTheSession) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  SessionOptions o = small_tornado();
+  o.control_port = 0;
+  Session s(std::move(o), display, transport);
+  ASSERT_GT(s.control_port(), 0);
+  auto pump = [&] { s.next_frame(); };
+  Client c(s.control_port());
+  ASSERT_TRUE(c.connected());
+  c.send_text("{\"render\":{\"colormap\":\"magma\"}}\n");
+  nlohmann::json r = nlohmann::json::parse(c.line(pump));
+  EXPECT_EQ(r["status"], "applied");
+  EXPECT_EQ(r["rebuild"], false);
+  EXPECT_EQ(r["style_version"], 2);
+  EXPECT_EQ(s.spec().render.material.colormap, "magma");
+  c.send_text("this is not json\n");
+  r = nlohmann::json::parse(c.line(pump));
+  EXPECT_EQ(r["status"], "error");
+  c.send_text("{\"render\":{\"alpha\":7}}\r\n");
+  r = nlohmann::json::parse(c.line(pump));
+  EXPECT_EQ(r["status"], "refused");
+  EXPECT_EQ(r["path"], "/render/alpha");
+  c.send_text(std::string(ControlPort::kMaxLineBytes + 10, 'x') + "\n");
+  r = nlohmann::json::parse(c.line(pump));
+  EXPECT_EQ(r["status"], "error");
+  EXPECT_NE(r["error"].get<std::string>().find("at most"), std::string::npos);
+  // A geometry edit: the reply, then the event of its scene when every channel draws it.
+  c.send_text("{\"filters\":[\"length>=1.5\"]}\n");
+  r = nlohmann::json::parse(c.line(pump));
+  EXPECT_EQ(r["status"], "applied");
+  EXPECT_EQ(r["rebuild"], true);
+  for (std::string l = c.line(pump);; l = c.line(pump)) {
+    ASSERT_NE(l, "(no line in 5 s)");
+    r = nlohmann::json::parse(l);
+    if (r.value("event", "") == "scene") break;
+  }
+  EXPECT_EQ(r["scene_version"], 2);
+  // A client that leaves mid-line changes nothing.
+  const SceneSpec before = s.spec();
+  {
+    Client half(s.control_port());
+    half.send_text("{\"render\":{\"colormap\":\"grey\"");
+    for (int i = 0; i < 5; ++i) s.next_frame();
+  }
+  for (int i = 0; i < 5; ++i) s.next_frame();
+  EXPECT_EQ(s.spec(), before);
+  // The session goes on and answers the next client.
+  Client again(s.control_port());
+  again.send_text("{\"render\":{\"colormap\":\"coolwarm\"}}\n");
+  EXPECT_EQ(nlohmann::json::parse(again.line(pump))["status"], "applied");
+  // A client that is done sending still gets its replies.
+  Client last(s.control_port());
+  last.send_text("{\"render\":{\"colormap\":\"viridis\"}}\n");
+  last.finish_sending();
+  EXPECT_EQ(nlohmann::json::parse(last.line(pump))["status"], "applied");
+}
+
+TEST(Session, TheControlPortTakesABoundedNumberOfClients) {
+  ControlPort port("127.0.0.1", 0, 2);
+  Client a(port.port()), b(port.port()), c(port.port());
+  ASSERT_TRUE(a.connected() && b.connected() && c.connected());
+  std::string refused;
+  const std::string line = c.line([&] { port.poll(); });
+  EXPECT_NE(line.find("too many clients (at most 2)"), std::string::npos) << line;
+  EXPECT_EQ(port.clients(), 2u);
+  EXPECT_THROW(ControlPort("300.0.0.1", 0), std::runtime_error);
+  EXPECT_THROW(ControlPort("127.0.0.1", 70000), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace fc
