@@ -189,8 +189,14 @@ TEST(Session, EditsFromAScriptApplyAtTheirFrames) {
     scenes.push_back(f.state.scene_version);
     if (f.state.frame == 4) s.wait_for_rebuild();
   }
-  EXPECT_EQ(styles, (std::vector<std::uint64_t>{1, 1, 2, 2, 3, 4}));
-  EXPECT_EQ(scenes, (std::vector<std::uint64_t>{1, 1, 1, 1, 1, 2}));
+  // The filter's scene is drawn in the frame its edit applied at when the worker is that quick
+  // (a new style comes with it), else in the next.
+  ASSERT_EQ(styles.size(), 6u);
+  EXPECT_EQ(std::vector<std::uint64_t>(styles.begin(), styles.begin() + 4), (std::vector<std::uint64_t>{1, 1, 2, 2}));
+  EXPECT_EQ(styles[5], 4u);
+  EXPECT_EQ(std::vector<std::uint64_t>(scenes.begin(), scenes.begin() + 4), (std::vector<std::uint64_t>{1, 1, 1, 1}));
+  EXPECT_EQ(scenes[5], 2u);
+  EXPECT_EQ(scenes[4] == 2u, styles[4] == 4u);
   ASSERT_EQ(s.messages().size(), 1u);
   EXPECT_NE(s.messages()[0].find("edits.jsonl:3: edit refused: /render/colormap"), std::string::npos) << s.messages()[0];
 }
