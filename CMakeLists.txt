@@ -41,6 +41,7 @@ add_subdirectory(gpu)
 add_subdirectory(shaders)
 add_subdirectory(renderer)
 add_subdirectory(master)
+add_subdirectory(bench)
 
 if(FLOWCAVE_BUILD_TESTS)
   enable_testing()

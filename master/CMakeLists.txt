@@ -41,22 +41,23 @@ pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
                       MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI)
 
+# Command-line options that fill a scene spec, shared by the commands and the benchmarks.
+add_library(fc_cli STATIC
+  cli/mesh_source.cpp
+  cli/scene_source.cpp
+  cli/trace_options.cpp
+)
+target_link_libraries(fc_cli PUBLIC fc_master CLI11::CLI11)
+
+# The one place that links the master and the renderer together.
 add_executable(flowcave
   cli/main.cpp
-  cli/bench_command.cpp
-  cli/bench_channels.cpp
-  cli/bench_broadcast.cpp
-  cli/bench_ao.cpp
-  cli/bench_input.cpp
   cli/check_frustum_command.cpp
   cli/compare_command.cpp
   cli/extrude_command.cpp
-  cli/mesh_source.cpp
-  cli/scene_source.cpp
   cli/render_command.cpp
   cli/run_command.cpp
   cli/scene_command.cpp
   cli/trace_command.cpp
-  cli/trace_options.cpp
 )
-target_link_libraries(flowcave PRIVATE fc_master fc_renderer CLI11::CLI11)
+target_link_libraries(flowcave PRIVATE fc_bench fc_cli fc_master fc_renderer CLI11::CLI11)

@@ -1,5 +1,6 @@
 #include "master/scene_pipeline.h"
 
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -142,6 +143,13 @@ DrawnLines drawn_with_focus(const LineSet& lines, const LineDrawing& d, const st
 std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks) {
   const StageKeys k = stage_keys(s);
   auto cancelled = [&] { return hooks.cancel && hooks.cancel->load(); };
+  times_ = {};
+  auto t = std::chrono::steady_clock::now();
+  auto lap = [&t](double& into) {  // the stage that just ran took this long
+    const auto now = std::chrono::steady_clock::now();
+    into = std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+  };
   // A stage reruns when its key differs from the one it last finished with. A stage that
   // reruns marks every later one stale, so a cancelled or failed build leaves them to rerun.
   auto rerun = [&](std::string& done, const std::string& key, std::initializer_list<std::string*> later) {
@@ -155,6 +163,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     ++runs_.lines;
     scene_stale_ = true;
   }
+  lap(times_.lines);
   if (cancelled()) return nullptr;
   if (rerun(keys_.filter, k.filter, {&keys_.ao, &keys_.meshes})) {
     filtered_ = s.filters.empty() ? traced_ : filter_lines(traced_, parsed_filters(s.filters), backend).lines;
@@ -162,6 +171,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     ++runs_.filters;
     scene_stale_ = true;
   }
+  lap(times_.filter);
   if (cancelled()) return nullptr;
   if (rerun(keys_.ao, k.ao, {&keys_.meshes})) {
     LineSet lines = filtered_;
@@ -174,6 +184,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     keys_.ao = k.ao;
     scene_stale_ = true;
   }
+  lap(times_.ao);
   if (cancelled()) return nullptr;
   if (rerun(keys_.meshes, k.meshes, {})) {
     if (s.render.lines) {
@@ -194,6 +205,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     ++runs_.meshes;
     scene_stale_ = true;
   }
+  lap(times_.meshes);
   if (cancelled()) return nullptr;
   if (!tables_built_ || k.table != keys_.table) {  // the table depends on the glyphs alone
     const GlyphTransferFunction& glyphs = s.extrusion.params.glyphs;
@@ -205,6 +217,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     if (!k.table.empty()) ++runs_.tables;
     scene_stale_ = true;
   }
+  lap(times_.table);
   if (!scene_stale_ && scene_) return scene_;
   Scene scene;
   scene.version = ++version_;
@@ -224,6 +237,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
   scene_stale_ = false;
+  lap(times_.scene);
   return scene_;
 }
 

@@ -47,6 +47,11 @@ class ScenePipeline {
     int lines = 0, filters = 0, ao = 0, meshes = 0, tables = 0, scenes = 0;
   };
   const Runs& runs() const { return runs_; }
+  // Milliseconds each stage took in the last build (0: it did not run).
+  struct StageTimes {
+    double lines = 0, filter = 0, ao = 0, meshes = 0, table = 0, scene = 0;
+  };
+  const StageTimes& last_times() const { return times_; }
   // The next scene it builds is numbered after `version` (a scene from the cache came first).
   void start_versions_after(std::uint64_t version) { version_ = std::max(version_, version); }
   // The lines the meshes were made from (filtered, with AO), shared with readers such as line
@@ -55,6 +60,7 @@ class ScenePipeline {
 
  private:
   Runs runs_;
+  StageTimes times_;
   StageKeys keys_;
   LineSet traced_, filtered_;
   Bounds domain_;

@@ -10,17 +10,12 @@ namespace fc {
 using CommandRun = std::function<int()>;
 
 CommandRun add_trace_command(CLI::App& app);
-CommandRun add_bench_command(CLI::App& app);
 CommandRun add_extrude_command(CLI::App& app);
 CommandRun add_render_command(CLI::App& app);
 CommandRun add_check_frustum_command(CLI::App& app);
 CommandRun add_run_command(CLI::App& app);
 CommandRun add_scene_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
-// `bench channels`, registered on the bench command by add_bench_command.
-CommandRun add_bench_channels_command(CLI::App& bench);
-CommandRun add_bench_broadcast_command(CLI::App& bench);
-CommandRun add_bench_ao_command(CLI::App& bench);
-CommandRun add_bench_input_command(CLI::App& bench);
+// `flowcave bench ...`: bench/bench_commands.h.
 
 }  // namespace fc

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/bench_commands.h"
 #include "master/cli/commands.h"
 
 int main(int argc, char** argv) {

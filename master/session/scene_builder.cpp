@@ -67,6 +67,7 @@ void SceneBuilder::run() {
       std::lock_guard lock(mutex_);
       running_ = false;
       runs_ = pipeline_->runs();
+      times_ = pipeline_->last_times();
       // A cancelled build gives nothing; the newer request is pending.
       if (r.scene || !r.error.empty()) done_ = std::move(r);
     }
@@ -96,6 +97,11 @@ bool SceneBuilder::busy() const {
 std::vector<BuildProgress> SceneBuilder::take_progress() {
   std::lock_guard lock(mutex_);
   return std::exchange(progress_, {});
+}
+
+ScenePipeline::StageTimes SceneBuilder::last_times() const {
+  std::lock_guard lock(mutex_);
+  return times_;
 }
 
 ScenePipeline::Runs SceneBuilder::runs() const {

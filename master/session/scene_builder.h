@@ -53,6 +53,7 @@ class SceneBuilder {
   bool busy() const;
   std::vector<BuildProgress> take_progress();
   ScenePipeline::Runs runs() const;  // of the builds finished so far
+  ScenePipeline::StageTimes last_times() const;  // of the last build finished
 
  private:
   void run();
@@ -68,6 +69,7 @@ class SceneBuilder {
   std::optional<Result> done_;
   std::vector<BuildProgress> progress_;
   ScenePipeline::Runs runs_;
+  ScenePipeline::StageTimes times_;
   std::thread thread_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "config/config_error.h"
 #include "master/built_scene.h"
@@ -55,7 +56,10 @@ Session::Session(SessionOptions options, const Display& display, FrameTransport&
   navigation_.emplace(options_.input, display_, framing_bounds(*scene_), turns);
   if (navigation_->playback_frames() && !options_.frames) frame_limit_ = *navigation_->playback_frames();
   navigation_->set_scene(scene_, spec_.render.focus.empty() ? built.pipeline->lines() : nullptr);
-  builder_ = std::make_unique<SceneBuilder>(built.pipeline, Backend::cpu(options_.threads), options_.quiet);
+  // Rebuilds share the machine with the renderers: by default they take half its cores, so
+  // the frames drawn meanwhile stay near their usual time.
+  const unsigned build_threads = options_.build_threads ? options_.build_threads : std::max(1u, std::thread::hardware_concurrency() / 2);
+  builder_ = std::make_unique<SceneBuilder>(built.pipeline, Backend::cpu(build_threads), options_.quiet);
 }
 
 Session::~Session() = default;
@@ -235,6 +239,8 @@ void Session::wait_for_rebuild() {
 }
 
 ScenePipeline::Runs Session::runs() const { return builder_ ? builder_->runs() : ScenePipeline::Runs{}; }
+
+ScenePipeline::StageTimes Session::last_rebuild_times() const { return builder_ ? builder_->last_times() : ScenePipeline::StageTimes{}; }
 
 int Session::control_port() const { return control_ ? control_->port() : 0; }
 

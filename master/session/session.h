@@ -40,7 +40,8 @@ struct ScriptedEdit;
 struct SessionOptions {
   SceneSpec spec;
   std::string cache;             // geometry cache folder; "": the default, "none": off
-  unsigned threads = 0;          // worker threads of the stages (0: all cores)
+  unsigned threads = 0;          // threads of the first build (0: all cores)
+  unsigned build_threads = 0;    // threads of rebuilds after edits (0: half the cores)
   std::optional<int> frames;     // frames to draw; default: until closed with windows, else one (or a playback's length)
   bool windows = false;          // on screen: real-time clock, runs until closed
   std::optional<double> timestep;  // seconds per frame (default: real time in windows, 1/60 headless)
@@ -110,6 +111,7 @@ class Session {
   // Waits for the rebuild in flight (benchmarks, tests); the next frame draws it.
   void wait_for_rebuild();
   ScenePipeline::Runs runs() const;  // stage runs of the builds finished so far
+  ScenePipeline::StageTimes last_rebuild_times() const;  // of the last rebuild finished
   int control_port() const;  // 0 without one
   const std::vector<std::string>& messages() const { return messages_; }  // rebuild failures, said on stderr too
   void report() const;

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "master/cli/bench_timing.h"
-#include "master/cli/commands.h"
+#include "bench/bench_timing.h"
+#include "bench/bench_commands.h"
 #include "master/cli/scene_source.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "master/cli/commands.h"
+#include "bench/bench_commands.h"
 #include "master/session/run_navigation.h"
 #include "master/cli/scene_source.h"
 #include "master/input/dtrack.h"

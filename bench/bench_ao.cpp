@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/ao/line_ao.h"
-#include "master/cli/commands.h"
+#include "bench/bench_commands.h"
 #include "master/cli/trace_options.h"
 #include "master/trace_job.h"
 

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/serialize.h"
-#include "master/cli/bench_timing.h"
-#include "master/cli/commands.h"
+#include "bench/bench_timing.h"
+#include "bench/bench_commands.h"
 #include "master/cli/scene_source.h"
 #include "master/transport/frame_transport.h"
 #include "master/transport/mpi_session.h"
