@@ -202,6 +202,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
       drawn_ = focus_drawn_ = LineGeometry{};
     }
     keys_.meshes = k.meshes;
+    geometry_in_scene_ = false;
     ++runs_.meshes;
     scene_stale_ = true;
   }
@@ -221,13 +222,26 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   if (!scene_stale_ && scene_) return scene_;
   Scene scene;
   scene.version = ++version_;
-  if (s.render.lines) {
-    scene.lines.push_back(LineSurface{drawn_, {}, s.render.lines->style});
-    if (!focus_drawn_.positions.empty()) scene.lines.push_back(LineSurface{focus_drawn_, {}, s.render.lines->style});
-  } else {
-    scene.surfaces.push_back(Surface{mesh_, table_, {}});
-    if (!focus_mesh_.positions.empty()) scene.surfaces.push_back(Surface{focus_mesh_, {}, {}});
+  // The geometry moves into the scene (a copy of a few million triangles costs a frame's
+  // share); a later scene made without new meshes (only the table changed) copies it back.
+  if (geometry_in_scene_) {
+    const auto& lines = scene_->lines;
+    const auto& surfaces = scene_->surfaces;
+    drawn_ = lines.empty() ? LineGeometry{} : lines[0].lines;
+    focus_drawn_ = lines.size() > 1 ? lines[1].lines : LineGeometry{};
+    mesh_ = surfaces.empty() ? Mesh{} : surfaces[0].mesh;
+    focus_mesh_ = surfaces.size() > 1 ? surfaces[1].mesh : Mesh{};
   }
+  if (s.render.lines) {
+    const bool focus = !focus_drawn_.positions.empty();
+    scene.lines.push_back(LineSurface{std::move(drawn_), {}, s.render.lines->style});
+    if (focus) scene.lines.push_back(LineSurface{std::move(focus_drawn_), {}, s.render.lines->style});
+  } else {
+    const bool focus = !focus_mesh_.positions.empty();
+    scene.surfaces.push_back(Surface{std::move(mesh_), table_, {}});
+    if (focus) scene.surfaces.push_back(Surface{std::move(focus_mesh_), {}, {}});
+  }
+  geometry_in_scene_ = true;
   // The scene carries the look it was built with; style edits change it without a rebuild.
   const SceneStyle look = scene_style(s, scene, 0);
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) scene.surfaces[i].material = look.surfaces[i];

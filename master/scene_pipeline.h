@@ -70,6 +70,7 @@ class ScenePipeline {
   DistanceTable table_;
   std::shared_ptr<const Scene> scene_;
   bool scene_stale_ = true;    // a stage reran since scene_ was made
+  bool geometry_in_scene_ = false;  // the meshes (or drawn lines) were moved into scene_
   bool tables_built_ = false;
   std::uint64_t version_ = 0;
 };
