@@ -9,6 +9,8 @@
 #include "bench/bench_timing.h"
 #include "bench/bench_commands.h"
 #include "master/cli/scene_source.h"
+#include "master/session/session.h"
+#include "master/transport/frame_transport.h"
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
 #include "renderer/gl/headless_context.h"
@@ -36,7 +38,14 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
     BenchChannels& c = *cmd;
     Display display = scaled_display(load_display(c.display), c.scale);
     if (display.windows.size() < 2) throw std::runtime_error(c.display + ": bench channels needs a display of at least two windows");
-    const BuiltScene built = build_scene(c.source, Backend::cpu(c.source.mesh.trace.threads));
+    SessionOptions o;
+    o.spec = scene_spec_of(c.source);
+    o.cache = c.source.cache;
+    o.threads = c.source.mesh.trace.threads;
+    o.frames = 100'000'000;
+    o.quiet = true;
+    LocalTransport transport;
+    Session session(std::move(o), display, transport);
     const StereoMode stereo = display.stereo.mode == StereoMode::Mono ? StereoMode::QuadBuffer : display.stereo.mode;
     struct Case {
       std::vector<int> windows;
@@ -47,23 +56,19 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
     double first_per_channel = 0.0;
     for (const Case& k : {Case{{0}, StereoMode::Mono}, Case{{0}, stereo}, Case{{0, 1}, stereo}, Case{all, stereo}}) {
       display.stereo.mode = k.stereo;
-      DisplayThreads threads(display, k.windows, built.style);
+      DisplayThreads threads(display, k.windows, session.style()->view);
       int channels = 0;
       for (int w : k.windows) channels += int(eye_views_of(display, w).size());
-      FrameState f;
-      f.head_position = display.head.position;
-      f.head_orientation = display.head.orientation;
-      f.room_from_world = fit_scene_to_room(built.bounds, display);
-      f.scene_version = built.scene->version;
       const double median = time_runs(c.runs, [&] {
-                              threads.draw_frame(f, built.scene);
-                              ++f.frame;
+                              const SessionFrame f = session.next_frame();
+                              threads.draw_frame(f.state, f.scene, f.style);
+                              session.swapped();
                             }).first * 1e3;
       const double per_channel = median / channels;
       if (first_per_channel == 0.0) first_per_channel = per_channel;
       std::printf("%s\n", nlohmann::json{{"bench", "channels"}, {"display", c.display}, {"channels", channels}, {"windows", k.windows.size()},
                                          {"window_size", {display.windows[0].size.x, display.windows[0].size.y}},
-                                         {"triangles", built.triangles}, {"median_frame_ms", median}, {"per_channel_ms", per_channel},
+                                         {"triangles", triangle_count(*session.scene())}, {"median_frame_ms", median}, {"per_channel_ms", per_channel},
                                          {"per_channel_over_one", per_channel / first_per_channel}}
                               .dump()
                               .c_str());

@@ -13,7 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_commands.h"
-#include "master/session/run_navigation.h"
+#include "master/session/session.h"
+#include "master/transport/frame_transport.h"
 #include "master/cli/scene_source.h"
 #include "master/input/dtrack.h"
 #include "renderer/display_threads.h"
@@ -45,13 +46,20 @@ CommandRun add_bench_input_command(CLI::App& bench) {
     BenchInput& c = *cmd;
     Display display = scaled_display(load_display(c.display), c.scale);
     if (!display.input.dtrack) throw std::runtime_error(c.display + ": bench input needs a display with a \"dtrack\" input");
-    const BuiltScene built = build_scene(c.source, Backend::cpu(c.source.mesh.trace.threads));
-    RunInputOptions options;
-    options.tracker_port = 0;  // a free port: the bench plays the tracker
-    RunNavigation navigation(options, display, built.bounds, 0.0);
+    SessionOptions o;
+    o.spec = scene_spec_of(c.source);
+    o.cache = c.source.cache;
+    o.threads = c.source.mesh.trace.threads;
+    o.windows = true;  // the real-time clock of a session on screen, headless here
+    o.frames = c.frames;
+    o.input.tracker_port = 0;  // a free port: the bench plays the tracker
+    o.quiet = true;
+    LocalTransport transport;
+    Session session(std::move(o), display, transport);
+    RunNavigation& navigation = *session.navigation();
     std::vector<int> windows;
     for (std::size_t i = 0; i < display.windows.size(); ++i) windows.push_back(int(i));
-    DisplayThreads threads(display, windows, built.style);
+    DisplayThreads threads(display, windows, session.style()->view);
     const int port = navigation.session()->tracker_port();
     std::atomic<bool> stop{false};
     std::thread tracker([&] {
@@ -67,17 +75,11 @@ CommandRun add_bench_input_command(CLI::App& bench) {
       }
     });
     const auto t0 = std::chrono::steady_clock::now();
-    for (int frame = 0; frame < c.frames; ++frame) {
-      FrameState f;
-      f.frame = std::uint64_t(frame);
-      f.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const RunNavigation::Frame n = navigation.frame(f.frame, f.time, 0.f, display.head);
-      f.head_position = n.head.position;
-      f.head_orientation = n.head.orientation;
-      f.room_from_world = n.room_from_world;
-      f.scene_version = built.scene->version;
-      threads.draw_frame(f, built.scene);
-      navigation.swapped();
+    for (;;) {
+      const SessionFrame f = session.next_frame();
+      if (f.stop) break;
+      threads.draw_frame(f.state, f.scene, f.style);
+      session.swapped();
     }
     stop = true;
     tracker.join();

@@ -9,11 +9,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "gpu/distance/traveled_distance.h"
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
 #include "master/io/file_bytes.h"
 #include "master/io/input_error.h"
+#include "master/cli/edit_options.h"
+#include "master/session/session.h"
+#include "master/transport/frame_transport.h"
 
 #include <nlohmann/json.hpp>
 #include "renderer/gl/headless_context.h"
@@ -31,6 +33,7 @@ struct RenderCommand {
   std::string window = "auto";
   int device = -1;
   bool depth = false;
+  EditOptions edit;
 };
 
 // The framing view turned by `angle` about the vertical axis through the scene's centre.
@@ -64,11 +67,10 @@ CommandRun add_render_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"auto", "yes", "no"}));
   sub->add_flag("--depth", cmd->depth, "write a float Z channel (distance from the eye) into the EXR images");
   sub->add_option("--device", cmd->device, "EGL device index for headless rendering (-1: the first that works)")->capture_default_str();
+  add_edit_options(*sub, cmd->edit);
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RenderCommand& c = *cmd;
-    const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
-    const BuiltScene built = build_scene(c.source, backend);
     std::unique_ptr<GlfwSession> glfw;
     std::unique_ptr<WindowContext> window;
     std::unique_ptr<HeadlessContext> headless;
@@ -81,28 +83,45 @@ CommandRun add_render_command(CLI::App& app) {
       if (!window && c.window == "yes") throw std::runtime_error("cannot open a window: " + why);
       if (!window) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
+    // The session: the scene, its clock and its edits (the camera is this command's own orbit).
+    SessionOptions o;
+    o.spec = scene_spec_of(c.source);
+    o.cache = c.source.cache;
+    o.threads = c.source.mesh.trace.threads;
+    o.windows = window != nullptr;
+    const int n = window ? c.frames : std::max(c.frames, 1);
+    if (n > 0) o.frames = n;
+    // Headless: one pulse cycle per orbit of n frames at 1/60 s; in a window, every 4 seconds.
+    o.period = window ? 4.0 : double(n) / 60.0;
+    apply_edit_options(c.edit, o);
+    LocalTransport transport;
+    Session session(std::move(o), transport);
     if (!window) headless = HeadlessContext::create(c.device);
     const GlContext& context = window ? static_cast<const GlContext&>(*window) : *headless;
     std::fprintf(stderr, "flowcave: rendering %s on %s (%s)\n", window ? "in a window" : "headless", context.info().renderer.c_str(),
                  context.info().version.c_str());
-    View base(built.style);
-    {
-      const View framed = framing_view(built.bounds, c.width, c.height);
-      base.width = framed.width, base.height = framed.height;
-      base.eye = framed.eye, base.view = framed.view, base.projection = framed.projection;
-    }
-    const glm::vec3 center = built.bounds.empty ? glm::vec3(0.5f) : built.bounds.center();
+    // Framed once, by the first scene: edits do not move the camera.
+    const Bounds bounds = session.bounds();
+    const View framed = framing_view(bounds, c.width, c.height);
+    const glm::vec3 center = bounds.empty ? glm::vec3(0.5f) : bounds.center();
+    const std::size_t triangles = triangle_count(*session.scene());
     Renderer renderer;
-    renderer.set_scene(built.scene);
     std::filesystem::create_directories(c.out);
     const auto t0 = std::chrono::steady_clock::now();
     int shown = 0;
-    if (window) {
-      while (!window->should_close() && (c.frames < 0 || shown < c.frames)) {
+    for (;; ++shown) {
+      const SessionFrame f = session.next_frame(SessionInput{window && window->should_close()});
+      if (f.stop) break;
+      renderer.set_scene(f.scene);
+      renderer.set_style(*f.style);
+      View base(f.style->view);
+      base.width = framed.width, base.height = framed.height;
+      base.eye = framed.eye, base.view = framed.view, base.projection = framed.projection;
+      View v = orbit(base, center, window ? 0.004f * float(shown) : 2.f * std::numbers::pi_v<float> * float(shown) / float(n));
+      v.phase = f.state.phase;
+      if (window) {
         int w = 0, h = 0;
         window->framebuffer_size(w, h);
-        View v = orbit(base, center, 0.004f * float(shown));
-        v.phase = std::fmod(float(shown) / 240.f, 1.f);  // a pulse cycle every 240 frames
         if (w > 0 && h > 0) {
           v.width = w;
           v.height = h;
@@ -112,20 +131,14 @@ CommandRun add_render_command(CLI::App& app) {
         }
         window->swap_buffers();
         glfw->poll_events();
-        ++shown;
+      } else {
+        write_frame(renderer.render(v, c.depth), c.out, shown);
       }
-      write_frame(renderer.capture(c.depth), c.out, 0);  // the last frame shown
-    } else {
-      const int n = std::max(c.frames, 1);
-      for (int i = 0; i < n; ++i) {
-        View v = orbit(base, center, 2.f * std::numbers::pi_v<float> * float(i) / float(n));
-        v.phase = float(i) / float(n);  // one pulse cycle per orbit
-        write_frame(renderer.render(v, c.depth), c.out, i);
-        ++shown;
-      }
+      session.swapped();
     }
+    if (window) write_frame(renderer.capture(c.depth), c.out, 0);  // the last frame shown
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", built.triangles, shown,
+    std::printf("rendered %zu triangles, %d frame%s at %dx%d %s in %.1f ms; wrote %s/frame_0000.png%s\n", triangles, shown,
                 shown == 1 ? "" : "s", c.width, c.height, window ? "in a window" : "headless", ms, c.out.c_str(),
                 shown > 1 && !window ? " ..." : "");
     return 0;

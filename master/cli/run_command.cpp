@@ -17,6 +17,7 @@
 #include "master/cli/commands.h"
 #include "master/cli/scene_source.h"
 #include "master/cli/size_option.h"
+#include "master/cli/edit_options.h"
 #include "master/session/session.h"
 #include "core/serialize.h"
 #include "master/transport/frame_transport.h"
@@ -47,9 +48,7 @@ struct RunCommand {
   float scale = 1.f;
   bool simulate = false;
   std::string simulator_size = "1280x720";
-  std::string edits;      // an edits file
-  int control = -1;       // the control port; -1: none
-  std::string control_bind = "127.0.0.1";
+  EditOptions edit;
   bool compress = false;
   RunInputOptions input;
 };
@@ -214,10 +213,7 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
   sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
   sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene and style version, uploads so far); under MPI one file per rank, FILE.rankN");
-  sub->add_option("--edits", cmd->edits, "edits of the running scene: JSON lines {\"frame\": N, \"patch\": {...}} (merge patches on the scene)");
-  sub->add_option("--control", cmd->control, "listen for edits on this TCP port (0: a free one): one JSON merge patch per line, one reply line each")
-      ->check(CLI::Range(0, 65535));
-  sub->add_option("--control-bind", cmd->control_bind, "the address the control port listens on (127.0.0.1: this machine only)")->capture_default_str();
+  add_edit_options(*sub, cmd->edit);
   sub->add_flag("--compress", cmd->compress, "MPI: LZ4-compress the scene broadcast");
   sub->add_option("--record", cmd->input.record, "record every input event and tracker sample (JSON lines) to play back later");
   sub->add_option("--playback", cmd->input.playback, "play back a recorded session instead of reading devices (frame-exact with --timestep)");
@@ -259,9 +255,7 @@ CommandRun add_run_command(CLI::App& app) {
     if (c.timestep > 0.0) o.timestep = c.timestep;
     o.period = c.period;
     o.input = c.input;
-    o.edits = c.edits;
-    o.control_port = c.control;
-    o.control_bind = c.control_bind;
+    apply_edit_options(c.edit, o);
     Session session(std::move(o), display, *transport);
     if (c.simulate) return simulate(c, display, session, glfw.get());
     DisplayThreads threads(display, windows, session.style()->view, glfw.get(), transport->before_swap());

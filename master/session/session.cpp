@@ -25,7 +25,11 @@ nlohmann::json EditOutcome::to_json() const {
   return j;
 }
 
-Session::Session(SessionOptions options, const Display& display, FrameTransport& transport)
+Session::Session(SessionOptions options, FrameTransport& transport) : Session(std::move(options), nullptr, transport) {}
+
+Session::Session(SessionOptions options, const Display& display, FrameTransport& transport) : Session(std::move(options), &display, transport) {}
+
+Session::Session(SessionOptions options, const Display* display, FrameTransport& transport)
     : options_(std::move(options)),
       display_(display),
       transport_(transport),
@@ -53,9 +57,11 @@ Session::Session(SessionOptions options, const Display& display, FrameTransport&
   // The demo turns once over a headless run (there is no real time to turn by).
   const double turns = options_.windows ? 0.0 : 1.0 / double(std::max<std::uint64_t>(frame_limit_.value_or(1), 1));
   // Framed by the data's domain, the view stays put while edits change what is drawn.
-  navigation_.emplace(options_.input, display_, framing_bounds(*scene_), turns);
-  if (navigation_->playback_frames() && !options_.frames) frame_limit_ = *navigation_->playback_frames();
-  navigation_->set_scene(scene_, spec_.render.focus.empty() ? built.pipeline->lines() : nullptr);
+  if (display_) {
+    navigation_.emplace(options_.input, *display_, framing_bounds(*scene_), turns);
+    if (navigation_->playback_frames() && !options_.frames) frame_limit_ = *navigation_->playback_frames();
+    navigation_->set_scene(scene_, spec_.render.focus.empty() ? built.pipeline->lines() : nullptr);
+  }
   // Rebuilds share the machine with the renderers: by default they take half its cores, so
   // the frames drawn meanwhile stay near their usual time.
   const unsigned build_threads = options_.build_threads ? options_.build_threads : std::max(1u, std::thread::hardware_concurrency() / 2);
@@ -196,13 +202,15 @@ SessionFrame Session::next_frame(const SessionInput& in) {
       apply_due_edits(frame, f.time);
       take_rebuild(frame, f.time);
     }
-    const RunNavigation::Frame n = navigation_->frame(frame, f.time, f.phase, in.head.value_or(display_.head), desktop_axes(in.desktop, last_desktop_), in.wand,
-                                                      in.moved_head);
+    if (navigation_) {
+      const RunNavigation::Frame n = navigation_->frame(frame, f.time, f.phase, in.head.value_or(display_->head), desktop_axes(in.desktop, last_desktop_),
+                                                        in.wand, in.moved_head);
+      f.head_position = n.head.position;
+      f.head_orientation = n.head.orientation;
+      f.room_from_world = n.room_from_world;
+      if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
+    }
     last_desktop_ = in.desktop;
-    f.head_position = n.head.position;
-    f.head_orientation = n.head.orientation;
-    f.room_from_world = n.room_from_world;
-    if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
     f.scene_version = scene_->version;
     f.style_version = style_->version;
     m.new_scene = new_scene_;

@@ -87,6 +87,9 @@ class Session {
   // The master builds the first scene (or loads it from the cache) and shares it; the other
   // ranks receive it. Throws what the stages, the edits file or the control port throw.
   Session(SessionOptions options, const Display& display, FrameTransport& transport);
+  // Without a display (`flowcave render`, which has a camera of its own): no input or
+  // navigation, the frame state's head and room at their defaults.
+  Session(SessionOptions options, FrameTransport& transport);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -114,6 +117,8 @@ class Session {
   ScenePipeline::StageTimes last_rebuild_times() const;  // of the last rebuild finished
   int control_port() const;  // 0 without one
   const std::vector<std::string>& messages() const { return messages_; }  // rebuild failures, said on stderr too
+  // The master's input and navigation (latencies, the tracker's port); null elsewhere.
+  RunNavigation* navigation() { return navigation_ ? &*navigation_ : nullptr; }
   void report() const;
 
  private:
@@ -123,9 +128,10 @@ class Session {
   void publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built);
   void restyle();
   void say(const std::string& message);
+  Session(SessionOptions options, const Display* display, FrameTransport& transport);
 
   SessionOptions options_;
-  const Display& display_;
+  const Display* display_;
   FrameTransport& transport_;
   FrameClock clock_;
   std::optional<RunNavigation> navigation_;
