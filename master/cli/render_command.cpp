@@ -110,7 +110,9 @@ CommandRun add_render_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     int shown = 0;
     for (;; ++shown) {
-      const SessionFrame f = session.next_frame(SessionInput{window && window->should_close()});
+      SessionInput in;
+      in.close = window && window->should_close();
+      const SessionFrame f = session.next_frame(in);
       if (f.stop) break;
       renderer.set_scene(f.scene);
       renderer.set_style(*f.style);

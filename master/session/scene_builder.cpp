@@ -89,6 +89,11 @@ void SceneBuilder::wait_idle() {
   idle_.wait(lock, [&] { return !running_ && !pending_; });
 }
 
+bool SceneBuilder::wait_idle_for(double seconds) {
+  std::unique_lock lock(mutex_);
+  return idle_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return !running_ && !pending_; });
+}
+
 bool SceneBuilder::busy() const {
   std::lock_guard lock(mutex_);
   return running_ || pending_;

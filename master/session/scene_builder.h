@@ -4,6 +4,7 @@
 // supersedes the one in flight, which stops at its next stage boundary (its finished stages
 // are kept, so the newer build reuses what still applies).
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -50,6 +51,8 @@ class SceneBuilder {
   std::optional<Result> take();
   // Waits until no build is pending or running (playback: a rebuilt scene drawn on its frame).
   void wait_idle();
+  // The same, for at most `seconds`; whether it is idle.
+  bool wait_idle_for(double seconds);
   bool busy() const;
   std::vector<BuildProgress> take_progress();
   ScenePipeline::Runs runs() const;  // of the builds finished so far

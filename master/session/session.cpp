@@ -173,6 +173,8 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
     for (const InputEvent& e : navigation_->played_session_events()) due_now |= e.source == InputSource::Rebuilt && e.frame == frame;
     if (!due_now) return;
     builder_->wait_idle();
+  } else if (options_.rebuild_wait > 0.0 && builder_->busy()) {
+    builder_->wait_idle_for(std::min(0.1, options_.rebuild_wait * last_frame_seconds_));
   }
   std::optional<SceneBuilder::Result> r = builder_->take();
   if (!r) return;
@@ -192,6 +194,9 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
 SessionFrame Session::next_frame(const SessionInput& in) {
   FrameMessage m;
   if (is_master()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (last_frame_start_) last_frame_seconds_ = std::chrono::duration<double>(now - *last_frame_start_).count();
+    last_frame_start_ = now;
     const std::uint64_t frame = frame_;
     FrameState& f = m.state;
     f.frame = frame;

@@ -12,6 +12,7 @@
 //
 // Under MPI every rank makes a Session; only rank 0's builds, reads input and takes edits, the
 // others receive what it sends.
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -51,6 +52,10 @@ struct SessionOptions {
   int control_port = -1;         // -1: none; 0: a free port
   std::string control_bind = "127.0.0.1";
   bool quiet = false;            // no progress bars
+  // A frame may wait this share of the last frame's time (at most 100 ms) for a rebuild in
+  // flight, so a rebuild that ends just after the frame starts is drawn in it, not a frame
+  // later; the frames drawn meanwhile take at most that much longer.
+  double rebuild_wait = 0.25;
 };
 
 // What the window layer saw this frame (read on the main thread).
@@ -151,6 +156,8 @@ class Session {
   std::optional<std::uint64_t> frame_limit_;
   std::uint64_t frame_ = 0;
   DesktopInput last_desktop_;
+  std::optional<std::chrono::steady_clock::time_point> last_frame_start_;
+  double last_frame_seconds_ = 0.0;
   std::vector<std::string> messages_;
 };
 
