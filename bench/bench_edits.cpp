@@ -2,6 +2,8 @@
 // headless display (DESIGN.md, "Sessions change while they run"). Render-only edits should be
 // drawn in the next frame; geometry edits rebuild on the master's worker while the renderers
 // keep drawing, so the frame time during a rebuild should stay near the frame time without.
+// frame_ms_during_rebuild times the frames drawn while the worker runs; frame_ms_showing the
+// frame that first shows a new scene (it uploads it on every window).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -85,7 +87,7 @@ CommandRun add_bench_edits_command(CLI::App& bench) {
     };
     for (int i = 0; i < 3; ++i) frame();  // uploads and first-use compiles
     for (const std::string& kind : c.kinds) {
-      std::vector<double> steady, latency, during, frames_to_show;
+      std::vector<double> steady, latency, during, showing, frames_to_show;
       std::vector<ScenePipeline::StageTimes> stages;
       for (int i = 0; i < 5; ++i) steady.push_back(frame());
       for (int run = 0; run < c.runs; ++run) {
@@ -98,8 +100,10 @@ CommandRun add_bench_edits_command(CLI::App& bench) {
           const bool rebuilding = session.rebuilding();
           const double ms = frame();
           ++frames;
-          if (rebuilding) during.push_back(ms);
           const bool shown = e.rebuild ? last.state.scene_version != scene_before : last.state.style_version >= e.style_version;
+          // The frame that shows a new scene uploads it: timed apart from those drawn meanwhile.
+          if (shown && e.rebuild) showing.push_back(ms);
+          else if (rebuilding) during.push_back(ms);
           if (shown) break;
           if (frames > 100000) throw std::runtime_error("bench edits: the " + kind + " edit was not drawn in 100000 frames");
         }
@@ -113,6 +117,7 @@ CommandRun add_bench_edits_command(CLI::App& bench) {
                           {"window_size", {display.windows[0].size.x, display.windows[0].size.y}}};
       line["frame_ms_during_rebuild"] = during.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(during));
       line["frames_during_rebuild"] = during.size();
+      if (!showing.empty()) line["frame_ms_showing"] = median(showing);
       if (!stages.empty()) {  // the rebuild's stages, medians (milliseconds)
         auto stage = [&](double ScenePipeline::StageTimes::*m) {
           std::vector<double> v;

@@ -1,12 +1,15 @@
 #include "master/session/scene_builder.h"
 
 #include <exception>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <utility>
 
 namespace fc {
 
-SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, Backend backend, bool quiet)
-    : pipeline_(std::move(pipeline)), backend_(std::move(backend)), quiet_(quiet) {
+SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, unsigned threads, bool quiet)
+    : pipeline_(std::move(pipeline)), threads_(threads), quiet_(quiet) {
   runs_ = pipeline_->runs();
   thread_ = std::thread([this] { run(); });
 }
@@ -34,6 +37,10 @@ std::uint64_t SceneBuilder::request(const SceneSpec& spec) {
 }
 
 void SceneBuilder::run() {
+  // Linux gives each thread its own nice value, and threads inherit their creator's: the pool's
+  // workers, made here, run at this one's.
+  setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
+  const Backend backend = Backend::cpu(threads_);
   for (;;) {
     std::pair<std::uint64_t, SceneSpec> job;
     {
@@ -58,7 +65,7 @@ void SceneBuilder::run() {
     r.request = request;
     r.spec = std::move(job.second);
     try {
-      r.scene = pipeline_->build(r.spec, backend_, hooks);
+      r.scene = pipeline_->build(r.spec, backend, hooks);
       r.lines = pipeline_->lines();
     } catch (const std::exception& e) {
       r.error = e.what();

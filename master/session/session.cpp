@@ -65,7 +65,7 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   // Rebuilds share the machine with the renderers: by default they take half its cores, so
   // the frames drawn meanwhile stay near their usual time.
   const unsigned build_threads = options_.build_threads ? options_.build_threads : std::max(1u, std::thread::hardware_concurrency() / 2);
-  builder_ = std::make_unique<SceneBuilder>(built.pipeline, Backend::cpu(build_threads), options_.quiet);
+  builder_ = std::make_unique<SceneBuilder>(built.pipeline, build_threads, options_.quiet);
 }
 
 Session::~Session() = default;
@@ -109,7 +109,7 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame_, clock_.time(frame_), InputSource::Edit, patch.dump()});
   spec_ = std::move(next);
   if (keys != requested_keys_) {
-    builder_->request(spec_);
+    requests_ = builder_->request(spec_);
     requested_keys_ = keys;
     out.rebuild = true;
   }
@@ -173,7 +173,10 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
     for (const InputEvent& e : navigation_->played_session_events()) due_now |= e.source == InputSource::Rebuilt && e.frame == frame;
     if (!due_now) return;
     builder_->wait_idle();
-  } else if (options_.rebuild_wait > 0.0 && builder_->busy()) {
+  } else if (options_.rebuild_wait > 0.0 && waited_for_ != requests_ && builder_->busy()) {
+    // Once per request: a rebuild that is not done by then is a long one, and the frames
+    // drawn while it runs do not wait for it.
+    waited_for_ = requests_;
     builder_->wait_idle_for(std::min(0.1, options_.rebuild_wait * last_frame_seconds_));
   }
   std::optional<SceneBuilder::Result> r = builder_->take();

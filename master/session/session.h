@@ -52,9 +52,9 @@ struct SessionOptions {
   int control_port = -1;         // -1: none; 0: a free port
   std::string control_bind = "127.0.0.1";
   bool quiet = false;            // no progress bars
-  // A frame may wait this share of the last frame's time (at most 100 ms) for a rebuild in
-  // flight, so a rebuild that ends just after the frame starts is drawn in it, not a frame
-  // later; the frames drawn meanwhile take at most that much longer.
+  // The first frame after a geometry edit may wait this share of the last frame's time (at
+  // most 100 ms) for its rebuild, so a quick rebuild is drawn in that frame, not a frame later;
+  // the frames drawn while a longer one runs do not wait.
   double rebuild_wait = 0.25;
 };
 
@@ -147,6 +147,7 @@ class Session {
 
   SceneSpec spec_, built_spec_;  // the newest applied, and the one the current scene was built from
   StageKeys requested_keys_;     // of the newest spec the worker was asked to build
+  std::uint64_t requests_ = 0, waited_for_ = 0;  // the newest request, and the one a frame last waited for
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const SceneStyle> style_;
   std::uint64_t style_versions_ = 0;
