@@ -40,6 +40,7 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
     return;
   }
   spec_ = built_spec_ = options_.spec;
+  if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
   BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
   scene_ = built.scene;
   from_cache_ = built.from_cache;
@@ -47,7 +48,6 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   bounds_ = built.bounds;
   transport_.share_scene(scene_, style_);
   requested_keys_ = stage_keys(spec_);
-  if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);
   if (options_.control_port >= 0) {
     control_ = std::make_unique<ControlPort>(options_.control_bind, options_.control_port);
     std::fprintf(stderr, "flowcave: control port: listening on %s:%d (one JSON merge patch per line)\n", options_.control_bind.c_str(), control_->port());
@@ -118,8 +118,7 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   return out;
 }
 
-void Session::apply_due_edits(std::uint64_t frame, double time) {
-  (void)time;
+void Session::apply_due_edits(std::uint64_t frame) {
   if (navigation_) {  // edits of a recording played back, at their frames
     const std::vector<InputEvent>& played = navigation_->played_session_events();
     for (; next_played_ < played.size() && played[next_played_].frame <= frame; ++next_played_) {
@@ -207,7 +206,7 @@ SessionFrame Session::next_frame(const SessionInput& in) {
     f.phase = clock_.phase(f.time);
     m.stop = in.close || (frame_limit_ && frame >= *frame_limit_);
     if (!m.stop) {
-      apply_due_edits(frame, f.time);
+      apply_due_edits(frame);
       take_rebuild(frame, f.time);
     }
     if (navigation_) {

@@ -127,7 +127,7 @@ class Session {
   void report() const;
 
  private:
-  void apply_due_edits(std::uint64_t frame, double time);
+  void apply_due_edits(std::uint64_t frame);
   void reply_to_control_port();
   void take_rebuild(std::uint64_t frame, double time);
   void publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built);
