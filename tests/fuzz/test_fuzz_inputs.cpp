@@ -27,6 +27,7 @@
 #include "master/io/input_error.h"
 #include "master/io/seed_file.h"
 #include "master/scene_file.h"
+#include "master/session/edit_script.h"
 #include "tests/renderer/render_fixtures.h"
 #include "tests/test_paths.h"
 
@@ -226,6 +227,30 @@ TEST(Fuzz, DisplayFiles) {
 TEST(Fuzz, SceneFiles) {
   fuzz("scene.json", files(folder(kSource / "config" / "scenes", ".json")), true, [](const auto& p) { read_scene_file(p); },
        input_error_naming("scene.json"));
+}
+
+// Edits files, and their patches applied to a scene as a session applies them: a garbled
+// line is an error naming the file and line, a garbled patch a refusal naming its JSON path.
+TEST(Fuzz, EditScriptsAndTheirPatches) {
+  const std::string script = "# a session's edits\n"
+                             "{\"frame\": 2, \"patch\": {\"render\": {\"colormap\": \"magma\", \"alpha\": 0.5, \"lines\": {\"halo\": \"opaque\"}}}}\n"
+                             "{\"frame\": 4, \"patch\": {\"filters\": [\"length>=0.4\"], \"seeding\": {\"count\": 20, \"rake\": [0, 0, 0, 1, 1, 1]}}}\n"
+                             "{\"frame\": 9, \"patch\": {\"extrusion\": {\"radius\": 0.02, \"radius_kernel\": {\"shape\": \"ramps\", \"ramps\": 3}}}}\n";
+  fuzz("edits.jsonl", {script}, false,
+       [](const std::filesystem::path& p) {
+         nlohmann::json spec = to_json(SceneSpec{});
+         for (const ScriptedEdit& e : read_edit_script(p)) {
+           nlohmann::json next = spec;
+           next.merge_patch(e.patch);
+           spec = to_json(scene_spec_from_json(next));
+         }
+       },
+       [](const std::exception& e) {
+         if (is<ConfigError>(e)) return true;
+         if (!is<InputError>(e)) return false;
+         EXPECT_NE(std::string(e.what()).find("edits.jsonl:"), std::string::npos) << "the error does not name the file and line: " << e.what();
+         return true;
+       });
 }
 
 TEST(Fuzz, InputRecordingsAndTheirPlayback) {
