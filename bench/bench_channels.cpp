@@ -38,10 +38,7 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
     BenchChannels& c = *cmd;
     Display display = scaled_display(load_display(c.display), c.scale);
     if (display.windows.size() < 2) throw std::runtime_error(c.display + ": bench channels needs a display of at least two windows");
-    SessionOptions o;
-    o.spec = scene_spec_of(c.source);
-    o.cache = c.source.cache;
-    o.threads = c.source.mesh.trace.threads;
+    SessionOptions o = session_options_of(c.source);
     o.frames = 100'000'000;
     o.quiet = true;
     LocalTransport transport;

@@ -66,10 +66,7 @@ CommandRun add_bench_edits_command(CLI::App& bench) {
     BenchEdits& c = *cmd;
     const Display display = scaled_display(load_display(c.display), c.scale);
     LocalTransport transport;
-    SessionOptions o;
-    o.spec = scene_spec_of(c.source);
-    o.cache = c.source.cache;
-    o.threads = c.source.mesh.trace.threads;
+    SessionOptions o = session_options_of(c.source);
     o.frames = 100'000'000;
     o.quiet = true;
     Session session(std::move(o), display, transport);

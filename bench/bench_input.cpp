@@ -46,10 +46,7 @@ CommandRun add_bench_input_command(CLI::App& bench) {
     BenchInput& c = *cmd;
     Display display = scaled_display(load_display(c.display), c.scale);
     if (!display.input.dtrack) throw std::runtime_error(c.display + ": bench input needs a display with a \"dtrack\" input");
-    SessionOptions o;
-    o.spec = scene_spec_of(c.source);
-    o.cache = c.source.cache;
-    o.threads = c.source.mesh.trace.threads;
+    SessionOptions o = session_options_of(c.source);
     o.windows = true;  // the real-time clock of a session on screen, headless here
     o.frames = c.frames;
     o.input.tracker_port = 0;  // a free port: the bench plays the tracker

@@ -84,10 +84,7 @@ CommandRun add_render_command(CLI::App& app) {
       if (!window) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
     // The session: the scene, its clock and its edits (the camera is this command's own orbit).
-    SessionOptions o;
-    o.spec = scene_spec_of(c.source);
-    o.cache = c.source.cache;
-    o.threads = c.source.mesh.trace.threads;
+    SessionOptions o = session_options_of(c.source);
     o.windows = window != nullptr;
     const int n = window ? c.frames : std::max(c.frames, 1);
     if (n > 0) o.frames = n;

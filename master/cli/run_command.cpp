@@ -246,10 +246,8 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
       if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
-    SessionOptions o;
-    if (transport->is_master()) o.spec = scene_spec_of(c.source);
-    o.cache = c.source.cache;
-    o.threads = c.source.mesh.trace.threads;
+    SessionOptions o;  // the scene is the master's to say
+    if (transport->is_master()) o = session_options_of(c.source);
     if (c.frames > 0) o.frames = c.frames;
     o.windows = glfw != nullptr;
     if (c.timestep > 0.0) o.timestep = c.timestep;

@@ -42,6 +42,14 @@ SceneSpec scene_spec_of(SceneSource& s) {
   return spec;
 }
 
+SessionOptions session_options_of(SceneSource& s) {
+  SessionOptions o;
+  o.spec = scene_spec_of(s);
+  o.cache = s.cache;
+  o.threads = s.mesh.trace.threads;
+  return o;
+}
+
 BuiltScene build_scene(SceneSource& s, const Backend& backend) { return build_scene(scene_spec_of(s), s.cache, backend); }
 
 }  // namespace fc

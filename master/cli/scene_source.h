@@ -15,6 +15,7 @@
 #include "master/cli/mesh_source.h"
 #include "master/built_scene.h"
 #include "master/scene_pipeline.h"
+#include "master/session/session.h"
 
 namespace fc {
 
@@ -36,6 +37,8 @@ void add_scene_source_options(CLI::App& app, SceneSource& s);
 
 // The effective spec of the command line; throws as mesh_scene_spec does.
 SceneSpec scene_spec_of(SceneSource& s);
+// A session of that spec, with the command line's cache and threads (the rest at defaults).
+SessionOptions session_options_of(SceneSource& s);
 
 // The spec of `s`, built (or loaded from its cache).
 BuiltScene build_scene(SceneSource& s, const Backend& backend);
