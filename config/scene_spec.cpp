@@ -105,7 +105,7 @@ DataSpec parse_data(const json& j, const std::string& path) {
 }
 
 std::uint64_t count_at(const json& j, const std::string& path, std::uint64_t most) {
-  if (!j.is_number_integer() || (j.is_number_integer() && !j.is_number_unsigned() && j.get<std::int64_t>() < 0)) {
+  if (!j.is_number_integer() || (!j.is_number_unsigned() && j.get<std::int64_t>() < 0)) {
     throw ConfigError(path, "must be a whole number from 0");
   }
   const std::uint64_t n = j.get<std::uint64_t>();
@@ -131,6 +131,7 @@ SeedingSpec parse_seeding(const json& j, const std::string& path) {
   optional_key(j, "plane_resolution", path, [&](const json& v, const std::string& at) {
     if (!v.is_array() || v.size() != 2) throw ConfigError(at, "must be [NU, NV]");
     s.plane_resolution = {integer(v[0], at + "/0", 1, 100000), integer(v[1], at + "/1", 1, 100000)};
+    if (std::int64_t(s.plane_resolution.x) * s.plane_resolution.y > 100'000'000) throw ConfigError(at, "more than 100 million seeds is absurd");
   });
   optional_key(j, "file", path, [&](const json& v, const std::string& at) { s.file = text(v, at); });
   return s;
@@ -393,7 +394,6 @@ RenderSpec parse_render(const json& j, const std::string& path) {
   });
   optional_key(j, "color_by_depth", path, [&](const json& v, const std::string& at) { r.color_by_depth = boolean(v, at); });
   optional_key(j, "lines", path, [&](const json& v, const std::string& at) { parse_lines(v, at, r); });
-  m.transparent = r.transparency != RenderStyle::Transparency::Opaque;
   return r;
 }
 
@@ -470,6 +470,13 @@ SceneSpec scene_spec_from_json(const json& j) {
   optional_key(j, "render", "", [&](const json& v, const std::string& at) { s.render = parse_render(v, at); });
   validate(s);
   return s;
+}
+
+SceneSpec patched_spec(const SceneSpec& spec, const json& patch) {
+  if (!patch.is_object()) throw ConfigError("/", "an edit is a JSON object: a merge patch on the scene, e.g. {\"render\": {\"colormap\": \"magma\"}}");
+  json j = to_json(spec);
+  j.merge_patch(patch);
+  return scene_spec_from_json(j);
 }
 
 json to_json(const SceneSpec& s) {

@@ -96,7 +96,7 @@ struct RenderSpec {
   RenderStyle::Transparency transparency = RenderStyle::Transparency::Opaque;
   int moments = 4;
   bool trigonometric = false;
-  Material material;  // `transparent` follows `transparency`
+  Material material;  // its `transparent` is unused: surface_material() derives it from `transparency`
   glm::vec4 background{0.05f, 0.05f, 0.07f, 1.f};
   bool outlines = false;
   int guard_band = -1;  // pixels; -1: the outline width, rounded up, with outlines, else 0
@@ -128,6 +128,9 @@ struct SceneSpec {
 // Throws ConfigError with the JSON path: unknown keys, wrong types, values out of range, and
 // what validate() refuses.
 SceneSpec scene_spec_from_json(const nlohmann::json& j);
+// `spec` with `patch` applied: a JSON merge patch (RFC 7386) on its JSON, how a running
+// session is edited. Throws ConfigError with the JSON path, as scene_spec_from_json does.
+SceneSpec patched_spec(const SceneSpec& spec, const nlohmann::json& patch);
 // Every key, in the form scene_spec_from_json reads (numbers as the shortest text that reads
 // back to the same float): to_json of from_json of a file reads back to an equal spec.
 nlohmann::json to_json(const SceneSpec& spec);

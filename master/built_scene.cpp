@@ -32,7 +32,6 @@ std::uint64_t scene_key(const SceneSpec& spec) {
 
 BuiltScene build_scene(const SceneSpec& spec, const std::string& cache_dir, const Backend& backend) {
   BuiltScene out;
-  out.spec = spec;
   out.pipeline = std::make_shared<ScenePipeline>();
   std::optional<SceneCache> cache;
   if (cache_dir != "none") cache.emplace(cache_dir.empty() ? default_cache_dir() : std::filesystem::path(cache_dir));
@@ -59,8 +58,7 @@ BuiltScene build_scene(const SceneSpec& spec, const std::string& cache_dir, cons
       }
     }
   }
-  out.look = scene_style(spec, *out.scene, 1);
-  out.style = out.look.view;
+  out.style = render_style(spec.render);
   out.bounds = bounds_of(*out.scene);
   out.triangles = triangle_count(*out.scene);
   return out;

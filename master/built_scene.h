@@ -8,7 +8,6 @@
 
 #include "config/scene_spec.h"
 #include "core/scene.h"
-#include "core/scene_style.h"
 #include "gpu/backend/backend.h"
 #include "master/scene_pipeline.h"
 
@@ -16,9 +15,7 @@ namespace fc {
 
 struct BuiltScene {
   std::shared_ptr<const Scene> scene;
-  SceneSpec spec;
-  SceneStyle look;  // the spec's look for this scene (version 1)
-  RenderStyle style;  // look.view: technique, moments, background, outlines and guard band
+  RenderStyle style;  // the spec's: technique, moments, background, outlines and guard band
   Bounds bounds;
   std::size_t triangles = 0;
   bool from_cache = false;

@@ -81,16 +81,16 @@ StageKeys stage_keys(const SceneSpec& s) {
   nlohmann::json lines = {{"data", j["data"]}};
   if (s.data.lines.empty()) {
     lines["seeding"] = j["seeding"];
-    SceneSpec t;
-    t.tracing = effective_tracing(s);
-    lines["tracing"] = to_json(t)["tracing"];
+    lines["tracing"] = j["tracing"];
+    lines["tracing"]["frame"] = name_of(kFrameModeNames, effective_tracing(s).frame);
   }
   k.lines = lines.dump() + stamp(s.data.field) + stamp(s.data.lines) + stamp(s.seeding.file);
   k.filter = k.lines + "\nfilters " + j["filters"].dump();
   nlohmann::json ao;
   if (s.render.ao) ao = {j["render"]["ao"]["voxels"], j["render"]["ao"]["distance"], j["render"]["ao"]["subdivisions"], j["render"]["ao"]["coarsen"]};
   k.ao = k.filter + "\nao " + ao.dump();
-  const std::string how = s.render.lines ? "drawn " + nlohmann::json{resolved_line_drawing(s).color_attribute, resolved_line_drawing(s).opacity_attribute}.dump()
+  const LineDrawing drawing = resolved_line_drawing(s);
+  const std::string how = s.render.lines ? "drawn " + nlohmann::json{drawing.color_attribute, drawing.opacity_attribute}.dump()
                                          : "extrusion " + j["extrusion"].dump();
   k.meshes = k.ao + "\n" + how + "\nfocus " + s.render.focus;
   k.table = volumetric(s) ? "table " + j["extrusion"]["glyphs"].dump() : "";

@@ -10,6 +10,7 @@
 #include "master/fields/analytic_fields.h"
 #include "master/io/field_file.h"
 #include "master/io/field_samples.h"
+#include "master/io/read_limits.h"
 #include "master/io/seed_file.h"
 
 namespace fc {
@@ -39,8 +40,14 @@ SeedSpec seed_spec(const SeedingSpec& g) {
 }
 
 VectorField load_field(const FieldSource& s) {
-  for (const std::string& n : analytic_field_names())
-    if (s.name_or_path == n) return make_named_field(n, s.dims, s.time);
+  for (const std::string& n : analytic_field_names()) {
+    if (s.name_or_path != n) continue;
+    // Dims come from a command line or an edit of a running session: held to the readers' cap.
+    const std::uint64_t samples = std::uint64_t(s.dims.x) * std::uint64_t(s.dims.y) * std::uint64_t(s.dims.z);
+    check_allocation(n, samples * sizeof(glm::vec3), "the " + n + " field of " + std::to_string(s.dims.x) + "x" + std::to_string(s.dims.y) + "x" +
+                                                         std::to_string(s.dims.z) + " samples");
+    return make_named_field(n, s.dims, s.time);
+  }
   if (!std::filesystem::exists(s.name_or_path)) {
     std::string known;
     for (const auto& n : analytic_field_names()) known += (known.empty() ? "" : ", ") + n;

@@ -77,13 +77,12 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   }
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
   s.lines = std::move(lines);
-  s.transparent_bounds = bounds_of(*scene, true);
   s.all_bounds = bounds_of(*scene);
   s.lighting = scene->lighting;
   s.version = scene->version;
   s.style_version = 0;
   s.scene = std::move(scene);
-  update_occlusion();
+  update_look();
   ++s.uploads;
 }
 
@@ -96,20 +95,24 @@ void Renderer::set_style(const SceneStyle& style) {
   for (std::size_t i = 0; i < s.lines.size(); ++i) s.lines[i].set_look(style.lines[i], style.line_styles[i]);
   s.lighting = style.lighting;
   s.style_version = style.version;
-  update_occlusion();
+  update_look();
   ++s.restyles;
 }
 
-void Renderer::update_occlusion() {
+void Renderer::update_look() {
   State& s = *state_;
   s.any_occlusion = false;
+  s.transparent_bounds = Bounds{};
   for (std::size_t i = 0; i < s.surfaces.size(); ++i) {
-    const Material& m = s.surfaces[i].material;
-    s.any_occlusion |= !s.scene->surfaces[i].mesh.ring_occlusion.empty() && (m.ao_strength > 0.f || !m.ao_opacity_map.empty());
+    const SurfaceBuffers& b = s.surfaces[i];
+    s.any_occlusion |= !s.scene->surfaces[i].mesh.ring_occlusion.empty() && (b.material.ao_strength > 0.f || !b.material.ao_opacity_map.empty());
+    if (b.material.transparent && !b.bounds.empty) s.transparent_bounds.add(b.bounds.lo), s.transparent_bounds.add(b.bounds.hi);
   }
   for (std::size_t i = 0; i < s.lines.size(); ++i) {
     const Material& m = s.lines[i].material;
     s.any_occlusion |= !s.scene->lines[i].lines.occlusion.empty() && (m.ao_strength > 0.f || !m.ao_opacity_map.empty());
+    if (m.transparent)
+      for (const glm::vec3& p : s.scene->lines[i].lines.positions) s.transparent_bounds.add(p);
   }
 }
 

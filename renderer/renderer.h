@@ -52,7 +52,9 @@ class Renderer {
   void copy_color_to(unsigned texture) const;
 
  private:
-  void update_occlusion();
+  // What the current materials make of the uploaded scene: whether line AO shades it, and
+  // the bounds of its transparent surfaces (the moments' depth range).
+  void update_look();
   struct State;
   std::unique_ptr<State> state_;
 };

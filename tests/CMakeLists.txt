@@ -230,6 +230,10 @@ set_tests_properties(session.scene_print PROPERTIES PASS_REGULAR_EXPRESSION "pri
 add_test(NAME session.control_port_with_nc COMMAND ${PROJECT_SOURCE_DIR}/tests/session/control_port.sh $<TARGET_FILE:flowcave> ${scratch}/control_port
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(session.control_port_with_nc PROPERTIES PASS_REGULAR_EXPRESSION "an edit applied and a bad line answered over nc" TIMEOUT 60)
+# Values from the command line pass the checks a scene file's do (scene --print always writes a
+# file that reads back).
+add_test(NAME cli.scene_print_checks_options COMMAND ${fc} scene --print --step -1)
+set_tests_properties(cli.scene_print_checks_options PROPERTIES PASS_REGULAR_EXPRESSION "/tracing/step: must be positive")
 add_test(NAME cli.bench_edits COMMAND ${fc} bench edits --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --scale 0.1 --dims 16
          --seeds 20 --max-steps 40 --runs 1 --cache none)
 set_tests_properties(cli.bench_edits PROPERTIES PASS_REGULAR_EXPRESSION "\"kind\":\"render_only\".*\"kind\":\"filter\".*\"kind\":\"glyph\".*\"kind\":\"reseed\".*\"kind\":\"ao\"" TIMEOUT 300)

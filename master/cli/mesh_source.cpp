@@ -85,8 +85,9 @@ SceneSpec mesh_scene_spec(MeshSource& s) {
     if (given("--ao-subdivisions")) a.subdivisions = s.ao_params.subdivisions;
     if (given("--ao-coarsen")) a.coarsen = s.ao_params.coarsen;
   }
-  validate(spec);
-  return spec;
+  // The options' values pass the checks a scene file's do (ranges, JSON paths), so whatever
+  // the command line gives, `scene --print` writes a file that reads back.
+  return scene_spec_from_json(to_json(spec));
 }
 
 BuiltMesh build_mesh(MeshSource& s, const Backend& backend) {

@@ -32,9 +32,9 @@ struct MeshSource {
 
 void add_mesh_source_options(CLI::App& app, MeshSource& s);
 
-// The scene file's spec (or the defaults) with the given options on top, validated. Throws
-// CLI::ValidationError naming an option, InputError naming the scene file and JSON path, or
-// ConfigError for a combination the spec refuses (its JSON path).
+// The scene file's spec (or the defaults) with the given options on top, checked as a scene
+// file is. Throws CLI::ValidationError naming an option, InputError naming the scene file and
+// JSON path, or ConfigError for a value or combination the spec refuses (its JSON path).
 SceneSpec mesh_scene_spec(MeshSource& s);
 
 struct BuiltMesh {

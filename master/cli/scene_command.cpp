@@ -35,18 +35,17 @@ CommandRun add_scene_command(CLI::App& app) {
     if (!sub->parsed()) return -1;
     SceneCommand& c = *cmd;
     if (!c.print && c.out.empty()) throw CLI::ValidationError("--print", "say --print (or -o FILE) to write the scene spec");
-    nlohmann::json spec = to_json(scene_spec_of(c.source));
+    SceneSpec spec = scene_spec_of(c.source);
     if (!c.edits.empty()) {
       for (const ScriptedEdit& e : read_edit_script(c.edits)) {
-        spec.merge_patch(e.patch);
         try {
-          spec = to_json(scene_spec_from_json(spec));
+          spec = patched_spec(spec, e.patch);
         } catch (const ConfigError& x) {
           throw InputError(c.edits, e.line, "edit refused: " + std::string(x.what()));
         }
       }
     }
-    const std::string text = spec.dump(2) + "\n";
+    const std::string text = to_json(spec).dump(2) + "\n";
     if (c.out.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
       return 0;

@@ -31,15 +31,13 @@ SceneSpec scene_spec_of(SceneSource& s) {
     r.material.sigma = s.sigma;
     if (s.transparency.empty() && r.transparency == RenderStyle::Transparency::Opaque) r.transparency = RenderStyle::Transparency::Mboit;
   }
-  r.material.transparent = r.transparency != RenderStyle::Transparency::Opaque;
   if (s.outlines) r.outlines = true;
   if (s.moments) r.moments = s.moments;
   if (s.trigonometric) r.trigonometric = true;
   if ((s.illuminated || !s.halo.empty()) && !r.lines) r.lines = LineDrawing{};
   if (!s.halo.empty()) r.lines->style.halo = *value_of(kHaloModeNames, s.halo);
   if (s.guard_band >= 0) r.guard_band = s.guard_band;
-  validate(spec);
-  return spec;
+  return scene_spec_from_json(to_json(spec));
 }
 
 SessionOptions session_options_of(SceneSource& s) {

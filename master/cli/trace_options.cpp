@@ -114,6 +114,7 @@ void finish_trace_options(TraceOptions& o, bool whole) {
   if (std::sscanf(o.plane_resolution.c_str(), "%d%c%d", &nu, &x, &nv) != 3 || (x != 'x' && x != ',') || nu < 1 || nv < 1) {
     throw CLI::ValidationError("--plane-res", "'" + o.plane_resolution + "' is not NUxNV with positive counts");
   }
+  if (std::int64_t(nu) * nv > 100'000'000) throw CLI::ValidationError("--plane-res", "more than 100 million seeds is absurd");
   o.seeds.plane_resolution = {nu, nv};
   if (whole) {
     if (o.seeds.placement == SeedPlacement::LineRake && o.rake.empty()) throw CLI::ValidationError("--rake", "--seeding line needs --rake x0,y0,z0,x1,y1,z1");

@@ -71,6 +71,7 @@ std::vector<ControlPort::Line> ControlPort::poll() {
       const ssize_t got = recv(c.fd, buffer, sizeof buffer, 0);
       if (got > 0) {
         c.in.append(buffer, std::size_t(got));
+        if (c.in.size() > 4 * kMaxLineBytes) break;  // a flood: the rest waits for the next poll
         continue;
       }
       // The client is done sending (its half line, if any, dies with it) but still reads the

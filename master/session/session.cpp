@@ -43,7 +43,6 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
   BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
   scene_ = built.scene;
-  from_cache_ = built.from_cache;
   style_ = std::make_shared<const SceneStyle>(scene_style(spec_, *scene_, ++style_versions_));
   bounds_ = built.bounds;
   transport_.share_scene(scene_, style_);
@@ -90,10 +89,7 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   SceneSpec next;
   StageKeys keys;
   try {
-    if (!patch.is_object()) throw ConfigError("", "an edit is a JSON object: a merge patch on the scene, e.g. {\"render\": {\"colormap\": \"magma\"}}");
-    nlohmann::json j = fc::to_json(spec_);
-    j.merge_patch(patch);
-    next = scene_spec_from_json(j);
+    next = patched_spec(spec_, patch);
     keys = stage_keys(next);
   } catch (const ConfigError& e) {
     out.path = e.path.empty() ? "/" : e.path;
@@ -166,10 +162,11 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
   if (!builder_) return;
   // Played back, a rebuilt scene is drawn on the frame it was drawn when recorded, however
   // long the build takes now; live, as soon as it is ready.
-  bool due_now = true;
   if (navigation_ && !navigation_->played_session_events().empty()) {
-    due_now = false;
-    for (const InputEvent& e : navigation_->played_session_events()) due_now |= e.source == InputSource::Rebuilt && e.frame == frame;
+    const std::vector<InputEvent>& played = navigation_->played_session_events();
+    bool due_now = false;
+    for (; next_rebuilt_ < played.size() && played[next_rebuilt_].frame <= frame; ++next_rebuilt_)
+      due_now |= played[next_rebuilt_].source == InputSource::Rebuilt && played[next_rebuilt_].frame == frame;
     if (!due_now) return;
     builder_->wait_idle();
   } else if (options_.rebuild_wait > 0.0 && waited_for_ != requests_ && builder_->busy()) {

@@ -113,7 +113,6 @@ class Session {
   std::shared_ptr<const Scene> scene() const { return scene_; }
   std::shared_ptr<const SceneStyle> style() const { return style_; }
   const Bounds& bounds() const { return bounds_; }
-  bool from_cache() const { return from_cache_; }
   // Whether a geometry edit is still being built.
   bool rebuilding() const;
   // Waits for the rebuild in flight (benchmarks, tests); the next frame draws it.
@@ -143,7 +142,7 @@ class Session {
   std::unique_ptr<SceneBuilder> builder_;
   std::unique_ptr<ControlPort> control_;
   std::vector<ScriptedEdit> script_;
-  std::size_t next_script_ = 0, next_played_ = 0;
+  std::size_t next_script_ = 0, next_played_ = 0, next_rebuilt_ = 0;  // cursors into the script and the played events
 
   SceneSpec spec_, built_spec_;  // the newest applied, and the one the current scene was built from
   StageKeys requested_keys_;     // of the newest spec the worker was asked to build
@@ -152,7 +151,6 @@ class Session {
   std::shared_ptr<const SceneStyle> style_;
   std::uint64_t style_versions_ = 0;
   Bounds bounds_;
-  bool from_cache_ = false;
   bool new_scene_ = false, new_style_ = false;
   std::optional<std::uint64_t> frame_limit_;
   std::uint64_t frame_ = 0;

@@ -80,7 +80,7 @@ TEST(SceneSpec, EveryPartReadsBack) {
   EXPECT_EQ(s.filters.size(), 2u);
   const RenderSpec& r = s.render;
   EXPECT_EQ(r.transparency, RenderStyle::Transparency::Exact);
-  EXPECT_TRUE(r.material.transparent);
+  EXPECT_TRUE(surface_material(r).transparent);
   EXPECT_EQ(r.material.sigma, 3.f);
   EXPECT_EQ(r.material.color, glm::vec3(1.f, 0.5f, 0.f));
   EXPECT_EQ(r.material.ao_strength, 0.5f);
@@ -159,6 +159,7 @@ TEST(SceneSpec, ErrorsNameTheJsonPath) {
            {R"({"seeding": {"count": -3}})", "/seeding/count"},
            {R"({"seeding": {"count": 2.5}})", "/seeding/count"},
            {R"({"seeding": {"box": [0, 0, 0, -1, 1, 1]}})", "/seeding/box"},
+           {R"({"seeding": {"plane_resolution": [100000, 100000]}})", "/seeding/plane_resolution"},
            {R"({"seeding": {"placement": "line"}})", "/seeding/rake"},
            {R"({"seeding": {"placement": "plane"}})", "/seeding/plane"},
            {R"({"seeding": {"placement": "file"}})", "/seeding/file"},

@@ -238,12 +238,8 @@ TEST(Fuzz, EditScriptsAndTheirPatches) {
                              "{\"frame\": 9, \"patch\": {\"extrusion\": {\"radius\": 0.02, \"radius_kernel\": {\"shape\": \"ramps\", \"ramps\": 3}}}}\n";
   fuzz("edits.jsonl", {script}, false,
        [](const std::filesystem::path& p) {
-         nlohmann::json spec = to_json(SceneSpec{});
-         for (const ScriptedEdit& e : read_edit_script(p)) {
-           nlohmann::json next = spec;
-           next.merge_patch(e.patch);
-           spec = to_json(scene_spec_from_json(next));
-         }
+         SceneSpec spec;
+         for (const ScriptedEdit& e : read_edit_script(p)) spec = patched_spec(spec, e.patch);
        },
        [](const std::exception& e) {
          if (is<ConfigError>(e)) return true;

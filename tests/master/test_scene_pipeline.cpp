@@ -31,11 +31,7 @@ LOOKUP_TABLE default
   return s;
 }
 
-SceneSpec patched(const SceneSpec& s, const char* patch) {
-  nlohmann::json j = to_json(s);
-  j.merge_patch(nlohmann::json::parse(patch));
-  return scene_spec_from_json(j);
-}
+SceneSpec patched(const SceneSpec& s, const char* patch) { return patched_spec(s, nlohmann::json::parse(patch)); }
 
 TEST(ScenePipeline, RerunsOnlyTheStagesWhoseInputsChanged) {
   const Backend backend = Backend::cpu(1);

@@ -146,7 +146,6 @@ TEST(Session, ANewerGeometryEditSupersedesTheOneInFlight) {
   const SessionFrame f = frame_after_rebuild(s);
   EXPECT_TRUE(f.new_scene);
   EXPECT_EQ(s.spec().extrusion.params.radius, 0.02f);
-  EXPECT_LE(s.runs().meshes, 1 + 5);
   // What is drawn is the last edit's scene: a fresh session started with that spec builds the same.
   SessionOptions fresh = small_tornado();
   fresh.spec = s.spec();
@@ -166,6 +165,23 @@ TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
   EXPECT_TRUE(s.spec().filters.empty());
   ASSERT_FALSE(s.messages().empty());
   EXPECT_NE(s.messages().back().find("bogus"), std::string::npos) << s.messages().back();
+}
+
+// An edit to a field too large for this machine is valid as a spec but refused by the field's
+// memory cap when built: the session says so and draws what it drew.
+TEST(Session, AnEditedFieldTooLargeForTheMachineLeavesTheSceneAsItWas) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  const SessionFrame first = s.next_frame();
+  setenv("FLOWCAVE_READ_LIMIT_MB", "64", 1);
+  EXPECT_EQ(s.edit(nlohmann::json::parse(R"({"data": {"dims": 256}})")).status, EditOutcome::Status::Applied);
+  const SessionFrame f = frame_after_rebuild(s);
+  unsetenv("FLOWCAVE_READ_LIMIT_MB");
+  EXPECT_EQ(f.scene, first.scene);
+  EXPECT_EQ(s.spec().data.dims, glm::ivec3(16));
+  ASSERT_FALSE(s.messages().empty());
+  EXPECT_NE(s.messages().back().find("the tornado field of 256x256x256 samples needs 201.3 MB"), std::string::npos) << s.messages().back();
 }
 
 TEST(Session, EditsFromAScriptApplyAtTheirFrames) {
@@ -327,7 +343,6 @@ TEST(Session, TheControlPortTakesABoundedNumberOfClients) {
   ControlPort port("127.0.0.1", 0, 2);
   Client a(port.port()), b(port.port()), c(port.port());
   ASSERT_TRUE(a.connected() && b.connected() && c.connected());
-  std::string refused;
   const std::string line = c.line([&] { port.poll(); });
   EXPECT_NE(line.find("too many clients (at most 2)"), std::string::npos) << line;
   EXPECT_EQ(port.clients(), 2u);

@@ -370,6 +370,16 @@ TEST(Renderer, AStyleChangesTheLookWithoutUploadingGeometry) {
   // A new scene version starts with its own materials until the next style.
   r.set_scene(std::make_shared<const Scene>(single_surface_scene(square(), m, {}, 4)));
   EXPECT_EQ(r.render(v).at(8, 8), grey_pixel);
+  // Layers made transparent by a style composite exactly as a scene transparent from the start:
+  // the moments' depth range follows the style's materials.
+  auto stack = std::make_shared<const Scene>(single_surface_scene(stacked_squares(false), m, {}, 1));
+  Renderer restyled, fresh;
+  restyled.set_scene(stack);
+  SceneStyle t = style_of(*stack, v, 1);
+  t.surfaces[0] = transparent(0.5f);
+  restyled.set_style(t);
+  fresh.set_scene(std::make_shared<const Scene>(single_surface_scene(stacked_squares(false), transparent(0.5f), {}, 1)));
+  EXPECT_EQ(restyled.render(v).pixels, fresh.render(v).pixels);
 }
 
 // An opaque square at z = 0 between two transparent ones (z = 0.5 in front, z = -0.5 behind):
