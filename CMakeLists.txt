@@ -40,6 +40,7 @@ add_subdirectory(config)
 add_subdirectory(gpu)
 add_subdirectory(shaders)
 add_subdirectory(renderer)
+add_subdirectory(console)
 add_subdirectory(master)
 add_subdirectory(bench)
 

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/colormap.h"
 #include "core/extrude_params.h"
 #include "core/illuminated_lines.h"
 #include "core/pulse.h"
@@ -35,6 +36,8 @@ inline constexpr NameTable<RenderStyle::Transparency, 4> kTransparencyNames{{{Re
                                                                              {RenderStyle::Transparency::Mboit, "mboit"},
                                                                              {RenderStyle::Transparency::Exact, "exact"}}};
 inline constexpr NameTable<HaloMode, 4> kHaloModeNames{{{HaloMode::None, "none"}, {HaloMode::Invisible, "invisible"}, {HaloMode::Opaque, "opaque"}, {HaloMode::Colored, "colored"}}};
+inline constexpr NameTable<ColormapSpace, 3> kColormapSpaceNames{
+    {{ColormapSpace::Rgb, "rgb"}, {ColormapSpace::Lab, "lab"}, {ColormapSpace::Diverging, "diverging"}}};
 inline constexpr NameTable<PulseMode, 4> kPulseModeNames{
     {{PulseMode::StairUp, "up"}, {PulseMode::StairDown, "down"}, {PulseMode::StairTriangle, "triangle"}, {PulseMode::Dash, "dash"}}};
 

@@ -23,6 +23,23 @@ using json_fields::number;
 using json_fields::number_in;
 using json_fields::text;
 
+json merge_diff(const json& from, const json& to) {
+  if (!from.is_object() || !to.is_object()) return to;
+  json patch = json::object();
+  for (auto it = from.begin(); it != from.end(); ++it)
+    if (!to.contains(it.key())) patch[it.key()] = nullptr;
+  for (auto it = to.begin(); it != to.end(); ++it) {
+    if (!from.contains(it.key())) {
+      patch[it.key()] = it.value();
+    } else if (from[it.key()] != it.value()) {
+      patch[it.key()] = from[it.key()].is_object() && it.value().is_object() ? merge_diff(from[it.key()], it.value()) : it.value();
+    }
+  }
+  return patch;
+}
+
+json spec_patch(const SceneSpec& from, const SceneSpec& to) { return merge_diff(to_json(from), to_json(to)); }
+
 json float_json(float x) {
   char b[32];
   const auto r = std::to_chars(b, b + sizeof b, x);
@@ -350,7 +367,7 @@ void parse_pulse(const json& q, const std::string& at, RenderSpec& r) {
 
 RenderSpec parse_render(const json& j, const std::string& path) {
   object_at(j, path, "{\"transparency\", \"colormap\", ...}");
-  allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "color", "roughness", "background", "outlines",
+  allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "colormap_points", "colormap_space", "color", "roughness", "background", "outlines",
                        "guard_band", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "color_by_depth", "lines"});
   RenderSpec r;
   Material& m = r.material;
@@ -367,6 +384,13 @@ RenderSpec parse_render(const json& j, const std::string& path) {
   });
   optional_key(j, "alpha", path, [&](const json& v, const std::string& at) { m.alpha = number_in(v, at, 0.f, 1.f); });
   optional_key(j, "colormap", path, [&](const json& v, const std::string& at) { m.colormap = text(v, at); });
+  optional_key(j, "colormap_points", path, [&](const json& v, const std::string& at) {
+    if (!v.is_array() || v.size() > 4 * 4096) throw ConfigError(at, "must be a list of x, r, g, b numbers (at most 4096 points)");
+    m.colormap_points.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) m.colormap_points.push_back(number(v[i], at + "/" + std::to_string(i)));
+    if (const std::string why = colormap_points_error(m.colormap_points); !why.empty()) throw ConfigError(at, why);
+  });
+  optional_key(j, "colormap_space", path, [&](const json& v, const std::string& at) { m.colormap_space = enum_at(v, at, kColormapSpaceNames); });
   optional_key(j, "color", path, [&](const json& v, const std::string& at) { m.color = rgb_of(v, at); });
   optional_key(j, "roughness", path, [&](const json& v, const std::string& at) {
     m.roughness = number(v, at);
@@ -405,6 +429,7 @@ json render_json(const RenderSpec& r) {
          {"sigma", float_json(m.sigma)},
          {"alpha", float_json(m.alpha)},
          {"colormap", m.colormap},
+         {"colormap_space", name_of(kColormapSpaceNames, m.colormap_space)},
          {"roughness", float_json(m.roughness)},
          {"background", floats_json(std::array<float, 4>{r.background.r, r.background.g, r.background.b, r.background.a})},
          {"outlines", r.outlines},
@@ -414,6 +439,7 @@ json render_json(const RenderSpec& r) {
          {"depth_cutoff", float_json(r.depth_cutoff)},
          {"color_by_depth", r.color_by_depth}};
   if (m.color) j["color"] = vec3_json(*m.color);
+  if (!m.colormap_points.empty()) j["colormap_points"] = floats_json(m.colormap_points);
   if (r.guard_band >= 0) j["guard_band"] = r.guard_band;
   if (!m.opacity_map.empty()) j["opacity"] = floats_json(m.opacity_map);
   for (const PointLight& l : r.lighting.lights)
@@ -520,8 +546,8 @@ void validate(const SceneSpec& s) {
       throw ConfigError("/render/focus", e.what());
     }
   }
-  try {
-    colormap_table(r.material.colormap, 2);
+  try {  // with points of its own, the name is the map's label
+    if (r.material.colormap_points.empty()) colormap_table(r.material.colormap, 2);
   } catch (const std::invalid_argument& e) {
     throw ConfigError("/render/colormap", e.what());
   }

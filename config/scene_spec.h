@@ -24,6 +24,8 @@
 //                    or {"table": [0, 1, 0.5, ...], "floor": 0},
 //  "render":   {"transparency": "opaque" | "blended" | "mboit" | "exact", "moments": 4 | 6 | 8,
 //               "trigonometric": false, "sigma": 0, "alpha": 1, "colormap": "viridis",
+//               "colormap_points": [x, r, g, b, ...] (a map of its own, ParaView's RGBPoints over x in [0, 1];
+//               "colormap" is then its label), "colormap_space": "rgb" | "lab" | "diverging",
 //               "color": [r, g, b] (a constant instead of the colormap), "roughness": 0.45,
 //               "background": [r, g, b, a], "outlines": false, "guard_band": 2 (pixels; default: the outline width),
 //               "opacity": [0.1, 0.1, 1.0]  (transfer-function opacity over the value),
@@ -131,6 +133,11 @@ SceneSpec scene_spec_from_json(const nlohmann::json& j);
 // `spec` with `patch` applied: a JSON merge patch (RFC 7386) on its JSON, how a running
 // session is edited. Throws ConfigError with the JSON path, as scene_spec_from_json does.
 SceneSpec patched_spec(const SceneSpec& spec, const nlohmann::json& patch);
+// The smallest merge patch that takes `from` to `to`: changed keys only, a list replaced
+// whole, a key `to` lacks set to null. patched_spec(from, spec_patch(from, to)) == to.
+nlohmann::json spec_patch(const SceneSpec& from, const SceneSpec& to);
+// The same for two JSON documents (objects recurse; anything else is replaced whole).
+nlohmann::json merge_diff(const nlohmann::json& from, const nlohmann::json& to);
 // Every key, in the form scene_spec_from_json reads (numbers as the shortest text that reads
 // back to the same float): to_json of from_json of a file reads back to an equal spec.
 nlohmann::json to_json(const SceneSpec& spec);

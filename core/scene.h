@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/colormap.h"
 #include "core/distance_table.h"
 #include "core/illuminated_lines.h"
 #include "core/mesh.h"
@@ -18,6 +19,10 @@ namespace fc {
 
 struct Material {
   std::string colormap = "viridis";   // transfer function over the ring value
+  // A colour map of its own instead of the named one (an imported ParaView preset): x, r, g, b
+  // quadruples, x rising over [0, 1], colours in sRGB, interpolated in `colormap_space`.
+  std::vector<float> colormap_points;
+  ColormapSpace colormap_space = ColormapSpace::Rgb;
   std::optional<glm::vec3> color;     // a constant colour instead of the transfer function
   float roughness = 0.45f;            // GGX
   // Opaque surfaces write depth and occlude everything behind them; transparent ones are

@@ -184,6 +184,8 @@ Mesh read_mesh(ByteReader& r) {
 
 void write_material(ByteWriter& w, const Material& m) {
   w.string(m.colormap);
+  w.array(m.colormap_points);
+  w.u32(static_cast<std::uint32_t>(m.colormap_space));
   w.u32(m.color ? 1u : 0u);
   w.pod(m.color.value_or(glm::vec3(0.f)));
   w.f32(m.roughness);
@@ -198,6 +200,10 @@ void write_material(ByteWriter& w, const Material& m) {
 Material read_material(ByteReader& r) {
   Material m;
   m.colormap = r.string("colormap");
+  m.colormap_points = r.array<float>("colormap points");
+  const std::uint32_t space = r.u32("colormap space");
+  if (space > static_cast<std::uint32_t>(ColormapSpace::Diverging)) throw SerializationError("colormap space " + std::to_string(space) + " is unknown");
+  m.colormap_space = static_cast<ColormapSpace>(space);
   const bool has_color = r.u32("colour flag") != 0;
   const glm::vec3 color = r.pod<glm::vec3>("colour");
   if (has_color) m.color = color;

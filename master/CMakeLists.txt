@@ -54,10 +54,11 @@ add_executable(flowcave
   cli/main.cpp
   cli/check_frustum_command.cpp
   cli/compare_command.cpp
+  cli/console_driver.cpp
   cli/extrude_command.cpp
   cli/render_command.cpp
   cli/run_command.cpp
   cli/scene_command.cpp
   cli/trace_command.cpp
 )
-target_link_libraries(flowcave PRIVATE fc_bench fc_cli fc_master fc_renderer CLI11::CLI11)
+target_link_libraries(flowcave PRIVATE fc_bench fc_cli fc_master fc_renderer fc_console CLI11::CLI11)

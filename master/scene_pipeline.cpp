@@ -159,6 +159,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   };
   if (rerun(keys_.lines, k.lines, {&keys_.filter, &keys_.ao, &keys_.meshes})) {
     traced_ = make_lines(s, backend, hooks, &domain_);
+    traced_attributes_ = std::make_shared<const std::vector<Attribute>>(traced_.line_attributes);
     keys_.lines = k.lines;
     ++runs_.lines;
     scene_stale_ = true;

@@ -57,6 +57,9 @@ class ScenePipeline {
   // The lines the meshes were made from (filtered, with AO), shared with readers such as line
   // picking, which keep them while the pipeline builds the next version.
   std::shared_ptr<const LineSet> lines() const { return lines_; }
+  // The per-line attributes of the traced lines before any filter (what a front end shows
+  // filter histograms of); null before the first trace (a scene from the cache).
+  std::shared_ptr<const std::vector<Attribute>> traced_line_attributes() const { return traced_attributes_; }
 
  private:
   Runs runs_;
@@ -65,6 +68,7 @@ class ScenePipeline {
   LineSet traced_, filtered_;
   Bounds domain_;
   std::shared_ptr<const LineSet> lines_;
+  std::shared_ptr<const std::vector<Attribute>> traced_attributes_;
   Mesh mesh_, focus_mesh_;
   LineGeometry drawn_, focus_drawn_;  // with render.lines
   DistanceTable table_;

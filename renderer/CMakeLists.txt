@@ -15,6 +15,7 @@ add_library(fc_renderer STATIC
   display_threads.cpp
   frame_targets.cpp
   frustum_split.cpp
+  gui_pass.cpp
   pass_state.cpp
   image.cpp
   line_pass.cpp

@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 
 #include "renderer/gl/headless_context.h"
+#include "renderer/gui_pass.h"
 
 namespace fc {
 
@@ -33,6 +34,7 @@ struct DisplayThreads::Shared {
   FrameState state;
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const SceneStyle> scene_style;  // null: the scene's own look and `style`
+  std::shared_ptr<const GuiDrawList> overlay;      // over the first window
   bool stop = false;
   std::barrier<> go, done;
   std::barrier<BeforeSwap> rendered;
@@ -42,6 +44,8 @@ struct DisplayThreads::Shared {
   std::exception_ptr error;
   std::atomic<bool> closed{false};
   DesktopInput desktop;  // guarded by mutex
+  GuiInput gui;          // guarded by mutex
+  glm::ivec2 first_size{0};
   std::vector<std::thread> threads;
 
   Shared(std::ptrdiff_t n, std::function<void()> hook)
@@ -129,6 +133,7 @@ void DisplayThreads::start_thread(std::size_t i) {
   s.threads.emplace_back([&s, i, index = windows_[i]] {
     std::unique_ptr<HeadlessContext> headless;
     std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<GuiPass> gui;
     bool failed = false;
     auto fail = [&] {
       std::lock_guard lock(s.mutex);
@@ -162,10 +167,22 @@ void DisplayThreads::start_thread(std::size_t i) {
           if (s.contexts.empty()) {
             WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
                                           s.state.room_from_world, bounds, style);
+            if (i == 0 && s.overlay && !s.overlay->empty()) {
+              if (!gui) gui = std::make_unique<GuiPass>();
+              gui->draw_to_texture(*s.overlay);
+              composite_gui(f.image, gui->capture_texture());
+            }
             std::lock_guard lock(s.mutex);
             s.frames[i] = std::move(f);
           } else {
             present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, style);
+            if (i == 0 && s.overlay && !s.overlay->empty()) {
+              if (!gui) gui = std::make_unique<GuiPass>();
+              int fw = 0, fh = 0;
+              s.contexts[i]->framebuffer_size(fw, fh);
+              glDrawBuffer(s.contexts[i]->stereo() ? GL_BACK_LEFT : GL_BACK);
+              gui->draw(*s.overlay, 0, {0, 0, fw, fh});
+            }
             glFlush();
           }
         } catch (...) {
@@ -183,6 +200,7 @@ void DisplayThreads::start_thread(std::size_t i) {
       s.done.arrive_and_wait();
     }
     renderer.reset();  // GL objects go while the context is current
+    gui.reset();
     if (!s.contexts.empty()) s.contexts[i]->release_current();
   });
 }
@@ -195,8 +213,10 @@ DisplayThreads::~DisplayThreads() {
   for (std::thread& t : s.threads) t.join();
 }
 
-void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style) {
+void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style,
+                                std::shared_ptr<const GuiDrawList> overlay) {
   Shared& s = *shared_;
+  s.overlay = std::move(overlay);
   s.state = state;
   s.scene = std::move(scene);
   s.scene_style = std::move(style);
@@ -210,12 +230,28 @@ void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const S
       if (c->should_close()) s.closed = true;
     if (!s.contexts.empty()) {
       const DesktopInput in = read_desktop_input(*s.contexts[0]);
+      const GuiInput gui = read_gui_input(*s.contexts[0]);
+      int fw = 0, fh = 0;
+      s.contexts[0]->framebuffer_size(fw, fh);
       std::lock_guard lock(s.mutex);
       s.desktop = in;
+      s.gui = gui;
+      s.first_size = {fw, fh};
     }
   }
   std::lock_guard lock(s.mutex);
   if (s.error) std::rethrow_exception(s.error);
+}
+
+GuiInput DisplayThreads::gui_input() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->gui;
+}
+
+glm::ivec2 DisplayThreads::first_window_size() const {
+  std::lock_guard lock(shared_->mutex);
+  if (shared_->first_size.x > 0 || windows_.empty()) return shared_->first_size;
+  return shared_->display.windows[std::size_t(windows_[0])].size;
 }
 
 std::vector<WindowFrame> DisplayThreads::last_frames() const {

@@ -13,6 +13,7 @@
 
 #include "config/display.h"
 #include "core/frame_state.h"
+#include "core/gui_draw_list.h"
 #include "core/scene.h"
 #include "core/scene_style.h"
 #include "renderer/display_frame.h"
@@ -48,7 +49,9 @@ class DisplayThreads {
   // version differs from the last one is uploaded first, on every thread; a `style` (the
   // materials and render style of a style edit) is applied without uploading geometry, and
   // its render style replaces the constructor's. Throws what a render thread threw.
-  void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style = nullptr);
+  // `overlay` (the operator console) is drawn over the first window's image.
+  void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style = nullptr,
+                  std::shared_ptr<const GuiDrawList> overlay = nullptr);
 
   // Headless: each driven window's images of the last frame (in `windows` order).
   std::vector<WindowFrame> last_frames() const;
@@ -56,6 +59,10 @@ class DisplayThreads {
   bool should_close() const;              // a window was closed (or Escape pressed)
   // The desktop's controls in the first window at its last swap (windows only).
   DesktopInput desktop_input() const;
+  // The first window's keys, mouse, scrolling and text at its last swap, for the console, and
+  // its framebuffer's size (windows only).
+  GuiInput gui_input() const;
+  glm::ivec2 first_window_size() const;
   const std::vector<int>& windows() const { return windows_; }
 
  private:

@@ -12,7 +12,9 @@ namespace fc {
 MaterialTextures MaterialTextures::upload(const Material& m) {
   MaterialTextures t;
   // A constant colour is a transfer function with one colour.
-  const std::vector<glm::vec3> colors = m.color ? std::vector<glm::vec3>{*m.color, *m.color} : colormap_table(m.colormap);
+  const std::vector<glm::vec3> colors = m.color                      ? std::vector<glm::vec3>{*m.color, *m.color}
+                                        : m.colormap_points.empty() ? colormap_table(m.colormap)
+                                                                    : colormap_table(m.colormap_points, m.colormap_space);
   t.transfer = linear_1d(GL_RGB32F, GL_RGB, GLsizei(colors.size()), colors.data());
   const std::vector<float> opacity = m.opacity_map.size() >= 2 ? m.opacity_map : std::vector<float>{1.f, 1.f};
   t.opacity_map = linear_1d(GL_R32F, GL_RED, GLsizei(opacity.size()), opacity.data());

@@ -13,7 +13,7 @@ packages=(
   libglm-dev nlohmann-json3-dev libcli11-dev libpugixml-dev zlib1g-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopenexr-dev libglfw3-dev
-  libopenmpi-dev openmpi-bin liblz4-dev libhidapi-dev
+  libopenmpi-dev openmpi-bin liblz4-dev libhidapi-dev libimgui-dev
   xvfb xauth procps python3 netcat-openbsd
 )
 if [[ "${1:-}" == "--peers" ]]; then

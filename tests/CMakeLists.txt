@@ -4,6 +4,7 @@ add_executable(flowcave_tests
   config/test_display.cpp
   config/test_glyph_json.cpp
   config/test_scene_spec.cpp
+  console/test_console.cpp
   renderer/test_channel_frustum.cpp
   renderer/test_stereo.cpp
   renderer/test_display_threads.cpp
@@ -38,8 +39,9 @@ add_executable(flowcave_tests
   renderer/test_illuminated_lines.cpp
   renderer/test_moment_passes.cpp
   renderer/test_tiles.cpp
+  renderer/test_gui_pass.cpp
 )
-target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer GTest::gtest GTest::gtest_main)
+target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer fc_console GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE
   FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FC_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
@@ -106,6 +108,16 @@ set_tests_properties(cli.render_no_display PROPERTIES PASS_REGULAR_EXPRESSION "n
 add_test(NAME cli.render_volumetric COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60
          --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_ribbons.json --sigma 100 --width 96 --height 72 --out ${scratch}/cli_vol)
 set_tests_properties(cli.render_volumetric PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
+add_test(NAME cli.run_console_headless COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --console --console-panel glyphs
+         --window no --frames 2 --dims 16 --seeds 20 --max-steps 40 --scale 0.25 --out ${scratch}/cli_console)
+set_tests_properties(cli.run_console_headless PROPERTIES PASS_REGULAR_EXPRESSION "2 frames headless")
+add_test(NAME cli.run_console_writes_its_images COMMAND ${CMAKE_COMMAND} -E cat ${scratch}/cli_console/console_frame_0001.png)
+set_tests_properties(cli.run_console_writes_its_images PROPERTIES DEPENDS cli.run_console_headless PASS_REGULAR_EXPRESSION "PNG")
+add_test(NAME cli.run_console_bad_mode COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --console sideways --window no)
+set_tests_properties(cli.run_console_bad_mode PROPERTIES PASS_REGULAR_EXPRESSION "--console: \"sideways\" is not auto, overlay, window or room")
+add_test(NAME cli.run_console_bad_panel COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --console --console-panel sound
+         --window no --dims 16 --seeds 5 --max-steps 10)
+set_tests_properties(cli.run_console_bad_panel PROPERTIES PASS_REGULAR_EXPRESSION "--console-panel: \"sound\" is not one of")
 add_test(NAME cli.bench_render COMMAND ${fc} bench render --width 64 --height 48 --seeds 10 --max-steps 40 --runs 1)
 set_tests_properties(cli.bench_render PROPERTIES PASS_REGULAR_EXPRESSION "\"mode\":\"mboit4\"")
 add_test(NAME cli.render_outlines COMMAND ${fc} render --window no --field tornado --dims 24 --seeds 20 --max-steps 60

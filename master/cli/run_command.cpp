@@ -18,6 +18,7 @@
 #include "master/cli/scene_source.h"
 #include "master/cli/size_option.h"
 #include "master/cli/edit_options.h"
+#include "master/cli/console_driver.h"
 #include "master/session/session.h"
 #include "core/serialize.h"
 #include "master/transport/frame_transport.h"
@@ -51,6 +52,8 @@ struct RunCommand {
   EditOptions edit;
   bool compress = false;
   RunInputOptions input;
+  std::string console;        // "": off (F1 still opens it over a desktop window)
+  std::string console_panel;  // the panel it opens on
 };
 
 
@@ -220,6 +223,11 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--navigation", cmd->input.navigation, "orbit, fly or walk (default: the display's; fly with a tracker, else orbit)")
       ->check(CLI::IsMember({"orbit", "fly", "walk"}));
   sub->add_flag("--no-devices", cmd->input.no_devices, "ignore the display's input devices and tracker");
+  sub->add_option("--console", cmd->console,
+                  "the operator console: auto (over a desktop window, else a window of its own), overlay, window, or room (a panel in the CAVE); "
+                  "headless it is written as console_frame_NNNN.png")
+      ->expected(0, 1)->default_str("auto");
+  sub->add_option("--console-panel", cmd->console_panel, "the console panel shown first: Data, Seeds, Tracing, Filters, Glyphs, Colour, Appearance or View");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     RunCommand& c = *cmd;
@@ -246,6 +254,8 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw && c.window == "yes") throw std::runtime_error("cannot open windows: " + why);
       if (!glfw) std::fprintf(stderr, "flowcave: %s; rendering headless with EGL\n", why.c_str());
     }
+    const ConsoleMode console_as = console_mode(c.console, display);  // checked before the long first build
+    check_console_panel(c.console_panel);
     SessionOptions o;  // the scene is the master's to say
     if (transport->is_master()) o = session_options_of(c.source);
     if (c.frames > 0) o.frames = c.frames;
@@ -257,6 +267,11 @@ CommandRun add_run_command(CLI::App& app) {
     Session session(std::move(o), display, *transport);
     if (c.simulate) return simulate(c, display, session, glfw.get());
     DisplayThreads threads(display, windows, session.style()->view, glfw.get(), transport->before_swap());
+    // The console, on the master: asked for, or over a desktop window where F1 opens it.
+    std::unique_ptr<ConsoleDriver> console;
+    if (session.is_master() && (console_as != ConsoleMode::Off || (glfw && !windows.empty())))
+      console = std::make_unique<ConsoleDriver>(console_as, console_as != ConsoleMode::Off, glfw.get(), c.out, c.console_panel);
+    auto last_frame = std::chrono::steady_clock::now();
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
     if (!c.swap_log.empty()) log.open(c.swap_log);
@@ -269,12 +284,21 @@ CommandRun add_run_command(CLI::App& app) {
       SessionInput in;
       in.close = threads.should_close();
       if (glfw) in.desktop = threads.desktop_input();  // read on this, the main, thread at the last swap
+      if (console) {
+        const auto now = std::chrono::steady_clock::now();
+        const double dt = frame ? std::chrono::duration<double>(now - last_frame).count() : 1.0 / 60.0;
+        last_frame = now;
+        const glm::ivec2 size = glfw ? threads.first_window_size() : (windows.empty() ? glm::ivec2(960, 720) : display.windows[std::size_t(windows[0])].size);
+        console->update(session, in, glfw ? threads.gui_input() : GuiInput{}, console_as == ConsoleMode::Window && !glfw ? glm::ivec2(960, 720) : size, dt);
+      }
       const SessionFrame f = session.next_frame(in);
       if (f.stop) break;
-      threads.draw_frame(f.state, f.scene, f.style);
+      threads.draw_frame(f.state, f.scene, f.style, console ? console->overlay() : nullptr);
       session.swapped();
+      if (console && glfw) console->present(f.state.frame);
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
+        if (console) console->present(f.state.frame, console_as == ConsoleMode::Overlay && !images.empty() ? &images[0].image : nullptr);
         for (std::size_t k = 0; k < windows.size(); ++k) {
           const Window& w = display.windows[std::size_t(windows[k])];
           const std::string stem = file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);

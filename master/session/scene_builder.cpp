@@ -67,6 +67,7 @@ void SceneBuilder::run() {
     try {
       r.scene = pipeline_->build(r.spec, backend, hooks);
       r.lines = pipeline_->lines();
+      r.line_attributes = pipeline_->traced_line_attributes();
     } catch (const std::exception& e) {
       r.error = e.what();
     }
@@ -76,16 +77,25 @@ void SceneBuilder::run() {
       runs_ = pipeline_->runs();
       times_ = pipeline_->last_times();
       // A cancelled build gives nothing; the newer request is pending.
-      if (r.scene || !r.error.empty()) done_ = std::move(r);
+      if ((r.scene || !r.error.empty()) && r.request > cancelled_through_) done_ = std::move(r);
     }
     idle_.notify_all();
   }
+}
+
+void SceneBuilder::cancel() {
+  std::lock_guard lock(mutex_);
+  pending_.reset();
+  if (running_) cancel_ = true;
+  cancelled_through_ = requests_;
+  done_.reset();
 }
 
 std::optional<SceneBuilder::Result> SceneBuilder::take() {
   std::lock_guard lock(mutex_);
   std::optional<Result> r = std::move(done_);
   done_.reset();
+  if (r && r->request <= cancelled_through_) return std::nullopt;
   // A result older than a pending request is superseded: dropped.
   if (r && pending_ && r->request < pending_->first) return std::nullopt;
   return r;

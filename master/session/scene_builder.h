@@ -47,8 +47,12 @@ class SceneBuilder {
     SceneSpec spec;
     std::shared_ptr<const Scene> scene;     // null when the build failed
     std::shared_ptr<const LineSet> lines;   // what its meshes were made from
+    std::shared_ptr<const std::vector<Attribute>> line_attributes;  // of the traced lines, unfiltered
     std::string error;                      // why it failed
   };
+  // Drops the pending request and stops the one in flight at its next stage boundary; no
+  // result of a request made so far is given (the scene drawn stays).
+  void cancel();
   // The newest finished build not taken yet (older ones were superseded), if any.
   std::optional<Result> take();
   // Waits until no build is pending or running (playback: a rebuilt scene drawn on its frame).
@@ -70,7 +74,7 @@ class SceneBuilder {
   std::optional<std::pair<std::uint64_t, SceneSpec>> pending_;
   bool running_ = false, stop_ = false;
   std::atomic<bool> cancel_{false};
-  std::uint64_t requests_ = 0;
+  std::uint64_t requests_ = 0, cancelled_through_ = 0;
   std::optional<Result> done_;
   std::vector<BuildProgress> progress_;
   ScenePipeline::Runs runs_;

@@ -46,7 +46,8 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   style_ = std::make_shared<const SceneStyle>(scene_style(spec_, *scene_, ++style_versions_));
   bounds_ = built.bounds;
   transport_.share_scene(scene_, style_);
-  requested_keys_ = stage_keys(spec_);
+  requested_keys_ = built_keys_ = stage_keys(spec_);
+  line_attributes_ = built.pipeline->traced_line_attributes();
   if (options_.control_port >= 0) {
     control_ = std::make_unique<ControlPort>(options_.control_bind, options_.control_port);
     std::fprintf(stderr, "flowcave: control port: listening on %s:%d (one JSON merge patch per line)\n", options_.control_bind.c_str(), control_->port());
@@ -104,7 +105,11 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   if (!out.changed) return out;
   if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame_, clock_.time(frame_), InputSource::Edit, patch.dump()});
   spec_ = std::move(next);
-  if (keys != requested_keys_) {
+  if (keys != requested_keys_ && keys == built_keys_) {
+    builder_->cancel();  // back to the geometry drawn (a console's cancel): nothing to build
+    requested_keys_ = keys;
+    progress_.reset();
+  } else if (keys != requested_keys_) {
     requests_ = builder_->request(spec_);
     requested_keys_ = keys;
     out.rebuild = true;
@@ -131,6 +136,10 @@ void Session::apply_due_edits(std::uint64_t frame) {
     if (o.status != EditOutcome::Status::Applied) say(options_.edits + ":" + std::to_string(e.line) + ": edit refused: " + o.path + ": " + o.error);
   }
   reply_to_control_port();
+  for (const BuildProgress& p : builder_->take_progress()) {
+    if (p.request == requests_) progress_ = p;
+    if (control_) control_->broadcast(nlohmann::json{{"event", "progress"}, {"stage", p.stage}, {"done", p.done}, {"total", p.total}}.dump());
+  }
 }
 
 void Session::reply_to_control_port() {
@@ -143,16 +152,17 @@ void Session::reply_to_control_port() {
     }
     control_->reply(line.client, edit(patch).to_json().dump());
   }
-  for (const BuildProgress& p : builder_->take_progress()) {
-    control_->broadcast(nlohmann::json{{"event", "progress"}, {"stage", p.stage}, {"done", p.done}, {"total", p.total}}.dump());
-  }
 }
+
+std::optional<BuildProgress> Session::build_progress() const { return progress_; }
 
 void Session::publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built) {
   const bool changed = scene->version != scene_->version;
   scene_ = std::move(scene);
   built_spec_ = built;
+  built_keys_ = stage_keys(built);
   bounds_ = bounds_of(*scene_);
+  progress_.reset();
   new_scene_ = new_scene_ || changed;
   if (navigation_) navigation_->set_scene(scene_, built.render.focus.empty() ? std::move(lines) : nullptr);
   restyle();
@@ -181,10 +191,12 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
     say("the edited scene could not be built (" + r->error + "); it stays as it was");
     spec_ = built_spec_;
     requested_keys_ = stage_keys(spec_);
+    progress_.reset();
     restyle();
     if (control_) control_->broadcast(nlohmann::json{{"event", "rebuild_failed"}, {"error", r->error}}.dump());
     return;
   }
+  if (r->line_attributes) line_attributes_ = r->line_attributes;
   publish(r->scene, r->lines, r->spec);
   if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame, time, InputSource::Rebuilt, std::to_string(r->request)});
   if (control_) control_->broadcast(nlohmann::json{{"event", "scene"}, {"scene_version", scene_->version}, {"frame", frame}}.dump());

@@ -30,12 +30,12 @@
 #include "master/frame_clock.h"
 #include "master/scene_pipeline.h"
 #include "master/session/run_navigation.h"
+#include "master/session/scene_builder.h"
 #include "master/transport/frame_transport.h"
 
 namespace fc {
 
 class ControlPort;
-class SceneBuilder;
 struct ScriptedEdit;
 
 struct SessionOptions {
@@ -110,6 +110,12 @@ class Session {
 
   bool is_master() const;
   const SceneSpec& spec() const { return spec_; }  // with every applied edit
+  const SceneSpec& built_spec() const { return built_spec_; }  // what the scene drawn was built from
+  // The per-line attributes of the traced lines, unfiltered (filter histograms); null when the
+  // scene came from the cache and has not been rebuilt.
+  std::shared_ptr<const std::vector<Attribute>> line_attributes() const { return line_attributes_; }
+  // The newest progress of the rebuild in flight (stage, done of total), if one reported yet.
+  std::optional<BuildProgress> build_progress() const;
   std::shared_ptr<const Scene> scene() const { return scene_; }
   std::shared_ptr<const SceneStyle> style() const { return style_; }
   const Bounds& bounds() const { return bounds_; }
@@ -158,6 +164,9 @@ class Session {
   std::optional<std::chrono::steady_clock::time_point> last_frame_start_;
   double last_frame_seconds_ = 0.0;
   std::vector<std::string> messages_;
+  StageKeys built_keys_;
+  std::shared_ptr<const std::vector<Attribute>> line_attributes_;
+  std::optional<BuildProgress> progress_;
 };
 
 }  // namespace fc

@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
+#include <utility>
 
 namespace fc {
 
@@ -28,6 +29,17 @@ std::unique_ptr<GlfwSession> GlfwSession::start(std::string* why_not) {
 
 GlfwSession::~GlfwSession() { glfwTerminate(); }
 void GlfwSession::poll_events() { glfwPollEvents(); }
+
+struct WindowCallbacks {
+  static void scroll(GLFWwindow* w, double, double y) { static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->scroll_ += float(y); }
+  static void character(GLFWwindow* w, unsigned int c) {
+    std::string& t = static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->text_;
+    if (c < 0x80) t += char(c);  // UTF-8 of the code point
+    else if (c < 0x800) t += char(0xC0 | (c >> 6)), t += char(0x80 | (c & 0x3F));
+    else if (c < 0x10000) t += char(0xE0 | (c >> 12)), t += char(0x80 | ((c >> 6) & 0x3F)), t += char(0x80 | (c & 0x3F));
+    else t += char(0xF0 | (c >> 18)), t += char(0x80 | ((c >> 12) & 0x3F)), t += char(0x80 | ((c >> 6) & 0x3F)), t += char(0x80 | (c & 0x3F));
+  }
+};
 
 std::unique_ptr<WindowContext> WindowContext::create(GlfwSession&, const WindowOptions& o, std::string* why_not) {
   auto make = [&](bool stereo) {
@@ -56,6 +68,9 @@ std::unique_ptr<WindowContext> WindowContext::create(GlfwSession&, const WindowO
   std::unique_ptr<WindowContext> c(new WindowContext);
   c->window_ = w;
   c->stereo_ = stereo;
+  glfwSetWindowUserPointer(w, c.get());
+  glfwSetScrollCallback(w, WindowCallbacks::scroll);
+  glfwSetCharCallback(w, WindowCallbacks::character);
   glfwMakeContextCurrent(w);
   glfwSwapInterval(1);
   c->info_ = current_gl_info("window");
@@ -76,6 +91,31 @@ glm::dvec2 WindowContext::cursor() const {
   glm::dvec2 p;
   glfwGetCursorPos(window_, &p.x, &p.y);
   return p;
+}
+
+float WindowContext::take_scroll() { return std::exchange(scroll_, 0.f); }
+std::string WindowContext::take_text() { return std::exchange(text_, {}); }
+
+GuiInput read_gui_input(WindowContext& w) {
+  const std::pair<int, GuiKey> keys[] = {
+      {GLFW_KEY_TAB, kGuiTab},       {GLFW_KEY_LEFT, kGuiLeft},       {GLFW_KEY_RIGHT, kGuiRight}, {GLFW_KEY_UP, kGuiUp},
+      {GLFW_KEY_DOWN, kGuiDown},     {GLFW_KEY_PAGE_UP, kGuiPageUp},  {GLFW_KEY_PAGE_DOWN, kGuiPageDown}, {GLFW_KEY_HOME, kGuiHome},
+      {GLFW_KEY_END, kGuiEnd},       {GLFW_KEY_INSERT, kGuiInsert},   {GLFW_KEY_DELETE, kGuiDelete}, {GLFW_KEY_BACKSPACE, kGuiBackspace},
+      {GLFW_KEY_SPACE, kGuiSpace},   {GLFW_KEY_ENTER, kGuiEnter},     {GLFW_KEY_KP_ENTER, kGuiEnter}, {GLFW_KEY_ESCAPE, kGuiEscape},
+      {GLFW_KEY_A, kGuiA},           {GLFW_KEY_C, kGuiC},             {GLFW_KEY_V, kGuiV},         {GLFW_KEY_X, kGuiX},
+      {GLFW_KEY_Y, kGuiY},           {GLFW_KEY_Z, kGuiZ},             {GLFW_KEY_F1, kGuiF1}};
+  GuiInput in;
+  for (const auto& [key, ours] : keys)
+    if (w.key_down(key)) in.keys |= 1u << ours;
+  const glm::dvec2 c = w.cursor();
+  in.mouse = glm::vec2(float(c.x), float(c.y));
+  in.buttons = {w.mouse_down(GLFW_MOUSE_BUTTON_LEFT), w.mouse_down(GLFW_MOUSE_BUTTON_RIGHT), w.mouse_down(GLFW_MOUSE_BUTTON_MIDDLE)};
+  in.ctrl = w.key_down(GLFW_KEY_LEFT_CONTROL) || w.key_down(GLFW_KEY_RIGHT_CONTROL);
+  in.shift = w.key_down(GLFW_KEY_LEFT_SHIFT) || w.key_down(GLFW_KEY_RIGHT_SHIFT);
+  in.alt = w.key_down(GLFW_KEY_LEFT_ALT) || w.key_down(GLFW_KEY_RIGHT_ALT);
+  in.wheel = w.take_scroll();
+  in.text = w.take_text();
+  return in;
 }
 
 void WindowContext::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }

@@ -10,6 +10,7 @@
 #include <glm/vec2.hpp>
 
 #include "core/desktop_input.h"
+#include "core/gui_input.h"
 #include "renderer/gl/gl_context.h"
 
 struct GLFWwindow;
@@ -57,14 +58,22 @@ class WindowContext : public GlContext {
   bool key_down(int glfw_key) const;
   bool mouse_down(int glfw_button) const;
   glm::dvec2 cursor() const;
+  // The scrolling and text typed since the last call (GLFW callbacks, main thread).
+  float take_scroll();
+  std::string take_text();
 
  private:
   WindowContext() = default;
   GLFWwindow* window_ = nullptr;
   GlInfo info_;
   bool stereo_ = false;
+  float scroll_ = 0.f;
+  std::string text_;
+  friend struct WindowCallbacks;
 };
 
 DesktopInput read_desktop_input(const WindowContext& window);
+// The window's keys, mouse, scrolling and text for a GUI (the operator console).
+GuiInput read_gui_input(WindowContext& window);
 
 }  // namespace fc

@@ -153,6 +153,25 @@ TEST(Session, ANewerGeometryEditSupersedesTheOneInFlight) {
   EXPECT_EQ(t.next_frame().scene->surfaces, f.scene->surfaces);
 }
 
+TEST(Session, AnEditBackToTheBuiltGeometryCancelsTheRebuild) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  Session s(small_tornado(), display, transport);
+  const std::uint64_t version = s.next_frame().scene->version;
+  ASSERT_TRUE(s.line_attributes());  // the first build traced: the console's histograms
+  EXPECT_EQ(s.line_attributes()->size(), s.line_attributes()->size());
+  const SceneSpec built = s.built_spec();
+  EXPECT_TRUE(s.edit(nlohmann::json{{"seeding", {{"count", 90}}}}).rebuild);
+  // The console's cancel: the patch that takes the spec back to what is drawn.
+  const EditOutcome back = s.edit(spec_patch(s.spec(), built));
+  EXPECT_EQ(back.status, EditOutcome::Status::Applied);
+  EXPECT_FALSE(back.rebuild);
+  EXPECT_EQ(s.spec(), built);
+  s.wait_for_rebuild();
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(s.next_frame().scene->version, version);  // the cancelled build is never shown
+  EXPECT_FALSE(s.rebuilding());
+}
+
 TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
   const Display display = load_display(kDesktop);
   LocalTransport transport;

@@ -1,0 +1,31 @@
+// View and session: the frame time, the rebuild in flight, resetting the view, saving the
+// scene file and capturing every channel.
+#include <imgui.h>
+
+#include "console/panel_context.h"
+
+namespace fc {
+
+void view_panel(PanelContext& c) {
+  const ConsoleState& s = c.state;
+  ImGui::Text("frame %llu: %.1f ms", static_cast<unsigned long long>(s.frame), s.frame_ms);
+  if (!c.memory.frame_ms.empty())
+    ImGui::PlotLines("frame ms", c.memory.frame_ms.data(), int(c.memory.frame_ms.size()), 0, nullptr, 0.f, FLT_MAX, ImVec2(ImGui::CalcItemWidth(), 50.f));
+  ImGui::Text("%zu triangles, scene version %llu, style version %llu", s.triangles, static_cast<unsigned long long>(s.scene_version),
+              static_cast<unsigned long long>(s.style_version));
+  if (!s.navigation.empty()) ImGui::Text("navigation: %s", s.navigation.c_str());
+  ImGui::Text("recording: %s", s.recording ? "on (--record)" : "off");
+  if (ImGui::Button("Reset view")) c.actions.reset_view = true;
+  track(c, "Reset view");
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot")) c.actions.screenshot = true;
+  track(c, "Screenshot");
+  if (c.memory.save_path.empty()) c.memory.save_path = s.scene_file;
+  text_field(c, "scene file", c.memory.save_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) c.actions.save_scene = c.memory.save_path;
+  track(c, "Save");
+  text_field(c, "comment", c.spec.comment);
+}
+
+}  // namespace fc

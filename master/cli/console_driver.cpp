@@ -1,0 +1,166 @@
+#include "master/cli/console_driver.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "config/input_config.h"
+#include "core/scene.h"
+#include "master/io/file_bytes.h"
+#include <epoxy/gl.h>
+
+#include "renderer/gl/headless_context.h"
+#include "renderer/gl/window_context.h"
+#include "renderer/gui_pass.h"
+#include "renderer/image.h"
+
+namespace fc {
+
+ConsoleMode console_mode(const std::string& option, const Display& display) {
+  if (option.empty()) return ConsoleMode::Off;
+  if (option == "overlay") return ConsoleMode::Overlay;
+  if (option == "window") return ConsoleMode::Window;
+  if (option == "room")  // the panel's geometry and wand input are console/room_panel.h; drawing it in the channels is not done
+    throw std::invalid_argument("--console room: the console panel inside the CAVE is not drawn yet; use auto, overlay or window");
+  if (option == "auto") return display.windows.size() == 1 && !display.wall ? ConsoleMode::Overlay : ConsoleMode::Window;
+  throw std::invalid_argument("--console: \"" + option + "\" is not auto, overlay, window or room");
+}
+
+namespace {
+int panel_index(const std::string& panel) {
+  auto lower = [](std::string t) {
+    for (char& ch : t) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  for (int p = 0; p < kConsolePanelCount; ++p)
+    if (lower(kConsolePanelNames[p]) == lower(panel)) return p;
+  throw std::invalid_argument("--console-panel: \"" + panel + "\" is not one of Data, Seeds, Tracing, Filters, Glyphs, Colour, Appearance, View");
+}
+}  // namespace
+
+void check_console_panel(const std::string& panel) {
+  if (!panel.empty()) panel_index(panel);
+}
+
+ConsoleDriver::ConsoleDriver(ConsoleMode mode, bool visible, GlfwSession* glfw, std::filesystem::path out, const std::string& panel)
+    : mode_(mode), visible_(visible), out_(std::move(out)), console_(mode == ConsoleMode::Room ? 2.f : 1.f) {
+  if (!panel.empty()) console_.select(ConsolePanel(panel_index(panel)));
+  if (mode_ == ConsoleMode::Off) return;
+  if (glfw && mode_ == ConsoleMode::Window) {
+    WindowOptions o;
+    o.title = "flowcave console";
+    o.size = {960, 720};
+    std::string why;
+    window_ = WindowContext::create(*glfw, o, &why);
+    if (!window_) throw std::runtime_error("cannot open the console window: " + why);
+    pass_ = std::make_unique<GuiPass>();
+    window_->release_current();
+  } else if (!glfw) {
+    headless_ = HeadlessContext::create();
+    pass_ = std::make_unique<GuiPass>();
+    std::filesystem::create_directories(out_);
+  }
+}
+
+ConsoleDriver::~ConsoleDriver() {
+  if (window_) window_->make_current();
+  pass_.reset();  // its GL objects go while their context is current
+  if (window_) window_->release_current();
+}
+
+void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm::ivec2 size, double dt) {
+  if (window_) {
+    gui = read_gui_input(*window_);
+    int w = 0, h = 0;
+    window_->framebuffer_size(w, h);
+    size = {w, h};
+  }
+  // F1 or Tab shows and hides the console drawn over a window (Tab only while no text field
+  // of it has the keyboard).
+  const bool toggle = gui.held(kGuiF1) || (gui.held(kGuiTab) && !wants_keyboard_);
+  if (toggle && !toggle_was_down_ && mode_ != ConsoleMode::Window) visible_ = !visible_;
+  toggle_was_down_ = toggle;
+  if (!visible_ || !session.is_master()) {
+    drawn_.reset();
+    return;
+  }
+  ConsoleState s;
+  s.spec = session.spec();
+  s.built_spec = session.built_spec();
+  s.line_attributes = session.line_attributes();
+  s.rebuilding = session.rebuilding();
+  if (const std::optional<BuildProgress> p = session.build_progress()) s.progress_stage = p->stage, s.progress_done = p->done, s.progress_total = p->total;
+  s.scene_version = session.scene() ? session.scene()->version : 0;
+  s.style_version = session.style() ? session.style()->version : 0;
+  s.triangles = session.scene() ? triangle_count(*session.scene()) : 0;
+  s.frame_ms = 1000.0 * dt;
+  if (RunNavigation* n = session.navigation()) s.recording = n->recording();
+  ConsoleFrame f = console_.frame(s, gui, size, float(dt));
+  wants_keyboard_ = f.wants_keyboard;
+  if (!f.edit.is_null()) console_.show_outcome(session.edit(f.edit).to_json());
+  if (f.actions.reset_view) in.desktop.keys |= kKeyHome;
+  if (f.actions.save_scene) {
+    try {
+      const std::string text = to_json(session.spec()).dump(2) + "\n";
+      write_file_atomic(*f.actions.save_scene, [&](std::ostream& o) { o << text; });
+      console_.say("saved the scene to " + *f.actions.save_scene);
+    } catch (const std::exception& e) {
+      console_.say(std::string("save: ") + e.what());
+    }
+  }
+  if (f.actions.export_preset) {
+    try {
+      const std::string text = f.actions.export_preset->second.dump(2) + "\n";
+      write_file_atomic(f.actions.export_preset->first, [&](std::ostream& o) { o << text; });
+      console_.say("exported the colour map to " + f.actions.export_preset->first);
+    } catch (const std::exception& e) {
+      console_.say(std::string("export: ") + e.what());
+    }
+  }
+  if (f.actions.screenshot) console_.say("screenshot: the channels' images are written with --window no (headless)");
+  if (mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) {
+    if (f.wants_mouse) in.desktop.dragging = false, in.wand.reset();
+    if (f.wants_keyboard) in.desktop.keys = 0;
+  }
+  drawn_ = std::make_shared<const GuiDrawList>(std::move(f.draw));
+}
+
+std::shared_ptr<const GuiDrawList> ConsoleDriver::overlay() const {
+  return (mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && !headless_ ? drawn_ : nullptr;
+}
+
+void ConsoleDriver::present(std::uint64_t frame, const Image* under) {
+  if (!drawn_) return;
+  if (window_) {
+    window_->make_current();
+    int w = 0, h = 0;
+    window_->framebuffer_size(w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, w, h);
+    glClearColor(0.08f, 0.08f, 0.1f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    pass_->draw(*drawn_, 0, {0, 0, w, h});
+    window_->swap_buffers();
+    window_->release_current();
+  } else if (headless_) {
+    headless_->make_current();
+    pass_->draw_to_texture(*drawn_);
+    Image gui = pass_->capture_texture();
+    Image image;
+    if (under && under->width == gui.width && under->height == gui.height) {
+      image = *under;
+      image.depth.clear();
+    } else {
+      image.width = gui.width, image.height = gui.height;
+      image.pixels.assign(gui.pixels.size(), glm::vec4(0.01f, 0.01f, 0.015f, 1.f));
+    }
+    composite_gui(image, gui);
+    char name[64];
+    std::snprintf(name, sizeof name, "console_frame_%04llu.png", static_cast<unsigned long long>(frame));
+    write_png(out_ / name, image);
+  }
+}
+
+}  // namespace fc

@@ -1,0 +1,67 @@
+#pragma once
+// The operator console in a running session (flowcave run --console): gives the console the
+// session's state each frame, applies the edit it gives back through Session::edit (showing
+// refused ones in its log), carries out its other requests (save the scene, export a preset,
+// reset the view), and keeps its mouse and keys away from navigation. Where it appears:
+// over the desktop or simulator window (F1 or Tab toggles it), in a window of its own beside
+// a wall, or headless as DIR/console_frame_NNNN.png.
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "console/console.h"
+#include "core/gui_draw_list.h"
+#include "master/session/session.h"
+
+namespace fc {
+
+class GlfwSession;
+class HeadlessContext;
+class WindowContext;
+class GuiPass;
+
+enum class ConsoleMode { Off, Overlay, Window, Room };
+// "" (not asked for), "auto" (over the window of a one-window display, else its own window),
+// "overlay", "window", "room". Throws std::invalid_argument for other names.
+ConsoleMode console_mode(const std::string& option, const Display& display);
+// Throws std::invalid_argument unless `panel` is empty or a panel's name (any case).
+void check_console_panel(const std::string& panel);
+
+class ConsoleDriver {
+ public:
+  // `glfw`: windows are open (the console's own window is made here, in Window mode); else
+  // headless, writing its image to `out` each frame when `capture`.
+  ConsoleDriver(ConsoleMode mode, bool visible, GlfwSession* glfw, std::filesystem::path out, const std::string& panel);
+  ~ConsoleDriver();
+  ConsoleDriver(const ConsoleDriver&) = delete;
+  ConsoleDriver& operator=(const ConsoleDriver&) = delete;
+
+  // One frame of the console before session.next_frame: `gui` is what its window gave (its
+  // own, or the one it is drawn over), `size` that area's pixels. Edits go to the session now;
+  // `in` loses the mouse and keys the console took, and gains Home when it resets the view.
+  void update(Session& session, SessionInput& in, GuiInput gui, glm::ivec2 size, double dt);
+  // What to draw over the window this frame (null: nothing).
+  std::shared_ptr<const GuiDrawList> overlay() const;
+  // After the frame is drawn: the console's own window is drawn and swapped, or headless its
+  // image written as console_frame_NNNN.png.
+  // `under`: headless, the window image the console is drawn over (else a dark background).
+  void present(std::uint64_t frame, const struct Image* under = nullptr);
+  bool visible() const { return visible_; }
+  ConsoleMode mode() const { return mode_; }
+  Console& console() { return console_; }
+
+ private:
+  ConsoleMode mode_;
+  bool visible_;
+  std::filesystem::path out_;
+  Console console_;
+  std::shared_ptr<const GuiDrawList> drawn_;
+  bool toggle_was_down_ = false, wants_keyboard_ = false;
+  std::unique_ptr<WindowContext> window_;     // Window mode with a display
+  std::unique_ptr<HeadlessContext> headless_;  // headless capture
+  std::unique_ptr<GuiPass> pass_;
+};
+
+}  // namespace fc
