@@ -45,6 +45,7 @@ struct ConsoleState {
 // Requests that are not edits of the scene, for the session's owner to carry out.
 struct ConsoleActions {
   bool reset_view = false;
+  bool next_navigation_mode = false;
   bool screenshot = false;          // PNG + EXR of every channel, next frame
   std::optional<std::string> save_scene;  // write the spec as a scene file here
   std::optional<std::pair<std::string, nlohmann::json>> export_preset;  // a ParaView preset file

@@ -19,8 +19,8 @@ namespace fc {
 struct RoomPanel {
   glm::vec3 centre{0.f, 1.3f, -1.f};
   glm::vec3 right{1.f, 0.f, 0.f}, up{0.f, 1.f, 0.f};  // unit, orthogonal; the panel faces right x up
-  float width = 0.6f, height = 0.45f;                   // metres
-  glm::ivec2 pixels{860, 645};                          // the console's texture
+  float width = 0.8f, height = 0.6f;                    // metres
+  glm::ivec2 pixels{960, 720};                          // the console's texture
   // Corners bottom left, bottom right, top right, top left.
   std::array<glm::vec3, 4> corners() const;
 };

@@ -10,7 +10,8 @@ namespace fc {
 // The desktop's navigation controls as a window saw them: keys held (DesktopKey bits), the
 // left mouse button and the cursor. Read on the main thread, as GLFW requires.
 enum DesktopKey : std::uint32_t {
-  kKeyLeft = 1, kKeyRight = 2, kKeyDown = 4, kKeyUp = 8, kKeyForward = 16, kKeyBack = 32, kKeyTurnLeft = 64, kKeyTurnRight = 128, kKeyHome = 256
+  kKeyLeft = 1, kKeyRight = 2, kKeyDown = 4, kKeyUp = 8, kKeyForward = 16, kKeyBack = 32, kKeyTurnLeft = 64, kKeyTurnRight = 128, kKeyHome = 256,
+  kKeyNextMode = 512  // the next navigation mode (the console's button; no key)
 };
 struct DesktopInput {
   std::uint32_t keys = 0;

@@ -3,11 +3,13 @@
 // into a window, a headless image or the CAVE panel's texture without knowing the GUI library:
 // triangles with a texture coordinate and a colour each, drawn in commands that each clip to a
 // rectangle, over one texture (the font atlas, white at its `white_uv`).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <glm/ext/vector_int2.hpp>
 
@@ -37,6 +39,13 @@ struct GuiDrawList {
   std::vector<GuiCommand> commands;
   std::shared_ptr<const GuiFontAtlas> font;
   bool empty() const { return commands.empty(); }
+};
+
+// The console on a panel in the room (--console room): its drawing and where the panel is,
+// room coordinates of its corners (bottom left, bottom right, top right, top left).
+struct RoomPanelImage {
+  std::shared_ptr<const GuiDrawList> gui;
+  std::array<glm::vec3, 4> corners{};
 };
 
 }  // namespace fc

@@ -25,6 +25,7 @@ add_library(fc_renderer STATIC
   opaque_pass.cpp
   outline_pass.cpp
   renderer.cpp
+  room_panel_pass.cpp
   simulator_view.cpp
   surface_buffers.cpp
   view.cpp

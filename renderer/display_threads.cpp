@@ -35,7 +35,9 @@ struct DisplayThreads::Shared {
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const SceneStyle> scene_style;  // null: the scene's own look and `style`
   std::shared_ptr<const GuiDrawList> overlay;      // over the first window
+  std::optional<RoomPanelImage> room_panel;        // in every channel
   bool stop = false;
+  bool capture = false;  // windows: keep this frame's images too
   std::barrier<> go, done;
   std::barrier<BeforeSwap> rendered;
   mutable std::mutex mutex;  // guards the records below
@@ -163,10 +165,18 @@ void DisplayThreads::start_thread(std::size_t i) {
             static_cast<RenderStyle&>(base) = s.scene_style->view;
           }
           const Window& w = s.display.windows[std::size_t(index)];
-          const View style = frame_style(base, s.state);
+          View style = frame_style(base, s.state);
+          Bounds view_bounds = bounds;  // the channels' depth ranges hold the panel too
+          if (s.room_panel && s.room_panel->gui && !s.room_panel->gui->empty()) {
+            if (!gui) gui = std::make_unique<GuiPass>();
+            style.panel_texture = gui->draw_to_texture(*s.room_panel->gui);
+            const glm::mat4 world_from_room = glm::inverse(s.state.room_from_world);
+            for (int c = 0; c < 4; ++c) style.panel_corners[std::size_t(c)] = glm::vec3(world_from_room * glm::vec4(s.room_panel->corners[std::size_t(c)], 1.f));
+            for (const glm::vec3& c : style.panel_corners) view_bounds.add(c);
+          }
           if (s.contexts.empty()) {
             WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
-                                          s.state.room_from_world, bounds, style);
+                                          s.state.room_from_world, view_bounds, style);
             if (i == 0 && s.overlay && !s.overlay->empty()) {
               if (!gui) gui = std::make_unique<GuiPass>();
               gui->draw_to_texture(*s.overlay);
@@ -175,7 +185,13 @@ void DisplayThreads::start_thread(std::size_t i) {
             std::lock_guard lock(s.mutex);
             s.frames[i] = std::move(f);
           } else {
-            present_window(*renderer, s.display, w, *s.contexts[i], s.state, bounds, style);
+            if (s.capture) {
+              WindowFrame f = render_window(*renderer, s.display, index, HeadPose{s.state.head_position, s.state.head_orientation},
+                                            s.state.room_from_world, view_bounds, style);
+              std::lock_guard lock(s.mutex);
+              s.frames[i] = std::move(f);
+            }
+            present_window(*renderer, s.display, w, *s.contexts[i], s.state, view_bounds, style);
             if (i == 0 && s.overlay && !s.overlay->empty()) {
               if (!gui) gui = std::make_unique<GuiPass>();
               int fw = 0, fh = 0;
@@ -214,9 +230,11 @@ DisplayThreads::~DisplayThreads() {
 }
 
 void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style,
-                                std::shared_ptr<const GuiDrawList> overlay) {
+                                std::shared_ptr<const GuiDrawList> overlay, std::optional<RoomPanelImage> room_panel) {
   Shared& s = *shared_;
   s.overlay = std::move(overlay);
+  s.room_panel = std::move(room_panel);
+  s.capture = std::exchange(capture_next_, false);
   s.state = state;
   s.scene = std::move(scene);
   s.scene_style = std::move(style);

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/display.h"
@@ -50,10 +52,15 @@ class DisplayThreads {
   // materials and render style of a style edit) is applied without uploading geometry, and
   // its render style replaces the constructor's. Throws what a render thread threw.
   // `overlay` (the operator console) is drawn over the first window's image.
+  // `room_panel` (the console inside a CAVE) is drawn in every channel of every window.
   void draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style = nullptr,
-                  std::shared_ptr<const GuiDrawList> overlay = nullptr);
+                  std::shared_ptr<const GuiDrawList> overlay = nullptr, std::optional<RoomPanelImage> room_panel = std::nullopt);
 
-  // Headless: each driven window's images of the last frame (in `windows` order).
+  // On screen, the next frame's images are also kept, for last_frames() (a screenshot; they
+  // are drawn once more offscreen).
+  void capture_next_frame() { capture_next_ = true; }
+  // Headless (or after capture_next_frame): each driven window's images of the last frame (in
+  // `windows` order).
   std::vector<WindowFrame> last_frames() const;
   std::vector<SwapRecord> swaps() const;  // every swap so far, in order
   bool should_close() const;              // a window was closed (or Escape pressed)
@@ -70,6 +77,7 @@ class DisplayThreads {
   void start_thread(std::size_t i);  // the render thread of windows_[i]
   std::vector<int> windows_;
   std::unique_ptr<Shared> shared_;
+  bool capture_next_ = false;
 };
 
 }  // namespace fc

@@ -22,6 +22,7 @@ void draw_opaque_pass(const PassInputs& in) {
   }
   draw_opaque_lines(in);
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
+  draw_room_panel(in);
 }
 
 }  // namespace fc

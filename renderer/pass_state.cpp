@@ -44,7 +44,7 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
 }
 
 bool writes_opaque_depth(const PassInputs& in) {
-  if (!in.opaque.empty() || !in.opaque_lines.empty()) return true;
+  if (!in.opaque.empty() || !in.opaque_lines.empty() || in.view.panel_texture) return true;
   for (const LineBuffers* l : in.transparent_lines)
     if (l->has_halo()) return true;
   return false;

@@ -63,6 +63,8 @@ void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
 // Whether the opaque pass writes depth: opaque surfaces, opaque lines or halos.
 bool writes_opaque_depth(const PassInputs& in);
 bool has_transparent(const PassInputs& in);
+// The console's panel in the room (View::panel_texture), into the colour and depth targets.
+void draw_room_panel(const PassInputs& in);
 // State for drawing transparent surfaces: depth-tested against the opaque depth (when there is
 // anything opaque), no depth writes, back faces culled (each view ray meets a tube's front
 // surface once, and that fragment carries the whole chord), blending on.

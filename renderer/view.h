@@ -38,6 +38,11 @@ struct View : RenderStyle {
   glm::vec3 wand_origin{0.f}, wand_direction{0.f, 0.f, -1.f};
   float wand_length = 1.f;
   glm::vec3 wand_color{1.f, 0.8f, 0.15f};
+  // The operator console's panel in the room (--console room): its texture (a GuiPass's, in
+  // this context; 0: none) on the quad of these world corners (bottom left, bottom right, top
+  // right, top left), drawn opaque with depth like any surface, so both eyes see it in place.
+  unsigned panel_texture = 0;
+  std::array<glm::vec3, 4> panel_corners{};
 };
 
 // A perspective view of the box from the -y side, slightly above.

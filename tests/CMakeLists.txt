@@ -113,6 +113,14 @@ add_test(NAME cli.run_console_headless COMMAND ${fc} run --display ${PROJECT_SOU
 set_tests_properties(cli.run_console_headless PROPERTIES PASS_REGULAR_EXPRESSION "2 frames headless")
 add_test(NAME cli.run_console_writes_its_images COMMAND ${CMAKE_COMMAND} -E cat ${scratch}/cli_console/console_frame_0001.png)
 set_tests_properties(cli.run_console_writes_its_images PROPERTIES DEPENDS cli.run_console_headless PASS_REGULAR_EXPRESSION "PNG")
+add_test(NAME cli.run_console_room_simulated COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json --simulate --console room
+         --simulator-size 320x180 --window no --frames 1 --dims 16 --seeds 20 --max-steps 40 --out ${scratch}/cli_console_room)
+set_tests_properties(cli.run_console_room_simulated PROPERTIES PASS_REGULAR_EXPRESSION "4 screens, 1 frame headless")
+add_test(NAME cli.run_console_room_writes_the_panel COMMAND ${CMAKE_COMMAND} -E cat ${scratch}/cli_console_room/console_frame_0000.png)
+set_tests_properties(cli.run_console_room_writes_the_panel PROPERTIES DEPENDS cli.run_console_room_simulated PASS_REGULAR_EXPRESSION "PNG")
+add_test(NAME cli.run_console_wall_window_headless COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --scale 0.05 --console
+         --window no --frames 1 --dims 16 --seeds 20 --max-steps 40 --out ${scratch}/cli_console_wall)
+set_tests_properties(cli.run_console_wall_window_headless PROPERTIES PASS_REGULAR_EXPRESSION "6 windows, 6 eye views, 1 frame headless")
 add_test(NAME cli.run_console_bad_mode COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --console sideways --window no)
 set_tests_properties(cli.run_console_bad_mode PROPERTIES PASS_REGULAR_EXPRESSION "--console: \"sideways\" is not auto, overlay, window or room")
 add_test(NAME cli.run_console_bad_panel COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/desktop.json --console --console-panel sound

@@ -14,6 +14,8 @@ void view_panel(PanelContext& c) {
   ImGui::Text("%zu triangles, scene version %llu, style version %llu", s.triangles, static_cast<unsigned long long>(s.scene_version),
               static_cast<unsigned long long>(s.style_version));
   if (!s.navigation.empty()) ImGui::Text("navigation: %s", s.navigation.c_str());
+  if (ImGui::Button("Next navigation mode")) c.actions.next_navigation_mode = true;
+  track(c, "Next navigation mode");
   ImGui::Text("recording: %s", s.recording ? "on (--record)" : "off");
   if (ImGui::Button("Reset view")) c.actions.reset_view = true;
   track(c, "Reset view");

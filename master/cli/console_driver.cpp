@@ -14,6 +14,9 @@
 #include "renderer/gl/headless_context.h"
 #include "renderer/gl/window_context.h"
 #include "renderer/gui_pass.h"
+#include "renderer/display_frame.h"
+#include "renderer/renderer.h"
+#include "renderer/simulator_view.h"
 #include "renderer/image.h"
 
 namespace fc {
@@ -22,8 +25,7 @@ ConsoleMode console_mode(const std::string& option, const Display& display) {
   if (option.empty()) return ConsoleMode::Off;
   if (option == "overlay") return ConsoleMode::Overlay;
   if (option == "window") return ConsoleMode::Window;
-  if (option == "room")  // the panel's geometry and wand input are console/room_panel.h; drawing it in the channels is not done
-    throw std::invalid_argument("--console room: the console panel inside the CAVE is not drawn yet; use auto, overlay or window");
+  if (option == "room") return ConsoleMode::Room;
   if (option == "auto") return display.windows.size() == 1 && !display.wall ? ConsoleMode::Overlay : ConsoleMode::Window;
   throw std::invalid_argument("--console: \"" + option + "\" is not auto, overlay, window or room");
 }
@@ -44,8 +46,11 @@ void check_console_panel(const std::string& panel) {
   if (!panel.empty()) panel_index(panel);
 }
 
-ConsoleDriver::ConsoleDriver(ConsoleMode mode, bool visible, GlfwSession* glfw, std::filesystem::path out, const std::string& panel)
-    : mode_(mode), visible_(visible), out_(std::move(out)), console_(mode == ConsoleMode::Room ? 2.f : 1.f) {
+ConsoleDriver::ConsoleDriver(ConsoleMode mode, bool visible, const Display& display, GlfwSession* glfw, std::filesystem::path out, const std::string& panel)
+    : mode_(mode), visible_(visible), out_(std::move(out)), console_(mode == ConsoleMode::Room ? 2.f : 1.f),
+      buttons_(display.input.dtrack.value_or(DTrackConfig{})) {
+  if (mode_ == ConsoleMode::Room) room_.emplace(default_room_panel(display));
+  display_ = display;
   if (!panel.empty()) console_.select(ConsolePanel(panel_index(panel)));
   if (mode_ == ConsoleMode::Off) return;
   if (glfw && mode_ == ConsoleMode::Window) {
@@ -56,17 +61,23 @@ ConsoleDriver::ConsoleDriver(ConsoleMode mode, bool visible, GlfwSession* glfw, 
     window_ = WindowContext::create(*glfw, o, &why);
     if (!window_) throw std::runtime_error("cannot open the console window: " + why);
     pass_ = std::make_unique<GuiPass>();
+    preview_renderer_ = std::make_unique<Renderer>();
+    preview_ = std::make_unique<SimulatorView>(display_, 0.2f);
     window_->release_current();
   } else if (!glfw) {
     headless_ = HeadlessContext::create();
     pass_ = std::make_unique<GuiPass>();
+    if (mode_ == ConsoleMode::Window) preview_renderer_ = std::make_unique<Renderer>(), preview_ = std::make_unique<SimulatorView>(display_, 0.2f);
     std::filesystem::create_directories(out_);
   }
 }
 
 ConsoleDriver::~ConsoleDriver() {
   if (window_) window_->make_current();
+  if (headless_) headless_->make_current();
   pass_.reset();  // its GL objects go while their context is current
+  preview_.reset();
+  preview_renderer_.reset();
   if (window_) window_->release_current();
 }
 
@@ -80,8 +91,22 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   // F1 or Tab shows and hides the console drawn over a window (Tab only while no text field
   // of it has the keyboard).
   const bool toggle = gui.held(kGuiF1) || (gui.held(kGuiTab) && !wants_keyboard_);
-  if (toggle && !toggle_was_down_ && mode_ != ConsoleMode::Window) visible_ = !visible_;
+  if (toggle && !toggle_was_down_ && mode_ != ConsoleMode::Window && mode_ != ConsoleMode::Room) visible_ = !visible_;
   toggle_was_down_ = toggle;
+  if (room_) {  // the wand's ray on the panel is the mouse; pick clicks, grab carries it
+    gui = GuiInput{};
+    if (const std::optional<WandSample>& w = session.wand()) {
+      RoomWand wand;
+      wand.position = w->pose.position;
+      wand.orientation = w->pose.orientation;
+      wand.pick = (w->buttons >> buttons_.pick_button) & 1u;
+      wand.grab = (w->buttons >> buttons_.grab_button) & 1u;
+      wand.joystick = w->joystick;
+      gui = room_->update(wand);
+    }
+    size = room_->panel().pixels;
+    in.wand_on_console = gui.mouse.x >= 0.f || room_->grabbing();
+  }
   if (!visible_ || !session.is_master()) {
     drawn_.reset();
     return;
@@ -96,11 +121,12 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   s.style_version = session.style() ? session.style()->version : 0;
   s.triangles = session.scene() ? triangle_count(*session.scene()) : 0;
   s.frame_ms = 1000.0 * dt;
-  if (RunNavigation* n = session.navigation()) s.recording = n->recording();
+  if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name();
   ConsoleFrame f = console_.frame(s, gui, size, float(dt));
   wants_keyboard_ = f.wants_keyboard;
+  wants_mouse_ = f.wants_mouse;
   if (!f.edit.is_null()) console_.show_outcome(session.edit(f.edit).to_json());
-  if (f.actions.reset_view) in.desktop.keys |= kKeyHome;
+
   if (f.actions.save_scene) {
     try {
       const std::string text = to_json(session.spec()).dump(2) + "\n";
@@ -119,20 +145,35 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
       console_.say(std::string("export: ") + e.what());
     }
   }
-  if (f.actions.screenshot) console_.say("screenshot: the channels' images are written with --window no (headless)");
+  if (f.actions.screenshot) screenshot_ = true;
   if (mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) {
     if (f.wants_mouse) in.desktop.dragging = false, in.wand.reset();
     if (f.wants_keyboard) in.desktop.keys = 0;
   }
+  // The view's buttons act as keys would (and are recorded as them).
+  if (f.actions.reset_view) in.desktop.keys |= kKeyHome;
+  if (f.actions.next_navigation_mode) in.desktop.keys |= kKeyNextMode;
   drawn_ = std::make_shared<const GuiDrawList>(std::move(f.draw));
+}
+
+std::optional<RoomPanelImage> ConsoleDriver::room_panel() const {
+  if (!room_ || !drawn_) return std::nullopt;
+  return RoomPanelImage{drawn_, room_->panel().corners()};
 }
 
 std::shared_ptr<const GuiDrawList> ConsoleDriver::overlay() const {
   return (mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && !headless_ ? drawn_ : nullptr;
 }
 
-void ConsoleDriver::present(std::uint64_t frame, const Image* under) {
+void ConsoleDriver::present(const SessionFrame& sf, const Bounds& bounds, const Image* under) {
   if (!drawn_) return;
+  const std::uint64_t frame = sf.state.frame;
+  // The preview: the display from outside, beside the panels (the simulator's view).
+  auto preview_style = [&] {
+    preview_renderer_->set_scene(sf.scene);
+    if (sf.style) preview_renderer_->set_style(*sf.style);
+    return frame_style(View(sf.style ? sf.style->view : RenderStyle{}), sf.state);
+  };
   if (window_) {
     window_->make_current();
     int w = 0, h = 0;
@@ -141,6 +182,7 @@ void ConsoleDriver::present(std::uint64_t frame, const Image* under) {
     glViewport(0, 0, w, h);
     glClearColor(0.08f, 0.08f, 0.1f, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
+    if (preview_ && sf.scene && w > 0 && h > 0) preview_->draw(*preview_renderer_, sf.state, bounds, preview_style(), SimulatorCamera{}, 0, w, h);
     pass_->draw(*drawn_, 0, {0, 0, w, h});
     window_->swap_buffers();
     window_->release_current();
@@ -152,6 +194,8 @@ void ConsoleDriver::present(std::uint64_t frame, const Image* under) {
     if (under && under->width == gui.width && under->height == gui.height) {
       image = *under;
       image.depth.clear();
+    } else if (preview_ && sf.scene) {
+      image = preview_->render(*preview_renderer_, sf.state, bounds, preview_style(), SimulatorCamera{}, gui.width, gui.height);
     } else {
       image.width = gui.width, image.height = gui.height;
       image.pixels.assign(gui.pixels.size(), glm::vec4(0.01f, 0.01f, 0.015f, 1.f));

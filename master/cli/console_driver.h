@@ -10,8 +10,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "console/console.h"
+#include "console/room_panel.h"
 #include "core/gui_draw_list.h"
 #include "master/session/session.h"
 
@@ -21,6 +23,8 @@ class GlfwSession;
 class HeadlessContext;
 class WindowContext;
 class GuiPass;
+class Renderer;
+class SimulatorView;
 
 enum class ConsoleMode { Off, Overlay, Window, Room };
 // "" (not asked for), "auto" (over the window of a one-window display, else its own window),
@@ -33,7 +37,7 @@ class ConsoleDriver {
  public:
   // `glfw`: windows are open (the console's own window is made here, in Window mode); else
   // headless, writing its image to `out` each frame when `capture`.
-  ConsoleDriver(ConsoleMode mode, bool visible, GlfwSession* glfw, std::filesystem::path out, const std::string& panel);
+  ConsoleDriver(ConsoleMode mode, bool visible, const Display& display, GlfwSession* glfw, std::filesystem::path out, const std::string& panel);
   ~ConsoleDriver();
   ConsoleDriver(const ConsoleDriver&) = delete;
   ConsoleDriver& operator=(const ConsoleDriver&) = delete;
@@ -44,11 +48,20 @@ class ConsoleDriver {
   void update(Session& session, SessionInput& in, GuiInput gui, glm::ivec2 size, double dt);
   // What to draw over the window this frame (null: nothing).
   std::shared_ptr<const GuiDrawList> overlay() const;
+  // The panel in the room to draw in every channel this frame (Room mode).
+  std::optional<RoomPanelImage> room_panel() const;
   // After the frame is drawn: the console's own window is drawn and swapped, or headless its
   // image written as console_frame_NNNN.png.
-  // `under`: headless, the window image the console is drawn over (else a dark background).
-  void present(std::uint64_t frame, const struct Image* under = nullptr);
+  // `under`: headless, the window image the console is drawn over. In Window mode (a window of
+  // its own, or headless without `under`) the console is drawn over a small mono preview of
+  // the display from outside, every channel as the head sees it (`frame` drawn).
+  void present(const SessionFrame& frame, const Bounds& bounds, const struct Image* under = nullptr);
   bool visible() const { return visible_; }
+  // The console asked for a screenshot of every channel (once).
+  bool take_screenshot() { return std::exchange(screenshot_, false); }
+  // The console had the mouse (or the keyboard) in its last frame: not the view's then.
+  bool wants_mouse() const { return visible_ && wants_mouse_; }
+  bool wants_keyboard() const { return visible_ && wants_keyboard_; }
   ConsoleMode mode() const { return mode_; }
   Console& console() { return console_; }
 
@@ -58,10 +71,15 @@ class ConsoleDriver {
   std::filesystem::path out_;
   Console console_;
   std::shared_ptr<const GuiDrawList> drawn_;
-  bool toggle_was_down_ = false, wants_keyboard_ = false;
+  bool toggle_was_down_ = false, wants_keyboard_ = false, wants_mouse_ = false, screenshot_ = false;
   std::unique_ptr<WindowContext> window_;     // Window mode with a display
   std::unique_ptr<HeadlessContext> headless_;  // headless capture
   std::unique_ptr<GuiPass> pass_;
+  std::unique_ptr<Renderer> preview_renderer_;  // Window mode: the preview, in the console's context
+  std::unique_ptr<SimulatorView> preview_;
+  std::optional<RoomPanelControl> room_;  // Room mode: the panel and its wand
+  DTrackConfig buttons_;                  // which flystick buttons pick and grab
+  Display display_;
 };
 
 }  // namespace fc

@@ -27,6 +27,7 @@
 #include "renderer/channel_frustum.h"
 #include "renderer/display_threads.h"
 #include "renderer/gl/headless_context.h"
+#include "renderer/gui_pass.h"
 #include "renderer/simulator_view.h"
 
 #define GLFW_INCLUDE_NONE
@@ -139,7 +140,7 @@ void write_image(const Image& img, const std::filesystem::path& dir, const std::
   write_exr(dir / (stem + suffix + ".exr"), img);
 }
 
-int simulate(const RunCommand& c, const Display& display, Session& session, GlfwSession* glfw) {
+int simulate(const RunCommand& c, const Display& display, Session& session, GlfwSession* glfw, ConsoleMode console_as) {
   const glm::ivec2 size = parse_size_option(c.simulator_size, "--simulator-size", 16, 8192);
   const int w = size.x, h = size.y;
   std::unique_ptr<WindowContext> window;
@@ -155,7 +156,15 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
     headless = HeadlessContext::create();
     std::filesystem::create_directories(c.out);
   }
+  // The console over the simulator window (F1 opens it), or on its panel in the simulated room,
+  // worked by the simulated wand (the right mouse button aims, P clicks, G grabs the panel).
+  std::unique_ptr<ConsoleDriver> console;
+  if (console_as != ConsoleMode::Off || window)
+    console = std::make_unique<ConsoleDriver>(console_as == ConsoleMode::Window ? ConsoleMode::Overlay : console_as, console_as != ConsoleMode::Off, display, glfw,
+                                              c.out, c.console_panel);
+  if (headless) headless->make_current();  // the console's capture has a context of its own
   Renderer renderer;
+  GuiPass gui;
   SimulatorView view(display, std::min(1.f, 512.f / float(std::max(display.windows[0].size.x, display.windows[0].size.y))));
   SimulatorInput input;
   input.head = display.head;
@@ -163,13 +172,23 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
   double last_time = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t frames = 0;
+  double last_console = 0.0;
   for (;; ++frames) {
     SessionInput in;
     in.close = window && window->should_close();
     // GLFW input is read here, on the main thread; the session gets it as plain events.
-    if (window) input.update(*window, float(clock_seconds(t0) - last_time)), last_time = clock_seconds(t0);
+    const bool mouse_free = !console || !console->wants_mouse();
+    if (window && mouse_free) input.update(*window, float(clock_seconds(t0) - last_time));
+    if (window) last_time = clock_seconds(t0);
     if (window) in.desktop = read_desktop_input(*window), in.desktop.dragging = false;  // the left button orbits the outside camera here
-    if (window && !display.input.dtrack) in.wand = input.wand(*window);
+    if (window && !display.input.dtrack && mouse_free) in.wand = input.wand(*window);
+    if (console) {
+      int fw = w, fh = h;
+      if (window) window->framebuffer_size(fw, fh);
+      console->update(session, in, window ? read_gui_input(*window) : GuiInput{}, {fw, fh}, frames ? clock_seconds(t0) - last_console : 1.0 / 60.0);
+      last_console = clock_seconds(t0);
+      if (headless) headless->make_current();
+    }
     in.head = input.head;
     if (input.head.position != last_head.position || input.head.orientation != last_head.orientation) in.moved_head = input.head;
     last_head = input.head;
@@ -177,15 +196,26 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
     if (f.stop) break;
     renderer.set_scene(f.scene);
     renderer.set_style(*f.style);
-    const View style = frame_style(View(f.style->view), f.state);
+    View style = frame_style(View(f.style->view), f.state);
+    Bounds bounds = session.bounds();  // the channels' depth ranges hold the console's panel too
+    if (const std::optional<RoomPanelImage> room = console ? console->room_panel() : std::nullopt) {
+      style.panel_texture = gui.draw_to_texture(*room->gui);
+      const glm::mat4 world_from_room = glm::inverse(f.state.room_from_world);
+      for (std::size_t k = 0; k < 4; ++k) style.panel_corners[k] = glm::vec3(world_from_room * glm::vec4(room->corners[k], 1.f));
+      for (const glm::vec3& p : style.panel_corners) bounds.add(p);
+    }
+    const std::shared_ptr<const GuiDrawList> overlay = console ? console->overlay() : nullptr;
     if (window) {
       int fw = 0, fh = 0;
       window->framebuffer_size(fw, fh);
-      if (fw > 0 && fh > 0) view.draw(renderer, f.state, session.bounds(), style, input.camera, 0, fw, fh);
+      if (fw > 0 && fh > 0) view.draw(renderer, f.state, bounds, style, input.camera, 0, fw, fh);
+      if (overlay && fw > 0 && fh > 0) gui.draw(*overlay, 0, {0, 0, fw, fh});
       window->swap_buffers();
       glfw->poll_events();
     } else {
-      write_image(view.render(renderer, f.state, session.bounds(), style, input.camera, w, h), c.out, "simulator", f.state.frame);
+      const Image image = view.render(renderer, f.state, bounds, style, input.camera, w, h);
+      write_image(image, c.out, "simulator", f.state.frame);
+      if (console) console->present(f, bounds, console_as == ConsoleMode::Room ? nullptr : &image), headless->make_current();
     }
     session.swapped();
   }
@@ -265,12 +295,12 @@ CommandRun add_run_command(CLI::App& app) {
     o.input = c.input;
     apply_edit_options(c.edit, o);
     Session session(std::move(o), display, *transport);
-    if (c.simulate) return simulate(c, display, session, glfw.get());
+    if (c.simulate) return simulate(c, display, session, glfw.get(), console_as);
     DisplayThreads threads(display, windows, session.style()->view, glfw.get(), transport->before_swap());
     // The console, on the master: asked for, or over a desktop window where F1 opens it.
     std::unique_ptr<ConsoleDriver> console;
     if (session.is_master() && (console_as != ConsoleMode::Off || (glfw && !windows.empty())))
-      console = std::make_unique<ConsoleDriver>(console_as, console_as != ConsoleMode::Off, glfw.get(), c.out, c.console_panel);
+      console = std::make_unique<ConsoleDriver>(console_as, console_as != ConsoleMode::Off, display, glfw.get(), c.out, c.console_panel);
     auto last_frame = std::chrono::steady_clock::now();
     if (!glfw) std::filesystem::create_directories(c.out);
     std::ofstream log;
@@ -293,12 +323,25 @@ CommandRun add_run_command(CLI::App& app) {
       }
       const SessionFrame f = session.next_frame(in);
       if (f.stop) break;
-      threads.draw_frame(f.state, f.scene, f.style, console ? console->overlay() : nullptr);
+      const bool screenshot = glfw && console && console->take_screenshot();
+      if (screenshot) threads.capture_next_frame();
+      threads.draw_frame(f.state, f.scene, f.style, console ? console->overlay() : nullptr, console ? console->room_panel() : std::nullopt);
+      if (screenshot) {  // every window's image and every eye view's, as headless runs write them
+        std::filesystem::create_directories(c.out);
+        const std::vector<WindowFrame> images = threads.last_frames();
+        for (std::size_t k = 0; k < windows.size(); ++k) {
+          const Window& w = display.windows[std::size_t(windows[k])];
+          const std::string stem = "screenshot_" + file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
+          write_image(images[k].image, c.out, stem, f.state.frame);
+          for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), f.state.frame);
+        }
+        console->console().say("screenshot: wrote " + c.out + "/screenshot_*_frame_" + std::to_string(f.state.frame) + " (PNG and EXR)");
+      }
       session.swapped();
-      if (console && glfw) console->present(f.state.frame);
+      if (console && glfw) console->present(f, session.bounds());
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
-        if (console) console->present(f.state.frame, console_as == ConsoleMode::Overlay && !images.empty() ? &images[0].image : nullptr);
+        if (console) console->present(f, session.bounds(), console_as == ConsoleMode::Overlay && !images.empty() ? &images[0].image : nullptr);
         for (std::size_t k = 0; k < windows.size(); ++k) {
           const Window& w = display.windows[std::size_t(windows[k])];
           const std::string stem = file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);

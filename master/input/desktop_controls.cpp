@@ -16,6 +16,7 @@ SixAxis desktop_axes(const DesktopInput& now, const DesktopInput& before) {
     k.axes[3] = std::clamp(-float(now.cursor.y - before.cursor.y) / 50.f, -1.f, 1.f);
   }
   if (now.keys & kKeyHome) k.buttons |= 1u << unsigned(InputAction::Reset);
+  if (now.keys & kKeyNextMode) k.buttons |= 1u << unsigned(InputAction::NextMode);
   return k;
 }
 

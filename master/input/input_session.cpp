@@ -210,6 +210,8 @@ InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& k
   n.pick = pressed & bit(InputAction::Pick);
   n.wand = wand_;
   if (joystick_.size() >= 2) n.wand_turn = joystick_[0], n.wand_forward = joystick_[1];
+  out.flystick_buttons = flystick_buttons_;
+  out.joystick_forward = joystick_.size() >= 2 ? joystick_[1] : 0.f;
   if (head_) n.head = *head_;
   out.head = head_;
   out.tracker_latency = latency_;

@@ -27,6 +27,10 @@ struct InputFrame {
   std::optional<double> tracker_latency;  // seconds, as DTrack reports it for its last packet
   // When the newest tracker packet this frame uses arrived (live only).
   std::optional<std::chrono::steady_clock::time_point> packet_arrival;
+  // The flystick's buttons (or the simulated wand's) and its joystick's forward axis, raw:
+  // what the operator console on a panel in the room is worked with.
+  std::uint32_t flystick_buttons = 0;
+  float joystick_forward = 0.f;
 };
 
 struct SimulatedWand {

@@ -66,8 +66,8 @@ std::optional<std::uint64_t> RunNavigation::playback_frames() const {
 }
 
 RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
-                                          const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head) {
-  Frame out = frame_of_input(frame, time, phase, head, keys, wand, moved_head);
+                                          const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head, bool wand_on_console) {
+  Frame out = frame_of_input(frame, time, phase, head, keys, wand, moved_head, wand_on_console);
   check_head_inside(out.head);
   return out;
 }
@@ -88,7 +88,8 @@ void RunNavigation::check_head_inside(const HeadPose& head) {
 }
 
 RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
-                                                   const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head) {
+                                                   const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head,
+                                                   bool wand_on_console) {
   Frame out;
   out.head = head;
   if (!session_) {  // the demo: the scene turning about the vertical through its centre
@@ -104,6 +105,9 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
   InputFrame in = session_->poll(frame, time, keys, wand, moved_head);
   if (in.head) out.head = *in.head;
   out.wand = in.navigation.wand;
+  out.wand_buttons = in.flystick_buttons;
+  out.wand_joystick = in.joystick_forward;
+  if (wand_on_console) in.navigation.grab = in.navigation.pick = false, in.navigation.wand_turn = in.navigation.wand_forward = 0.f;
   in.navigation.head = out.head;
   in.navigation.dt = frame == 0 ? 0.0 : std::max(0.0, time - last_time_);
   last_time_ = time;
@@ -124,6 +128,11 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
   if (in.tracker_latency) latencies_.tracker.push_back(*in.tracker_latency);
   pending_arrival_ = in.packet_arrival;
   return out;
+}
+
+std::string RunNavigation::mode_name() const {
+  if (!navigation_) return std::string(navigation_mode_name(config_.mode())) + " (the demo turns until input comes)";
+  return navigation_mode_name(navigation_->mode());
 }
 
 void RunNavigation::record(const InputEvent& event) {

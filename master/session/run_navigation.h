@@ -38,11 +38,15 @@ class RunNavigation {
     glm::mat4 room_from_world{1.f};
     HeadPose head;
     std::optional<HeadPose> wand;  // the tracked wand, in the room
+    std::uint32_t wand_buttons = 0;  // numbered as the flystick's
+    float wand_joystick = 0.f;       // its forward axis
   };
   // `head`: the head when nothing tracks it (the display's, or the simulator's).
   // `moved_head`: the simulator's head when it moved this frame (recorded and played back).
+  // `wand_on_console`: the wand works the operator console's panel this frame, so its buttons
+  // and joystick do not navigate (or pick).
   Frame frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys = {},
-              const std::optional<SimulatedWand>& wand = {}, const std::optional<HeadPose>& moved_head = {});
+              const std::optional<SimulatedWand>& wand = {}, const std::optional<HeadPose>& moved_head = {}, bool wand_on_console = false);
   // The frame just made has been swapped: its tracker packet's latency is complete.
   void swapped();
   // The scene picking reads (and the lines as numbered in it, when it holds them unsplit).
@@ -60,6 +64,8 @@ class RunNavigation {
   // come back from a recording played back.
   void record(const InputEvent& event);
   bool recording() const { return recorder_ != nullptr; }
+  // The navigation mode now (orbit, fly, walk), once input has taken over from the demo.
+  std::string mode_name() const;
   const std::vector<InputEvent>& played_session_events() const { return session_events_; }
 
  private:
@@ -82,7 +88,7 @@ class RunNavigation {
   // front of it, renderer/channel_frustum.h).
   void check_head_inside(const HeadPose& head);
   Frame frame_of_input(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
-                       const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head);
+                       const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head, bool wand_on_console);
   std::vector<Screen> screens_;
   Stereo stereo_;
   std::vector<bool> head_outside_;

@@ -220,11 +220,13 @@ SessionFrame Session::next_frame(const SessionInput& in) {
     }
     if (navigation_) {
       const RunNavigation::Frame n = navigation_->frame(frame, f.time, f.phase, in.head.value_or(display_->head), desktop_axes(in.desktop, last_desktop_),
-                                                        in.wand, in.moved_head);
+                                                        in.wand, in.moved_head, in.wand_on_console);
       f.head_position = n.head.position;
       f.head_orientation = n.head.orientation;
       f.room_from_world = n.room_from_world;
       if (n.wand) f.wand_visible = 1, f.wand_position = n.wand->position, f.wand_orientation = n.wand->orientation;
+      wand_.reset();
+      if (n.wand) wand_ = WandSample{*n.wand, n.wand_buttons, n.wand_joystick};
     }
     last_desktop_ = in.desktop;
     f.scene_version = scene_->version;

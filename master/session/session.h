@@ -65,6 +65,14 @@ struct SessionInput {
   std::optional<HeadPose> head;        // the simulator's head (else the display's)
   std::optional<HeadPose> moved_head;  // the simulator's head, when it moved (recorded)
   std::optional<SimulatedWand> wand;   // the simulator's wand
+  bool wand_on_console = false;        // the wand works the console's panel: it does not navigate
+};
+
+// The tracked (or simulated) wand of the last frame, in the room, with its raw buttons.
+struct WandSample {
+  HeadPose pose;
+  std::uint32_t buttons = 0;  // numbered as the flystick's
+  float joystick = 0.f;       // forward axis
 };
 
 struct SessionFrame {
@@ -130,6 +138,8 @@ class Session {
   // The master's input and navigation (latencies, the tracker's port); null elsewhere.
   RunNavigation* navigation() { return navigation_ ? &*navigation_ : nullptr; }
   void report() const;
+  // The wand of the last frame (none when no wand is tracked or simulated).
+  const std::optional<WandSample>& wand() const { return wand_; }
 
  private:
   void apply_due_edits(std::uint64_t frame);
@@ -167,6 +177,7 @@ class Session {
   StageKeys built_keys_;
   std::shared_ptr<const std::vector<Attribute>> line_attributes_;
   std::optional<BuildProgress> progress_;
+  std::optional<WandSample> wand_;
 };
 
 }  // namespace fc

@@ -39,8 +39,12 @@ struct Driver {
   Console console;
   ConsoleState state;
   std::vector<nlohmann::json> edits;
+  int resets = 0, next_modes = 0, screenshots = 0;
+  std::vector<std::string> saves;
   ConsoleFrame step(const GuiInput& in) {
     ConsoleFrame f = console.frame(state, in, kSize, 1.f / 60.f);
+    resets += f.actions.reset_view, next_modes += f.actions.next_navigation_mode, screenshots += f.actions.screenshot;
+    if (f.actions.save_scene) saves.push_back(*f.actions.save_scene);
     if (!f.edit.is_null()) {
       edits.push_back(f.edit);
       state.spec = patched_spec(state.spec, f.edit);  // as the session applies it
@@ -230,6 +234,21 @@ TEST(Console, OnlyOneEditPerFrameWhateverChanged) {
   EXPECT_FLOAT_EQ(d.state.spec.render.material.opacity_map[0], 0.2f);
 }
 
+TEST(Console, TheViewPanelsButtonsAreRequestsNotEdits) {
+  Driver d;
+  d.state = state_of(SceneSpec{});
+  d.state.scene_file = "saved.json";
+  d.console.select(ConsolePanel::View);
+  d.step({});
+  d.click(centre(d.rect("Reset view")));
+  d.click(centre(d.rect("Next navigation mode")));
+  d.click(centre(d.rect("Save")));
+  EXPECT_TRUE(d.edits.empty());
+  EXPECT_EQ(d.resets, 1);
+  EXPECT_EQ(d.next_modes, 1);
+  EXPECT_EQ(d.saves, std::vector<std::string>{"saved.json"});
+}
+
 TEST(RoomPanel, AWandAimedAtAPanelPointHitsItsPixel) {
   const Display display = load_display(std::string(FC_TEST_DATA_DIR) + "/../../config/displays/cave4.json");
   const RoomPanel panel = default_room_panel(display);
@@ -256,8 +275,8 @@ TEST(RoomPanel, TheWandClicksWhereItPointsAndGrabCarriesThePanel) {
   w.position = {0.f, 1.3f, 0.f};  // 1 m in front of the default panel, pointing at its centre
   w.pick = true;
   GuiInput in = control.update(w);
-  EXPECT_NEAR(in.mouse.x, 430.f, 0.5f);
-  EXPECT_NEAR(in.mouse.y, 322.5f, 0.5f);
+  EXPECT_NEAR(in.mouse.x, 480.f, 0.5f);
+  EXPECT_NEAR(in.mouse.y, 360.f, 0.5f);
   EXPECT_TRUE(in.buttons[0]);
   // Grabbed and carried 0.5 m to the right, the panel comes along; let go, it stays.
   w.pick = false, w.grab = true;

@@ -172,6 +172,33 @@ TEST(Session, AnEditBackToTheBuiltGeometryCancelsTheRebuild) {
   EXPECT_FALSE(s.rebuilding());
 }
 
+TEST(Session, TheWandWorksTheConsolePanelInsteadOfNavigatingWhenItIsOnIt) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  auto grab_and_move = [&](bool on_console) {
+    Session s(small_tornado(), display, transport);
+    SessionInput in;
+    SimulatedWand w;
+    w.pose.position = {0.f, 1.2f, -0.3f};
+    w.buttons = 1u << DTrackConfig{}.grab_button;
+    in.wand = w;
+    in.wand_on_console = on_console;
+    const glm::mat4 before = s.next_frame(in).state.room_from_world;
+    EXPECT_TRUE(s.wand());
+    EXPECT_EQ(s.wand()->buttons, w.buttons);  // the console sees the buttons either way
+    EXPECT_EQ(s.wand()->pose.position, w.pose.position);
+    for (int i = 1; i <= 3; ++i) {
+      in.wand->pose.position.x += 0.1f;
+      s.next_frame(in);
+    }
+    return std::make_pair(before, s.next_frame(in).state.room_from_world);
+  };
+  const auto [grabbed_before, grabbed_after] = grab_and_move(false);
+  EXPECT_NE(grabbed_before, grabbed_after);  // grabbing the world drags it along
+  const auto [console_before, console_after] = grab_and_move(true);
+  EXPECT_EQ(console_before, console_after);  // on the console, the grab button is the console's
+}
+
 TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
   const Display display = load_display(kDesktop);
   LocalTransport transport;
