@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
@@ -40,6 +42,12 @@ struct ConsoleState {
   std::string navigation;  // the navigation mode, as the session says it
   bool recording = false;
   std::string scene_file = "scene.json";  // where "save" writes by default
+  // The 3D view the console is drawn over (desktop window): clip coordinates from world, and
+  // where its viewport is in the console's pixels (x0, y0 from the top left, width, height).
+  // With it the Seeds panel puts handles on the rake, plane and box to drag.
+  std::optional<glm::mat4> clip_from_world;
+  glm::vec3 domain_lo{0.f}, domain_hi{1.f};  // the data's box (world): new rakes and planes go in it
+  glm::vec4 viewport{0.f};
 };
 
 // Requests that are not edits of the scene, for the session's owner to carry out.

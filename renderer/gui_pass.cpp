@@ -7,16 +7,14 @@
 
 #include <glm/common.hpp>
 
+#include "core/colormap.h"
 #include "renderer/gl/program.h"
 
 namespace fc {
 
 namespace {
-float to_linear(float s) { return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f); }
-float to_srgb(float l) {
-  l = std::clamp(l, 0.f, 1.f);
-  return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.f / 2.4f) - 0.055f;
-}
+float to_linear(float s) { return srgb_to_linear(s); }
+float to_srgb(float l) { return linear_to_srgb(std::clamp(l, 0.f, 1.f)); }
 
 // Grows `buffer` to at least `bytes` (doubling), then writes `data`.
 void fill(GlBuffer& buffer, std::size_t& capacity, const void* data, std::size_t bytes) {

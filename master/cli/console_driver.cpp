@@ -120,8 +120,24 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   s.scene_version = session.scene() ? session.scene()->version : 0;
   s.style_version = session.style() ? session.style()->version : 0;
   s.triangles = session.scene() ? triangle_count(*session.scene()) : 0;
+  if (session.scene()) {
+    const Bounds domain = framing_bounds(*session.scene());
+    if (!domain.empty) s.domain_lo = domain.lo, s.domain_hi = domain.hi;
+  }
   s.frame_ms = 1000.0 * dt;
   if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name();
+  // Over a one-window display, the seeding handles sit in that window's (first) eye view.
+  if ((mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && display_.windows.size() == 1 && last_state_) {
+    const Window& w = display_.windows[0];
+    const std::vector<EyeView> views = eye_views(w, display_.stereo);
+    if (!views.empty()) {
+      const EyeView& ev = views[0];
+      const View v = eye_view(display_, w, ev, HeadPose{last_state_->head_position, last_state_->head_orientation}, last_state_->room_from_world,
+                              last_bounds_, View{});
+      s.clip_from_world = v.projection * v.view;
+      s.viewport = glm::vec4(float(ev.viewport.x), float(size.y - ev.viewport.y - ev.viewport.w), float(ev.viewport.z), float(ev.viewport.w));
+    }
+  }
   ConsoleFrame f = console_.frame(s, gui, size, float(dt));
   wants_keyboard_ = f.wants_keyboard;
   wants_mouse_ = f.wants_mouse;
@@ -166,6 +182,8 @@ std::shared_ptr<const GuiDrawList> ConsoleDriver::overlay() const {
 }
 
 void ConsoleDriver::present(const SessionFrame& sf, const Bounds& bounds, const Image* under) {
+  last_state_ = sf.state;
+  last_bounds_ = bounds;
   if (!drawn_) return;
   const std::uint64_t frame = sf.state.frame;
   // The preview: the display from outside, beside the panels (the simulator's view).

@@ -80,6 +80,8 @@ class ConsoleDriver {
   std::optional<RoomPanelControl> room_;  // Room mode: the panel and its wand
   DTrackConfig buttons_;                  // which flystick buttons pick and grab
   Display display_;
+  std::optional<FrameState> last_state_;  // the frame drawn last, and its bounds: the view the handles sit in
+  Bounds last_bounds_;
 };
 
 }  // namespace fc

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -247,6 +248,35 @@ TEST(Console, TheViewPanelsButtonsAreRequestsNotEdits) {
   EXPECT_EQ(d.resets, 1);
   EXPECT_EQ(d.next_modes, 1);
   EXPECT_EQ(d.saves, std::vector<std::string>{"saved.json"});
+}
+
+TEST(Console, DraggingTheRakesHandleInTheViewMovesItsEndInTheScreensPlane) {
+  Driver d;
+  d.state = state_of(scene_spec_from_json(nlohmann::json::parse(R"({"seeding": {"placement": "line", "rake": [0.2, 0.5, 0.5, 0.8, 0.5, 0.5]}})")));
+  // The view: looking down -z at the unit box, x across 800 pixels from x = 480 of the console's area.
+  d.state.clip_from_world = glm::ortho(0.f, 1.f, 0.f, 1.f, -2.f, 2.f);
+  d.state.viewport = {480.f, 0.f, 800.f, 720.f};
+  d.console.select(ConsolePanel::Seeds);
+  d.step({});
+  const glm::vec2 from = centre(d.rect("seed handle/1"));
+  EXPECT_NEAR(from.x, 480.f + 0.8f * 800.f, 0.5f);
+  EXPECT_NEAR(from.y, 360.f, 0.5f);
+  GuiInput in;
+  in.mouse = from;
+  d.step(in);
+  in.buttons[0] = true;
+  d.step(in);
+  in.mouse = from + glm::vec2(-80.f, -72.f);  // 0.1 left, 0.1 up
+  d.step(in);
+  in.buttons[0] = false;
+  d.step(in);
+  ASSERT_FALSE(d.edits.empty());
+  const std::array<float, 6> rake = d.state.spec.seeding.rake.value();
+  EXPECT_NEAR(rake[3], 0.7f, 1e-4f);
+  EXPECT_NEAR(rake[4], 0.6f, 1e-4f);
+  EXPECT_NEAR(rake[5], 0.5f, 1e-4f);  // at its depth
+  EXPECT_FLOAT_EQ(rake[0], 0.2f);     // the other end stays
+  for (const nlohmann::json& e : d.edits) EXPECT_EQ(e.begin().key(), "seeding") << e.dump();
 }
 
 TEST(RoomPanel, AWandAimedAtAPanelPointHitsItsPixel) {
