@@ -28,6 +28,13 @@
 
 namespace fc {
 
+// The GPU time of one window's passes in a recent frame (the master's own windows).
+struct WindowTiming {
+  std::string window;
+  int draws = 0;  // eye views drawn
+  double opaque_ms = 0, outlines_ms = 0, transparent_ms = 0, total_ms = 0;
+};
+
 // What the console shows of the session.
 struct ConsoleState {
   SceneSpec spec;        // with every applied edit
@@ -42,6 +49,7 @@ struct ConsoleState {
   std::string navigation;  // the navigation mode, as the session says it
   bool recording = false;
   std::string scene_file = "scene.json";  // where "save" writes by default
+  std::vector<WindowTiming> timings;
   // The 3D view the console is drawn over (desktop window): clip coordinates from world, and
   // where its viewport is in the console's pixels (x0, y0 from the top left, width, height).
   // With it the Seeds panel puts handles on the rake, plane and box to drag.

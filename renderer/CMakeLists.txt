@@ -17,6 +17,7 @@ add_library(fc_renderer STATIC
   frustum_split.cpp
   gui_pass.cpp
   pass_state.cpp
+  pass_timer.cpp
   image.cpp
   line_pass.cpp
   line_buffers.cpp

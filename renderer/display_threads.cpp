@@ -43,6 +43,7 @@ struct DisplayThreads::Shared {
   mutable std::mutex mutex;  // guards the records below
   std::vector<WindowFrame> frames;
   std::vector<SwapRecord> swaps;
+  std::vector<PassTimes> pass_times;
   std::exception_ptr error;
   std::atomic<bool> closed{false};
   DesktopInput desktop;  // guarded by mutex
@@ -92,6 +93,7 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
   s.style = View(style);
   s.glfw = glfw;
   s.frames.resize(windows_.size());
+  s.pass_times.resize(windows_.size());
   for (int w : windows_)
     if (w < 0 || w >= int(display.windows.size())) throw std::invalid_argument("no window " + std::to_string(w) + " in the display");
   if (glfw) {
@@ -205,6 +207,13 @@ void DisplayThreads::start_thread(std::size_t i) {
           fail();
         }
       }
+      if (!failed && renderer) {
+        const PassTimes t = renderer->take_pass_times();
+        if (t.draws) {
+          std::lock_guard lock(s.mutex);
+          s.pass_times[i] = t;
+        }
+      }
       s.rendered.arrive_and_wait();  // every window has drawn this frame: swap together
       // Swapping may happen on any thread; input is read on the main thread (draw_frame).
       if (!failed && !s.contexts.empty()) s.contexts[i]->swap_buffers();
@@ -245,7 +254,7 @@ void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const S
     // GLFW reads events and input on the main thread only.
     s.glfw->poll_events();
     for (const auto& c : s.contexts)
-      if (c->should_close()) s.closed = true;
+      if (escape_closes_ ? c->should_close() : c->close_clicked()) s.closed = true;
     if (!s.contexts.empty()) {
       const DesktopInput in = read_desktop_input(*s.contexts[0]);
       const GuiInput gui = read_gui_input(*s.contexts[0]);
@@ -275,6 +284,11 @@ glm::ivec2 DisplayThreads::first_window_size() const {
 std::vector<WindowFrame> DisplayThreads::last_frames() const {
   std::lock_guard lock(shared_->mutex);
   return shared_->frames;
+}
+
+std::vector<PassTimes> DisplayThreads::pass_times() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->pass_times;
 }
 
 std::vector<SwapRecord> DisplayThreads::swaps() const {

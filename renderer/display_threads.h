@@ -19,6 +19,7 @@
 #include "core/scene.h"
 #include "core/scene_style.h"
 #include "renderer/display_frame.h"
+#include "renderer/pass_timer.h"
 #include "renderer/gl/window_context.h"
 #include "renderer/view.h"
 
@@ -63,7 +64,11 @@ class DisplayThreads {
   // `windows` order).
   std::vector<WindowFrame> last_frames() const;
   std::vector<SwapRecord> swaps() const;  // every swap so far, in order
+  // Per driven window, the GPU time of its passes in the newest frames the GPU has finished.
+  std::vector<PassTimes> pass_times() const;
   bool should_close() const;              // a window was closed (or Escape pressed)
+  // Whether Escape closes the windows (not while the console's text field has the keyboard).
+  void set_escape_closes(bool closes) { escape_closes_ = closes; }
   // The desktop's controls in the first window at its last swap (windows only).
   DesktopInput desktop_input() const;
   // The first window's keys, mouse, scrolling and text at its last swap, for the console, and
@@ -78,6 +83,7 @@ class DisplayThreads {
   std::vector<int> windows_;
   std::unique_ptr<Shared> shared_;
   bool capture_next_ = false;
+  bool escape_closes_ = true;
 };
 
 }  // namespace fc

@@ -39,6 +39,7 @@ struct Renderer::State {
   std::vector<std::unique_ptr<FrameTargets>> targets;
   FrameTargets* current = nullptr;
   GlVertexArray fullscreen_vao;
+  PassTimer timer;
   View last;  // the last view drawn, for capture
   glm::mat4 last_projection{1.f};
   glm::vec4 pixel_to_ndc{0.f};  // ndc = (pixel + 0.5) * xy + zw
@@ -231,8 +232,11 @@ void Renderer::draw(const View& v) {
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
   const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get()};
   const bool opaque_depth = writes_opaque_depth(in);
+  s.timer.begin();
   if (opaque_depth) draw_opaque_pass(in);
+  s.timer.mark(1);
   if (opaque_depth && v.outlines) draw_outline_pass(in);
+  s.timer.mark(2);
   if (has_transparent(in)) {
     switch (v.transparency) {
       case View::Transparency::Blended: draw_blended_pass(in); break;
@@ -240,9 +244,12 @@ void Renderer::draw(const View& v) {
       default: draw_mboit_passes(in); break;
     }
   }
+  s.timer.mark(3);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
 }
+
+PassTimes Renderer::take_pass_times() { return state_->timer.take(); }
 
 Image Renderer::render(const View& v, bool with_depth) {
   draw(v);

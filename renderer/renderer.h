@@ -13,6 +13,7 @@
 #include "core/scene.h"
 #include "core/scene_style.h"
 #include "renderer/image.h"
+#include "renderer/pass_timer.h"
 #include "renderer/view.h"
 
 namespace fc {
@@ -48,6 +49,8 @@ class Renderer {
   // writing only the colour channels in `mask` (anaglyph stereo).
   void present(unsigned framebuffer, unsigned draw_buffer, const glm::ivec4& viewport, const glm::bvec3& mask = glm::bvec3(true)) const;
   Image render(const View& view, bool with_depth = false);
+  // The GPU time of the passes of the draws finished since the last call (never waits).
+  PassTimes take_pass_times();
   // The last draw (without guard band) copied into `texture`, an RGBA32F 2D texture of its size.
   void copy_color_to(unsigned texture) const;
 

@@ -13,6 +13,17 @@ void view_panel(PanelContext& c) {
     ImGui::PlotLines("frame ms", c.memory.frame_ms.data(), int(c.memory.frame_ms.size()), 0, nullptr, 0.f, FLT_MAX, ImVec2(ImGui::CalcItemWidth(), 50.f));
   ImGui::Text("%zu triangles, scene version %llu, style version %llu", s.triangles, static_cast<unsigned long long>(s.scene_version),
               static_cast<unsigned long long>(s.style_version));
+  if (!s.timings.empty() && ImGui::BeginTable("pass times", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
+    for (const char* h : {"GPU ms", "opaque", "outlines", "transparent", "total"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const WindowTiming& t : s.timings) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%s (%d)", t.window.c_str(), t.draws);
+      for (double ms : {t.opaque_ms, t.outlines_ms, t.transparent_ms, t.total_ms}) ImGui::TableNextColumn(), ImGui::Text("%.2f", ms);
+    }
+    ImGui::EndTable();
+  }
   if (!s.navigation.empty()) ImGui::Text("navigation: %s", s.navigation.c_str());
   if (ImGui::Button("Next navigation mode")) c.actions.next_navigation_mode = true;
   track(c, "Next navigation mode");

@@ -125,6 +125,8 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
     if (!domain.empty) s.domain_lo = domain.lo, s.domain_hi = domain.hi;
   }
   s.frame_ms = 1000.0 * dt;
+  s.timings = timings_;
+  if (last_state_) s.frame = last_state_->frame + 1;
   if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name();
   // Over a one-window display, the seeding handles sit in that window's (first) eye view.
   if ((mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && display_.windows.size() == 1 && last_state_) {

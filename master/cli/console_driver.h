@@ -59,6 +59,8 @@ class ConsoleDriver {
   bool visible() const { return visible_; }
   // The console asked for a screenshot of every channel (once).
   bool take_screenshot() { return std::exchange(screenshot_, false); }
+  // The GPU pass times of the master's windows, shown in the View panel.
+  void set_timings(std::vector<WindowTiming> timings) { timings_ = std::move(timings); }
   // The console had the mouse (or the keyboard) in its last frame: not the view's then.
   bool wants_mouse() const { return visible_ && wants_mouse_; }
   bool wants_keyboard() const { return visible_ && wants_keyboard_; }
@@ -80,6 +82,7 @@ class ConsoleDriver {
   std::optional<RoomPanelControl> room_;  // Room mode: the panel and its wand
   DTrackConfig buttons_;                  // which flystick buttons pick and grab
   Display display_;
+  std::vector<WindowTiming> timings_;
   std::optional<FrameState> last_state_;  // the frame drawn last, and its bounds: the view the handles sit in
   Bounds last_bounds_;
 };

@@ -175,7 +175,7 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
   double last_console = 0.0;
   for (;; ++frames) {
     SessionInput in;
-    in.close = window && window->should_close();
+    in.close = window && (console && console->wants_keyboard() ? window->close_clicked() : window->should_close());
     // GLFW input is read here, on the main thread; the session gets it as plain events.
     const bool mouse_free = !console || !console->wants_mouse();
     if (window && mouse_free) input.update(*window, float(clock_seconds(t0) - last_time));
@@ -325,6 +325,7 @@ CommandRun add_run_command(CLI::App& app) {
       if (f.stop) break;
       const bool screenshot = glfw && console && console->take_screenshot();
       if (screenshot) threads.capture_next_frame();
+      threads.set_escape_closes(!console || !console->wants_keyboard());
       threads.draw_frame(f.state, f.scene, f.style, console ? console->overlay() : nullptr, console ? console->room_panel() : std::nullopt);
       if (screenshot) {  // every window's image and every eye view's, as headless runs write them
         std::filesystem::create_directories(c.out);
@@ -338,6 +339,16 @@ CommandRun add_run_command(CLI::App& app) {
         console->console().say("screenshot: wrote " + c.out + "/screenshot_*_frame_" + std::to_string(f.state.frame) + " (PNG and EXR)");
       }
       session.swapped();
+      if (console) {
+        std::vector<WindowTiming> timings;
+        const std::vector<PassTimes> times = threads.pass_times();
+        for (std::size_t k = 0; k < times.size() && k < windows.size(); ++k) {
+          const Window& w = display.windows[std::size_t(windows[k])];
+          timings.push_back({w.name.empty() ? "window " + std::to_string(windows[k]) : w.name, times[k].draws, times[k].opaque_ms, times[k].outlines_ms,
+                             times[k].transparent_ms, times[k].total_ms});
+        }
+        console->set_timings(std::move(timings));
+      }
       if (console && glfw) console->present(f, session.bounds());
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();

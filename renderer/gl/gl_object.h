@@ -7,7 +7,7 @@
 
 namespace fc {
 
-enum class GlKind { Buffer, Texture, Framebuffer, Renderbuffer, VertexArray, Program, Shader };
+enum class GlKind { Buffer, Texture, Framebuffer, Renderbuffer, VertexArray, Program, Shader, Query };
 
 template <GlKind K>
 class GlObject {
@@ -44,6 +44,12 @@ class GlObject {
     glCreateTextures(target, 1, &id);
     return GlObject(id);
   }
+  static GlObject create_query(GLenum target) {
+    static_assert(K == GlKind::Query);
+    GLuint id = 0;
+    glCreateQueries(target, 1, &id);
+    return GlObject(id);
+  }
   static GlObject create_shader(GLenum stage) {
     static_assert(K == GlKind::Shader);
     return GlObject(glCreateShader(stage));
@@ -59,6 +65,7 @@ class GlObject {
     if constexpr (K == GlKind::VertexArray) glDeleteVertexArrays(1, &id_);
     if constexpr (K == GlKind::Program) glDeleteProgram(id_);
     if constexpr (K == GlKind::Shader) glDeleteShader(id_);
+    if constexpr (K == GlKind::Query) glDeleteQueries(1, &id_);
     id_ = 0;
   }
   GLuint id_ = 0;
@@ -71,5 +78,6 @@ using GlRenderbuffer = GlObject<GlKind::Renderbuffer>;
 using GlVertexArray = GlObject<GlKind::VertexArray>;
 using GlProgram = GlObject<GlKind::Program>;
 using GlShader = GlObject<GlKind::Shader>;
+using GlQuery = GlObject<GlKind::Query>;
 
 }  // namespace fc

@@ -84,6 +84,7 @@ WindowContext::~WindowContext() {
 void WindowContext::make_current() const { glfwMakeContextCurrent(window_); }
 void WindowContext::release_current() const { glfwMakeContextCurrent(nullptr); }
 bool WindowContext::should_close() const { return glfwWindowShouldClose(window_) || glfwGetKey(window_, GLFW_KEY_ESCAPE) == GLFW_PRESS; }
+bool WindowContext::close_clicked() const { return glfwWindowShouldClose(window_); }
 void WindowContext::swap_buffers() { glfwSwapBuffers(window_); }
 bool WindowContext::key_down(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
 bool WindowContext::mouse_down(int button) const { return glfwGetMouseButton(window_, button) == GLFW_PRESS; }

@@ -51,6 +51,7 @@ class WindowContext : public GlContext {
   const GlInfo& info() const override { return info_; }
 
   bool should_close() const;   // closed by the user, or Escape pressed
+  bool close_clicked() const;  // closed by the user (not Escape: a GUI may be using it)
   void swap_buffers();
   void framebuffer_size(int& width, int& height) const;
   bool stereo() const { return stereo_; }  // quad-buffered stereo was granted
