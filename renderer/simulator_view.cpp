@@ -65,6 +65,23 @@ SimulatorView::SimulatorView(const Display& display, float channel_scale) : disp
 
 SimulatorView::~SimulatorView() = default;
 
+SimulatorView::Outside SimulatorView::outside_view(const FrameState& f, const SimulatorCamera& camera, int width, int height) const {
+  // The outside view in the left three quarters, orbiting the room's centre.
+  Bounds room;
+  for (const Screen& s : gl_->scaled.screens)
+    for (const glm::vec3& p : {s.bottom_left, s.bottom_right, s.top_left, s.top_right()}) room.add(p);
+  room.add(f.head_position);
+  const float radius = std::max(room.radius(), 0.1f);
+  const float distance = camera.distance > 0.f ? camera.distance : 2.4f * radius;
+  const glm::vec3 eye = room.center() + distance * glm::vec3(std::cos(camera.pitch) * std::sin(camera.yaw), std::sin(camera.pitch),
+                                                                std::cos(camera.pitch) * std::cos(camera.yaw));
+  Outside o;
+  o.outside_width = std::max(1, width * 3 / 4);
+  o.clip_from_room = glm::perspective(glm::radians(50.f), float(o.outside_width) / float(std::max(height, 1)), 0.02f * distance, 10.f * distance) *
+                     glm::lookAt(eye, room.center(), glm::vec3(0, 1, 0));
+  return o;
+}
+
 void SimulatorView::draw(Renderer& renderer, const FrameState& f, const Bounds& world_bounds, const View& style, const SimulatorCamera& camera,
                          unsigned framebuffer, int width, int height) {
   Gl& g = *gl_;
@@ -115,18 +132,9 @@ void SimulatorView::draw(Renderer& renderer, const FrameState& f, const Bounds& 
   }
   glNamedBufferSubData(g.vertices.get(), 0, GLsizeiptr(v.size() * sizeof(Vertex)), v.data());
 
-  // The outside view in the left three quarters, orbiting the room's centre.
-  Bounds room;
-  for (const Screen& s : g.scaled.screens)
-    for (const glm::vec3& p : {s.bottom_left, s.bottom_right, s.top_left, s.top_right()}) room.add(p);
-  room.add(f.head_position);
-  const float radius = std::max(room.radius(), 0.1f);
-  const float distance = camera.distance > 0.f ? camera.distance : 2.4f * radius;
-  const glm::vec3 eye = room.center() + distance * glm::vec3(std::cos(camera.pitch) * std::sin(camera.yaw), std::sin(camera.pitch),
-                                                                std::cos(camera.pitch) * std::cos(camera.yaw));
-  const int outside_w = std::max(1, width * 3 / 4);
-  const glm::mat4 vp = glm::perspective(glm::radians(50.f), float(outside_w) / float(std::max(height, 1)), 0.02f * distance, 10.f * distance) *
-                       glm::lookAt(eye, room.center(), glm::vec3(0, 1, 0));
+  const Outside outside = outside_view(f, camera, width, height);
+  const int outside_w = outside.outside_width;
+  const glm::mat4& vp = outside.clip_from_room;
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   if (framebuffer == 0) glDrawBuffer(GL_BACK);
   glViewport(0, 0, width, height);

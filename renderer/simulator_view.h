@@ -34,6 +34,13 @@ class SimulatorView {
   // into `framebuffer` (0: the window's back buffer) of width x height.
   void draw(Renderer& renderer, const FrameState& frame, const Bounds& world_bounds, const View& style, const SimulatorCamera& camera,
             unsigned framebuffer, int width, int height);
+  // The outside view draw() makes in a width x height window: clip coordinates from room
+  // coordinates, in the window's left part of `outside_width` pixels (the grid is right of it).
+  struct Outside {
+    glm::mat4 clip_from_room{1.f};
+    int outside_width = 0;
+  };
+  Outside outside_view(const FrameState& frame, const SimulatorCamera& camera, int width, int height) const;
   // draw() into an offscreen target, read back.
   Image render(Renderer& renderer, const FrameState& frame, const Bounds& world_bounds, const View& style, const SimulatorCamera& camera,
                int width, int height);

@@ -129,7 +129,10 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   if (last_state_) s.frame = last_state_->frame + 1;
   if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name();
   // Over a one-window display, the seeding handles sit in that window's (first) eye view.
-  if ((mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && display_.windows.size() == 1 && last_state_) {
+  if (view_) {
+    s.clip_from_world = view_->first;
+    s.viewport = view_->second;
+  } else if ((mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) && display_.windows.size() == 1 && last_state_) {
     const Window& w = display_.windows[0];
     const std::vector<EyeView> views = eye_views(w, display_.stereo);
     if (!views.empty()) {

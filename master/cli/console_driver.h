@@ -59,6 +59,9 @@ class ConsoleDriver {
   bool visible() const { return visible_; }
   // The console asked for a screenshot of every channel (once).
   bool take_screenshot() { return std::exchange(screenshot_, false); }
+  // The 3D view the console is drawn over, where it is not the display's one window (the
+  // simulator's outside view): the seeding handles sit in it.
+  void set_view(const glm::mat4& clip_from_world, const glm::vec4& viewport) { view_ = std::make_pair(clip_from_world, viewport); }
   // The GPU pass times of the master's windows, shown in the View panel.
   void set_timings(std::vector<WindowTiming> timings) { timings_ = std::move(timings); }
   // The console had the mouse (or the keyboard) in its last frame: not the view's then.
@@ -83,6 +86,7 @@ class ConsoleDriver {
   DTrackConfig buttons_;                  // which flystick buttons pick and grab
   Display display_;
   std::vector<WindowTiming> timings_;
+  std::optional<std::pair<glm::mat4, glm::vec4>> view_;
   std::optional<FrameState> last_state_;  // the frame drawn last, and its bounds: the view the handles sit in
   Bounds last_bounds_;
 };

@@ -173,6 +173,7 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t frames = 0;
   double last_console = 0.0;
+  FrameState last_state;
   for (;; ++frames) {
     SessionInput in;
     in.close = window && (console && console->wants_keyboard() ? window->close_clicked() : window->should_close());
@@ -185,6 +186,10 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
     if (console) {
       int fw = w, fh = h;
       if (window) window->framebuffer_size(fw, fh);
+      if (frames > 0) {  // the seeding handles sit in the outside view, of the frame drawn last
+        const SimulatorView::Outside o = view.outside_view(last_state, input.camera, fw, fh);
+        console->set_view(o.clip_from_room * last_state.room_from_world, glm::vec4(0.f, 0.f, float(o.outside_width), float(fh)));
+      }
       console->update(session, in, window ? read_gui_input(*window) : GuiInput{}, {fw, fh}, frames ? clock_seconds(t0) - last_console : 1.0 / 60.0);
       last_console = clock_seconds(t0);
       if (headless) headless->make_current();
@@ -194,6 +199,7 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
     last_head = input.head;
     const SessionFrame f = session.next_frame(in);
     if (f.stop) break;
+    last_state = f.state;
     renderer.set_scene(f.scene);
     renderer.set_style(*f.style);
     View style = frame_style(View(f.style->view), f.state);
