@@ -50,6 +50,9 @@ struct ConsoleState {
   bool recording = false;
   std::string scene_file = "scene.json";  // where "save" writes by default
   std::vector<WindowTiming> timings;
+  float eye_separation = 0.064f;  // in use (metres)
+  std::string stereo = "mono";    // in use
+  float speed = 0.f;              // navigation speed (0: no navigation)
   // The 3D view the console is drawn over (desktop window): clip coordinates from world, and
   // where its viewport is in the console's pixels (x0, y0 from the top left, width, height).
   // With it the Seeds panel puts handles on the rake, plane and box to drag.
@@ -62,6 +65,7 @@ struct ConsoleState {
 struct ConsoleActions {
   bool reset_view = false;
   bool next_navigation_mode = false;
+  nlohmann::json view_settings;  // null, or {"eye_separation", "stereo", "speed"}: Session::set_view
   bool screenshot = false;          // PNG + EXR of every channel, next frame
   std::optional<std::string> save_scene;  // write the spec as a scene file here
   std::optional<std::pair<std::string, nlohmann::json>> export_preset;  // a ParaView preset file

@@ -21,6 +21,10 @@ struct FrameState {
   std::uint32_t wand_visible = 0;
   glm::vec3 wand_position{0.f};
   glm::quat wand_orientation{1.f, 0.f, 0.f, 0.f};
+  // The view's settings changed while the session runs (0 / -1: the display's own): the eye
+  // separation in metres, and the stereo mode (config's StereoMode) to preview.
+  float eye_separation = 0.f;
+  std::int32_t stereo_mode = -1;
   std::uint64_t scene_version = 0;  // the scene this frame draws
   std::uint64_t style_version = 0;  // and the style it draws it with
 };

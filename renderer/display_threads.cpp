@@ -27,6 +27,7 @@ struct BeforeSwap {
 struct DisplayThreads::Shared {
   std::function<void()> before_swap;
   Display display;
+  Stereo stereo;  // the display's own, which a frame's eye separation or stereo preview overrides
   View style;
   GlfwSession* glfw = nullptr;
   std::vector<std::unique_ptr<WindowContext>> contexts;  // window mode, one per driven window
@@ -90,6 +91,7 @@ DisplayThreads::DisplayThreads(const Display& display, std::vector<int> windows,
     : windows_(std::move(windows)), shared_(std::make_unique<Shared>(std::ptrdiff_t(windows_.size()), std::move(before_swap))) {
   Shared& s = *shared_;
   s.display = display;
+  s.stereo = display.stereo;
   s.style = View(style);
   s.glfw = glfw;
   s.frames.resize(windows_.size());
@@ -241,6 +243,9 @@ DisplayThreads::~DisplayThreads() {
 void DisplayThreads::draw_frame(const FrameState& state, std::shared_ptr<const Scene> scene, std::shared_ptr<const SceneStyle> style,
                                 std::shared_ptr<const GuiDrawList> overlay, std::optional<RoomPanelImage> room_panel) {
   Shared& s = *shared_;
+  s.display.stereo = s.stereo;  // the threads wait at `go`: their display may change here
+  if (state.eye_separation > 0.f) s.display.stereo.eye_separation = state.eye_separation;
+  if (state.stereo_mode >= 0 && state.stereo_mode <= int(StereoMode::Anaglyph)) s.display.stereo.mode = StereoMode(state.stereo_mode);
   s.overlay = std::move(overlay);
   s.room_panel = std::move(room_panel);
   s.capture = std::exchange(capture_next_, false);

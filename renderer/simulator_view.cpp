@@ -65,6 +65,8 @@ SimulatorView::SimulatorView(const Display& display, float channel_scale) : disp
 
 SimulatorView::~SimulatorView() = default;
 
+void SimulatorView::set_eye_separation(float metres) { gl_->scaled.stereo.eye_separation = metres; }
+
 SimulatorView::Outside SimulatorView::outside_view(const FrameState& f, const SimulatorCamera& camera, int width, int height) const {
   // The outside view in the left three quarters, orbiting the room's centre.
   Bounds room;

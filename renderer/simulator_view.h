@@ -41,6 +41,8 @@ class SimulatorView {
     int outside_width = 0;
   };
   Outside outside_view(const FrameState& frame, const SimulatorCamera& camera, int width, int height) const;
+  // The eye separation the channels are drawn with from now on (metres).
+  void set_eye_separation(float metres);
   // draw() into an offscreen target, read back.
   Image render(Renderer& renderer, const FrameState& frame, const Bounds& world_bounds, const View& style, const SimulatorCamera& camera,
                int width, int height);

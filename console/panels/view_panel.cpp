@@ -27,6 +27,17 @@ void view_panel(PanelContext& c) {
   if (!s.navigation.empty()) ImGui::Text("navigation: %s", s.navigation.c_str());
   if (ImGui::Button("Next navigation mode")) c.actions.next_navigation_mode = true;
   track(c, "Next navigation mode");
+  // The display's settings (not the scene's): they go to Session::set_view.
+  if (s.speed > 0.f) {
+    float speed = s.speed;
+    if (ImGui::SliderFloat("navigation speed", &speed, 0.05f, 5.f, "%.2f", ImGuiSliderFlags_Logarithmic)) c.actions.view_settings["speed"] = speed;
+    track(c, "navigation speed");
+  }
+  float mm = s.eye_separation * 1000.f;
+  if (ImGui::SliderFloat("eye separation (mm)", &mm, 0.f, 120.f, "%.1f")) c.actions.view_settings["eye_separation"] = mm / 1000.f;
+  track(c, "eye separation (mm)");
+  std::string stereo = s.stereo;
+  if (name_combo(c, "stereo preview", stereo, {"display", "mono", "side_by_side", "top_bottom", "anaglyph", "quad"})) c.actions.view_settings["stereo"] = stereo;
   ImGui::Text("recording: %s", s.recording ? "on (--record)" : "off");
   if (ImGui::Button("Reset view")) c.actions.reset_view = true;
   track(c, "Reset view");

@@ -127,7 +127,9 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   s.frame_ms = 1000.0 * dt;
   s.timings = timings_;
   if (last_state_) s.frame = last_state_->frame + 1;
-  if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name();
+  if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name(), s.speed = n->speed();
+  s.eye_separation = session.eye_separation();
+  s.stereo = session.stereo_mode_name();
   // Over a one-window display, the seeding handles sit in that window's (first) eye view.
   if (view_) {
     s.clip_from_world = view_->first;
@@ -147,6 +149,7 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   wants_keyboard_ = f.wants_keyboard;
   wants_mouse_ = f.wants_mouse;
   if (!f.edit.is_null()) console_.show_outcome(session.edit(f.edit).to_json());
+  if (!f.actions.view_settings.is_null()) console_.show_outcome(session.set_view(f.actions.view_settings).to_json());
 
   if (f.actions.save_scene) {
     try {

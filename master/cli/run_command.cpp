@@ -200,6 +200,7 @@ int simulate(const RunCommand& c, const Display& display, Session& session, Glfw
     const SessionFrame f = session.next_frame(in);
     if (f.stop) break;
     last_state = f.state;
+    view.set_eye_separation(f.state.eye_separation > 0.f ? f.state.eye_separation : display.stereo.eye_separation);
     renderer.set_scene(f.scene);
     renderer.set_style(*f.style);
     View style = frame_style(View(f.style->view), f.state);

@@ -43,6 +43,7 @@ const char* input_source_name(InputSource s) {
     case InputSource::Head: return "head";
     case InputSource::Edit: return "edit";
     case InputSource::Rebuilt: return "rebuilt";
+    case InputSource::View: return "view";
     default: return "keys";
   }
 }
@@ -96,9 +97,9 @@ InputRecording read_input_recording(const std::string& path) {
       const std::string s = j["source"].get<std::string>();
       bool known = false;
       for (InputSource k : {InputSource::SpaceMouse, InputSource::Gamepad, InputSource::DTrack, InputSource::Keys, InputSource::Wand, InputSource::Head,
-                            InputSource::Edit, InputSource::Rebuilt})
+                            InputSource::Edit, InputSource::Rebuilt, InputSource::View})
         if (s == input_source_name(k)) e.source = k, known = true;
-      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand, head, edit or rebuilt");
+      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand, head, edit, rebuilt or view");
       e.data = binary(e.source) ? from_hex(j["data"].get<std::string>(), where + ": /data") : j["data"].get<std::string>();
       if (!r.events.empty() && e.frame < r.events.back().frame) throw std::invalid_argument(where + ": /frame: goes back from " + std::to_string(r.events.back().frame));
       r.events.push_back(std::move(e));

@@ -19,7 +19,7 @@
 
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt, View };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {

@@ -106,6 +106,7 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
     }
     case InputSource::Edit:
     case InputSource::Rebuilt:
+    case InputSource::View:
       break;  // the session's, not input (master/session/session.h)
     case InputSource::Head: {
       std::istringstream in(e.data);

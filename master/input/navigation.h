@@ -42,6 +42,8 @@ class Navigation {
   glm::mat4 room_from_world() const { return navigation_ * home_; }
   const glm::mat4& navigation() const { return navigation_; }
   NavigationMode mode() const { return mode_; }
+  void set_speed(float speed) { speed_ = speed; }
+  float speed() const { return speed_; }
   void reset() { navigation_ = glm::mat4(1.f), grab_start_.reset(); }
 
  private:

@@ -30,7 +30,7 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   if (!o.playback.empty()) {
     InputRecording r = read_input_recording(o.playback);
     for (const InputEvent& e : r.events)
-      if (e.source == InputSource::Edit || e.source == InputSource::Rebuilt) session_events_.push_back(e);
+      if (e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View) session_events_.push_back(e);
     std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
                  static_cast<unsigned long long>(r.last_frame() + 1), o.playback.c_str());
     session_ = std::make_unique<InputSession>(config, std::move(r), log);
@@ -129,6 +129,13 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
   pending_arrival_ = in.packet_arrival;
   return out;
 }
+
+void RunNavigation::set_speed(float speed) {
+  config_.speed = speed;
+  if (navigation_) navigation_->set_speed(speed);
+}
+
+float RunNavigation::speed() const { return navigation_ ? navigation_->speed() : config_.speed; }
 
 std::string RunNavigation::mode_name() const {
   if (!navigation_) return std::string(navigation_mode_name(config_.mode())) + " (the demo turns until input comes)";

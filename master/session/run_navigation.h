@@ -66,6 +66,9 @@ class RunNavigation {
   bool recording() const { return recorder_ != nullptr; }
   // The navigation mode now (orbit, fly, walk), once input has taken over from the demo.
   std::string mode_name() const;
+  // Scene radii per second at full deflection, from now on.
+  void set_speed(float speed);
+  float speed() const;
   const std::vector<InputEvent>& played_session_events() const { return session_events_; }
 
  private:

@@ -119,14 +119,71 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   return out;
 }
 
+namespace {
+const std::pair<const char*, StereoMode> kStereoNames[] = {{"mono", StereoMode::Mono}, {"quad", StereoMode::QuadBuffer}, {"side_by_side", StereoMode::SideBySide},
+                                                          {"top_bottom", StereoMode::TopBottom}, {"anaglyph", StereoMode::Anaglyph}};
+}  // namespace
+
+EditOutcome Session::set_view(const nlohmann::json& j) {
+  if (!is_master()) throw std::logic_error("view settings go to the master (rank 0)");
+  EditOutcome out;
+  out.scene_version = scene_->version;
+  out.style_version = style_->version;
+  auto refuse = [&](const std::string& path, const std::string& why) {
+    out.path = path, out.error = why;
+    return out;
+  };
+  if (!j.is_object()) return refuse("/", "view settings are an object: {\"eye_separation\", \"stereo\", \"speed\"}");
+  float separation = eye_separation_, speed = navigation_ ? navigation_->speed() : 0.f;
+  std::int32_t stereo = stereo_mode_;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string at = "/" + it.key();
+    if (it.key() == "eye_separation") {
+      if (!it->is_number() || !(it->get<double>() >= 0.0 && it->get<double>() <= 0.2)) return refuse(at, "must be a number of metres in [0, 0.2] (0: the display's)");
+      separation = it->get<float>();
+    } else if (it.key() == "stereo") {
+      if (!it->is_string()) return refuse(at, "must be a stereo mode's name");
+      const std::string name = it->get<std::string>();
+      bool known = name == "display";
+      if (known) stereo = -1;
+      for (const auto& [n, mode] : kStereoNames)
+        if (name == n) stereo = std::int32_t(mode), known = true;
+      if (!known) return refuse(at, "must be \"display\", \"mono\", \"quad\", \"side_by_side\", \"top_bottom\" or \"anaglyph\"");
+    } else if (it.key() == "speed") {
+      if (!it->is_number() || !(it->get<double>() > 0.0 && it->get<double>() < 1e4)) return refuse(at, "must be a positive number (scene radii per second)");
+      if (!navigation_) return refuse(at, "this session has no navigation");
+      speed = it->get<float>();
+    } else {
+      return refuse(at, "unknown key (eye_separation, stereo, speed)");
+    }
+  }
+  out.status = EditOutcome::Status::Applied;
+  out.changed = separation != eye_separation_ || stereo != stereo_mode_ || (navigation_ && speed != navigation_->speed());
+  if (!out.changed) return out;
+  if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame_, clock_.time(frame_), InputSource::View, j.dump()});
+  eye_separation_ = separation;
+  stereo_mode_ = stereo;
+  if (navigation_) navigation_->set_speed(speed);
+  return out;
+}
+
+float Session::eye_separation() const { return eye_separation_ > 0.f ? eye_separation_ : (display_ ? display_->stereo.eye_separation : 0.f); }
+
+std::string Session::stereo_mode_name() const {
+  const StereoMode mode = stereo_mode_ >= 0 ? StereoMode(stereo_mode_) : (display_ ? display_->stereo.mode : StereoMode::Mono);
+  for (const auto& [n, m] : kStereoNames)
+    if (m == mode) return n;
+  return "mono";
+}
+
 void Session::apply_due_edits(std::uint64_t frame) {
   if (navigation_) {  // edits of a recording played back, at their frames
     const std::vector<InputEvent>& played = navigation_->played_session_events();
     for (; next_played_ < played.size() && played[next_played_].frame <= frame; ++next_played_) {
       const InputEvent& e = played[next_played_];
-      if (e.source != InputSource::Edit) continue;
+      if (e.source != InputSource::Edit && e.source != InputSource::View) continue;
       const nlohmann::json patch = nlohmann::json::parse(e.data, nullptr, false);
-      const EditOutcome o = patch.is_discarded() ? EditOutcome{} : edit(patch);
+      const EditOutcome o = patch.is_discarded() ? EditOutcome{} : e.source == InputSource::View ? set_view(patch) : edit(patch);
       if (o.status != EditOutcome::Status::Applied) say("playback: frame " + std::to_string(e.frame) + ": the recorded edit was refused: " + o.path + ": " + o.error);
     }
   }
@@ -231,6 +288,8 @@ SessionFrame Session::next_frame(const SessionInput& in) {
     last_desktop_ = in.desktop;
     f.scene_version = scene_->version;
     f.style_version = style_->version;
+    f.eye_separation = eye_separation_;
+    f.stereo_mode = stereo_mode_;
     m.new_scene = new_scene_;
     m.new_style = new_style_;
     new_scene_ = new_style_ = false;

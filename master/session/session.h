@@ -115,6 +115,14 @@ class Session {
 
   // Applies `patch` now (master only); the next frame shows it.
   EditOutcome edit(const nlohmann::json& patch);
+  // The view's settings that are the display's, not the scene's, changed while it runs (master
+  // only; recorded and played back like edits): {"eye_separation": metres (0: the display's),
+  // "stereo": "display" | "mono" | "side_by_side" | "top_bottom" | "anaglyph" | "quad"
+  // (a preview of the stereo mode in the same windows), "speed": navigation speed (> 0)}.
+  // Every channel of every rank draws them from the next frame. Refused with the JSON path.
+  EditOutcome set_view(const nlohmann::json& settings);
+  float eye_separation() const;           // in use now (metres)
+  std::string stereo_mode_name() const;   // in use now
 
   bool is_master() const;
   const SceneSpec& spec() const { return spec_; }  // with every applied edit
@@ -178,6 +186,8 @@ class Session {
   std::shared_ptr<const std::vector<Attribute>> line_attributes_;
   std::optional<BuildProgress> progress_;
   std::optional<WandSample> wand_;
+  float eye_separation_ = 0.f;   // 0: the display's
+  std::int32_t stereo_mode_ = -1;  // -1: the display's
 };
 
 }  // namespace fc

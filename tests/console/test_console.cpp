@@ -41,11 +41,13 @@ struct Driver {
   ConsoleState state;
   std::vector<nlohmann::json> edits;
   int resets = 0, next_modes = 0, screenshots = 0;
+  nlohmann::json view_settings;
   std::vector<std::string> saves;
   ConsoleFrame step(const GuiInput& in) {
     ConsoleFrame f = console.frame(state, in, kSize, 1.f / 60.f);
     resets += f.actions.reset_view, next_modes += f.actions.next_navigation_mode, screenshots += f.actions.screenshot;
     if (f.actions.save_scene) saves.push_back(*f.actions.save_scene);
+    if (!f.actions.view_settings.is_null()) view_settings = f.actions.view_settings;
     if (!f.edit.is_null()) {
       edits.push_back(f.edit);
       state.spec = patched_spec(state.spec, f.edit);  // as the session applies it
@@ -248,6 +250,10 @@ TEST(Console, TheViewPanelsButtonsAreRequestsNotEdits) {
   EXPECT_EQ(d.resets, 1);
   EXPECT_EQ(d.next_modes, 1);
   EXPECT_EQ(d.saves, std::vector<std::string>{"saved.json"});
+  d.click(centre(d.rect("stereo preview")));
+  d.click(centre(d.rect("stereo preview/anaglyph")));
+  EXPECT_EQ(d.view_settings, nlohmann::json::parse(R"({"stereo": "anaglyph"})"));  // the display's, not an edit of the scene
+  EXPECT_TRUE(d.edits.empty());
 }
 
 TEST(Console, DraggingTheRakesHandleInTheViewMovesItsEndInTheScreensPlane) {

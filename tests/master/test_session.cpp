@@ -199,6 +199,48 @@ TEST(Session, TheWandWorksTheConsolePanelInsteadOfNavigatingWhenItIsOnIt) {
   EXPECT_EQ(console_before, console_after);  // on the console, the grab button is the console's
 }
 
+TEST(Session, ViewSettingsReachEveryFrameAndAreRecordedAndPlayedBack) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  const std::string recording = std::string(FC_TEST_SCRATCH_DIR) + "/view_settings.jsonl";
+  {
+    SessionOptions o = small_tornado();
+    o.frames = 6;
+    o.input.record = recording;
+    o.timestep = 1.0 / 60.0;
+    Session s(std::move(o), display, transport);
+    EXPECT_EQ(s.next_frame().state.stereo_mode, -1);
+    const EditOutcome bad = s.set_view({{"stereo", "holographic"}});
+    EXPECT_EQ(bad.status, EditOutcome::Status::Refused);
+    EXPECT_EQ(bad.path, "/stereo");
+    EXPECT_EQ(s.set_view({{"eye_separation", 0.5}}).path, "/eye_separation");
+    EXPECT_EQ(s.set_view({{"focus", 1}}).path, "/focus");
+    EXPECT_EQ(s.set_view({{"speed", -1}}).path, "/speed");
+    s.next_frame();
+    const EditOutcome ok = s.set_view({{"eye_separation", 0.07}, {"stereo", "anaglyph"}, {"speed", 2.0}});
+    EXPECT_EQ(ok.status, EditOutcome::Status::Applied);
+    EXPECT_TRUE(ok.changed);
+    const FrameState f = s.next_frame().state;  // frame 2
+    EXPECT_FLOAT_EQ(f.eye_separation, 0.07f);
+    EXPECT_EQ(f.stereo_mode, std::int32_t(StereoMode::Anaglyph));
+    EXPECT_FLOAT_EQ(s.navigation()->speed(), 2.f);
+    EXPECT_EQ(s.stereo_mode_name(), "anaglyph");
+    while (!s.next_frame().stop) {
+    }
+  }
+  SessionOptions o = small_tornado();
+  o.frames.reset();
+  o.input.playback = recording;
+  o.timestep = 1.0 / 60.0;
+  Session s(std::move(o), display, transport);
+  std::vector<FrameState> played;
+  for (SessionFrame f = s.next_frame(); !f.stop; f = s.next_frame()) played.push_back(f.state);
+  ASSERT_GE(played.size(), 3u);
+  EXPECT_EQ(played[1].stereo_mode, -1);
+  EXPECT_EQ(played[2].stereo_mode, std::int32_t(StereoMode::Anaglyph));  // on the frame it was set
+  EXPECT_FLOAT_EQ(played[2].eye_separation, 0.07f);
+}
+
 TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
   const Display display = load_display(kDesktop);
   LocalTransport transport;

@@ -67,6 +67,28 @@ TEST(DisplayThreads, EveryWindowSwapsTheSameFrameAndMatchesOneThread) {
 
 // A window whose context cannot be made (a GPU that is not there) is reported by the first
 // frame, naming the reason, and the threads end cleanly: no std::terminate, no hang.
+TEST(DisplayThreads, AFramesStereoPreviewAndEyeSeparationReachEveryWindow) {
+  FC_REQUIRE_GL();
+  const Display desktop = scaled_display(load_display((std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/displays/desktop.json").string()), 0.1f);
+  ASSERT_EQ(desktop.stereo.mode, StereoMode::Mono);
+  Mesh lit = straight_tube(1.f, make_circle(12), 0.3f);
+  auto scene = std::make_shared<const Scene>(single_surface_scene(lit, grey(), {}, 1));
+  DisplayThreads threads(desktop, {0}, View{});
+  FrameState s;
+  s.room_from_world = fit_scene_to_room(bounds_of(lit), desktop);
+  threads.draw_frame(s, scene);
+  EXPECT_EQ(threads.last_frames()[0].eye_images.size(), 1u);  // the display's mono
+  s.stereo_mode = std::int32_t(StereoMode::SideBySide);
+  s.eye_separation = 0.1f;
+  threads.draw_frame(s, scene);
+  const std::vector<Image> eyes = threads.last_frames()[0].eye_images;
+  ASSERT_EQ(eyes.size(), 2u);  // previewed side by side: a left and a right eye
+  EXPECT_NE(eyes[0].pixels, eyes[1].pixels);  // 10 cm apart, they differ
+  s.stereo_mode = -1;
+  threads.draw_frame(s, scene);
+  EXPECT_EQ(threads.last_frames()[0].eye_images.size(), 1u);  // back to the display's own
+}
+
 TEST(DisplayThreads, AContextThatCannotBeMadeIsReportedAndTheThreadsJoin) {
   FC_REQUIRE_GL();
   Display cave = scaled_display(load_display((std::filesystem::path(FC_TEST_DATA_DIR) / "../../config/displays/cave4.json").string()), 1.f / 16.f);
