@@ -260,12 +260,10 @@ Display parse_display(const nlohmann::json& j) {
     allow_keys(s, "/stereo", {"mode", "eye_separation"});
     if (s.contains("mode")) {
       const std::string m = text(s["mode"], "/stereo/mode");
-      if (m == "mono") d.stereo.mode = StereoMode::Mono;
-      else if (m == "quad") d.stereo.mode = StereoMode::QuadBuffer;
-      else if (m == "side_by_side") d.stereo.mode = StereoMode::SideBySide;
-      else if (m == "top_bottom") d.stereo.mode = StereoMode::TopBottom;
-      else if (m == "anaglyph") d.stereo.mode = StereoMode::Anaglyph;
-      else throw ConfigError("/stereo/mode", "must be \"mono\", \"quad\", \"side_by_side\", \"top_bottom\" or \"anaglyph\"");
+      bool known = false;
+      for (const auto& [mode, name] : kStereoModeNames)
+        if (m == name) d.stereo.mode = mode, known = true;
+      if (!known) throw ConfigError("/stereo/mode", "must be \"mono\", \"quad\", \"side_by_side\", \"top_bottom\" or \"anaglyph\"");
     }
     if (s.contains("eye_separation")) {
       d.stereo.eye_separation = number(s["eye_separation"], "/stereo/eye_separation");

@@ -5,6 +5,7 @@
 // by one eye in a viewport of the window. A tiled wall is generated from rows, columns, tile
 // size, bezels and resolution. Parsing names the JSON path of every error.
 #include <algorithm>
+#include <utility>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,12 @@ struct Screen {
 
 enum class Eye { Mono, Left, Right };
 enum class StereoMode { Mono, QuadBuffer, SideBySide, TopBottom, Anaglyph };
+// The stereo modes' names in display files and view settings, one table for both directions.
+inline constexpr std::pair<StereoMode, const char*> kStereoModeNames[] = {{StereoMode::Mono, "mono"},
+                                                                          {StereoMode::QuadBuffer, "quad"},
+                                                                          {StereoMode::SideBySide, "side_by_side"},
+                                                                          {StereoMode::TopBottom, "top_bottom"},
+                                                                          {StereoMode::Anaglyph, "anaglyph"}};
 
 struct Channel {
   int screen = 0;          // index into Display::screens

@@ -67,14 +67,6 @@ GuiDrawList draw_list_of(const ImDrawData& d, glm::ivec2 size, std::shared_ptr<c
   return out;
 }
 
-// Merge patches of one frame, the later winning.
-void merge_into(nlohmann::json& into, const nlohmann::json& patch) {
-  if (into.is_null()) into = nlohmann::json::object();
-  for (auto it = patch.begin(); it != patch.end(); ++it) {
-    if (it.value().is_object() && into.contains(it.key()) && into[it.key()].is_object()) merge_into(into[it.key()], it.value());
-    else into[it.key()] = it.value();
-  }
-}
 }  // namespace
 
 Console::Console(float scale) : impl_(std::make_unique<Impl>()) {

@@ -19,6 +19,9 @@ struct Console::Memory {
   std::string field_path, lines_path, seed_file, preset_path = "preset.json", export_path = "flowcave_preset.json", save_path;
   int selected_stop = 0, selected_vertex = -1, dragging_vertex = -1, dragging_point = -1, dragging_handle = -1;
   std::vector<float> frame_ms;  // the last frames' times, oldest first
+  // The current folder's field and line files, listed again at most once a second.
+  std::vector<std::string> field_files, line_files;
+  double files_age = 1e9;
 };
 
 struct PanelContext {
@@ -32,6 +35,7 @@ struct PanelContext {
 
 // Records where the last widget was drawn, under `id`.
 void track(PanelContext& c, std::string_view id);
+// A combo's frame, from where it is about to be drawn (its popup takes the "last item" over).
 void track_next_frame(PanelContext& c, std::string_view id);
 // A combo over an enum's name table; the list's items are tracked as "label/name".
 template <class E, std::size_t N>

@@ -3,9 +3,6 @@
 
 namespace fc {
 
-// A combo's frame, from where it is about to be drawn (its popup takes the "last item" over).
-void track_next_frame(PanelContext& c, std::string_view id);
-
 template <class E, std::size_t N>
 bool enum_combo(PanelContext& c, const char* label, E& value, const NameTable<E, N>& names) {
   bool changed = false;

@@ -13,10 +13,12 @@ RoomPanel default_room_panel(const Display& d) {
   RoomPanel p;
   if (d.screens.empty()) return p;
   // The front wall: the screen called "front", else the first upright one.
-  const Screen* front = &d.screens.front();
+  const Screen* front = nullptr;
   for (const Screen& s : d.screens)
-    if (std::abs(s.normal().y) < 0.5f && (front->name != "front" && (std::abs(front->normal().y) >= 0.5f || s.name == "front"))) front = &s;
-  const Screen& s = *front;
+    if (s.name == "front") front = &s;
+  for (const Screen& s : d.screens)
+    if (!front && std::abs(s.normal().y) < 0.5f) front = &s;
+  const Screen& s = front ? *front : d.screens.front();
   const glm::vec3 middle = 0.5f * (s.bottom_left + s.top_right());
   p.right = s.right();
   p.up = glm::vec3(0.f, 1.f, 0.f);

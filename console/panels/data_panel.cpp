@@ -32,6 +32,12 @@ std::vector<std::string> data_files(bool lines) {
 
 void data_panel(PanelContext& c) {
   DataSpec& d = c.spec.data;
+  c.memory.files_age += double(ImGui::GetIO().DeltaTime);
+  if (c.memory.files_age > 1.0) {  // a directory listing per frame would be I/O in every frame
+    c.memory.field_files = data_files(false);
+    c.memory.line_files = data_files(true);
+    c.memory.files_age = 0.0;
+  }
   bool from_lines = !d.lines.empty();
   if (ImGui::RadioButton("trace a field", !from_lines) && from_lines) d.lines.clear();
   track(c, "trace a field");
@@ -41,7 +47,7 @@ void data_panel(PanelContext& c) {
   if (from_lines || (!c.memory.lines_path.empty() && ImGui::IsItemActive())) {
     if (c.memory.lines_path.empty()) c.memory.lines_path = d.lines;
     if (text_field(c, "line file", c.memory.lines_path)) d.lines = c.memory.lines_path;
-    const std::vector<std::string> files = data_files(true);
+    const std::vector<std::string>& files = c.memory.line_files;
     std::string chosen = d.lines;
     if (!files.empty() && name_combo(c, "files here##lines", chosen, files)) d.lines = c.memory.lines_path = chosen;
     return;
@@ -65,7 +71,7 @@ void data_panel(PanelContext& c) {
   }
   if (c.memory.field_path.empty() && !is_built_in(d.field)) c.memory.field_path = d.field;
   if (text_field(c, "field file", c.memory.field_path) && !c.memory.field_path.empty()) d.field = c.memory.field_path;
-  const std::vector<std::string> files = data_files(false);
+  const std::vector<std::string>& files = c.memory.field_files;
   std::string chosen = d.field;
   if (!files.empty() && name_combo(c, "files here", chosen, files)) d.field = c.memory.field_path = chosen;
   text_field(c, "array (empty: the vectors)", d.array);

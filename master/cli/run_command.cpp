@@ -133,6 +133,22 @@ std::string file_name(const std::string& name) {
   return s;
 }
 
+void write_image(const Image& img, const std::filesystem::path& dir, const std::string& stem, std::uint64_t frame);
+
+// Every driven window's images of one frame: WINDOW (and WINDOW_right), with `eyes` every eye
+// view's too (WINDOW_eyeN), each stem after `prefix`.
+void write_window_images(const Display& display, const std::vector<int>& windows, const std::vector<WindowFrame>& images, const std::string& dir,
+                         const std::string& prefix, bool eyes, std::uint64_t frame) {
+  for (std::size_t k = 0; k < windows.size() && k < images.size(); ++k) {
+    const Window& w = display.windows[std::size_t(windows[k])];
+    const std::string stem = prefix + file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
+    write_image(images[k].image, dir, stem, frame);
+    if (!images[k].right.pixels.empty()) write_image(images[k].right, dir, stem + "_right", frame);
+    if (eyes)
+      for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], dir, stem + "_eye" + std::to_string(e), frame);
+  }
+}
+
 void write_image(const Image& img, const std::filesystem::path& dir, const std::string& stem, std::uint64_t frame) {
   char suffix[32];
   std::snprintf(suffix, sizeof suffix, "_frame_%04llu", static_cast<unsigned long long>(frame));
@@ -336,13 +352,7 @@ CommandRun add_run_command(CLI::App& app) {
       threads.draw_frame(f.state, f.scene, f.style, console ? console->overlay() : nullptr, console ? console->room_panel() : std::nullopt);
       if (screenshot) {  // every window's image and every eye view's, as headless runs write them
         std::filesystem::create_directories(c.out);
-        const std::vector<WindowFrame> images = threads.last_frames();
-        for (std::size_t k = 0; k < windows.size(); ++k) {
-          const Window& w = display.windows[std::size_t(windows[k])];
-          const std::string stem = "screenshot_" + file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
-          write_image(images[k].image, c.out, stem, f.state.frame);
-          for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), f.state.frame);
-        }
+        write_window_images(display, windows, threads.last_frames(), c.out, "screenshot_", true, f.state.frame);
         console->console().say("screenshot: wrote " + c.out + "/screenshot_*_frame_" + std::to_string(f.state.frame) + " (PNG and EXR)");
       }
       session.swapped();
@@ -360,14 +370,7 @@ CommandRun add_run_command(CLI::App& app) {
       if (!glfw) {
         const std::vector<WindowFrame> images = threads.last_frames();
         if (console) console->present(f, session.bounds(), console_as == ConsoleMode::Overlay && !images.empty() ? &images[0].image : nullptr);
-        for (std::size_t k = 0; k < windows.size(); ++k) {
-          const Window& w = display.windows[std::size_t(windows[k])];
-          const std::string stem = file_name(w.name.empty() ? "window_" + std::to_string(windows[k]) : w.name);
-          write_image(images[k].image, c.out, stem, f.state.frame);
-          if (!images[k].right.pixels.empty()) write_image(images[k].right, c.out, stem + "_right", f.state.frame);
-          if (c.channels)
-            for (std::size_t e = 0; e < images[k].eye_images.size(); ++e) write_image(images[k].eye_images[e], c.out, stem + "_eye" + std::to_string(e), f.state.frame);
-        }
+        write_window_images(display, windows, images, c.out, "", c.channels, f.state.frame);
       }
       if (log.is_open()) {
         const std::vector<SwapRecord> swaps = threads.swaps();

@@ -119,11 +119,6 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   return out;
 }
 
-namespace {
-const std::pair<const char*, StereoMode> kStereoNames[] = {{"mono", StereoMode::Mono}, {"quad", StereoMode::QuadBuffer}, {"side_by_side", StereoMode::SideBySide},
-                                                          {"top_bottom", StereoMode::TopBottom}, {"anaglyph", StereoMode::Anaglyph}};
-}  // namespace
-
 EditOutcome Session::set_view(const nlohmann::json& j) {
   if (!is_master()) throw std::logic_error("view settings go to the master (rank 0)");
   EditOutcome out;
@@ -146,7 +141,7 @@ EditOutcome Session::set_view(const nlohmann::json& j) {
       const std::string name = it->get<std::string>();
       bool known = name == "display";
       if (known) stereo = -1;
-      for (const auto& [n, mode] : kStereoNames)
+      for (const auto& [mode, n] : kStereoModeNames)
         if (name == n) stereo = std::int32_t(mode), known = true;
       if (!known) return refuse(at, "must be \"display\", \"mono\", \"quad\", \"side_by_side\", \"top_bottom\" or \"anaglyph\"");
     } else if (it.key() == "speed") {
@@ -171,7 +166,7 @@ float Session::eye_separation() const { return eye_separation_ > 0.f ? eye_separ
 
 std::string Session::stereo_mode_name() const {
   const StereoMode mode = stereo_mode_ >= 0 ? StereoMode(stereo_mode_) : (display_ ? display_->stereo.mode : StereoMode::Mono);
-  for (const auto& [n, m] : kStereoNames)
+  for (const auto& [m, n] : kStereoModeNames)
     if (m == mode) return n;
   return "mono";
 }

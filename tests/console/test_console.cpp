@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -350,9 +351,10 @@ TEST(ParaViewPreset, ImportedColoursAreExactAtThePresetsPoints) {
     const glm::vec3 got = table[std::size_t(5 * k)];
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 1e-5f) << "point " << k;
   }
-  // Between the two saturated ends of distant hue, the diverging space passes near white.
-  const glm::vec3 quarter = colormap_table(points, ColormapSpace::Diverging, 5)[1];
-  EXPECT_GT(quarter.r + quarter.g + quarter.b, colormap_table(points, ColormapSpace::Rgb, 5)[1].r * 0.f);  // finite, in range
+  // Between its points the map follows its own space: Msh differs from RGB there, in range.
+  const glm::vec3 diverging = colormap_table(points, ColormapSpace::Diverging, 5)[1], rgb = colormap_table(points, ColormapSpace::Rgb, 5)[1];
+  for (int c = 0; c < 3; ++c) EXPECT_TRUE(diverging[c] >= 0.f && diverging[c] <= 1.f) << diverging[c];
+  EXPECT_GT(glm::length(diverging - rgb), 1e-3f);
   // The opacity curve rises from 0 to 1 over the range.
   ASSERT_EQ(spec.render.material.opacity_map.size(), 64u);
   EXPECT_FLOAT_EQ(spec.render.material.opacity_map.front(), 0.f);

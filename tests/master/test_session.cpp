@@ -3,6 +3,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -159,7 +160,9 @@ TEST(Session, AnEditBackToTheBuiltGeometryCancelsTheRebuild) {
   Session s(small_tornado(), display, transport);
   const std::uint64_t version = s.next_frame().scene->version;
   ASSERT_TRUE(s.line_attributes());  // the first build traced: the console's histograms
-  EXPECT_EQ(s.line_attributes()->size(), s.line_attributes()->size());
+  const auto length = std::find_if(s.line_attributes()->begin(), s.line_attributes()->end(), [](const Attribute& a) { return a.name == "length"; });
+  ASSERT_NE(length, s.line_attributes()->end());
+  EXPECT_EQ(length->values.size(), 60u);  // one per traced line, before any filter
   const SceneSpec built = s.built_spec();
   EXPECT_TRUE(s.edit(nlohmann::json{{"seeding", {{"count", 90}}}}).rebuild);
   // The console's cancel: the patch that takes the spec back to what is drawn.
