@@ -47,7 +47,9 @@ struct ConsoleState {
   double frame_ms = 0.0;  // the last frame's time
   std::size_t triangles = 0;
   std::string navigation;  // the navigation mode, as the session says it
-  bool recording = false;
+  std::string recording;              // the file the session records into; empty: none
+  std::uint64_t recording_from = 0;   // its first frame
+  std::size_t recorded_events = 0;
   std::string scene_file = "scene.json";  // where "save" writes by default
   std::vector<WindowTiming> timings;
   float eye_separation = 0.064f;  // in use (metres)
@@ -69,6 +71,8 @@ struct ConsoleActions {
   bool screenshot = false;          // PNG + EXR of every channel, next frame
   std::optional<std::string> save_scene;  // write the spec as a scene file here
   std::optional<std::pair<std::string, nlohmann::json>> export_preset;  // a ParaView preset file
+  std::optional<std::string> start_recording;  // Session::start_recording into this file
+  bool stop_recording = false;
 };
 
 struct ConsoleFrame {

@@ -16,7 +16,7 @@
 namespace fc {
 
 struct Console::Memory {
-  std::string field_path, lines_path, seed_file, preset_path = "preset.json", export_path = "flowcave_preset.json", save_path;
+  std::string field_path, lines_path, seed_file, preset_path = "preset.json", export_path = "flowcave_preset.json", save_path, record_path;
   int selected_stop = 0, selected_vertex = -1, dragging_vertex = -1, dragging_point = -1, dragging_handle = -1;
   std::vector<float> frame_ms;  // the last frames' times, oldest first
   // The current folder's field and line files, listed again at most once a second.

@@ -1,5 +1,5 @@
 // View and session: the frame time, the rebuild in flight, resetting the view, saving the
-// scene file and capturing every channel.
+// scene file, recording the session and capturing every channel.
 #include <imgui.h>
 
 #include "console/panel_context.h"
@@ -38,7 +38,18 @@ void view_panel(PanelContext& c) {
   track(c, "eye separation (mm)");
   std::string stereo = s.stereo;
   if (name_combo(c, "stereo preview", stereo, {"display", "mono", "side_by_side", "top_bottom", "anaglyph", "quad"})) c.actions.view_settings["stereo"] = stereo;
-  ImGui::Text("recording: %s", s.recording ? "on (--record)" : "off");
+  // A recording started here plays back from its first frame (Session::start_recording).
+  if (s.recording.empty()) {
+    if (c.memory.record_path.empty()) c.memory.record_path = "recording.jsonl";
+    text_field(c, "recording file", c.memory.record_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Record")) c.actions.start_recording = c.memory.record_path;
+    track(c, "Record");
+  } else {
+    ImGui::Text("recording to %s from frame %llu (%zu events)", s.recording.c_str(), static_cast<unsigned long long>(s.recording_from), s.recorded_events);
+    if (ImGui::Button("Stop recording")) c.actions.stop_recording = true;
+    track(c, "Stop recording");
+  }
   if (ImGui::Button("Reset view")) c.actions.reset_view = true;
   track(c, "Reset view");
   ImGui::SameLine();

@@ -127,7 +127,8 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   s.frame_ms = 1000.0 * dt;
   s.timings = timings_;
   if (last_state_) s.frame = last_state_->frame + 1;
-  if (RunNavigation* n = session.navigation()) s.recording = n->recording(), s.navigation = n->mode_name(), s.speed = n->speed();
+  if (RunNavigation* n = session.navigation()) s.navigation = n->mode_name(), s.speed = n->speed();
+  if (const std::optional<Session::RecordingStatus> r = session.recording()) s.recording = r->path, s.recording_from = r->from_frame, s.recorded_events = r->events;
   s.eye_separation = session.eye_separation();
   s.stereo = session.stereo_mode_name();
   // Over a one-window display, the seeding handles sit in that window's (first) eye view.
@@ -168,6 +169,15 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
     } catch (const std::exception& e) {
       console_.say(std::string("export: ") + e.what());
     }
+  }
+  if (f.actions.start_recording) {
+    const std::string why = session.start_recording(*f.actions.start_recording);
+    console_.say(why.empty() ? "recording to " + *f.actions.start_recording + " from the next frame" : "record: " + why);
+  }
+  if (f.actions.stop_recording) {
+    const std::optional<Session::RecordingStatus> r = session.recording();
+    session.stop_recording();
+    if (r) console_.say("recorded " + r->path + ": play it back with flowcave run --playback " + r->path);
   }
   if (f.actions.screenshot) screenshot_ = true;
   if (mode_ == ConsoleMode::Overlay || mode_ == ConsoleMode::Off) {

@@ -7,19 +7,31 @@
 // came), "keys" (the desktop's six axes and buttons: "tx ty tz rx ry rz buttons"), "wand" (a
 // simulated wand in the room: "x y z qw qx qy qz buttons", flystick button numbering), "head"
 // (the simulator's head: "x y z qw qx qy qz"), "edit" (an edit of the scene, a JSON merge patch)
-// and "rebuilt" (the frame a rebuilt scene was first drawn: played back, it is drawn there
-// too, so a session with geometry edits replays frame for frame). Played
-// back, the events of a frame go through the same parsers as live ones, so a session replays
-// frame for frame with the fixed-timestep clock.
+// "rebuilt" (the frame a rebuilt scene was first drawn: played back, it is drawn there
+// too, so a session with geometry edits replays frame for frame), "view" (Session::set_view)
+// and "end" (the last frame recorded, so playback draws as many). Played back, the events of a
+// frame go through the same parsers as live ones, so a session replays frame for frame with
+// the fixed-timestep clock.
+//
+// A recording started while a session runs (the console's View panel) says in its first line
+// where it starts: {"flowcave_input_recording": 1, "start": {"frame": 600, "time": 10.0,
+// "previous_time": 9.983, "scene": {...the scene spec drawn...}, "navigation": {"home": [16 numbers], "navigation":
+// [16], "centre": [3], "radius": r, "speed": s, "mode": "orbit"}}}; played back, the session
+// starts at that frame, time, scene and view instead of the command line's.
 #include <cstdint>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "master/input/navigation.h"
+
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt, View };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt, View, End };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {
@@ -32,9 +44,19 @@ struct InputEvent {
 
 // Writes events as they come (flushed every frame, so a crash keeps what was recorded); the
 // file is written under a temporary name and renamed over `path` when the recorder closes.
+// Where a recording made mid-session starts.
+struct RecordingStart {
+  std::uint64_t frame = 0;
+  double time = 0.0;
+  double previous_time = 0.0;  // of the frame before, as navigation saw it (its first step)
+  nlohmann::json scene;  // a scene spec's JSON (config/scene_spec.h), read by the session
+  NavigationState navigation;
+};
+
 class InputRecorder {
  public:
-  explicit InputRecorder(std::string path);  // throws std::runtime_error naming the file
+  // Throws std::runtime_error naming the file.
+  explicit InputRecorder(std::string path, const std::optional<RecordingStart>& start = {});
   ~InputRecorder();
   void record(const InputEvent& event);
   void end_frame();
@@ -48,9 +70,12 @@ class InputRecorder {
 
 // A whole recording, read and checked up front: errors name the file and line.
 struct InputRecording {
-  std::vector<InputEvent> events;  // in frame order
+  std::optional<RecordingStart> start;  // none: from frame 0 of the command line's scene
+  std::vector<InputEvent> events;       // in frame order
   std::uint64_t last_frame() const { return events.empty() ? 0 : events.back().frame; }
 };
 InputRecording read_input_recording(const std::string& path);
+// Its first line only: where it starts (the session needs the scene before the first build).
+std::optional<RecordingStart> read_recording_start(const std::string& path);
 
 }  // namespace fc

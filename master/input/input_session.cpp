@@ -63,7 +63,10 @@ void InputSession::drop(const std::string& why, bool tracker) {
 }
 
 void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_clock::time_point> arrival) {
-  if (recorder_) recorder_->record(e);
+  // The session's own events (edits, rebuilt scenes, view settings, the end) are recorded by
+  // the session as it applies them, so a playback recorded again has each once.
+  const bool session_event = e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View || e.source == InputSource::End;
+  if (recorder_ && !session_event) recorder_->record(e);
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(e.data.data());
   switch (e.source) {
     case InputSource::SpaceMouse:
@@ -107,6 +110,7 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
     case InputSource::Edit:
     case InputSource::Rebuilt:
     case InputSource::View:
+    case InputSource::End:
       break;  // the session's, not input (master/session/session.h)
     case InputSource::Head: {
       std::istringstream in(e.data);
@@ -140,6 +144,20 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
       break;
     }
   }
+}
+
+std::vector<InputEvent> InputSession::held_input(std::uint64_t frame, double time) const {
+  std::vector<InputEvent> events;
+  if (head_) events.push_back({frame, time, InputSource::Head, pose_text(*head_)});
+  if (wand_) events.push_back({frame, time, InputSource::Wand, pose_text(*wand_) + " 0"});
+  if (keys_.axes != SixAxis{}.axes) {
+    std::ostringstream text;
+    text.precision(9);
+    for (float a : keys_.axes) text << a << " ";
+    text << 0;
+    events.push_back({frame, time, InputSource::Keys, text.str()});
+  }
+  return events;
 }
 
 InputFrame InputSession::poll(std::uint64_t frame, double time, const SixAxis& keys, const std::optional<SimulatedWand>& wand,

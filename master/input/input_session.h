@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/input_config.h"
 #include "master/input/dtrack.h"
@@ -57,7 +58,13 @@ class InputSession {
   InputSession(const InputConfig& config, InputRecording recording, Log log);
   ~InputSession();
 
+  // From now on every event goes to `recorder` as well (null: no longer recorded).
   void record_to(InputRecorder* recorder) { recorder_ = recorder; }
+  // The input held now, as the events that make it up, for a recording that starts here: the
+  // tracked (or the simulator's) head, the wand with its buttons, the desktop keys' axes. Held
+  // buttons are left out (their press would act again); HID devices' axes come back with
+  // their next reports.
+  std::vector<InputEvent> held_input(std::uint64_t frame, double time) const;
   // Everything that came in for `frame` (at clock `time`), with the desktop's keys.
   // `wand` and `head`: the desktop simulator's, while they move (the wand with flystick buttons).
   InputFrame poll(std::uint64_t frame, double time, const SixAxis& keys = {}, const std::optional<SimulatedWand>& wand = {},

@@ -23,6 +23,8 @@ glm::mat4 turn_about(const glm::vec3& pivot, const glm::vec3& rotation) {
 Navigation::Navigation(const glm::mat4& home, const glm::vec3& scene_centre, float scene_radius, NavigationMode mode, float speed)
     : home_(home), centre_(scene_centre), radius_(std::max(scene_radius, 1e-6f)), speed_(speed), mode_(mode) {}
 
+Navigation::Navigation(const NavigationState& s) : Navigation(s.home, s.centre, s.radius, s.mode, s.speed) { navigation_ = s.navigation; }
+
 void Navigation::update(const NavigationInput& in) {
   if (in.reset) reset();
   if (in.next_mode) mode_ = mode_ == NavigationMode::Orbit ? NavigationMode::Fly : mode_ == NavigationMode::Fly ? NavigationMode::Walk : NavigationMode::Orbit;

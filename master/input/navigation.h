@@ -33,11 +33,23 @@ struct NavigationInput {
   bool pick = false;       // pressed this frame: report the line the wand points at
 };
 
+// What carries over from one frame to the next, but a grab in progress: a recording started
+// mid-session begins from it (master/input/input_recording.h).
+struct NavigationState {
+  glm::mat4 home{1.f}, navigation{1.f};
+  glm::vec3 centre{0.f};
+  float radius = 1.f, speed = 1.f;
+  NavigationMode mode = NavigationMode::Orbit;
+  bool operator==(const NavigationState&) const = default;
+};
+
 class Navigation {
  public:
   // `scene_radius`: the scene's bounding radius in the room under `home` (metres);
   // `speed`: scene radii per second at full deflection (rotations: `speed` turns of 90 degrees).
   Navigation(const glm::mat4& home, const glm::vec3& scene_centre, float scene_radius, NavigationMode mode, float speed);
+  explicit Navigation(const NavigationState& state);
+  NavigationState state() const { return {home_, navigation_, centre_, radius_, speed_, mode_}; }
   void update(const NavigationInput& in);
   glm::mat4 room_from_world() const { return navigation_ * home_; }
   const glm::mat4& navigation() const { return navigation_; }

@@ -27,8 +27,10 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   InputConfig config = display.input;
   if (!o.navigation.empty()) config.navigation = parse_navigation_mode(o.navigation, "--navigation");
   auto log = [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); };
+  std::optional<NavigationState> start;
   if (!o.playback.empty()) {
     InputRecording r = read_input_recording(o.playback);
+    if (r.start) start = r.start->navigation, last_time_ = r.start->previous_time;
     for (const InputEvent& e : r.events)
       if (e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View) session_events_.push_back(e);
     std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
@@ -49,16 +51,51 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
   if (session_) {
     if (!o.record.empty()) {
       recorder_ = std::make_unique<InputRecorder>(o.record);
+      recording_path_ = o.record;
       session_->record_to(recorder_.get());
     }
     const float radius = bounds.empty ? 1.f : bounds.radius() * glm::length(glm::vec3(home_[0]));
     navigation_.emplace(home_, centre, radius, config.mode(), config.speed);
-    log(std::string("navigation: ") + navigation_mode_name(config.mode()));
+    if (start) navigation_.emplace(*start);  // a recording made mid-session: where it started
+    log(std::string("navigation: ") + navigation_mode_name(navigation_->mode()));
   }
   config_ = config;
 }
 
-RunNavigation::~RunNavigation() = default;
+RunNavigation::~RunNavigation() { stop_recording(); }
+
+void RunNavigation::start_recording(const std::string& path, RecordingStart start, float phase) {
+  if (recorder_) throw std::runtime_error(path + ": already recording to " + recording_path_);
+  if (!session_) take_over(demo_room_from_world(start.frame, phase), start.time);
+  start.navigation = navigation_->state();
+  start.previous_time = last_time_;
+  const std::uint64_t frame = start.frame;
+  const double time = start.time;
+  recorder_ = std::make_unique<InputRecorder>(path, start);
+  recording_path_ = path;
+  for (const InputEvent& e : session_->held_input(frame, time)) recorder_->record(e);
+  session_->record_to(recorder_.get());
+}
+
+void RunNavigation::stop_recording() {
+  if (!recorder_) return;
+  recorder_->record(InputEvent{last_frame_, last_frame_time_, InputSource::End, ""});
+  if (session_) session_->record_to(nullptr);
+  recorder_.reset();  // renamed into place
+}
+
+std::size_t RunNavigation::recorded_events() const { return recorder_ ? recorder_->events() : 0; }
+
+glm::mat4 RunNavigation::demo_room_from_world(std::uint64_t frame, float phase) const {
+  const float turn = 2.f * std::numbers::pi_v<float> * float(turns_per_frame_ > 0.0 ? double(frame) * turns_per_frame_ : double(phase));
+  return glm::translate(glm::mat4(1.f), pivot_) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) * glm::translate(glm::mat4(1.f), -pivot_) * home_;
+}
+
+void RunNavigation::take_over(const glm::mat4& room_from_world, double time) {
+  session_ = std::make_unique<InputSession>(config_, nullptr, [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); });
+  navigation_.emplace(room_from_world, centre_, scene_radius_ * glm::length(glm::vec3(home_[0])), config_.mode(), config_.speed);
+  last_time_ = time;
+}
 
 std::optional<std::uint64_t> RunNavigation::playback_frames() const {
   if (!session_ || !session_->playing_back()) return std::nullopt;
@@ -68,6 +105,7 @@ std::optional<std::uint64_t> RunNavigation::playback_frames() const {
 RunNavigation::Frame RunNavigation::frame(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
                                           const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head, bool wand_on_console) {
   Frame out = frame_of_input(frame, time, phase, head, keys, wand, moved_head, wand_on_console);
+  last_frame_ = frame, last_frame_time_ = time;
   check_head_inside(out.head);
   return out;
 }
@@ -93,14 +131,9 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
   Frame out;
   out.head = head;
   if (!session_) {  // the demo: the scene turning about the vertical through its centre
-    const float turn = 2.f * std::numbers::pi_v<float> * float(turns_per_frame_ > 0.0 ? double(frame) * turns_per_frame_ : double(phase));
-    out.room_from_world = glm::translate(glm::mat4(1.f), pivot_) * glm::rotate(glm::mat4(1.f), turn, glm::vec3(0, 1, 0)) *
-                          glm::translate(glm::mat4(1.f), -pivot_) * home_;
+    out.room_from_world = demo_room_from_world(frame, phase);
     if (keys == SixAxis{} && !wand && !moved_head) return out;
-    // The desktop's keys or mouse take over from the turning demo, where it stands.
-    session_ = std::make_unique<InputSession>(config_, nullptr, [](const std::string& m) { std::fprintf(stderr, "flowcave: %s\n", m.c_str()); });
-    navigation_.emplace(out.room_from_world, centre_, scene_radius_ * glm::length(glm::vec3(home_[0])), config_.mode(), config_.speed);
-    last_time_ = time;
+    take_over(out.room_from_world, time);  // the desktop's keys or mouse, where the demo stands
   }
   InputFrame in = session_->poll(frame, time, keys, wand, moved_head);
   if (in.head) out.head = *in.head;

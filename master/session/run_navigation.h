@@ -64,6 +64,14 @@ class RunNavigation {
   // come back from a recording played back.
   void record(const InputEvent& event);
   bool recording() const { return recorder_ != nullptr; }
+  // Records from `frame` on into `path` (throws std::runtime_error naming it): the header says
+  // where it starts (`start`'s frame, time and scene, and the navigation now), then the input
+  // held now. A turning demo stops turning where it is, as when keys take over.
+  void start_recording(const std::string& path, RecordingStart start, float phase);
+  // Ends the recording with the last frame drawn; the file is complete once this returns.
+  void stop_recording();
+  const std::string& recording_path() const { return recording_path_; }
+  std::size_t recorded_events() const;
   // The navigation mode now (orbit, fly, walk), once input has taken over from the demo.
   std::string mode_name() const;
   // Scene radii per second at full deflection, from now on.
@@ -83,6 +91,9 @@ class RunNavigation {
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const LineSet> lines_;
   std::vector<InputEvent> session_events_;  // of the recording played back
+  std::string recording_path_;
+  std::uint64_t last_frame_ = 0;  // the last frame made, and its time
+  double last_frame_time_ = 0.0;
   float scene_radius_ = 1.f;
   glm::vec3 centre_{0.f};
   InputConfig config_;
@@ -90,6 +101,9 @@ class RunNavigation {
   // A head behind a screen or on it: said once per screen (the renderers see from just in
   // front of it, renderer/channel_frustum.h).
   void check_head_inside(const HeadPose& head);
+  glm::mat4 demo_room_from_world(std::uint64_t frame, float phase) const;
+  // Input takes over from the demo with the world where the demo has it.
+  void take_over(const glm::mat4& room_from_world, double time);
   Frame frame_of_input(std::uint64_t frame, double time, float phase, const HeadPose& head, const SixAxis& keys,
                        const std::optional<SimulatedWand>& wand, const std::optional<HeadPose>& moved_head, bool wand_on_console);
   std::vector<Screen> screens_;

@@ -1,12 +1,16 @@
 #include "master/session/session.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "config/config_error.h"
 #include "master/built_scene.h"
 #include "master/input/desktop_controls.h"
+#include "master/io/input_error.h"
 #include "master/session/control_port.h"
 #include "master/session/edit_script.h"
 #include "master/session/scene_builder.h"
@@ -39,6 +43,20 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
     bounds_ = bounds_of(*scene_);
     return;
   }
+  // A recording made mid-session plays back from where it started: its frame, time and scene.
+  if (display_ && !options_.input.playback.empty()) {
+    if (const std::optional<RecordingStart> start = read_recording_start(options_.input.playback)) {
+      try {
+        options_.spec = scene_spec_from_json(start->scene);
+      } catch (const ConfigError& e) {
+        throw InputError(options_.input.playback, "line 1: /start/scene" + e.path + ": " + e.message);
+      }
+      frame_ = start->frame;
+      clock_.start_at(start->frame, start->time);
+      std::fprintf(stderr, "flowcave: %s starts at frame %llu: playing back its scene, not the command line's\n", options_.input.playback.c_str(),
+                   static_cast<unsigned long long>(frame_));
+    }
+  }
   spec_ = built_spec_ = options_.spec;
   if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
   BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
@@ -52,8 +70,8 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
     control_ = std::make_unique<ControlPort>(options_.control_bind, options_.control_port);
     std::fprintf(stderr, "flowcave: control port: listening on %s:%d (one JSON merge patch per line)\n", options_.control_bind.c_str(), control_->port());
   }
-  if (options_.frames) frame_limit_ = std::uint64_t(*options_.frames);
-  else if (!options_.windows) frame_limit_ = 1;
+  if (options_.frames) frame_limit_ = frame_ + std::uint64_t(*options_.frames);
+  else if (!options_.windows) frame_limit_ = frame_ + 1;
   // The demo turns once over a headless run (there is no real time to turn by).
   const double turns = options_.windows ? 0.0 : 1.0 / double(std::max<std::uint64_t>(frame_limit_.value_or(1), 1));
   // Framed by the data's domain, the view stays put while edits change what is drawn.
@@ -68,7 +86,11 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   builder_ = std::make_unique<SceneBuilder>(built.pipeline, build_threads, options_.quiet);
 }
 
-Session::~Session() = default;
+Session::~Session() {
+  if (pending_recording_.empty()) return;  // a recording in progress is ended by its navigation
+  std::error_code ec;
+  std::filesystem::remove(pending_recording_ + ".part", ec);
+}
 
 bool Session::is_master() const { return transport_.is_master(); }
 
@@ -160,6 +182,64 @@ EditOutcome Session::set_view(const nlohmann::json& j) {
   stereo_mode_ = stereo;
   if (navigation_) navigation_->set_speed(speed);
   return out;
+}
+
+nlohmann::json Session::view_settings() const {
+  nlohmann::json j{{"eye_separation", eye_separation_}, {"stereo", stereo_mode_ < 0 ? std::string("display") : stereo_mode_name()}};
+  if (navigation_) j["speed"] = navigation_->speed();
+  return j;
+}
+
+std::string Session::start_recording(const std::string& path) {
+  if (!is_master()) return "recordings are made by the master (rank 0)";
+  if (!navigation_) return "this session has no navigation to record (flowcave render has a camera of its own)";
+  if (const std::optional<RecordingStatus> r = recording()) return "already recording to " + r->path;
+  if (path.empty()) return "no file named to record into";
+  {  // said now, not a frame later: the file can be written (the recorder writes it next frame)
+    std::error_code ec;
+    if (const std::filesystem::path folder = std::filesystem::path(path).parent_path(); !folder.empty()) std::filesystem::create_directories(folder, ec);
+    std::ofstream probe(path + ".part", std::ios::trunc);
+    if (!probe) return path + ": cannot write the input recording";
+  }
+  pending_recording_ = path;
+  return "";
+}
+
+void Session::begin_recording(std::uint64_t frame, double time, float phase) {
+  RecordingStart start;
+  start.frame = frame;
+  start.time = time;
+  start.scene = to_json(built_spec_);  // what is drawn; edits not built yet follow as an edit
+  const std::string path = std::exchange(pending_recording_, std::string());
+  try {
+    navigation_->start_recording(path, start, phase);
+  } catch (const std::exception& e) {
+    say(std::string("record: ") + e.what());
+    return;
+  }
+  recording_from_ = frame;
+  if (spec_ != built_spec_) navigation_->record(InputEvent{frame, time, InputSource::Edit, spec_patch(built_spec_, spec_).dump()});
+  navigation_->record(InputEvent{frame, time, InputSource::View, view_settings().dump()});
+  say("recording to " + path + " from frame " + std::to_string(frame));
+}
+
+void Session::stop_recording() {
+  if (!pending_recording_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(pending_recording_ + ".part", ec);
+    pending_recording_.clear();
+  }
+  if (!navigation_ || !navigation_->recording()) return;
+  const std::string path = navigation_->recording_path();
+  const std::size_t events = navigation_->recorded_events();
+  navigation_->stop_recording();
+  say("recorded " + std::to_string(events) + " events to " + path + " (play it back with --playback " + path + ")");
+}
+
+std::optional<Session::RecordingStatus> Session::recording() const {
+  if (!pending_recording_.empty()) return RecordingStatus{pending_recording_, frame_, 0};
+  if (!navigation_ || !navigation_->recording()) return std::nullopt;
+  return RecordingStatus{navigation_->recording_path(), recording_from_, navigation_->recorded_events()};
 }
 
 float Session::eye_separation() const { return eye_separation_ > 0.f ? eye_separation_ : (display_ ? display_->stereo.eye_separation : 0.f); }
@@ -267,10 +347,11 @@ SessionFrame Session::next_frame(const SessionInput& in) {
     f.phase = clock_.phase(f.time);
     m.stop = in.close || (frame_limit_ && frame >= *frame_limit_);
     if (!m.stop) {
+      if (!pending_recording_.empty()) begin_recording(frame, f.time, f.phase);
       apply_due_edits(frame);
       take_rebuild(frame, f.time);
     }
-    if (navigation_) {
+    if (navigation_ && !m.stop) {  // the frame that stops is not drawn: not input's either
       const RunNavigation::Frame n = navigation_->frame(frame, f.time, f.phase, in.head.value_or(display_->head), desktop_axes(in.desktop, last_desktop_),
                                                         in.wand, in.moved_head, in.wand_on_console);
       f.head_position = n.head.position;

@@ -122,6 +122,20 @@ class Session {
   // Every channel of every rank draws them from the next frame. Refused with the JSON path.
   EditOutcome set_view(const nlohmann::json& settings);
   float eye_separation() const;           // in use now (metres)
+  // Records the session into `path` from the next frame on (master only; the console's View
+  // panel): a recording of its own that starts with the scene drawn, the edits not yet built,
+  // the view settings, the navigation and the held input, so `--playback` draws the same
+  // frames from that frame on, whatever scene the command line names. Returns why it cannot
+  // (already recording, no navigation, a file that cannot be written); empty when it will.
+  std::string start_recording(const std::string& path);
+  // Ends it with the last frame drawn; the file is complete (renamed into place) on return.
+  void stop_recording();
+  struct RecordingStatus {
+    std::string path;
+    std::uint64_t from_frame = 0;  // its first frame (a start pending: the next frame)
+    std::size_t events = 0;
+  };
+  std::optional<RecordingStatus> recording() const;
   std::string stereo_mode_name() const;   // in use now
 
   bool is_master() const;
@@ -156,6 +170,8 @@ class Session {
   void publish(std::shared_ptr<const Scene> scene, std::shared_ptr<const LineSet> lines, const SceneSpec& built);
   void restyle();
   void say(const std::string& message);
+  void begin_recording(std::uint64_t frame, double time, float phase);
+  nlohmann::json view_settings() const;  // set_view's form, complete
   Session(SessionOptions options, const Display* display, FrameTransport& transport);
 
   SessionOptions options_;
@@ -188,6 +204,8 @@ class Session {
   std::optional<WandSample> wand_;
   float eye_separation_ = 0.f;   // 0: the display's
   std::int32_t stereo_mode_ = -1;  // -1: the display's
+  std::string pending_recording_;   // starts at the top of the next frame
+  std::uint64_t recording_from_ = 0;
 };
 
 }  // namespace fc

@@ -43,11 +43,14 @@ struct Driver {
   std::vector<nlohmann::json> edits;
   int resets = 0, next_modes = 0, screenshots = 0;
   nlohmann::json view_settings;
-  std::vector<std::string> saves;
+  std::vector<std::string> saves, recordings;
+  int stops = 0;
   ConsoleFrame step(const GuiInput& in) {
     ConsoleFrame f = console.frame(state, in, kSize, 1.f / 60.f);
     resets += f.actions.reset_view, next_modes += f.actions.next_navigation_mode, screenshots += f.actions.screenshot;
     if (f.actions.save_scene) saves.push_back(*f.actions.save_scene);
+    if (f.actions.start_recording) recordings.push_back(*f.actions.start_recording);
+    stops += f.actions.stop_recording;
     if (!f.actions.view_settings.is_null()) view_settings = f.actions.view_settings;
     if (!f.edit.is_null()) {
       edits.push_back(f.edit);
@@ -254,6 +257,18 @@ TEST(Console, TheViewPanelsButtonsAreRequestsNotEdits) {
   d.click(centre(d.rect("stereo preview")));
   d.click(centre(d.rect("stereo preview/anaglyph")));
   EXPECT_EQ(d.view_settings, nlohmann::json::parse(R"({"stereo": "anaglyph"})"));  // the display's, not an edit of the scene
+  EXPECT_TRUE(d.edits.empty());
+  // Recording: Record asks the session to start; once it records, the button stops it.
+  EXPECT_FALSE(d.console.item_rect("Stop recording"));
+  d.click(centre(d.rect("Record")));
+  EXPECT_EQ(d.recordings, std::vector<std::string>{"recording.jsonl"});
+  d.state.recording = "recording.jsonl";
+  d.state.recording_from = 600;
+  d.step({});
+  EXPECT_FALSE(d.console.item_rect("Record"));
+  d.click(centre(d.rect("Stop recording")));
+  EXPECT_EQ(d.stops, 1);
+  EXPECT_EQ(d.recordings.size(), 1u);
   EXPECT_TRUE(d.edits.empty());
 }
 

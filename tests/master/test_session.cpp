@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "config/display.h"
+#include "master/input/input_recording.h"
 #include "master/io/input_error.h"
 #include "master/session/control_port.h"
 #include "master/session/edit_script.h"
@@ -238,10 +241,145 @@ TEST(Session, ViewSettingsReachEveryFrameAndAreRecordedAndPlayedBack) {
   Session s(std::move(o), display, transport);
   std::vector<FrameState> played;
   for (SessionFrame f = s.next_frame(); !f.stop; f = s.next_frame()) played.push_back(f.state);
-  ASSERT_GE(played.size(), 3u);
+  ASSERT_EQ(played.size(), 6u);  // as many as recorded: the recording ends with its last frame
   EXPECT_EQ(played[1].stereo_mode, -1);
   EXPECT_EQ(played[2].stereo_mode, std::int32_t(StereoMode::Anaglyph));  // on the frame it was set
   EXPECT_FLOAT_EQ(played[2].eye_separation, 0.07f);
+}
+
+// The console's Record button: a recording started while the session runs (after edits, a
+// view setting, a rebuild and the demo turning) plays back the same frames from where it
+// started, though the command line names another scene.
+TEST(Session, ARecordingStartedMidSessionPlaysBackTheSameFrames) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  const std::string recording = std::string(FC_TEST_SCRATCH_DIR) + "/mid_session.jsonl";
+  std::filesystem::remove(recording);
+  struct Drawn {
+    FrameState state;
+    SceneSpec spec, built;
+    std::size_t triangles;
+  };
+  auto drawn = [](const Session& s, const SessionFrame& f) { return Drawn{f.state, s.spec(), s.built_spec(), triangle_count(*f.scene)}; };
+  std::vector<Drawn> live;
+  {
+    SessionOptions o = small_tornado();
+    o.frames = 30;
+    o.timestep = 1.0 / 60.0;
+    Session s(std::move(o), display, transport);
+    EXPECT_EQ(s.start_recording(""), "no file named to record into");
+    EXPECT_NE(s.start_recording("/proc/no/such/folder/r.jsonl"), "");
+    EXPECT_FALSE(s.recording());
+    for (std::uint64_t frame = 0; frame < 25; ++frame) {
+      SessionInput in;
+      if (frame == 3) s.edit({{"render", {{"colormap", "magma"}}}});
+      if (frame == 5) s.edit({{"seeding", {{"count", 40}}}}), s.wait_for_rebuild();
+      if (frame == 8) s.set_view({{"eye_separation", 0.07}});
+      if (frame == 10) {
+        EXPECT_EQ(s.start_recording(recording), "");
+        EXPECT_EQ(s.start_recording(recording), "already recording to " + recording);
+        ASSERT_TRUE(s.recording());
+        EXPECT_EQ(s.recording()->from_frame, 10u);
+      }
+      if (frame >= 12 && frame <= 14) in.desktop.keys = kKeyLeft | kKeyTurnLeft;
+      if (frame == 15) s.edit({{"render", {{"alpha", 0.5}}}});
+      if (frame == 16) s.edit({{"seeding", {{"count", 50}}}}), s.wait_for_rebuild();
+      if (frame == 18) s.set_view({{"stereo", "anaglyph"}});
+      if (frame == 21) {
+        EXPECT_GT(s.recording()->events, 5u);
+        s.stop_recording();
+        EXPECT_FALSE(s.recording());
+      }
+      const SessionFrame f = s.next_frame(in);
+      ASSERT_FALSE(f.stop);
+      if (frame >= 10 && frame <= 20) live.push_back(drawn(s, f));
+    }
+  }
+  ASSERT_EQ(live.size(), 11u);
+  EXPECT_NE(live[0].state.room_from_world, live[5].state.room_from_world);  // the keys moved it
+  EXPECT_NE(live[5].triangles, live[8].triangles);  // the reseed was drawn
+  SessionOptions o = small_tornado();
+  o.spec.seeding.count = 7;  // not the recording's: its own scene is played
+  o.frames.reset();
+  o.input.playback = recording;
+  o.timestep = 1.0 / 60.0;
+  Session s(std::move(o), display, transport);
+  std::vector<Drawn> played;
+  for (SessionFrame f = s.next_frame(); !f.stop; f = s.next_frame()) played.push_back(drawn(s, f));
+  ASSERT_EQ(played.size(), live.size());
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(live[i].state.frame));
+    const FrameState &a = live[i].state, &b = played[i].state;
+    EXPECT_EQ(a.frame, b.frame);
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.phase, b.phase);
+    EXPECT_EQ(a.room_from_world, b.room_from_world);
+    EXPECT_EQ(a.head_position, b.head_position);
+    EXPECT_EQ(a.eye_separation, b.eye_separation);
+    EXPECT_EQ(a.stereo_mode, b.stereo_mode);
+    EXPECT_TRUE(live[i].spec == played[i].spec);
+    EXPECT_TRUE(live[i].built == played[i].built);
+    EXPECT_EQ(live[i].triangles, played[i].triangles);
+  }
+}
+
+TEST(Session, ARecordingsStartIsCheckedWithItsJsonPath) {
+  const std::string path = std::string(FC_TEST_SCRATCH_DIR) + "/bad_start.jsonl";
+  auto header_error = [&](const std::string& header) {
+    {
+      std::ofstream out(path);
+      out << header << "\n";
+    }
+    try {
+      read_input_recording(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string nav = R"("navigation": {"home": [1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1], "navigation": [1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1], "centre": [0,0,0], "radius": 1, "speed": 1, "mode": "orbit"})";
+  EXPECT_EQ(header_error(R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {}, )" + nav + "}}"), "no error");
+  EXPECT_EQ(header_error(R"({"flowcave_input_recording": 1, "start": {"frame": -3}})"), path + ": line 1: /start/frame: missing or not a frame number");
+  EXPECT_EQ(header_error(R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {}, "navigation": {"home": [1]}}})"),
+            path + ": line 1: /start/navigation/navigation: missing");
+  std::string bad_mode = nav;
+  bad_mode.replace(bad_mode.find("orbit"), 5, "swim");
+  EXPECT_EQ(header_error(R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {}, )" + bad_mode + "}}"),
+            path + ": line 1: /start/navigation/mode: 'swim' is not a navigation mode: orbit, fly or walk");
+  std::string nan_home = nav;
+  nan_home.replace(nan_home.find("[1,0"), 2, "[\"x\"");
+  EXPECT_EQ(header_error(R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {}, )" + nan_home + "}}"),
+            path + ": line 1: /start/navigation/home/0: must be a finite number");
+  {
+    std::ofstream out(path);
+    out << R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {}, )" + nav + "}}\n";
+    out << R"({"frame": 2, "time": 0.0, "source": "keys", "data": "0 0 0 0 0 0 0"})" << "\n";
+  }
+  EXPECT_THROW(
+      {
+        try {
+          read_input_recording(path);
+        } catch (const InputError& e) {
+          EXPECT_EQ(std::string(e.what()), path + ": line 2: /frame: before the recording's start, frame 3");
+          throw;
+        }
+      },
+      InputError);
+  // A scene the session cannot read is refused with its path inside the recording.
+  {
+    std::ofstream out(path);
+    out << R"({"flowcave_input_recording": 1, "start": {"frame": 3, "time": 0.05, "previous_time": 0.03, "scene": {"tracing": {"step": -1}}, )" + nav + "}}\n";
+  }
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  SessionOptions o = small_tornado();
+  o.input.playback = path;
+  try {
+    Session s(std::move(o), display, transport);
+    ADD_FAILURE() << "a bad scene in the recording was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": line 1: /start/scene/tracing/step: must be positive");
+  }
 }
 
 TEST(Session, ARebuildThatFailsLeavesTheSceneAsItWasAndSaysWhy) {
