@@ -37,7 +37,7 @@ std::string from_hex(const std::string& hex, const std::string& where) {
 }
 constexpr InputSource kSources[] = {InputSource::SpaceMouse, InputSource::Gamepad, InputSource::DTrack, InputSource::Keys,
                                     InputSource::Wand,       InputSource::Head,    InputSource::Edit,   InputSource::Rebuilt,
-                                    InputSource::View,       InputSource::End};
+                                    InputSource::View,       InputSource::Console, InputSource::End};
 
 nlohmann::json numbers(const float* v, int n) {
   nlohmann::json a = nlohmann::json::array();
@@ -125,6 +125,7 @@ const char* input_source_name(InputSource s) {
     case InputSource::Edit: return "edit";
     case InputSource::Rebuilt: return "rebuilt";
     case InputSource::View: return "view";
+    case InputSource::Console: return "console";
     case InputSource::End: return "end";
     default: return "keys";
   }
@@ -182,7 +183,7 @@ InputRecording read_input_recording(const std::string& path) {
       bool known = false;
       for (InputSource k : kSources)
         if (s == input_source_name(k)) e.source = k, known = true;
-      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand, head, edit, rebuilt, view or end");
+      if (!known) throw std::invalid_argument(where + ": /source: '" + s + "' is not spacemouse, gamepad, dtrack, keys, wand, head, edit, rebuilt, view, console or end");
       e.data = binary(e.source) ? from_hex(j["data"].get<std::string>(), where + ": /data") : j["data"].get<std::string>();
       if (!r.events.empty() && e.frame < r.events.back().frame) throw std::invalid_argument(where + ": /frame: goes back from " + std::to_string(r.events.back().frame));
       if (r.start && e.frame < r.start->frame) throw std::invalid_argument(where + ": /frame: before the recording's start, frame " + std::to_string(r.start->frame));

@@ -9,7 +9,8 @@
 // (the simulator's head: "x y z qw qx qy qz"), "edit" (an edit of the scene, a JSON merge patch)
 // "rebuilt" (the frame a rebuilt scene was first drawn: played back, it is drawn there
 // too, so a session with geometry edits replays frame for frame), "view" (Session::set_view)
-// and "end" (the last frame recorded, so playback draws as many). Played back, the events of a
+// "console" ("1" from the frame the wand works the operator console's panel, "0" from the
+// frame it no longer does: its buttons do not navigate meanwhile) and "end" (the last frame recorded, so playback draws as many). Played back, the events of a
 // frame go through the same parsers as live ones, so a session replays frame for frame with
 // the fixed-timestep clock.
 //
@@ -31,7 +32,7 @@
 
 namespace fc {
 
-enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt, View, End };
+enum class InputSource { SpaceMouse, Gamepad, DTrack, Keys, Wand, Head, Edit, Rebuilt, View, Console, End };
 const char* input_source_name(InputSource source);
 
 struct InputEvent {

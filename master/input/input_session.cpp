@@ -65,7 +65,8 @@ void InputSession::drop(const std::string& why, bool tracker) {
 void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_clock::time_point> arrival) {
   // The session's own events (edits, rebuilt scenes, view settings, the end) are recorded by
   // the session as it applies them, so a playback recorded again has each once.
-  const bool session_event = e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View || e.source == InputSource::End;
+  const bool session_event = e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View || e.source == InputSource::Console ||
+                             e.source == InputSource::End;
   if (recorder_ && !session_event) recorder_->record(e);
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(e.data.data());
   switch (e.source) {
@@ -110,6 +111,7 @@ void InputSession::apply(const InputEvent& e, std::optional<std::chrono::steady_
     case InputSource::Edit:
     case InputSource::Rebuilt:
     case InputSource::View:
+    case InputSource::Console:
     case InputSource::End:
       break;  // the session's, not input (master/session/session.h)
     case InputSource::Head: {

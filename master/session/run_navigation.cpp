@@ -33,6 +33,7 @@ RunNavigation::RunNavigation(const RunInputOptions& o, const Display& display, c
     if (r.start) start = r.start->navigation, last_time_ = r.start->previous_time;
     for (const InputEvent& e : r.events)
       if (e.source == InputSource::Edit || e.source == InputSource::Rebuilt || e.source == InputSource::View) session_events_.push_back(e);
+      else if (e.source == InputSource::Console) console_events_.push_back(e);
     std::fprintf(stderr, "flowcave: playing back %zu input events over %llu frames from %s\n", r.events.size(),
                  static_cast<unsigned long long>(r.last_frame() + 1), o.playback.c_str());
     session_ = std::make_unique<InputSession>(config, std::move(r), log);
@@ -74,6 +75,7 @@ void RunNavigation::start_recording(const std::string& path, RecordingStart star
   recorder_ = std::make_unique<InputRecorder>(path, start);
   recording_path_ = path;
   for (const InputEvent& e : session_->held_input(frame, time)) recorder_->record(e);
+  if (on_console_) recorder_->record(InputEvent{frame, time, InputSource::Console, "1"});
   session_->record_to(recorder_.get());
 }
 
@@ -136,6 +138,15 @@ RunNavigation::Frame RunNavigation::frame_of_input(std::uint64_t frame, double t
     take_over(out.room_from_world, time);  // the desktop's keys or mouse, where the demo stands
   }
   InputFrame in = session_->poll(frame, time, keys, wand, moved_head);
+  // Whether the wand works the console's panel is recorded, and played back from the recording.
+  if (session_->playing_back()) {
+    for (; next_console_ < console_events_.size() && console_events_[next_console_].frame <= frame; ++next_console_)
+      on_console_ = console_events_[next_console_].data == "1";
+    wand_on_console = on_console_;
+  } else if (wand_on_console != on_console_) {
+    on_console_ = wand_on_console;
+    record(InputEvent{frame, time, InputSource::Console, on_console_ ? "1" : "0"});
+  }
   if (in.head) out.head = *in.head;
   out.wand = in.navigation.wand;
   out.wand_buttons = in.flystick_buttons;

@@ -90,7 +90,9 @@ class RunNavigation {
   std::optional<std::chrono::steady_clock::time_point> pending_arrival_;
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const LineSet> lines_;
-  std::vector<InputEvent> session_events_;  // of the recording played back
+  std::vector<InputEvent> session_events_, console_events_;  // of the recording played back
+  std::size_t next_console_ = 0;
+  bool on_console_ = false;  // the wand works the console's panel
   std::string recording_path_;
   std::uint64_t last_frame_ = 0;  // the last frame made, and its time
   double last_frame_time_ = 0.0;

@@ -205,6 +205,41 @@ TEST(Session, TheWandWorksTheConsolePanelInsteadOfNavigatingWhenItIsOnIt) {
   EXPECT_EQ(console_before, console_after);  // on the console, the grab button is the console's
 }
 
+// Played back without a console, the wand's grab on the panel still does not move the world.
+TEST(Session, TheWandOnTheConsoleIsRecordedAndPlayedBack) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  const std::string recording = std::string(FC_TEST_SCRATCH_DIR) + "/wand_on_console.jsonl";
+  std::vector<glm::mat4> live;
+  {
+    SessionOptions o = small_tornado();
+    o.frames = 8;
+    o.timestep = 1.0 / 60.0;
+    o.input.record = recording;
+    Session s(std::move(o), display, transport);
+    SessionInput in;
+    SimulatedWand w;
+    w.pose.position = {0.f, 1.2f, -0.3f};
+    w.buttons = 1u << DTrackConfig{}.grab_button;
+    in.wand = w;
+    for (int frame = 0; frame < 8; ++frame) {
+      in.wand_on_console = frame < 4;  // on the panel, then off it, still grabbing
+      in.wand->pose.position.x += 0.1f;
+      live.push_back(s.next_frame(in).state.room_from_world);
+    }
+  }
+  EXPECT_EQ(live[0], live[3]);  // on the panel: the world stays
+  EXPECT_NE(live[4], live[7]);  // off it: the grab drags the world
+  SessionOptions o = small_tornado();
+  o.frames.reset();
+  o.timestep = 1.0 / 60.0;
+  o.input.playback = recording;
+  Session s(std::move(o), display, transport);
+  std::vector<glm::mat4> played;
+  for (SessionFrame f = s.next_frame(); !f.stop; f = s.next_frame()) played.push_back(f.state.room_from_world);
+  EXPECT_EQ(played, live);
+}
+
 TEST(Session, ViewSettingsReachEveryFrameAndAreRecordedAndPlayedBack) {
   const Display display = load_display(kDesktop);
   LocalTransport transport;
