@@ -7,5 +7,6 @@ add_library(fc_bench STATIC
   bench_command.cpp
   bench_edits.cpp
   bench_input.cpp
+  bench_implicit.cpp
 )
 target_link_libraries(fc_bench PUBLIC fc_cli fc_master fc_renderer CLI11::CLI11)

@@ -154,9 +154,11 @@ CommandRun add_bench_command(CLI::App& app) {
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
   render->add_flag("--exact-mode", rb->exact_mode, "draw in exact mode, as the tiles of a wall are drawn (bit for bit their part of the whole wall)");
   const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
-                   ao = add_bench_ao_command(*bench), input = add_bench_input_command(*bench), edits = add_bench_edits_command(*bench);
-  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao, input, edits]() -> int {
+                   ao = add_bench_ao_command(*bench), input = add_bench_input_command(*bench), edits = add_bench_edits_command(*bench),
+                   implicit = add_bench_implicit_command(*bench);
+  return [cmd, trace, dt, table, ex, extrude, rb, render, channels, broadcast, ao, input, edits, implicit]() -> int {
     if (const int rc = channels(); rc >= 0) return rc;
+    if (const int rc = implicit(); rc >= 0) return rc;
     if (const int rc = edits(); rc >= 0) return rc;
     if (const int rc = ao(); rc >= 0) return rc;
     if (const int rc = input(); rc >= 0) return rc;

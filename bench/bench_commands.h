@@ -12,5 +12,6 @@ CommandRun add_bench_broadcast_command(CLI::App& bench);
 CommandRun add_bench_ao_command(CLI::App& bench);
 CommandRun add_bench_input_command(CLI::App& bench);
 CommandRun add_bench_edits_command(CLI::App& bench);
+CommandRun add_bench_implicit_command(CLI::App& bench);
 
 }  // namespace fc

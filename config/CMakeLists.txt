@@ -2,6 +2,7 @@
 add_library(fc_config STATIC
   display.cpp
   glyph_json.cpp
+  implicit_spec.cpp
   paraview_preset.cpp
   scene_spec.cpp
   input_config.cpp

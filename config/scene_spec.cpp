@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/glyph_json.h"
+#include "config/implicit_spec.h"
 #include "config/json_fields.h"
 #include "core/colormap.h"
 #include "core/line_filter.h"
@@ -482,7 +483,7 @@ json render_json(const RenderSpec& r) {
 
 SceneSpec scene_spec_from_json(const json& j) {
   if (!j.is_object()) throw ConfigError("/", "a scene is a JSON object with \"data\", \"seeding\", \"tracing\", \"filters\", \"extrusion\" and \"render\"");
-  allow_keys(j, "", {"comment", "data", "seeding", "tracing", "filters", "extrusion", "render"});
+  allow_keys(j, "", {"comment", "data", "seeding", "tracing", "filters", "extrusion", "render", "implicit"});
   SceneSpec s;
   optional_key(j, "comment", "", [&](const json& v, const std::string& at) { s.comment = text(v, at); });
   optional_key(j, "data", "", [&](const json& v, const std::string& at) { s.data = parse_data(v, at); });
@@ -494,6 +495,9 @@ SceneSpec scene_spec_from_json(const json& j) {
   });
   optional_key(j, "extrusion", "", [&](const json& v, const std::string& at) { s.extrusion = parse_extrusion(v, at); });
   optional_key(j, "render", "", [&](const json& v, const std::string& at) { s.render = parse_render(v, at); });
+  optional_key(j, "implicit", "", [&](const json& v, const std::string& at) {
+    if (!v.is_null()) s.implicit = parse_implicit(v, at);
+  });
   validate(s);
   return s;
 }
@@ -518,6 +522,7 @@ json to_json(const SceneSpec& s) {
               {"extrusion", extrusion_json(s.extrusion)},
               {"render", render_json(s.render)}};
   if (!s.comment.empty()) j["comment"] = s.comment;
+  if (s.implicit) j["implicit"] = implicit_json(*s.implicit);
   return j;
 }
 

@@ -41,6 +41,7 @@
 //                         "shading": {"ambient", "diffuse", "diffuse_exponent", "specular", "shininess", "texture_size"},
 //                         "color_attribute": "", "opacity_attribute": "", "pulse_per_segment": false}}}
 //       ("lines" draws the lines as illuminated lines with halos instead of tubes.)
+//  "implicit": {...}  (an implicit flow volume: config/implicit_spec.h)
 //
 // Errors are ConfigErrors naming the JSON path.
 #include <array>
@@ -58,6 +59,7 @@
 #include "config/enum_names.h"
 #include "core/extrude_params.h"
 #include "core/illuminated_lines.h"
+#include "core/implicit_params.h"
 #include "core/line_ao_params.h"
 #include "core/pulse.h"
 #include "core/render_style.h"
@@ -123,6 +125,7 @@ struct SceneSpec {
   std::vector<std::string> filters;
   ExtrusionSpec extrusion;
   RenderSpec render;
+  std::optional<ImplicitParams> implicit;  // an implicit flow volume (config/implicit_spec.h)
   bool operator==(const SceneSpec&) const = default;
 };
 

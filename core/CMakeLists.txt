@@ -11,6 +11,7 @@ add_library(fc_core STATIC
   scene_style.cpp
   illuminated_lines.cpp
   glyph.cpp
+  implicit_volume.cpp
   line_set.cpp
   mesh.cpp
   serialize.cpp

@@ -14,5 +14,6 @@ add_library(fc_gpu STATIC
   extrude/frames.cpp
   ao/line_ao.cpp
   lines/line_geometry.cpp
+  implicit/implicit_flow.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)

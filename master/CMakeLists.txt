@@ -19,6 +19,7 @@ add_library(fc_master STATIC
   io/read_limits.cpp
   io/seed_file.cpp
   io/vti.cpp
+  io/implicit_file.cpp
   io/vtk_legacy.cpp
   built_scene.cpp
   progress_bar.cpp
@@ -54,6 +55,7 @@ add_executable(flowcave
   cli/main.cpp
   cli/check_frustum_command.cpp
   cli/compare_command.cpp
+  cli/implicit_command.cpp
   cli/console_driver.cpp
   cli/extrude_command.cpp
   cli/render_command.cpp

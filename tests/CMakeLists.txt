@@ -25,6 +25,7 @@ add_executable(flowcave_tests
   gpu/test_thread_pool.cpp
   gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
+  gpu/test_implicit_flow.cpp
   master/test_scene_cache.cpp
   master/test_frame_clock.cpp
   master/test_input.cpp
@@ -279,6 +280,16 @@ set_tests_properties(mpi.mixed_builds_refuse PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.trace_ao COMMAND ${fc} trace --field tornado --dims 24 --seeds 30 --max-steps 60 --ao --ao-voxels 32 --ao-distance 6
          --ao-subdivisions 1 -q -o ${scratch}/cli_ao.vtk)
 set_tests_properties(cli.trace_ao PROPERTIES PASS_REGULAR_EXPRESSION "ambient occlusion of [0-9]+ voxels \\(32\\^3, r 6, 1 subdivisions\\)")
+# The implicit flow (implicit-flow-volumes paper §3): uniform flow from the x- face terminates
+# everywhere; the shipped whole-box scene; a bad face is refused; the .vti has the five arrays.
+add_test(NAME cli.implicit_uniform COMMAND bash -c "'$<TARGET_FILE:flowcave>' implicit --field uniform --field-dims 9 --inflow x- -q -o '${scratch}/implicit_uniform.vti' && grep -c '<DataArray type=\"\\(UInt8\\|Float32\\)\" Name=\"\\(f\\|u\\|v\\|t\\|flag\\)\"' '${scratch}/implicit_uniform.vti'")
+set_tests_properties(cli.implicit_uniform PROPERTIES PASS_REGULAR_EXPRESSION "implicit flow of 729 samples .*: terminated 100.0 %; wrote .*implicit_uniform.vti\n5\n")
+add_test(NAME cli.implicit_scene COMMAND ${fc} implicit --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_implicit_box.json --field-dims 16 --dims 12 -q -o ${scratch}/implicit_scene.vti)
+set_tests_properties(cli.implicit_scene PROPERTIES PASS_REGULAR_EXPRESSION "implicit flow of 1728 samples .*terminated [0-9.]+ %")
+add_test(NAME cli.implicit_bad_face COMMAND ${fc} implicit --field uniform --field-dims 5 --inflow x-,w+ -o ${scratch}/implicit_bad.vti)
+set_tests_properties(cli.implicit_bad_face PROPERTIES PASS_REGULAR_EXPRESSION "--inflow: 'w\\+' is not a face \\(x-, x\\+, y-, y\\+, z-, z\\+\\) or box")
+add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
+set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)
 set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"line_ao\"")
 # A row of the paper's tables carries the paper's time for it.

@@ -16,6 +16,7 @@ CommandRun add_check_frustum_command(CLI::App& app);
 CommandRun add_run_command(CLI::App& app);
 CommandRun add_scene_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
+CommandRun add_implicit_command(CLI::App& app);
 // `flowcave bench ...`: bench/bench_commands.h.
 
 }  // namespace fc

@@ -12,7 +12,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"flowcave: traces, extrudes and renders 3D flow for CAVEs, tiled walls and desktops"};
   app.require_subcommand(1);
-  const fc::CommandRun commands[] = {fc::add_trace_command(app), fc::add_extrude_command(app), fc::add_render_command(app), fc::add_check_frustum_command(app), fc::add_run_command(app), fc::add_scene_command(app), fc::add_compare_command(app),
+  const fc::CommandRun commands[] = {fc::add_trace_command(app), fc::add_extrude_command(app), fc::add_render_command(app), fc::add_check_frustum_command(app), fc::add_run_command(app), fc::add_scene_command(app), fc::add_compare_command(app), fc::add_implicit_command(app),
                                       fc::add_bench_command(app)};
   try {
     app.parse(argc, argv);

@@ -7,9 +7,7 @@
 
 namespace fc {
 
-namespace {
-
-glm::ivec3 parse_dims(const std::string& s) {
+glm::ivec3 parse_dims(const std::string& s, const std::string& option) {
   std::vector<int> v;
   std::string_view rest = s;
   while (!rest.empty()) {
@@ -22,14 +20,16 @@ glm::ivec3 parse_dims(const std::string& s) {
     else break;
   }
   if (!rest.empty() || (v.size() != 1 && v.size() != 3)) {
-    throw CLI::ValidationError("--dims", "'" + s + "' is not N or NXxNYxNZ (e.g. 128 or 64x64x32)");
+    throw CLI::ValidationError(option, "'" + s + "' is not N or NXxNYxNZ (e.g. 128 or 64x64x32)");
   }
   const glm::ivec3 d = v.size() == 1 ? glm::ivec3(v[0]) : glm::ivec3(v[0], v[1], v[2]);
   if (d.x < 2 || d.y < 2 || d.z < 2 || d.x > 2048 || d.y > 2048 || d.z > 2048) {
-    throw CLI::ValidationError("--dims", "'" + s + "': each dimension must be between 2 and 2048");
+    throw CLI::ValidationError(option, "'" + s + "': each dimension must be between 2 and 2048");
   }
   return d;
 }
+
+namespace {
 
 template <class E, std::size_t N>
 E pick(const std::string& option, const std::string& value, const NameTable<E, N>& table) {

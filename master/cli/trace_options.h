@@ -33,6 +33,8 @@ struct TraceOptions {
 };
 
 void add_trace_options(CLI::App& app, TraceOptions& o);
+// "N" or "NXxNYxNZ", each 2..2048; throws CLI::ValidationError naming `option`.
+glm::ivec3 parse_dims(const std::string& text, const std::string& option = "--dims");
 // Validates and converts the raw strings; throws CLI::ValidationError naming the option.
 // `whole`: the command line alone says everything (no scene file fills in), so a placement
 // without its rake, plane or file is refused here too.

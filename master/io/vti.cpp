@@ -411,48 +411,78 @@ void pack(const std::uint8_t* data, std::size_t size, const VtiWriteOptions& o, 
 
 }  // namespace
 
-void write_vti(const std::filesystem::path& path, const VectorField& f, const VtiWriteOptions& o) {
-  validate(f);
+void write_vti_arrays(const std::filesystem::path& path, const VtiGrid& g, const std::vector<VtiArray>& arrays, const VtiWriteOptions& o) {
   const bool compressed = o.zlib && o.format != VtiFormat::Ascii;
-  std::string header, payload;
-  const auto* bytes = reinterpret_cast<const std::uint8_t*>(f.samples.data());
-  const std::size_t size = f.samples.size() * sizeof(glm::vec3);
-  if (o.format != VtiFormat::Ascii) pack(bytes, size, VtiWriteOptions{o.format, compressed, o.header64, o.block_size, o.array_name}, header, payload);
+  const std::size_t samples = std::size_t(g.dims.x) * std::size_t(g.dims.y) * std::size_t(g.dims.z);
+  auto type_size = [](VtiType t) { return t == VtiType::Float32 ? 4 : t == VtiType::UInt16 ? 2 : 1; };
+  auto type_name = [](VtiType t) { return t == VtiType::Float32 ? "Float32" : t == VtiType::UInt16 ? "UInt16" : "UInt8"; };
+  std::vector<std::string> headers(arrays.size()), payloads(arrays.size());
+  for (std::size_t k = 0; k < arrays.size(); ++k) {
+    const VtiArray& a = arrays[k];
+    if (a.bytes != samples * std::size_t(a.components) * std::size_t(type_size(a.type)))
+      throw std::logic_error("write_vti: array '" + a.name + "' does not hold one tuple per sample");
+    if (o.format != VtiFormat::Ascii) pack(static_cast<const std::uint8_t*>(a.data), a.bytes, VtiWriteOptions{o.format, compressed, o.header64, o.block_size, a.name}, headers[k], payloads[k]);
+  }
   write_file_atomic(path, [&](std::ostream& out) {
     char buf[32];
     auto num = [&](float v) { return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\""
         << (o.header64 ? "UInt64" : "UInt32") << "\"" << (compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n";
-    const std::string extent = "0 " + std::to_string(f.dims.x - 1) + " 0 " + std::to_string(f.dims.y - 1) + " 0 " + std::to_string(f.dims.z - 1);
-    out << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << num(f.origin.x) << " " << num(f.origin.y) << " "
-        << num(f.origin.z) << "\" Spacing=\"" << num(f.spacing.x) << " " << num(f.spacing.y) << " " << num(f.spacing.z) << "\">\n";
-    out << "    <Piece Extent=\"" << extent << "\">\n      <PointData Vectors=\"" << o.array_name << "\">\n";
-    out << "        <DataArray type=\"Float32\" Name=\"" << o.array_name << "\" NumberOfComponents=\"3\" format=\""
-        << (o.format == VtiFormat::Ascii ? "ascii" : o.format == VtiFormat::Binary ? "binary" : "appended") << "\""
-        << (o.format == VtiFormat::Appended ? " offset=\"0\"" : "") << ">";
-    if (o.format == VtiFormat::Ascii) {
-      out << "\n";
-      for (std::size_t i = 0; i < f.samples.size(); ++i) {
-        out << num(f.samples[i].x) << " " << num(f.samples[i].y) << " " << num(f.samples[i].z) << "\n";
+    const std::string extent = "0 " + std::to_string(g.dims.x - 1) + " 0 " + std::to_string(g.dims.y - 1) + " 0 " + std::to_string(g.dims.z - 1);
+    out << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << num(g.origin.x) << " " << num(g.origin.y) << " "
+        << num(g.origin.z) << "\" Spacing=\"" << num(g.spacing.x) << " " << num(g.spacing.y) << " " << num(g.spacing.z) << "\">\n";
+    out << "    <Piece Extent=\"" << extent << "\">\n      <PointData";
+    for (const VtiArray& a : arrays)
+      if (a.components == 3) {
+        out << " Vectors=\"" << a.name << "\"";
+        break;
       }
-    } else if (o.format == VtiFormat::Binary) {
-      // VTK encodes a compressed array's header and blocks as two base64 streams; the
-      // uncompressed one as one stream.
-      if (compressed) out << "\n" << base64_encode(header.data(), header.size()) << base64_encode(payload.data(), payload.size()) << "\n";
-      else {
-        const std::string all = header + payload;
-        out << "\n" << base64_encode(all.data(), all.size()) << "\n";
+    out << ">\n";
+    std::size_t offset = 0;
+    for (std::size_t k = 0; k < arrays.size(); ++k) {
+      const VtiArray& a = arrays[k];
+      out << "        <DataArray type=\"" << type_name(a.type) << "\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components << "\" format=\""
+          << (o.format == VtiFormat::Ascii ? "ascii" : o.format == VtiFormat::Binary ? "binary" : "appended") << "\"";
+      if (o.format == VtiFormat::Appended) out << " offset=\"" << offset << "\"";
+      out << ">";
+      offset += headers[k].size() + payloads[k].size();
+      if (o.format == VtiFormat::Ascii) {
+        out << "\n";
+        const std::size_t values = samples * std::size_t(a.components);
+        for (std::size_t i = 0; i < values; ++i) {
+          if (a.type == VtiType::Float32) out << num(static_cast<const float*>(a.data)[i]);
+          else if (a.type == VtiType::UInt16) out << static_cast<const std::uint16_t*>(a.data)[i];
+          else out << unsigned(static_cast<const std::uint8_t*>(a.data)[i]);
+          out << ((i + 1) % std::size_t(a.components) ? " " : "\n");
+        }
+      } else if (o.format == VtiFormat::Binary) {
+        // VTK encodes a compressed array's header and blocks as two base64 streams; the
+        // uncompressed one as one stream.
+        if (compressed) out << "\n" << base64_encode(headers[k].data(), headers[k].size()) << base64_encode(payloads[k].data(), payloads[k].size()) << "\n";
+        else {
+          const std::string all = headers[k] + payloads[k];
+          out << "\n" << base64_encode(all.data(), all.size()) << "\n";
+        }
       }
+      out << "        </DataArray>\n";
     }
-    out << "        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n";
+    out << "      </PointData>\n    </Piece>\n  </ImageData>\n";
     if (o.format == VtiFormat::Appended) {
       out << "  <AppendedData encoding=\"raw\">\n   _";
-      out.write(header.data(), std::streamsize(header.size()));
-      out.write(payload.data(), std::streamsize(payload.size()));
+      for (std::size_t k = 0; k < arrays.size(); ++k) {
+        out.write(headers[k].data(), std::streamsize(headers[k].size()));
+        out.write(payloads[k].data(), std::streamsize(payloads[k].size()));
+      }
       out << "\n  </AppendedData>\n";
     }
     out << "</VTKFile>\n";
   });
+}
+
+void write_vti(const std::filesystem::path& path, const VectorField& f, const VtiWriteOptions& o) {
+  validate(f);
+  write_vti_arrays(path, VtiGrid{f.dims, f.origin, f.spacing},
+                   {VtiArray{o.array_name, VtiType::Float32, 3, f.samples.data(), f.samples.size() * sizeof(glm::vec3)}}, o);
 }
 
 }  // namespace fc

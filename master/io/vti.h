@@ -24,4 +24,20 @@ struct VtiWriteOptions {
 };
 void write_vti(const std::filesystem::path& path, const VectorField& field, const VtiWriteOptions& options = {});
 
+// Any point arrays on a grid (the implicit flow's f, u, v, t, flag): one tuple per sample, x
+// fastest. The first 3-component array is the file's active vectors. Written atomically.
+enum class VtiType { UInt8, UInt16, Float32 };
+struct VtiArray {
+  std::string name;
+  VtiType type = VtiType::Float32;
+  int components = 1;
+  const void* data = nullptr;
+  std::size_t bytes = 0;
+};
+struct VtiGrid {
+  glm::ivec3 dims{0};
+  glm::vec3 origin{0.f}, spacing{1.f};
+};
+void write_vti_arrays(const std::filesystem::path& path, const VtiGrid& grid, const std::vector<VtiArray>& arrays, const VtiWriteOptions& options = {});
+
 }  // namespace fc

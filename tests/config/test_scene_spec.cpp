@@ -190,3 +190,74 @@ TEST(SceneSpec, ExtrusionErrorsNameTheJsonPath) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(ImplicitSpec, EverySurfaceKindReadsBackAndTheBoxIsSixFaces) {
+  const nlohmann::json j = nlohmann::json::parse(R"({"implicit": {
+      "grid": {"dims": [32, 16, 8], "box": [0, 0, 0, 1, 0.5, 0.25]},
+      "surfaces": [{"box": true},
+                   {"id": 6, "rectangle": {"origin": [0, 0, 0], "u": [1, 0, 0], "v": [0, 0, 1]}},
+                   {"id": 7, "disc": {"centre": [0.5, 0.5, 0.5], "normal": [0, 0, 2], "radius": 0.1}},
+                   {"id": 8, "sphere": {"centre": [0.2, 0.3, 0.4], "radius": 0.05}},
+                   {"id": 9, "cylinder": {"base": [0.5, 0.5, 0], "axis": [0, 0, 1], "radius": 0.2}}],
+      "max_time": 12.5, "tolerance": 0.002, "max_speed": true}})");
+  const SceneSpec s = scene_spec_from_json(j);
+  ASSERT_TRUE(s.implicit);
+  const ImplicitParams& p = *s.implicit;
+  EXPECT_EQ(p.dims, glm::ivec3(32, 16, 8));
+  ASSERT_EQ(p.surfaces.size(), 10u);
+  for (std::uint8_t f = 0; f < 6; ++f) {
+    EXPECT_EQ(p.surfaces[f].kind, SurfaceKind::Face);
+    EXPECT_EQ(p.surfaces[f].id, f);
+    EXPECT_EQ(p.surfaces[f].face, f);
+  }
+  EXPECT_EQ(p.surfaces[7].kind, SurfaceKind::Disc);
+  EXPECT_EQ(p.surfaces[7].normal, glm::vec3(0, 0, 2));
+  EXPECT_EQ(p.surfaces[9].axis, glm::vec3(0, 0, 1));
+  EXPECT_FLOAT_EQ(p.max_time, 12.5f);
+  EXPECT_TRUE(p.max_speed);
+  const nlohmann::json written = to_json(s);
+  EXPECT_EQ(written["implicit"]["surfaces"][1]["face"], "x+");
+  EXPECT_TRUE(scene_spec_from_json(written) == s);
+  EXPECT_FALSE(scene_spec_from_json(nlohmann::json::object()).implicit);
+  // An edit removes it as a merge patch does.
+  EXPECT_FALSE(patched_spec(s, nlohmann::json::parse(R"({"implicit": null})")).implicit);
+}
+
+TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
+  for (const auto& [text, path, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {R"({"implicit": 3})", "/implicit", "must be an object: grid, surfaces, max_time, ..."},
+           {R"({"implicit": {"surfaces": [{"id": 0, "face": "w+"}]}})", "/implicit/surfaces/0/face", "'w+' is not a face: x-, x+, y-, y+, z- or z+"},
+           {R"({"implicit": {"surfaces": [{"face": "x-"}]}})", "/implicit/surfaces/0/id", "missing"},
+           {R"({"implicit": {"surfaces": [{"id": 300, "face": "x-"}]}})", "/implicit/surfaces/0/id", "must be in 0..254"},
+           {R"({"implicit": {"surfaces": [{"id": 1, "face": "x-", "sphere": {"centre": [0, 0, 0], "radius": 1}}]}})", "/implicit/surfaces/0",
+            "needs exactly one of face, rectangle, disc, sphere, cylinder"},
+           {R"({"implicit": {"surfaces": [{"box": true}, {"id": 3, "face": "x-"}]}})", "/implicit/surfaces/1/id", "3 is already another surface's id (ids are unique)"},
+           {R"({"implicit": {"surfaces": [{"id": 1, "sphere": {"centre": [0, 0, 0], "radius": -1}}]}})", "/implicit/surfaces/0/sphere/radius", "must be positive"},
+           {R"({"implicit": {"surfaces": [{"id": 1, "rectangle": {"origin": [0, 0, 0], "u": [1, 0, 0], "v": [2, 0, 0]}}]}})", "/implicit/surfaces/0/rectangle/v",
+            "is parallel to u: the rectangle has no area"},
+           {R"({"implicit": {"surfaces": [{"id": 1, "disc": {"centre": [0, 0, 0], "normal": [0, 0, 0], "radius": 1}}]}})", "/implicit/surfaces/0/disc/normal",
+            "must not be zero"},
+           {R"({"implicit": {"surfaces": [{"id": 1, "cylinder": {"base": [0, 0, 0], "radius": 1}}]}})", "/implicit/surfaces/0/cylinder/axis", "missing"},
+           {R"({"implicit": {"grid": {"dims": 1}}})", "/implicit/grid/dims", "must be in 2..1024"},
+           {R"({"implicit": {"grid": {"box": [0, 0, 0, 1, 1, 1]}}})", "/implicit/grid/box", "a grid box needs its dims"},
+           {R"({"implicit": {"grid": {"dims": 8, "box": [0, 0, 0, 1, 0, 1]}}})", "/implicit/grid/box", "the lower corner must be below the upper one on every axis"},
+           {R"({"implicit": {"min_step": 2, "max_step": 1}})", "/implicit/min_step", "must not exceed max_step"},
+           {R"({"implicit": {"max_time": -1}})", "/implicit/max_time", "must not be negative (0: the default)"},
+           {R"({"implicit": {"sufaces": []}})", "/implicit/sufaces",
+            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed)"},
+       }) {
+    try {
+      scene_spec_from_json(nlohmann::json::parse(text));
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path, path) << text;
+      EXPECT_EQ(e.message, message) << text;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fc

@@ -1,0 +1,29 @@
+#pragma once
+// The scene file's "implicit" object (implicit-flow-volumes paper §3, §5.1): the sample grid,
+// the termination surfaces and the advection bounds, as ImplicitParams (core/implicit_params.h).
+//
+// "implicit": {"grid": {"dims": 64 | [nx, ny, nz], "box": [x0, y0, z0, x1, y1, z1]},  (default: the field's grid)
+//              "surfaces": [{"box": true},                                (the six faces, ids 0-5: x-, x+, y-, y+, z-, z+)
+//                           {"id": 0, "face": "x-" | "x+" | "y-" | "y+" | "z-" | "z+"},
+//                           {"id": 1, "rectangle": {"origin": [x, y, z], "u": [x, y, z], "v": [x, y, z]}},
+//                           {"id": 2, "disc": {"centre": [...], "normal": [...], "radius": r}},
+//                           {"id": 3, "sphere": {"centre": [...], "radius": r}},
+//                           {"id": 4, "cylinder": {"base": [...], "axis": [...], "radius": r}}],
+//              "max_time": 0 (flow time; 0: 4 box diagonals at the field's mean speed), "max_steps": 4000,
+//              "step": 0.5, "min_step": 0.01, "max_step": 4, "tolerance": 0.001  (cells, RK45),
+//              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path)}
+//
+// Errors are ConfigErrors naming the JSON path; ids are unique, 0..254.
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/implicit_params.h"
+
+namespace fc {
+
+ImplicitParams parse_implicit(const nlohmann::json& j, const std::string& path);
+// Every key; "box": true is written as its six faces.
+nlohmann::json implicit_json(const ImplicitParams& p);
+
+}  // namespace fc

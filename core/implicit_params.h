@@ -1,0 +1,51 @@
+#pragma once
+// The implicit flow's parameters (implicit-flow-volumes paper §3, §5.1): the sample grid, the
+// termination (inflow) surfaces with their (u, v) parameterizations, and the bounds of the
+// backward advection, which the paper leaves open. Plain data, read by host and device code.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/ext/vector_int3.hpp>
+#include <glm/vec3.hpp>
+
+namespace fc {
+
+enum class SurfaceKind : std::uint8_t { Face, Rectangle, Disc, Sphere, Cylinder };
+
+// One termination surface. (u, v) on each kind, all in [0, 1]:
+//   face of the field's box (0..5: x-, x+, y-, y+, z-, z+): the two other axes in x, y, z
+//     order, normalized over the face (face x-: u from y, v from z);
+//   rectangle (corner `origin`, edges `edge_u`, `edge_v`): the position along each edge;
+//   disc (`centre`, `normal`, `radius`): planar, (0.5, 0.5) at the centre, across the diameter
+//     along the basis disc_basis() gives;
+//   sphere (`centre`, `radius`): u the longitude about z (0 at -x), v the polar angle from +z;
+//   cylinder (axis from `centre` along `axis`, `radius`; open, no caps): u the angle about the
+//     axis, v the position along it.
+struct TerminationSurface {
+  SurfaceKind kind = SurfaceKind::Face;
+  std::uint8_t id = 0;    // f of the samples that end on it (0..254)
+  std::uint8_t face = 0;  // Face
+  glm::vec3 origin{0.f}, edge_u{0.f}, edge_v{0.f};  // Rectangle
+  glm::vec3 centre{0.f}, normal{0.f, 0.f, 1.f}, axis{0.f, 0.f, 1.f};  // Disc, Sphere, Cylinder
+  float radius = 0.f;
+  bool operator==(const TerminationSurface&) const = default;
+};
+
+inline constexpr const char* kBoxFaceNames[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+
+struct ImplicitParams {
+  glm::ivec3 dims{0};            // the sample grid; 0: the field's own grid
+  std::optional<std::array<float, 6>> box;  // a superimposed grid's box (lower, upper); default: the field's
+  std::vector<TerminationSurface> surfaces;
+  // Advection bounds. Steps are in cells of the field (its smallest spacing), RK45 as tracing.
+  float step = 0.5f, min_step = 0.01f, max_step = 4.f, tolerance = 1e-3f;
+  int max_steps = 4000;
+  float max_time = 0.f;   // flow time; 0: 4 times the box diagonal over the field's mean speed
+  float min_speed = 1e-6f;
+  bool max_speed = false;  // also store the maximum speed along each path
+  bool operator==(const ImplicitParams&) const = default;
+};
+
+}  // namespace fc

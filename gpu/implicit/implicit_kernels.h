@@ -1,0 +1,301 @@
+#pragma once
+// Per-element functions of the implicit flow (implicit-flow-volumes paper §3, Fig. 3): one
+// sample's backward advection (Dormand-Prince RK45, as tracing) until its path first crosses a
+// termination surface, and the crossing tests with each surface's (u, v). No allocation, no
+// exceptions, no std containers: the same bodies serve the CPU backend and a CUDA kernel.
+#include <cmath>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/field_view.h"
+#include "core/implicit_params.h"
+#include "core/implicit_volume.h"
+#include "gpu/trace/trace_kernels.h"
+
+namespace fc {
+
+// ImplicitParams with lengths resolved to world units.
+struct ImplicitConfig {
+  float h = 0.f, h_min = 0.f, h_max = 0.f, tolerance = 0.f;
+  float max_time = 0.f, min_speed = 0.f;
+  int max_steps = 0;
+};
+
+struct ImplicitSample {
+  std::uint8_t surface = kNoSurface;
+  ImplicitFlag flag = ImplicitFlag::Terminated;
+  float u = 0.f, v = 0.f, time = 0.f, max_speed = 0.f;
+};
+
+// Where segment a -> b first meets a surface: s in [0, 1] along it, and (u, v) there.
+struct SurfaceHit {
+  float s = 2.f;  // > 1: no hit
+  float u = 0.f, v = 0.f;
+};
+
+inline constexpr float kTwoPi = 6.28318530717958647692f;
+
+// An orthonormal basis of the plane perpendicular to unit n (the disc's and the cylinder's
+// angle origin): e1 along the world axis least aligned with n, made perpendicular.
+inline void disc_basis(glm::vec3 n, glm::vec3& e1, glm::vec3& e2) {
+  const glm::vec3 a = glm::abs(n);
+  const glm::vec3 axis = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0) : a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  e1 = glm::normalize(axis - glm::dot(axis, n) * n);
+  e2 = glm::cross(n, e1);
+}
+
+inline float turn_of(float y, float x) {  // atan2 as a fraction of a turn in [0, 1), 0 at -x
+  const float t = std::atan2(y, x) / kTwoPi + 0.5f;
+  return t >= 1.f ? 0.f : t;
+}
+
+// Plane crossing of a -> b with signed distances da, db: s of the first touch.
+inline float plane_crossing(float da, float db) {
+  if (da == 0.f) return 0.f;
+  if ((da > 0.f) == (db > 0.f) && db != 0.f) return 2.f;
+  return da / (da - db);
+}
+
+// Smallest root in [0, 1] of A s^2 + B s + C (C: the start's value; 0 means on the surface).
+inline float first_root(float A, float B, float C) {
+  if (C == 0.f) return 0.f;
+  if (std::fabs(A) < 1e-30f) {
+    if (B == 0.f) return 2.f;
+    const float s = -C / B;
+    return s >= 0.f && s <= 1.f ? s : 2.f;
+  }
+  const float disc = B * B - 4.f * A * C;
+  if (disc < 0.f) return 2.f;
+  const float q = std::sqrt(disc);
+  // Both roots without cancellation.
+  const float t = -0.5f * (B + (B >= 0.f ? q : -q));
+  float s0 = t / A, s1 = t != 0.f ? C / t : s0;
+  if (s0 > s1) { const float x = s0; s0 = s1; s1 = x; }
+  if (s0 >= 0.f && s0 <= 1.f) return s0;
+  if (s1 >= 0.f && s1 <= 1.f) return s1;
+  return 2.f;
+}
+
+// Rectangle, disc, sphere or cylinder (faces are the domain's boundary: see advect_sample).
+inline SurfaceHit hit_surface(const TerminationSurface& m, glm::vec3 a, glm::vec3 b) {
+  SurfaceHit h;
+  const glm::vec3 d = b - a;
+  switch (m.kind) {
+    case SurfaceKind::Rectangle: {
+      const glm::vec3 n = glm::cross(m.edge_u, m.edge_v);
+      const float s = plane_crossing(glm::dot(a - m.origin, n), glm::dot(b - m.origin, n));
+      if (s > 1.f) return h;
+      const glm::vec3 x = a + s * d - m.origin;
+      const float u = glm::dot(x, m.edge_u) / glm::dot(m.edge_u, m.edge_u), v = glm::dot(x, m.edge_v) / glm::dot(m.edge_v, m.edge_v);
+      if (u < 0.f || u > 1.f || v < 0.f || v > 1.f) return h;
+      return {s, u, v};
+    }
+    case SurfaceKind::Disc: {
+      const float s = plane_crossing(glm::dot(a - m.centre, m.normal), glm::dot(b - m.centre, m.normal));
+      if (s > 1.f) return h;
+      const glm::vec3 x = a + s * d - m.centre;
+      glm::vec3 e1, e2;
+      disc_basis(m.normal, e1, e2);
+      const float x1 = glm::dot(x, e1), x2 = glm::dot(x, e2);
+      if (x1 * x1 + x2 * x2 > m.radius * m.radius) return h;
+      return {s, 0.5f + 0.5f * x1 / m.radius, 0.5f + 0.5f * x2 / m.radius};
+    }
+    case SurfaceKind::Sphere: {
+      const glm::vec3 ac = a - m.centre;
+      const float s = first_root(glm::dot(d, d), 2.f * glm::dot(ac, d), glm::dot(ac, ac) - m.radius * m.radius);
+      if (s > 1.f) return h;
+      const glm::vec3 x = glm::normalize(a + s * d - m.centre);
+      return {s, turn_of(x.y, x.x), std::acos(glm::clamp(x.z, -1.f, 1.f)) / (kTwoPi * 0.5f)};
+    }
+    case SurfaceKind::Cylinder: {
+      const float length2 = glm::dot(m.axis, m.axis);
+      const glm::vec3 w = m.axis / std::sqrt(length2);
+      const glm::vec3 ac = a - m.centre;
+      const glm::vec3 ap = ac - glm::dot(ac, w) * w, dp = d - glm::dot(d, w) * w;  // perpendicular to the axis
+      const float s = first_root(glm::dot(dp, dp), 2.f * glm::dot(ap, dp), glm::dot(ap, ap) - m.radius * m.radius);
+      if (s > 1.f) return h;
+      const glm::vec3 x = ac + s * d;
+      const float v = glm::dot(x, m.axis) / length2;
+      if (v < 0.f || v > 1.f) return h;
+      glm::vec3 e1, e2;
+      disc_basis(w, e1, e2);
+      return {s, turn_of(glm::dot(x, e2), glm::dot(x, e1)), v};
+    }
+    case SurfaceKind::Face: return h;
+  }
+  return h;
+}
+
+// (u, v) of a point on face `face` of the box [lo, hi].
+inline void face_uv(int face, glm::vec3 p, glm::vec3 lo, glm::vec3 hi, float& u, float& v) {
+  const int axis = face / 2, a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+  u = glm::clamp((p[a1] - lo[a1]) / (hi[a1] - lo[a1]), 0.f, 1.f);
+  v = glm::clamp((p[a2] - lo[a2]) / (hi[a2] - lo[a2]), 0.f, 1.f);
+}
+
+// The face of the box [lo, hi] a boundary point p lies on (the nearest).
+inline int face_of(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
+  int best = 0;
+  float nearest = 3.4e38f;
+  for (int a = 0; a < 3; ++a) {
+    const float scale = hi[a] - lo[a];
+    const float dl = std::fabs(p[a] - lo[a]) / scale, dh = std::fabs(hi[a] - p[a]) / scale;
+    if (dl < nearest) nearest = dl, best = 2 * a;
+    if (dh < nearest) nearest = dh, best = 2 * a + 1;
+  }
+  return best;
+}
+
+// A path that reached the box's boundary at q (t: its time there): terminated when the face it
+// is on is a termination surface.
+inline ImplicitSample at_boundary(const FieldView& f, const TerminationSurface* surfaces, int n, glm::vec3 q, float t, float max_speed) {
+  ImplicitSample out;
+  out.time = t;
+  out.max_speed = max_speed;
+  const int face = face_of(q, f.origin, f.upper);
+  for (int k = 0; k < n; ++k) {
+    if (surfaces[k].kind != SurfaceKind::Face || surfaces[k].face != face) continue;
+    out.surface = surfaces[k].id;
+    face_uv(face, q, f.origin, f.upper, out.u, out.v);
+    return out;
+  }
+  out.flag = ImplicitFlag::LeftDomain;
+  out.time = 0.f;
+  return out;
+}
+
+inline ImplicitSample not_terminated(ImplicitFlag flag, float max_speed) {
+  ImplicitSample out;
+  out.flag = flag;
+  out.max_speed = max_speed;
+  return out;
+}
+
+// The first crossing of segment a -> b (taking `dt` of flow time from time t) with the
+// surfaces that are not faces.
+inline bool first_crossing(const TerminationSurface* surfaces, int n, glm::vec3 a, glm::vec3 b, float t, float dt, float max_speed,
+                           ImplicitSample& out) {
+  SurfaceHit best;
+  int which = -1;
+  for (int k = 0; k < n; ++k) {
+    if (surfaces[k].kind == SurfaceKind::Face) continue;
+    const SurfaceHit h = hit_surface(surfaces[k], a, b);
+    if (h.s < best.s) best = h, which = k;
+  }
+  if (which < 0) return false;
+  out = ImplicitSample{surfaces[which].id, ImplicitFlag::Terminated, best.u, best.v, t + best.s * dt, max_speed};
+  return true;
+}
+
+// A step is long (up to max_step cells) and curved: its path between p and pn is the cubic
+// Hermite of the two ends and their velocities (dense output), tested as this many chords, so
+// a crossing lies on the curve, not on the one chord that cuts it (a step of half a radian
+// round a vortex: its chord misses the arc by 3 % of the radius at the middle).
+inline constexpr int kStepChords = 8;
+
+inline bool first_crossing_on_step(const TerminationSurface* surfaces, int n, F4 p, F4 v, F4 pn, F4 vn, float dt, float t, float max_speed,
+                                   ImplicitSample& out) {
+  bool any = false;
+  for (int k = 0; k < n; ++k) any |= surfaces[k].kind != SurfaceKind::Face;
+  if (!any) return false;
+  const glm::vec3 a = to_vec3(p), b = to_vec3(pn), ta = dt * to_vec3(v), tb = dt * to_vec3(vn);
+  glm::vec3 from = a;
+  for (int c = 1; c <= kStepChords; ++c) {
+    const float s = float(c) / float(kStepChords), s2 = s * s, s3 = s2 * s;
+    const glm::vec3 to = c == kStepChords ? b : (2.f * s3 - 3.f * s2 + 1.f) * a + (s3 - 2.f * s2 + s) * ta + (-2.f * s3 + 3.f * s2) * b + (s3 - s2) * tb;
+    const float chord_dt = -dt / float(kStepChords);
+    if (first_crossing(surfaces, n, from, to, t + float(c - 1) * chord_dt, chord_dt, max_speed, out)) return true;
+    from = to;
+  }
+  return false;
+}
+
+// One sample: backward along the flow from p0 until a termination surface (§3). Samples on a
+// face that is one, where the flow comes in through it, are terminated there at time 0.
+inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
+  F4 p = f4(p0), v;
+  if (!finite3(p) || sample(f, p, v) != SampleStatus::Ok) return not_terminated(ImplicitFlag::Outside, 0.f);
+  float max_speed = length3(v);
+  for (int k = 0; k < n; ++k) {
+    if (surfaces[k].kind != SurfaceKind::Face) continue;
+    const int axis = surfaces[k].face / 2;
+    const bool upper = surfaces[k].face % 2;
+    const float bound = upper ? f.upper[axis] : f.origin[axis];
+    // Where the flow comes in through the face, the path starts on it (an outflow or a
+    // tangential face is advected from, like any sample).
+    if (p0[axis] == bound && (upper ? v[axis] < 0.f : v[axis] > 0.f)) {
+      ImplicitSample out;
+      out.surface = surfaces[k].id;
+      out.max_speed = max_speed;
+      face_uv(surfaces[k].face, p0, f.origin, f.upper, out.u, out.v);
+      return out;
+    }
+  }
+  float t = 0.f, h = c.h;
+  for (int step = 0; step < c.max_steps; ++step) {
+    const float speed = length3(v);
+    if (!std::isfinite(speed)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
+    if (!(speed > c.min_speed)) return not_terminated(ImplicitFlag::CriticalPoint, max_speed);
+    max_speed = speed > max_speed ? speed : max_speed;
+    F4 pn, vn{};
+    float dt = 0.f, moved = 0.f;  // the step's time (negative) and length
+    bool leaves = false;
+    for (;;) {  // the adaptive step, backward: dt < 0
+      dt = -h / speed;
+      moved = h;
+      float err = 0.f;
+      bool last_outside = false;
+      const SampleStatus st = dopri5_step(f, p, v, dt, pn, vn, err, last_outside);
+      if (st == SampleStatus::Ok) {
+        if (!std::isfinite(err)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
+        if (err <= c.tolerance || h <= c.h_min) {
+          const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
+          h = glm::clamp(h * glm::min(grow, 5.f), c.h_min, c.h_max);
+          break;
+        }
+        h = glm::max(h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
+      } else if (last_outside) {
+        leaves = true;
+        break;
+      } else if (h > c.h_min) {
+        h = glm::max(0.5f * h, c.h_min);
+      } else {  // at the smallest step a stage still leaves: straight on to the boundary
+        const F4 d = (-1.f / speed) * v;
+        const float dist = distance_to_boundary(f, p, d);
+        const float length = dist < h ? dist : h;
+        pn = p + length * d;
+        dt = -length / speed;
+        moved = length;
+        leaves = dist <= h || sample(f, pn, vn) != SampleStatus::Ok;
+        break;
+      }
+    }
+    if (!finite3(pn)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
+    const float step_time = -dt;
+    if (leaves) {
+      const F4 q = clip_to_boundary(f, p, pn);
+      const float full = length3(pn - p), part = length3(q - p);
+      const glm::vec3 a = to_vec3(p), b = to_vec3(q);
+      const float frac = full > 0.f ? part / full : 0.f;
+      ImplicitSample out;
+      if (!first_crossing(surfaces, n, a, b, t, frac * step_time, max_speed, out)) out = at_boundary(f, surfaces, n, b, t + frac * step_time, max_speed);
+      return out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, max_speed) : out;
+    }
+    ImplicitSample out;
+    if (first_crossing_on_step(surfaces, n, p, v, pn, vn, dt, t, max_speed, out)) {
+      if (out.time > c.max_time) return not_terminated(ImplicitFlag::TimeLimit, max_speed);
+      return out;
+    }
+    t += step_time;
+    if (t > c.max_time) return not_terminated(ImplicitFlag::TimeLimit, max_speed);
+    // A step that moves far less than asked has met a critical point (as tracing says).
+    if (length3(pn - p) < 0.1f * moved) return not_terminated(ImplicitFlag::CriticalPoint, max_speed);
+    p = pn;
+    v = vn;
+  }
+  return not_terminated(ImplicitFlag::TimeLimit, max_speed);
+}
+
+}  // namespace fc

@@ -1,0 +1,112 @@
+// flowcave implicit: the implicit flow of a field (implicit-flow-volumes paper §3): every
+// sample's backward advection to a termination surface, written as a .vti of f, u, v, t and
+// flag, with a one-line summary of where the samples ended.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "config/implicit_spec.h"
+#include "gpu/implicit/implicit_flow.h"
+#include "master/cli/commands.h"
+#include "master/cli/trace_options.h"
+#include "master/io/implicit_file.h"
+#include "master/progress_bar.h"
+#include "master/scene_file.h"
+#include "master/trace_job.h"
+
+namespace fc {
+
+namespace {
+struct ImplicitCommand {
+  std::string scene, field = "tornado", field_dims = "64", dims, array, inflow, out = "implicit.vti";
+  float time = 0.f, max_time = -1.f;
+  std::vector<float> box;
+  bool max_speed = false, quiet = false;
+  unsigned threads = 0;
+};
+
+// "box" (the six faces, ids 0-5) or faces by name ("x-,z+"), numbered in order.
+std::vector<TerminationSurface> faces_of(const std::string& text) {
+  if (text == "box") {
+    std::vector<TerminationSurface> all;
+    for (std::uint8_t f = 0; f < 6; ++f) all.push_back(TerminationSurface{SurfaceKind::Face, f, f});
+    return all;
+  }
+  std::vector<TerminationSurface> out;
+  std::stringstream in(text);
+  for (std::string name; std::getline(in, name, ',');) {
+    bool known = false;
+    for (std::uint8_t f = 0; f < 6; ++f)
+      if (name == kBoxFaceNames[f]) out.push_back(TerminationSurface{SurfaceKind::Face, std::uint8_t(out.size()), f}), known = true;
+    if (!known) throw CLI::ValidationError("--inflow", "'" + name + "' is not a face (x-, x+, y-, y+, z-, z+) or box");
+  }
+  return out;
+}
+}  // namespace
+
+CommandRun add_implicit_command(CLI::App& app) {
+  auto cmd = std::make_shared<ImplicitCommand>();
+  CLI::App* sub = app.add_subcommand("implicit", "Compute the implicit flow volume (f, u, v, t per sample, backward to the termination surfaces) and write it as .vti");
+  ImplicitCommand& c = *cmd;
+  sub->add_option("--scene", c.scene, "a scene file: its data and its \"implicit\" object (the options below win)");
+  sub->add_option("--field", c.field, "built-in field (tornado, abc, uniform, rotation, helix) or a field file")->capture_default_str();
+  sub->add_option("--field-dims", c.field_dims, "grid size of a built-in field: N or NXxNYxNZ")->capture_default_str();
+  sub->add_option("--time", c.time, "tornado time parameter");
+  sub->add_option("--array", c.array, "point array to read from a field file (default: the vectors)");
+  sub->add_option("--dims", c.dims, "the sample grid: N or NXxNYxNZ (default: the scene's, else the field's own grid)");
+  sub->add_option("--box", c.box, "the sample grid's box: x0 y0 z0 x1 y1 z1 (default: the field's)")->expected(6);
+  sub->add_option("--inflow", c.inflow, "termination faces: box (all six, ids 0-5) or a list such as x-,z+ (default: the scene's surfaces, else box)");
+  sub->add_option("--max-time", c.max_time, "advection time limit (0: four box diagonals at the field's mean speed)");
+  sub->add_flag("--max-speed", c.max_speed, "also store the maximum speed along each path (array max_speed)");
+  sub->add_option("--threads", c.threads, "worker threads (0: all cores)");
+  sub->add_option("-o,--out", c.out, "output file (.vti)")->capture_default_str();
+  sub->add_flag("-q,--quiet", c.quiet, "no progress bar");
+  return [cmd, sub]() -> int {
+    if (!sub->parsed()) return -1;
+    ImplicitCommand& c = *cmd;
+    SceneSpec spec;
+    if (!c.scene.empty()) spec = read_scene_file(c.scene);
+    FieldSource field = field_source(spec.data);
+    if (c.scene.empty() || sub->count("--field")) field.name_or_path = c.field;
+    if (c.scene.empty() || sub->count("--field-dims")) field.dims = parse_dims(c.field_dims, "--field-dims");
+    if (sub->count("--time")) field.time = c.time;
+    if (sub->count("--array")) field.read.array = c.array;
+    ImplicitParams params = spec.implicit.value_or(ImplicitParams{});
+    if (!c.dims.empty()) params.dims = parse_dims(c.dims, "--dims");
+    if (!c.box.empty()) {
+      if (c.dims.empty() && params.dims == glm::ivec3(0)) throw CLI::ValidationError("--box", "a sample grid's box needs its --dims");
+      params.box = std::array<float, 6>{c.box[0], c.box[1], c.box[2], c.box[3], c.box[4], c.box[5]};
+    }
+    if (!c.inflow.empty()) params.surfaces = faces_of(c.inflow);
+    if (params.surfaces.empty()) params.surfaces = faces_of("box");
+    if (sub->count("--max-time")) {
+      if (!(c.max_time >= 0.f)) throw CLI::ValidationError("--max-time", "must not be negative (0: the default)");
+      params.max_time = c.max_time;
+    }
+    params.max_speed = params.max_speed || c.max_speed;
+
+    const VectorField f = load_field(field);
+    const Backend backend = Backend::cpu(c.threads);
+    const SampleGrid grid = implicit_grid(f, params);
+    ProgressBar bar("implicit flow of " + std::to_string(grid.dims.x) + "x" + std::to_string(grid.dims.y) + "x" + std::to_string(grid.dims.z) + " samples", !c.quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ImplicitVolume vol = compute_implicit_flow(f, params, backend, [&](std::int64_t d, std::int64_t t) { bar.update(d, t); });
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bar.finish();
+    write_implicit_vti(c.out, vol);
+
+    std::size_t flags[kImplicitFlagCount] = {};
+    for (std::uint8_t x : vol.flag) ++flags[x < kImplicitFlagCount ? x : 0];
+    const double n = double(vol.samples());
+    std::printf("implicit flow of %zu samples in %.2f s (%.0f samples/s, %u threads, time limit %.3g):", vol.samples(), seconds, n / seconds,
+                backend.threads(), double(resolve_implicit(f, params).max_time));
+    const char* separator = " ";
+    for (int k = 0; k < kImplicitFlagCount; ++k)
+      if (flags[k]) std::printf("%s%s %.1f %%", separator, implicit_flag_name(ImplicitFlag(k)), 100.0 * double(flags[k]) / n), separator = ", ";
+    std::printf("; wrote %s\n", c.out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace fc
