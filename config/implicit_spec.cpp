@@ -44,50 +44,40 @@ TerminationSurface parse_surface(const json& j, const std::string& at) {
       if (name == kBoxFaceNames[f]) s.face = f, known = true;
     if (!known) throw ConfigError(at + "/face", "'" + name + "' is not a face: x-, x+, y-, y+, z- or z+");
   }
-  if (j.contains("rectangle")) {
+  // A kind's object, checked for its keys: null when the surface is not of this kind.
+  auto part = [&](const char* kind, std::initializer_list<const char*> keys, const char* list, SurfaceKind k) -> const json* {
+    if (!j.contains(kind)) return nullptr;
     ++kinds;
+    const std::string p = at + "/" + kind;
+    if (!j[kind].is_object()) throw ConfigError(p, std::string("must be an object: ") + list);
+    allow_keys(j[kind], p, keys);
+    s.kind = k;
+    return &j[kind];
+  };
+  if (const json* r = part("rectangle", {"origin", "u", "v"}, "origin, u, v", SurfaceKind::Rectangle)) {
     const std::string p = at + "/rectangle";
-    const json& r = j["rectangle"];
-    if (!r.is_object()) throw ConfigError(p, "must be an object: origin, u, v");
-    allow_keys(r, p, {"origin", "u", "v"});
-    s.kind = SurfaceKind::Rectangle;
-    s.origin = vec3_of(member(r, "origin", p), p + "/origin");
-    s.edge_u = nonzero(member(r, "u", p), p + "/u");
-    s.edge_v = nonzero(member(r, "v", p), p + "/v");
+    s.origin = vec3_of(member(*r, "origin", p), p + "/origin");
+    s.edge_u = nonzero(member(*r, "u", p), p + "/u");
+    s.edge_v = nonzero(member(*r, "v", p), p + "/v");
     if (glm::length(glm::cross(s.edge_u, s.edge_v)) <= 1e-6f * glm::length(s.edge_u) * glm::length(s.edge_v))
       throw ConfigError(p + "/v", "is parallel to u: the rectangle has no area");
   }
-  if (j.contains("disc")) {
-    ++kinds;
+  if (const json* d = part("disc", {"centre", "normal", "radius"}, "centre, normal, radius", SurfaceKind::Disc)) {
     const std::string p = at + "/disc";
-    const json& d = j["disc"];
-    if (!d.is_object()) throw ConfigError(p, "must be an object: centre, normal, radius");
-    allow_keys(d, p, {"centre", "normal", "radius"});
-    s.kind = SurfaceKind::Disc;
-    s.centre = vec3_of(member(d, "centre", p), p + "/centre");
-    s.normal = nonzero(member(d, "normal", p), p + "/normal");
-    s.radius = positive(member(d, "radius", p), p + "/radius");
+    s.centre = vec3_of(member(*d, "centre", p), p + "/centre");
+    s.normal = nonzero(member(*d, "normal", p), p + "/normal");
+    s.radius = positive(member(*d, "radius", p), p + "/radius");
   }
-  if (j.contains("sphere")) {
-    ++kinds;
+  if (const json* d = part("sphere", {"centre", "radius"}, "centre, radius", SurfaceKind::Sphere)) {
     const std::string p = at + "/sphere";
-    const json& d = j["sphere"];
-    if (!d.is_object()) throw ConfigError(p, "must be an object: centre, radius");
-    allow_keys(d, p, {"centre", "radius"});
-    s.kind = SurfaceKind::Sphere;
-    s.centre = vec3_of(member(d, "centre", p), p + "/centre");
-    s.radius = positive(member(d, "radius", p), p + "/radius");
+    s.centre = vec3_of(member(*d, "centre", p), p + "/centre");
+    s.radius = positive(member(*d, "radius", p), p + "/radius");
   }
-  if (j.contains("cylinder")) {
-    ++kinds;
+  if (const json* d = part("cylinder", {"base", "axis", "radius"}, "base, axis, radius", SurfaceKind::Cylinder)) {
     const std::string p = at + "/cylinder";
-    const json& d = j["cylinder"];
-    if (!d.is_object()) throw ConfigError(p, "must be an object: base, axis, radius");
-    allow_keys(d, p, {"base", "axis", "radius"});
-    s.kind = SurfaceKind::Cylinder;
-    s.centre = vec3_of(member(d, "base", p), p + "/base");
-    s.axis = nonzero(member(d, "axis", p), p + "/axis");
-    s.radius = positive(member(d, "radius", p), p + "/radius");
+    s.centre = vec3_of(member(*d, "base", p), p + "/base");
+    s.axis = nonzero(member(*d, "axis", p), p + "/axis");
+    s.radius = positive(member(*d, "radius", p), p + "/radius");
   }
   if (kinds != 1) throw ConfigError(at, "needs exactly one of face, rectangle, disc, sphere, cylinder");
   return s;

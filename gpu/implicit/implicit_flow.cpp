@@ -108,18 +108,51 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
   std::uint8_t *surface = out.surface.data(), *flag = out.flag.data();
   std::uint16_t *u = out.u.data(), *v = out.v.data();
   float *time = out.time.data(), *max_speed = params.max_speed ? out.max_speed.data() : nullptr;
-  parallel_for(
-      backend, std::int64_t(n), 256,
-      [=](std::int64_t i) {
-        const std::int64_t nx = dims.x, nxy = nx * dims.y;
-        const glm::vec3 p = origin + spacing * glm::vec3(float(i % nx), float(i / nx % dims.y), float(i / nxy));
-        const ImplicitSample s = advect_sample(f, config, surfaces, count, p);
-        surface[i] = s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface;
-        flag[i] = std::uint8_t(s.flag);
-        u[i] = unorm16(s.u);
-        v[i] = unorm16(s.v);
-        time[i] = s.flag == ImplicitFlag::Terminated ? s.time : 0.f;
-        if (max_speed) max_speed[i] = s.max_speed;
+  auto position = [=](std::int64_t i) {
+    const std::int64_t nx = dims.x, nxy = nx * dims.y;
+    return origin + spacing * glm::vec3(float(i % nx), float(i / nx % dims.y), float(i / nxy));
+  };
+  auto store = [=](std::int64_t i, const ImplicitSample& s) {
+    surface[i] = s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface;
+    flag[i] = std::uint8_t(s.flag);
+    u[i] = unorm16(s.u);
+    v[i] = unorm16(s.v);
+    time[i] = s.flag == ImplicitFlag::Terminated ? s.time : 0.f;
+    if (max_speed) max_speed[i] = s.max_speed;
+  };
+  // Each task keeps kLanes paths in flight, refilling a lane from its range as its path ends.
+  constexpr int kLanes = 8;
+  backend.pool().run(
+      std::int64_t(n), 512,
+      [=](std::int64_t begin, std::int64_t end) {
+        ImplicitLane lanes[kLanes];
+        std::int64_t index[kLanes];
+        std::int64_t next = begin;
+        auto refill = [&](int j) {
+          for (;;) {
+            if (next >= end) {
+              index[j] = -1;
+              lanes[j].done = true;
+              return;
+            }
+            index[j] = next++;
+            lanes[j] = start_sample(f, config, surfaces, count, position(index[j]));
+            if (!lanes[j].done) return;
+            store(index[j], lanes[j].result);  // ended where it starts
+          }
+        };
+        for (int j = 0; j < kLanes; ++j) refill(j);
+        for (;;) {
+          bool any = false;
+          for (int j = 0; j < kLanes; ++j) any |= index[j] >= 0;
+          if (!any) return;
+          advance_lanes<kLanes>(f, config, surfaces, count, lanes);
+          for (int j = 0; j < kLanes; ++j)
+            if (index[j] >= 0 && lanes[j].done) {
+              store(index[j], lanes[j].result);
+              refill(j);
+            }
+        }
       },
       progress);
   return out;

@@ -212,12 +212,33 @@ inline bool first_crossing_on_step(const TerminationSurface* surfaces, int n, F4
   return false;
 }
 
+// One sample's backward path in flight: what a launcher keeps between attempts, so that it can
+// advance several samples in lockstep (the CPU backend interleaves lanes to hide the latency of
+// each path's dependent chain of field samples).
+struct ImplicitLane {
+  F4 p{}, v{};
+  float t = 0.f, h = 0.f, max_speed = 0.f;
+  int step = 0;
+  bool done = false;
+  ImplicitSample result;
+};
+
+inline void finish_lane(ImplicitLane& s, const ImplicitSample& result) {
+  s.result = result;
+  s.done = true;
+}
+
 // One sample: backward along the flow from p0 until a termination surface (§3). Samples on a
 // face that is one, where the flow comes in through it, are terminated there at time 0.
-inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
-  F4 p = f4(p0), v;
-  if (!finite3(p) || sample(f, p, v) != SampleStatus::Ok) return not_terminated(ImplicitFlag::Outside, 0.f);
-  float max_speed = length3(v);
+inline ImplicitLane start_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
+  ImplicitLane s;
+  s.p = f4(p0);
+  s.h = c.h;
+  if (!finite3(s.p) || sample(f, s.p, s.v) != SampleStatus::Ok) {
+    finish_lane(s, not_terminated(ImplicitFlag::Outside, 0.f));
+    return s;
+  }
+  s.max_speed = length3(s.v);
   for (int k = 0; k < n; ++k) {
     if (surfaces[k].kind != SurfaceKind::Face) continue;
     const int axis = surfaces[k].face / 2;
@@ -225,77 +246,104 @@ inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c,
     const float bound = upper ? f.upper[axis] : f.origin[axis];
     // Where the flow comes in through the face, the path starts on it (an outflow or a
     // tangential face is advected from, like any sample).
-    if (p0[axis] == bound && (upper ? v[axis] < 0.f : v[axis] > 0.f)) {
+    if (p0[axis] == bound && (upper ? s.v[axis] < 0.f : s.v[axis] > 0.f)) {
       ImplicitSample out;
       out.surface = surfaces[k].id;
-      out.max_speed = max_speed;
+      out.max_speed = s.max_speed;
       face_uv(surfaces[k].face, p0, f.origin, f.upper, out.u, out.v);
-      return out;
+      finish_lane(s, out);
+      return s;
     }
   }
-  float t = 0.f, h = c.h;
-  for (int step = 0; step < c.max_steps; ++step) {
-    const float speed = length3(v);
-    if (!std::isfinite(speed)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
-    if (!(speed > c.min_speed)) return not_terminated(ImplicitFlag::CriticalPoint, max_speed);
-    max_speed = speed > max_speed ? speed : max_speed;
-    F4 pn, vn{};
-    float dt = 0.f, moved = 0.f;  // the step's time (negative) and length
-    bool leaves = false;
-    for (;;) {  // the adaptive step, backward: dt < 0
-      dt = -h / speed;
-      moved = h;
-      float err = 0.f;
-      bool last_outside = false;
-      const SampleStatus st = dopri5_step(f, p, v, dt, pn, vn, err, last_outside);
-      if (st == SampleStatus::Ok) {
-        if (!std::isfinite(err)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
-        if (err <= c.tolerance || h <= c.h_min) {
-          const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
-          h = glm::clamp(h * glm::min(grow, 5.f), c.h_min, c.h_max);
-          break;
-        }
-        h = glm::max(h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
-      } else if (last_outside) {
-        leaves = true;
-        break;
-      } else if (h > c.h_min) {
-        h = glm::max(0.5f * h, c.h_min);
-      } else {  // at the smallest step a stage still leaves: straight on to the boundary
-        const F4 d = (-1.f / speed) * v;
-        const float dist = distance_to_boundary(f, p, d);
-        const float length = dist < h ? dist : h;
-        pn = p + length * d;
-        dt = -length / speed;
-        moved = length;
-        leaves = dist <= h || sample(f, pn, vn) != SampleStatus::Ok;
-        break;
-      }
-    }
-    if (!finite3(pn)) return not_terminated(ImplicitFlag::InvalidField, max_speed);
-    const float step_time = -dt;
-    if (leaves) {
-      const F4 q = clip_to_boundary(f, p, pn);
-      const float full = length3(pn - p), part = length3(q - p);
-      const glm::vec3 a = to_vec3(p), b = to_vec3(q);
-      const float frac = full > 0.f ? part / full : 0.f;
-      ImplicitSample out;
-      if (!first_crossing(surfaces, n, a, b, t, frac * step_time, max_speed, out)) out = at_boundary(f, surfaces, n, b, t + frac * step_time, max_speed);
-      return out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, max_speed) : out;
-    }
-    ImplicitSample out;
-    if (first_crossing_on_step(surfaces, n, p, v, pn, vn, dt, t, max_speed, out)) {
-      if (out.time > c.max_time) return not_terminated(ImplicitFlag::TimeLimit, max_speed);
-      return out;
-    }
-    t += step_time;
-    if (t > c.max_time) return not_terminated(ImplicitFlag::TimeLimit, max_speed);
-    // A step that moves far less than asked has met a critical point (as tracing says).
-    if (length3(pn - p) < 0.1f * moved) return not_terminated(ImplicitFlag::CriticalPoint, max_speed);
-    p = pn;
-    v = vn;
+  return s;
+}
+
+// Before an attempt: false (and the lane done) at the step limit, a stall or a NaN.
+inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed) {
+  if (s.step >= c.max_steps) {
+    finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
+    return false;
   }
-  return not_terminated(ImplicitFlag::TimeLimit, max_speed);
+  speed = length3(s.v);
+  if (!std::isfinite(speed)) finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
+  else if (!(speed > c.min_speed)) finish_lane(s, not_terminated(ImplicitFlag::CriticalPoint, s.max_speed));
+  else s.max_speed = speed > s.max_speed ? speed : s.max_speed;
+  return !s.done;
+}
+
+// After an attempt of the step dt = -h / speed (the Dormand-Prince outcome): an accepted step
+// moves the lane on (or ends it on a surface, the boundary or a limit); a rejected one shrinks
+// h for the next attempt.
+inline void finish_attempt(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane& s, float speed,
+                           SampleStatus st, F4 pn, F4 vn, float err, bool last_outside) {
+  float dt = -s.h / speed, moved = s.h;  // the step's time (negative) and length
+  bool leaves = false;
+  if (st == SampleStatus::Ok) {
+    if (!std::isfinite(err)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
+    if (err > c.tolerance && s.h > c.h_min) {
+      s.h = glm::max(s.h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
+      return;
+    }
+    const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
+    s.h = glm::clamp(s.h * glm::min(grow, 5.f), c.h_min, c.h_max);
+  } else if (last_outside) {
+    leaves = true;
+  } else if (s.h > c.h_min) {
+    s.h = glm::max(0.5f * s.h, c.h_min);
+    return;
+  } else {  // at the smallest step a stage still leaves: straight on to the boundary
+    const F4 d = (-1.f / speed) * s.v;
+    const float dist = distance_to_boundary(f, s.p, d);
+    moved = dist < s.h ? dist : s.h;
+    pn = s.p + moved * d;
+    dt = -moved / speed;
+    leaves = dist <= s.h || sample(f, pn, vn) != SampleStatus::Ok;
+  }
+  if (!finite3(pn)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
+  ++s.step;
+  const float step_time = -dt;
+  ImplicitSample out;
+  if (leaves) {
+    const F4 q = clip_to_boundary(f, s.p, pn);
+    const float full = length3(pn - s.p), part = length3(q - s.p);
+    const glm::vec3 a = to_vec3(s.p), b = to_vec3(q);
+    const float frac = full > 0.f ? part / full : 0.f;
+    if (!first_crossing(surfaces, n, a, b, s.t, frac * step_time, s.max_speed, out)) out = at_boundary(f, surfaces, n, b, s.t + frac * step_time, s.max_speed);
+    return finish_lane(s, out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
+  }
+  if (first_crossing_on_step(surfaces, n, s.p, s.v, pn, vn, dt, s.t, s.max_speed, out))
+    return finish_lane(s, out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
+  s.t += step_time;
+  if (s.t > c.max_time) return finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
+  // A step that moves far less than asked has met a critical point (as tracing says).
+  if (length3(pn - s.p) < 0.1f * moved) return finish_lane(s, not_terminated(ImplicitFlag::CriticalPoint, s.max_speed));
+  s.p = pn;
+  s.v = vn;
+}
+
+// One attempt for each of K lanes, the field samples interleaved across them (K = 1: the plain
+// per-sample form of a GPU thread).
+template <int K>
+inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
+  F4 p[K], v[K], pn[K], vn[K];
+  float speed[K], dt[K], err[K];
+  bool live[K], last_outside[K];
+  SampleStatus st[K];
+  for (int j = 0; j < K; ++j) {
+    live[j] = !lanes[j].done && begin_attempt(c, lanes[j], speed[j]);
+    p[j] = lanes[j].p, v[j] = lanes[j].v;
+    dt[j] = live[j] ? -lanes[j].h / speed[j] : 0.f;
+    err[j] = 0.f;
+  }
+  dopri5_lanes<K>(f, p, v, dt, live, pn, vn, err, st, last_outside);
+  for (int j = 0; j < K; ++j)
+    if (live[j]) finish_attempt(f, c, surfaces, n, lanes[j], speed[j], st[j], pn[j], vn[j], err[j], last_outside[j]);
+}
+
+inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
+  ImplicitLane s = start_sample(f, c, surfaces, n, p0);
+  while (!s.done) advance_lanes<1>(f, c, surfaces, n, &s);
+  return s.result;
 }
 
 }  // namespace fc

@@ -82,41 +82,57 @@ inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out)
   return SampleStatus::Ok;
 }
 
-// One Dormand-Prince 5(4) attempt from p with k1 = v(p). On success `out` is the 5th-order
-// point, `k_out` = v(out) (first-same-as-last), `err` the norm of the 5th-4th order difference.
-// Returns Outside if a stage left the domain; `last_stage_outside` tells whether only the final
-// point (out) did, in which case `out` is still valid.
-inline SampleStatus dopri5_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out, F4& k_out,
-                                float& err, bool& last_stage_outside) {
-  last_stage_outside = false;
-  F4 k2, k3, k4, k5, k6, k7;
-  if (sample(f, p + dt * (0.2f * k1), k2) != SampleStatus::Ok) return SampleStatus::Outside;
-  if (sample(f, p + dt * ((3.f / 40.f) * k1 + (9.f / 40.f) * k2), k3) != SampleStatus::Ok)
-    return SampleStatus::Outside;
-  if (sample(f, p + dt * ((44.f / 45.f) * k1 - (56.f / 15.f) * k2 + (32.f / 9.f) * k3), k4) !=
-      SampleStatus::Ok)
-    return SampleStatus::Outside;
-  if (sample(f,
-             p + dt * ((19372.f / 6561.f) * k1 - (25360.f / 2187.f) * k2 +
-                       (64448.f / 6561.f) * k3 - (212.f / 729.f) * k4),
-             k5) != SampleStatus::Ok)
-    return SampleStatus::Outside;
-  if (sample(f,
-             p + dt * ((9017.f / 3168.f) * k1 - (355.f / 33.f) * k2 + (46732.f / 5247.f) * k3 +
-                       (49.f / 176.f) * k4 - (5103.f / 18656.f) * k5),
-             k6) != SampleStatus::Ok)
-    return SampleStatus::Outside;
-  out = p + dt * ((35.f / 384.f) * k1 + (500.f / 1113.f) * k3 + (125.f / 192.f) * k4 -
-                  (2187.f / 6784.f) * k5 + (11.f / 84.f) * k6);
-  if (sample(f, out, k7) != SampleStatus::Ok) {
-    last_stage_outside = true;
-    return SampleStatus::Outside;
+// One Dormand-Prince 5(4) attempt for each of K particles (those with `live`), stage by stage
+// across the lanes so their chains of samples overlap in the CPU's pipeline (K = 1: the plain
+// form, dopri5_step). From p with k1 = v(p): on success `out` is the 5th-order point, `k_out`
+// = v(out) (first-same-as-last), `err` the norm of the 5th-4th order difference. `status` is
+// Outside if a stage left the domain; `last_stage_outside` tells whether only the final point
+// (out) did, in which case `out` is still valid.
+template <int K>
+inline void dopri5_lanes(const FieldView& f, const F4* p, const F4* k1, const float* dt, const bool* live, F4* out, F4* k_out, float* err,
+                         SampleStatus* status, bool* last_stage_outside) {
+  F4 k2[K], k3[K], k4[K], k5[K], k6[K], k7[K];
+  bool ok[K];
+  for (int j = 0; j < K; ++j) {
+    last_stage_outside[j] = false;
+    ok[j] = live[j] && sample(f, p[j] + dt[j] * (0.2f * k1[j]), k2[j]) == SampleStatus::Ok;
   }
-  const F4 e = dt * ((71.f / 57600.f) * k1 - (71.f / 16695.f) * k3 + (71.f / 1920.f) * k4 -
-                     (17253.f / 339200.f) * k5 + (22.f / 525.f) * k6 - (1.f / 40.f) * k7);
-  err = length3(e);
-  k_out = k7;
-  return SampleStatus::Ok;
+  for (int j = 0; j < K; ++j)
+    ok[j] = ok[j] && sample(f, p[j] + dt[j] * ((3.f / 40.f) * k1[j] + (9.f / 40.f) * k2[j]), k3[j]) == SampleStatus::Ok;
+  for (int j = 0; j < K; ++j)
+    ok[j] = ok[j] && sample(f, p[j] + dt[j] * ((44.f / 45.f) * k1[j] - (56.f / 15.f) * k2[j] + (32.f / 9.f) * k3[j]), k4[j]) == SampleStatus::Ok;
+  for (int j = 0; j < K; ++j)
+    ok[j] = ok[j] && sample(f,
+                            p[j] + dt[j] * ((19372.f / 6561.f) * k1[j] - (25360.f / 2187.f) * k2[j] + (64448.f / 6561.f) * k3[j] -
+                                            (212.f / 729.f) * k4[j]),
+                            k5[j]) == SampleStatus::Ok;
+  for (int j = 0; j < K; ++j)
+    ok[j] = ok[j] && sample(f,
+                            p[j] + dt[j] * ((9017.f / 3168.f) * k1[j] - (355.f / 33.f) * k2[j] + (46732.f / 5247.f) * k3[j] +
+                                            (49.f / 176.f) * k4[j] - (5103.f / 18656.f) * k5[j]),
+                            k6[j]) == SampleStatus::Ok;
+  for (int j = 0; j < K; ++j) {
+    status[j] = SampleStatus::Outside;
+    if (!ok[j]) continue;
+    out[j] = p[j] + dt[j] * ((35.f / 384.f) * k1[j] + (500.f / 1113.f) * k3[j] + (125.f / 192.f) * k4[j] - (2187.f / 6784.f) * k5[j] +
+                             (11.f / 84.f) * k6[j]);
+    if (sample(f, out[j], k7[j]) != SampleStatus::Ok) {
+      last_stage_outside[j] = true;
+      continue;
+    }
+    const F4 e = dt[j] * ((71.f / 57600.f) * k1[j] - (71.f / 16695.f) * k3[j] + (71.f / 1920.f) * k4[j] - (17253.f / 339200.f) * k5[j] +
+                          (22.f / 525.f) * k6[j] - (1.f / 40.f) * k7[j]);
+    err[j] = length3(e);
+    k_out[j] = k7[j];
+    status[j] = SampleStatus::Ok;
+  }
+}
+
+inline SampleStatus dopri5_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out, F4& k_out, float& err, bool& last_stage_outside) {
+  const bool live = true;
+  SampleStatus status;
+  dopri5_lanes<1>(f, &p, &k1, &dt, &live, &out, &k_out, &err, &status, &last_stage_outside);
+  return status;
 }
 
 inline F4 normalize3(F4 v) { return v / splat(length3(v)); }

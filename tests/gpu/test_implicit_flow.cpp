@@ -220,6 +220,36 @@ TEST(ImplicitFlow, ASuperimposedGridBeyondTheFieldFlagsItsOutsideSamples) {
   }
 }
 
+// The CPU backend's lockstep lanes give, sample for sample, what the plain per-sample form (a
+// GPU thread's) gives: the same arithmetic in another order of samples.
+TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
+  const VectorField field = tornado_field({20, 20, 20});
+  ImplicitParams p;
+  for (std::uint8_t f = 0; f < 6; ++f) p.surfaces.push_back(face(f, f));
+  TerminationSurface sphere;
+  sphere.kind = SurfaceKind::Sphere;
+  sphere.id = 9;
+  sphere.centre = {0.5f, 0.5f, 0.3f};
+  sphere.radius = 0.1f;
+  p.surfaces.push_back(sphere);
+  p.max_speed = true;
+  const ImplicitVolume vol = compute_implicit_flow(field, p, cpu());
+  const ImplicitConfig config = resolve_implicit(field, p);
+  const FieldView f = view(field);
+  std::size_t on_sphere = 0;
+  for (std::size_t i = 0; i < vol.samples(); ++i) {
+    const ImplicitSample s = advect_sample(f, config, p.surfaces.data(), int(p.surfaces.size()), vol.position(i));
+    ASSERT_EQ(vol.flag[i], std::uint8_t(s.flag)) << i;
+    EXPECT_EQ(vol.surface[i], s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface);
+    EXPECT_EQ(vol.u[i], unorm16(s.u));
+    EXPECT_EQ(vol.v[i], unorm16(s.v));
+    EXPECT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f);
+    EXPECT_EQ(vol.max_speed[i], s.max_speed);
+    on_sphere += vol.surface[i] == 9;
+  }
+  EXPECT_GT(on_sphere, 0u);
+}
+
 TEST(ImplicitFlow, BadParametersAreRefusedByName) {
   const VectorField field = uniform_field({5, 5, 5});
   auto error_of = [&](const ImplicitParams& p) {
