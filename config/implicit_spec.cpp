@@ -1,5 +1,7 @@
 #include "config/implicit_spec.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
@@ -85,11 +87,149 @@ TerminationSurface parse_surface(const json& j, const std::string& at) {
 
 json vec(glm::vec3 v) { return json::array({float_json(v.x), float_json(v.y), float_json(v.z)}); }
 
+json rgba(glm::vec4 c) { return json::array({float_json(c.r), float_json(c.g), float_json(c.b), float_json(c.a)}); }
+
+glm::vec4 colour_of(const json& j, const std::string& path) {
+  if (!j.is_array() || (j.size() != 3 && j.size() != 4)) throw ConfigError(path, "must be [r, g, b] or [r, g, b, opacity], each 0..1");
+  glm::vec4 c{1.f};
+  for (std::size_t i = 0; i < j.size(); ++i) c[int(i)] = number_in(j[i], path + "/" + std::to_string(i), 0.f, 1.f);
+  return c;
+}
+
+BrushStroke parse_stroke(const json& j, const std::string& at, std::uint8_t surface) {
+  if (!j.is_object()) throw ConfigError(at, "a stroke is an object: points, radius, color, mode, fade");
+  allow_keys(j, at, {"points", "radius", "color", "mode", "fade"});
+  BrushStroke s;
+  s.surface = surface;
+  const json& points = member(j, "points", at);
+  if (!points.is_array() || points.empty()) throw ConfigError(at + "/points", "must be a list of [u, v] points");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string p = at + "/points/" + std::to_string(i);
+    if (!points[i].is_array() || points[i].size() != 2) throw ConfigError(p, "must be [u, v]");
+    s.points.push_back({number(points[i][0], p + "/0"), number(points[i][1], p + "/1")});
+  }
+  if (j.contains("radius")) s.radius = number_in(j["radius"], at + "/radius", 1e-4f, 1.f);
+  if (j.contains("color")) s.colour = colour_of(j["color"], at + "/color");
+  if (j.contains("mode")) {
+    const std::string m = text(j["mode"], at + "/mode");
+    bool known = false;
+    for (int k = 0; k < 4; ++k)
+      if (m == kPaintModeNames[k]) s.mode = PaintMode(k), known = true;
+    if (!known) throw ConfigError(at + "/mode", "'" + m + "' is not a painting mode: clear, add, erase or fade");
+  }
+  if (j.contains("fade")) s.fade = number_in(j["fade"], at + "/fade", 0.f, 1.f);
+  return s;
+}
+
+InflowSpec parse_inflow(const json& j, const std::string& at) {
+  if (!j.is_object()) throw ConfigError(at, "an inflow texture is an object: surface, size, pattern, color, cells, strokes");
+  allow_keys(j, at, {"surface", "size", "pattern", "color", "cells", "strokes"});
+  InflowSpec s;
+  s.surface = std::uint8_t(integer(member(j, "surface", at), at + "/surface", 0, 254));
+  if (j.contains("size")) {
+    const json& z = j["size"];
+    if (z.is_number()) s.width = s.height = integer(z, at + "/size", 1, 4096);
+    else if (z.is_array() && z.size() == 2) s.width = integer(z[0], at + "/size/0", 1, 4096), s.height = integer(z[1], at + "/size/1", 1, 4096);
+    else throw ConfigError(at + "/size", "must be N or [width, height]");
+  }
+  if (j.contains("pattern")) {
+    s.pattern = text(j["pattern"], at + "/pattern");
+    const std::vector<std::string>& names = inflow_pattern_names();
+    if (std::find(names.begin(), names.end(), s.pattern) == names.end()) {
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw ConfigError(at + "/pattern", "'" + s.pattern + "' is not an inflow pattern (" + known + ")");
+    }
+  }
+  if (j.contains("color")) s.colour = colour_of(j["color"], at + "/color");
+  if (j.contains("cells")) s.cells = integer(j["cells"], at + "/cells", 1, 1024);
+  if (j.contains("strokes")) {
+    const json& list = j["strokes"];
+    if (!list.is_array()) throw ConfigError(at + "/strokes", "must be a list of strokes");
+    for (std::size_t i = 0; i < list.size(); ++i) s.strokes.push_back(parse_stroke(list[i], at + "/strokes/" + std::to_string(i), s.surface));
+  }
+  return s;
+}
+
+std::vector<float> numbers_of(const json& j, const std::string& path) {
+  if (!j.is_array()) throw ConfigError(path, "must be a list of numbers");
+  std::vector<float> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(number(j[i], path + "/" + std::to_string(i)));
+  return out;
+}
+
+IntervalSpec parse_interval(const json& j, const std::string& at, const ImplicitParams& p) {
+  if (!j.is_object()) throw ConfigError(at, "must be an object: phi, range, iso, times");
+  allow_keys(j, at, {"phi", "range", "iso", "times"});
+  IntervalSpec s;
+  if (j.contains("phi")) {
+    const std::string pa = at + "/phi";
+    const json& f = j["phi"];
+    if (!f.is_object()) throw ConfigError(pa, "must be an object: kind, surface, centre, radius, stripes, along");
+    allow_keys(f, pa, {"kind", "surface", "centre", "radius", "stripes", "along"});
+    ImplicitScalar& phi = s.phi;
+    if (f.contains("kind")) {
+      const std::string k = text(f["kind"], pa + "/kind");
+      bool known = false;
+      for (int i = 0; i < 6; ++i)
+        if (k == kPhiKindNames[i]) phi.kind = PhiKind(i), known = true;
+      if (!known) throw ConfigError(pa + "/kind", "'" + k + "' is not u, v, t, disc, stripes or texture");
+    }
+    if (f.contains("surface")) phi.surface = std::uint8_t(integer(f["surface"], pa + "/surface", 0, 254));
+    if (phi.kind != PhiKind::Time && !std::any_of(p.surfaces.begin(), p.surfaces.end(), [&](const TerminationSurface& m) { return m.id == phi.surface; }))
+      throw ConfigError(pa + "/surface", std::to_string(phi.surface) + " is not the id of a termination surface");
+    if (phi.kind == PhiKind::Texture && !std::any_of(p.inflow.begin(), p.inflow.end(), [&](const InflowSpec& t) { return t.surface == phi.surface; }))
+      throw ConfigError(pa + "/surface", "surface " + std::to_string(phi.surface) + " has no inflow texture to take the grey level of");
+    if (f.contains("centre")) {
+      const json& c = f["centre"];
+      if (!c.is_array() || c.size() != 2) throw ConfigError(pa + "/centre", "must be [u, v]");
+      phi.centre = {number(c[0], pa + "/centre/0"), number(c[1], pa + "/centre/1")};
+    }
+    if (f.contains("radius")) phi.radius = positive(f["radius"], pa + "/radius");
+    if (f.contains("stripes")) phi.stripes = integer(f["stripes"], pa + "/stripes", 1, 1000);
+    if (f.contains("along")) {
+      const std::string a = text(f["along"], pa + "/along");
+      if (a != "u" && a != "v") throw ConfigError(pa + "/along", "must be u or v");
+      phi.along_v = a == "v";
+    }
+  }
+  if (j.contains("range")) {
+    const std::vector<float> r = numbers_of(j["range"], at + "/range");
+    if (r.size() != 2 || !(r[0] < r[1])) throw ConfigError(at + "/range", "must be [lo, hi] with lo < hi");
+    s.lo = r[0], s.hi = r[1];
+  }
+  if (j.contains("iso")) s.iso = numbers_of(j["iso"], at + "/iso");
+  if (j.contains("times")) {
+    s.times = numbers_of(j["times"], at + "/times");
+    for (std::size_t i = 0; i < s.times.size(); ++i)
+      if (!(s.times[i] > 0.f)) throw ConfigError(at + "/times/" + std::to_string(i), "must be positive (an advection time)");
+  }
+  return s;
+}
+
+json interval_json(const IntervalSpec& s) {
+  const ImplicitScalar& f = s.phi;
+  json iso = json::array(), times = json::array();
+  for (float x : s.iso) iso.push_back(float_json(x));
+  for (float x : s.times) times.push_back(float_json(x));
+  json j{{"phi",
+          {{"kind", kPhiKindNames[int(f.kind)]},
+           {"surface", f.surface},
+           {"centre", {float_json(f.centre.x), float_json(f.centre.y)}},
+           {"radius", float_json(f.radius)},
+           {"stripes", f.stripes},
+           {"along", f.along_v ? "v" : "u"}}},
+         {"iso", iso},
+         {"times", times}};
+  if (s.lo < s.hi) j["range"] = {float_json(s.lo), float_json(s.hi)};
+  return j;
+}
+
 }  // namespace
 
 ImplicitParams parse_implicit(const json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: grid, surfaces, max_time, ...");
-  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed"});
+  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval"});
   ImplicitParams p;
   if (j.contains("grid")) {
     const std::string at = path + "/grid";
@@ -152,6 +292,21 @@ ImplicitParams parse_implicit(const json& j, const std::string& path) {
     if (p.min_speed < 0.f) throw ConfigError(path + "/min_speed", "must not be negative");
   }
   if (j.contains("max_speed")) p.max_speed = boolean(j["max_speed"], path + "/max_speed");
+  if (j.contains("inflow")) {
+    const json& list = j["inflow"];
+    const std::string at = path + "/inflow";
+    if (!list.is_array()) throw ConfigError(at, "must be a list of inflow textures, one per surface");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string si = at + "/" + std::to_string(i);
+      InflowSpec t = parse_inflow(list[i], si);
+      const bool named = std::any_of(p.surfaces.begin(), p.surfaces.end(), [&](const TerminationSurface& m) { return m.id == t.surface; });
+      if (!named) throw ConfigError(si + "/surface", std::to_string(t.surface) + " is not the id of a termination surface");
+      for (const InflowSpec& other : p.inflow)
+        if (other.surface == t.surface) throw ConfigError(si + "/surface", "surface " + std::to_string(t.surface) + " already has an inflow texture");
+      p.inflow.push_back(std::move(t));
+    }
+  }
+  if (j.contains("interval") && !j["interval"].is_null()) p.interval = parse_interval(j["interval"], path + "/interval", p);
   return p;
 }
 
@@ -177,6 +332,20 @@ json implicit_json(const ImplicitParams& p) {
          {"tolerance", float_json(p.tolerance)},
          {"min_speed", float_json(p.min_speed)},
          {"max_speed", p.max_speed}};
+  if (!p.inflow.empty()) {
+    json list = json::array();
+    for (const InflowSpec& t : p.inflow) {
+      json strokes = json::array();
+      for (const BrushStroke& s : t.strokes) {
+        json points = json::array();
+        for (const glm::vec2& q : s.points) points.push_back({float_json(q.x), float_json(q.y)});
+        strokes.push_back({{"points", points}, {"radius", float_json(s.radius)}, {"color", rgba(s.colour)}, {"mode", kPaintModeNames[int(s.mode)]}, {"fade", float_json(s.fade)}});
+      }
+      list.push_back({{"surface", t.surface}, {"size", {t.width, t.height}}, {"pattern", t.pattern}, {"color", rgba(t.colour)}, {"cells", t.cells}, {"strokes", strokes}});
+    }
+    j["inflow"] = list;
+  }
+  if (p.interval) j["interval"] = interval_json(*p.interval);
   if (p.dims != glm::ivec3(0)) {
     j["grid"] = {{"dims", {p.dims.x, p.dims.y, p.dims.z}}};
     if (p.box) {

@@ -11,7 +11,16 @@
 //                           {"id": 4, "cylinder": {"base": [...], "axis": [...], "radius": r}}],
 //              "max_time": 0 (flow time; 0: 4 box diagonals at the field's mean speed), "max_steps": 4000,
 //              "step": 0.5, "min_step": 0.01, "max_step": 4, "tolerance": 0.001  (cells, RK45),
-//              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path)}
+//              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path),
+//              "inflow": [{"surface": 0, "size": 256 | [w, h], "pattern": "clear" | "solid" | "checker" | "stripes_u" |
+//                          "stripes_v" | "grid", "color": [r, g, b, a], "cells": 8,
+//                          "strokes": [{"points": [[u, v], ...], "radius": 0.05, "color": [r, g, b, a],
+//                                       "mode": "clear" | "add" | "erase" | "fade", "fade": 0.9}]}]}
+//                (core/inflow_texture.h: one texture per surface, its strokes applied in order),
+//              "interval": {"phi": {"kind": "u" | "v" | "t" | "disc" | "stripes" | "texture", "surface": 0,
+//                                   "centre": [u, v], "radius": 0.25, "stripes": 4, "along": "u" | "v"},
+//                           "range": [lo, hi], "iso": [more stream surfaces' values], "times": [time surfaces]}}
+//                (interval volumes, stream and time surfaces: core/implicit_params.h, §6)
 //
 // Errors are ConfigErrors naming the JSON path; ids are unique, 0..254.
 #include <string>

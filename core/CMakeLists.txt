@@ -12,6 +12,7 @@ add_library(fc_core STATIC
   illuminated_lines.cpp
   glyph.cpp
   implicit_volume.cpp
+  inflow_texture.cpp
   line_set.cpp
   mesh.cpp
   serialize.cpp

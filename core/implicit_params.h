@@ -8,7 +8,10 @@
 #include <vector>
 
 #include <glm/ext/vector_int3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include "core/inflow_texture.h"
 
 namespace fc {
 
@@ -35,6 +38,34 @@ struct TerminationSurface {
 
 inline constexpr const char* kBoxFaceNames[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
 
+// The scalar Phi(f, u, v, t) of interval volumes (§6.1) on the samples that ended on one
+// surface (the others are outside every interval): u, v or t themselves, a basis shape placed
+// on the surface (a disc: its radius minus the distance from its centre in (u, v), positive
+// inside; stripes: 0.5 + 0.5 cos(2 pi n u), or of v), or the grey level of its inflow texture.
+enum class PhiKind : std::uint8_t { U, V, Time, Disc, Stripes, Texture };
+inline constexpr const char* kPhiKindNames[] = {"u", "v", "t", "disc", "stripes", "texture"};
+
+struct ImplicitScalar {
+  PhiKind kind = PhiKind::U;
+  std::uint8_t surface = 0;
+  glm::vec2 centre{0.5f};  // Disc, in (u, v)
+  float radius = 0.25f;    // Disc
+  int stripes = 4;         // Stripes: periods across the surface
+  bool along_v = false;    // Stripes: of v instead of u
+  bool operator==(const ImplicitScalar&) const = default;
+};
+
+// Interval volumes, stream and time surfaces (§6): the interval [lo, hi] of Phi, whose boundary
+// is the stream surfaces Phi = lo and Phi = hi; nested stream surfaces at more values of Phi; and
+// time surfaces, iso-surfaces of the advection time.
+struct IntervalSpec {
+  ImplicitScalar phi;
+  float lo = 0.f, hi = 0.f;  // lo < hi: the interval volume's two boundary surfaces
+  std::vector<float> iso;    // more stream surfaces
+  std::vector<float> times;  // time surfaces
+  bool operator==(const IntervalSpec&) const = default;
+};
+
 struct ImplicitParams {
   glm::ivec3 dims{0};            // the sample grid; 0: the field's own grid
   std::optional<std::array<float, 6>> box;  // a superimposed grid's box (lower, upper); default: the field's
@@ -45,6 +76,10 @@ struct ImplicitParams {
   float max_time = 0.f;   // flow time; 0: 4 times the box diagonal over the field's mean speed
   float min_speed = 1e-6f;
   bool max_speed = false;  // also store the maximum speed along each path
+  // The inflow textures, at most one per surface (not read by the advection: painting one
+  // never recomputes the volume).
+  std::vector<InflowSpec> inflow;
+  std::optional<IntervalSpec> interval;
   bool operator==(const ImplicitParams&) const = default;
 };
 

@@ -15,5 +15,6 @@ add_library(fc_gpu STATIC
   ao/line_ao.cpp
   lines/line_geometry.cpp
   implicit/implicit_flow.cpp
+  implicit/interval_volume.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)

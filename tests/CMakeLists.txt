@@ -9,6 +9,7 @@ add_executable(flowcave_tests
   renderer/test_stereo.cpp
   renderer/test_display_threads.cpp
   core/test_glyph.cpp
+  core/test_inflow_texture.cpp
   core/test_illuminated_lines.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp
@@ -26,6 +27,7 @@ add_executable(flowcave_tests
   gpu/test_traveled_distance.cpp
   gpu/test_trace.cpp
   gpu/test_implicit_flow.cpp
+  gpu/test_interval_volume.cpp
   master/test_scene_cache.cpp
   master/test_frame_clock.cpp
   master/test_input.cpp
@@ -288,6 +290,12 @@ add_test(NAME cli.implicit_scene COMMAND ${fc} implicit --scene ${PROJECT_SOURCE
 set_tests_properties(cli.implicit_scene PROPERTIES PASS_REGULAR_EXPRESSION "implicit flow of 1728 samples .*terminated [0-9.]+ %")
 add_test(NAME cli.implicit_bad_face COMMAND ${fc} implicit --field uniform --field-dims 5 --inflow x-,w+ -o ${scratch}/implicit_bad.vti)
 set_tests_properties(cli.implicit_bad_face PROPERTIES PASS_REGULAR_EXPRESSION "--inflow: 'w\\+' is not a face \\(x-, x\\+, y-, y\\+, z-, z\\+\\) or box")
+add_test(NAME cli.implicit_painted COMMAND ${fc} implicit --scene ${PROJECT_SOURCE_DIR}/config/scenes/uniform_painted.json --field-dims 8 -q -o ${scratch}/implicit_painted.vti --write-inflow ${scratch}/implicit_inflow)
+set_tests_properties(cli.implicit_painted PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*implicit_inflow/inflow_0.png \\(256x256, 3 strokes\\).*terminated 100.0 %")
+add_test(NAME cli.implicit_surfaces COMMAND ${fc} implicit --scene ${PROJECT_SOURCE_DIR}/config/scenes/stream_surfaces.json --field-dims 24 -q -o ${scratch}/implicit_surfaces.vti --surfaces-out ${scratch}/implicit_surfaces.vtk)
+set_tests_properties(cli.implicit_surfaces PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*implicit_surfaces.vtk: 4 surfaces, [1-9][0-9]+ triangles; the interval volume is 0.[0-9]+")
+add_test(NAME cli.implicit_surfaces_need_an_interval COMMAND ${fc} implicit --field uniform --field-dims 5 -q -o ${scratch}/implicit_no.vti --surfaces-out ${scratch}/implicit_no.vtk)
+set_tests_properties(cli.implicit_surfaces_need_an_interval PROPERTIES PASS_REGULAR_EXPRESSION "--surfaces-out: the scene has no .interval. to extract surfaces of")
 add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
 set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)

@@ -3,6 +3,7 @@
 // flag, with a one-line summary of where the samples ended.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -10,16 +11,19 @@
 #include "gpu/implicit/implicit_flow.h"
 #include "master/cli/commands.h"
 #include "master/cli/trace_options.h"
+#include "gpu/implicit/interval_volume.h"
 #include "master/io/implicit_file.h"
+#include "master/io/vtk_legacy.h"
 #include "master/progress_bar.h"
 #include "master/scene_file.h"
 #include "master/trace_job.h"
+#include "renderer/image.h"
 
 namespace fc {
 
 namespace {
 struct ImplicitCommand {
-  std::string scene, field = "tornado", field_dims = "64", dims, array, inflow, out = "implicit.vti";
+  std::string scene, field = "tornado", field_dims = "64", dims, array, inflow, out = "implicit.vti", write_inflow, surfaces_out;
   float time = 0.f, max_time = -1.f;
   std::vector<float> box;
   bool max_speed = false, quiet = false;
@@ -61,6 +65,8 @@ CommandRun add_implicit_command(CLI::App& app) {
   sub->add_flag("--max-speed", c.max_speed, "also store the maximum speed along each path (array max_speed)");
   sub->add_option("--threads", c.threads, "worker threads (0: all cores)");
   sub->add_option("-o,--out", c.out, "output file (.vti)")->capture_default_str();
+  sub->add_option("--write-inflow", c.write_inflow, "also write each surface's inflow texture, painted, as DIR/inflow_ID.png (v up)");
+  sub->add_option("--surfaces-out", c.surfaces_out, "also extract the scene's interval stream surfaces and time surfaces (\"interval\") and write them as one VTK mesh");
   sub->add_flag("-q,--quiet", c.quiet, "no progress bar");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
@@ -86,6 +92,18 @@ CommandRun add_implicit_command(CLI::App& app) {
     }
     params.max_speed = params.max_speed || c.max_speed;
 
+    if (!c.write_inflow.empty()) {
+      std::filesystem::create_directories(c.write_inflow);
+      for (const InflowSpec& spec : params.inflow) {
+        const InflowTexture t = make_inflow_texture(spec);
+        Image image{t.width, t.height, std::vector<glm::vec4>(t.texels.size()), {}};
+        for (int j = 0; j < t.height; ++j)
+          for (int i = 0; i < t.width; ++i) image.pixels[std::size_t(t.height - 1 - j) * std::size_t(t.width) + std::size_t(i)] = t.at(i, j);
+        const std::filesystem::path path = std::filesystem::path(c.write_inflow) / ("inflow_" + std::to_string(spec.surface) + ".png");
+        write_png(path, image);
+        std::printf("wrote %s (%dx%d, %zu strokes)\n", path.c_str(), t.width, t.height, spec.strokes.size());
+      }
+    }
     const VectorField f = load_field(field);
     const Backend backend = Backend::cpu(c.threads);
     const SampleGrid grid = implicit_grid(f, params);
@@ -96,6 +114,14 @@ CommandRun add_implicit_command(CLI::App& app) {
     bar.finish();
     write_implicit_vti(c.out, vol);
 
+    if (!c.surfaces_out.empty()) {
+      if (!params.interval) throw CLI::ValidationError("--surfaces-out", "the scene has no \"interval\" to extract surfaces of (config/implicit_spec.h)");
+      const ImplicitSurfaces made = implicit_surfaces(vol, params);
+      std::size_t triangles = 0;
+      for (const Mesh& m : made.meshes) triangles += m.triangle_count();
+      write_vtk_mesh(c.surfaces_out, merged_meshes(made.meshes), VtkEncoding::Binary);
+      std::printf("wrote %s: %zu surfaces, %zu triangles; the interval volume is %.4g\n", c.surfaces_out.c_str(), made.meshes.size(), triangles, made.interval_volume);
+    }
     std::size_t flags[kImplicitFlagCount] = {};
     for (std::uint8_t x : vol.flag) ++flags[x < kImplicitFlagCount ? x : 0];
     const double n = double(vol.samples());

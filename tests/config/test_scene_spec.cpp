@@ -226,6 +226,39 @@ TEST(ImplicitSpec, EverySurfaceKindReadsBackAndTheBoxIsSixFaces) {
   EXPECT_FALSE(patched_spec(s, nlohmann::json::parse(R"({"implicit": null})")).implicit);
 }
 
+// Painting from a scene file or an edit: the strokes are data, read back exactly.
+TEST(ImplicitSpec, InflowTexturesAndTheirStrokesReadBack) {
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"surfaces": [{"box": true}],
+      "inflow": [{"surface": 0, "size": [128, 64], "pattern": "checker", "color": [1, 0.5, 0], "cells": 4,
+                  "strokes": [{"points": [[0.1, 0.2], [0.3, 0.4]], "radius": 0.02, "color": [0, 0, 1, 0.5], "mode": "fade", "fade": 0.8},
+                              {"points": [[0.5, 0.5]], "mode": "erase"}]}]}})"));
+  ASSERT_TRUE(s.implicit);
+  ASSERT_EQ(s.implicit->inflow.size(), 1u);
+  const InflowSpec& t = s.implicit->inflow[0];
+  EXPECT_EQ(t.width, 128);
+  EXPECT_EQ(t.height, 64);
+  EXPECT_EQ(t.colour, glm::vec4(1.f, 0.5f, 0.f, 1.f));
+  ASSERT_EQ(t.strokes.size(), 2u);
+  EXPECT_EQ(t.strokes[0].mode, PaintMode::Fade);
+  EXPECT_FLOAT_EQ(t.strokes[0].fade, 0.8f);
+  EXPECT_EQ(t.strokes[1].mode, PaintMode::Erase);
+  EXPECT_EQ(t.strokes[1].points, std::vector<glm::vec2>{glm::vec2(0.5f, 0.5f)});
+  EXPECT_TRUE(scene_spec_from_json(to_json(s)) == s);
+  const SceneSpec with_interval = scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"surfaces": [{"box": true}],
+      "interval": {"phi": {"kind": "stripes", "surface": 3, "stripes": 6, "along": "v"}, "range": [0.2, 0.8], "iso": [0.5], "times": [1, 2.5]}}})"));
+  const IntervalSpec& iv = *with_interval.implicit->interval;
+  EXPECT_EQ(iv.phi.kind, PhiKind::Stripes);
+  EXPECT_TRUE(iv.phi.along_v);
+  EXPECT_EQ(iv.phi.stripes, 6);
+  EXPECT_EQ(iv.times, (std::vector<float>{1.f, 2.5f}));
+  EXPECT_TRUE(scene_spec_from_json(to_json(with_interval)) == with_interval);
+  // An edit that paints one more stroke (a merge patch replaces the list).
+  nlohmann::json patch = to_json(s);
+  patch["implicit"]["inflow"][0]["strokes"].push_back({{"points", {{0.9, 0.9}}}, {"mode", "add"}});
+  const SceneSpec painted = patched_spec(s, nlohmann::json{{"implicit", patch["implicit"]}});
+  EXPECT_EQ(painted.implicit->inflow[0].strokes.size(), 3u);
+}
+
 TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
   for (const auto& [text, path, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {R"({"implicit": 3})", "/implicit", "must be an object: grid, surfaces, max_time, ..."},
@@ -247,7 +280,25 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
            {R"({"implicit": {"min_step": 2, "max_step": 1}})", "/implicit/min_step", "must not exceed max_step"},
            {R"({"implicit": {"max_time": -1}})", "/implicit/max_time", "must not be negative (0: the default)"},
            {R"({"implicit": {"sufaces": []}})", "/implicit/sufaces",
-            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed)"},
+            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval)"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "w"}}}})", "/implicit/interval/phi/kind", "'w' is not u, v, t, disc, stripes or texture"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"surface": 8}}}})", "/implicit/interval/phi/surface", "8 is not the id of a termination surface"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "texture", "surface": 2}}}})", "/implicit/interval/phi/surface",
+            "surface 2 has no inflow texture to take the grey level of"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"range": [0.5, 0.2]}}})", "/implicit/interval/range", "must be [lo, hi] with lo < hi"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"times": [1, -2]}}})", "/implicit/interval/times/1", "must be positive (an advection time)"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 9}]}})", "/implicit/inflow/0/surface", "9 is not the id of a termination surface"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1}, {"surface": 1}]}})", "/implicit/inflow/1/surface",
+            "surface 1 already has an inflow texture"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "pattern": "plaid"}]}})", "/implicit/inflow/0/pattern",
+            "'plaid' is not an inflow pattern (clear, solid, checker, stripes_u, stripes_v, grid)"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "size": 5000}]}})", "/implicit/inflow/0/size", "must be in 1..4096"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "strokes": [{"points": [[0.5]]}]}]}})",
+            "/implicit/inflow/0/strokes/0/points/0", "must be [u, v]"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "strokes": [{"points": [[0.5, 0.5]], "mode": "smear"}]}]}})",
+            "/implicit/inflow/0/strokes/0/mode", "'smear' is not a painting mode: clear, add, erase or fade"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "strokes": [{"points": [[0.5, 0.5]], "color": [1, 2, 0]}]}]}})",
+            "/implicit/inflow/0/strokes/0/color/1", "must be in [0, 1]"},
        }) {
     try {
       scene_spec_from_json(nlohmann::json::parse(text));
