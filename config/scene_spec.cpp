@@ -532,8 +532,9 @@ void validate(const SceneSpec& s) {
     if (g.placement == SeedPlacement::LineRake && !g.rake) throw ConfigError("/seeding/rake", "line seeding needs a rake [x0, y0, z0, x1, y1, z1]");
     if (g.placement == SeedPlacement::PlaneRake && !g.plane) throw ConfigError("/seeding/plane", "plane seeding needs a plane [origin, u, v]");
     if (g.placement == SeedPlacement::File && g.file.empty()) throw ConfigError("/seeding/file", "file seeding needs a seed file");
-    if ((g.placement == SeedPlacement::Random || g.placement == SeedPlacement::LineRake) && g.count == 0) {
-      throw ConfigError("/seeding/count", "must be at least 1");
+    // No lines is allowed next to an implicit flow: its surfaces alone.
+    if ((g.placement == SeedPlacement::Random || g.placement == SeedPlacement::LineRake) && g.count == 0 && !s.implicit) {
+      throw ConfigError("/seeding/count", "must be at least 1 (0 only beside an implicit flow)");
     }
   }
   for (std::size_t i = 0; i < s.filters.size(); ++i) {

@@ -91,6 +91,8 @@ void validate_line_look(const Material& m, const LineStyle& y, const std::string
 }
 
 void validate(const Scene& scene) {
+  if (scene.flow_surfaces > scene.surfaces.size())
+    throw std::invalid_argument("scene: " + std::to_string(scene.flow_surfaces) + " flow surfaces of " + std::to_string(scene.surfaces.size()) + " surfaces");
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const Surface& s = scene.surfaces[i];
     const std::string at = "scene surface " + std::to_string(i) + ": ";

@@ -94,6 +94,10 @@ struct Scene {
   // framed by: it stays when filters, seeds or glyphs change what is drawn. Empty: the
   // geometry's bounds.
   Bounds domain;
+  // The last `flow_surfaces` surfaces are an implicit flow's stream and time surfaces (the
+  // implicit-flow-volumes paper §6), drawn with a material of their own; the ones before are
+  // the lines' (the context, then the focus).
+  std::uint32_t flow_surfaces = 0;
   bool operator==(const Scene&) const = default;
 };
 

@@ -278,6 +278,7 @@ std::vector<std::byte> serialize(const Scene& scene) {
   w.u32(scene.domain.empty ? 0u : 1u);
   w.pod(scene.domain.lo);
   w.pod(scene.domain.hi);
+  w.u32(scene.flow_surfaces);
   return frame(kSceneMagic, std::move(w.buffer()));
 }
 
@@ -319,6 +320,9 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
   scene.domain.empty = r.u32("domain flag") == 0;
   scene.domain.lo = r.pod<glm::vec3>("domain");
   scene.domain.hi = r.pod<glm::vec3>("domain");
+  scene.flow_surfaces = r.u32("flow surface count");
+  if (scene.flow_surfaces > scene.surfaces.size())
+    throw SerializationError("scene: " + std::to_string(scene.flow_surfaces) + " flow surfaces of " + std::to_string(scene.surfaces.size()));
   expect_end(r, "scene");
   return validated(std::move(scene), "scene");
 }

@@ -13,6 +13,8 @@
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
 #include "gpu/filter/filter_lines.h"
+#include "gpu/implicit/implicit_flow.h"
+#include "gpu/implicit/interval_volume.h"
 #include "gpu/lines/line_geometry.h"
 #include "master/io/field_file.h"
 #include "master/progress_bar.h"
@@ -94,6 +96,16 @@ StageKeys stage_keys(const SceneSpec& s) {
                                          : "extrusion " + j["extrusion"].dump();
   k.meshes = k.ao + "\n" + how + "\nfocus " + s.render.focus;
   k.table = volumetric(s) ? "table " + j["extrusion"]["glyphs"].dump() : "";
+  if (s.implicit) {  // the advection reads the field and the grid, surfaces and bounds; not the paint
+    nlohmann::json advection = j["implicit"];
+    advection.erase("inflow");
+    advection.erase("interval");
+    k.implicit = nlohmann::json{{"data", j["data"]}, {"implicit", advection}}.dump() + stamp(s.data.field);
+    if (s.implicit->interval) {
+      const bool textured = s.implicit->interval->phi.kind == PhiKind::Texture;
+      k.flow_surfaces = k.implicit + "\ninterval " + j["implicit"]["interval"].dump() + (textured ? "\ninflow " + j["implicit"]["inflow"].dump() : "");
+    }
+  }
   return k;
 }
 
@@ -220,6 +232,30 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     scene_stale_ = true;
   }
   lap(times_.table);
+  if (cancelled()) return nullptr;
+  if (rerun(keys_.implicit, k.implicit, {&keys_.flow_surfaces})) {
+    implicit_.reset();
+    if (s.implicit) {
+      const VectorField field = load_field(field_source(s.data));
+      ProgressBar bar("implicit flow", !hooks.quiet);
+      implicit_ = std::make_shared<const ImplicitVolume>(compute_implicit_flow(field, *s.implicit, backend, stage_progress(hooks, "implicit", bar)));
+      ++runs_.implicit;
+    }
+    keys_.implicit = k.implicit;
+    scene_stale_ = true;
+  }
+  lap(times_.implicit);
+  if (cancelled()) return nullptr;
+  if (rerun(keys_.flow_surfaces, k.flow_surfaces, {})) {
+    flow_meshes_.clear();
+    if (implicit_ && s.implicit->interval) {
+      flow_meshes_ = implicit_surfaces(*implicit_, *s.implicit).meshes;
+      ++runs_.flow_surfaces;
+    }
+    keys_.flow_surfaces = k.flow_surfaces;
+    scene_stale_ = true;
+  }
+  lap(times_.flow_surfaces);
   if (!scene_stale_ && scene_) return scene_;
   Scene scene;
   scene.version = ++version_;
@@ -228,10 +264,11 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   if (geometry_in_scene_) {
     const auto& lines = scene_->lines;
     const auto& surfaces = scene_->surfaces;
+    const std::size_t line_surfaces = surfaces.size() - scene_->flow_surfaces;
     drawn_ = lines.empty() ? LineGeometry{} : lines[0].lines;
     focus_drawn_ = lines.size() > 1 ? lines[1].lines : LineGeometry{};
-    mesh_ = surfaces.empty() ? Mesh{} : surfaces[0].mesh;
-    focus_mesh_ = surfaces.size() > 1 ? surfaces[1].mesh : Mesh{};
+    mesh_ = line_surfaces == 0 ? Mesh{} : surfaces[0].mesh;
+    focus_mesh_ = line_surfaces > 1 ? surfaces[1].mesh : Mesh{};
   }
   if (s.render.lines) {
     const bool focus = !focus_drawn_.positions.empty();
@@ -242,6 +279,8 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     scene.surfaces.push_back(Surface{std::move(mesh_), table_, {}});
     if (focus) scene.surfaces.push_back(Surface{std::move(focus_mesh_), {}, {}});
   }
+  for (const Mesh& m : flow_meshes_) scene.surfaces.push_back(Surface{m, {}, {}});  // small: copied, kept for the next scene
+  scene.flow_surfaces = std::uint32_t(flow_meshes_.size());
   geometry_in_scene_ = true;
   // The scene carries the look it was built with; style edits change it without a rebuild.
   const SceneStyle look = scene_style(s, scene, 0);
@@ -264,8 +303,13 @@ SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t 
   const Material context = surface_material(spec.render);
   Material focus = context;
   focus.transparent = false;
+  // Stream and time surfaces: the render settings' colour map (over the advection time, in
+  // their ring colour), transparency and alpha; no glyph, so no volumetric opacity.
+  Material flow = context;
+  flow.sigma = 0.f;
+  const std::size_t first_flow = scene.surfaces.size() - std::min<std::size_t>(scene.flow_surfaces, scene.surfaces.size());
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    Material m = i == 0 ? context : focus;
+    Material m = i >= first_flow ? flow : i == 0 ? context : focus;
     if (m.transparent && m.sigma > 0.f && scene.surfaces[i].distance_table.size == 0) m.sigma = 0.f;
     y.surfaces.push_back(m);
   }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "config/scene_spec.h"
+#include "core/implicit_volume.h"
 #include "core/line_set.h"
 #include "core/scene.h"
 #include "core/scene_style.h"
@@ -24,6 +25,7 @@ namespace fc {
 // The canonical inputs of each stage (each includes the ones before it).
 struct StageKeys {
   std::string lines, filter, ao, meshes, table;
+  std::string implicit, flow_surfaces;  // the implicit flow's advection and its surfaces; empty: none
   bool operator==(const StageKeys&) const = default;
 };
 // Throws std::invalid_argument for a file that cannot be stat'ed.
@@ -44,12 +46,12 @@ class ScenePipeline {
   std::shared_ptr<const Scene> build(const SceneSpec& spec, const Backend& backend, const BuildHooks& hooks = {});
 
   struct Runs {
-    int lines = 0, filters = 0, ao = 0, meshes = 0, tables = 0, scenes = 0;
+    int lines = 0, filters = 0, ao = 0, meshes = 0, tables = 0, scenes = 0, implicit = 0, flow_surfaces = 0;
   };
   const Runs& runs() const { return runs_; }
   // Milliseconds each stage took in the last build (0: it did not run).
   struct StageTimes {
-    double lines = 0, filter = 0, ao = 0, meshes = 0, table = 0, scene = 0;
+    double lines = 0, filter = 0, ao = 0, meshes = 0, table = 0, scene = 0, implicit = 0, flow_surfaces = 0;
   };
   const StageTimes& last_times() const { return times_; }
   // The next scene it builds is numbered after `version` (a scene from the cache came first).
@@ -60,6 +62,8 @@ class ScenePipeline {
   // The per-line attributes of the traced lines before any filter (what a front end shows
   // filter histograms of); null before the first trace (a scene from the cache).
   std::shared_ptr<const std::vector<Attribute>> traced_line_attributes() const { return traced_attributes_; }
+  // The implicit flow of the last build with one (null: the scene has none).
+  std::shared_ptr<const ImplicitVolume> implicit_volume() const { return implicit_; }
 
  private:
   Runs runs_;
@@ -72,6 +76,8 @@ class ScenePipeline {
   Mesh mesh_, focus_mesh_;
   LineGeometry drawn_, focus_drawn_;  // with render.lines
   DistanceTable table_;
+  std::shared_ptr<const ImplicitVolume> implicit_;  // the implicit flow (implicit-flow-volumes paper §3)
+  std::vector<Mesh> flow_meshes_;                    // its stream and time surfaces (§6)
   std::shared_ptr<const Scene> scene_;
   bool scene_stale_ = true;    // a stage reran since scene_ was made
   bool geometry_in_scene_ = false;  // the meshes (or drawn lines) were moved into scene_

@@ -296,6 +296,13 @@ add_test(NAME cli.implicit_surfaces COMMAND ${fc} implicit --scene ${PROJECT_SOU
 set_tests_properties(cli.implicit_surfaces PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*implicit_surfaces.vtk: 4 surfaces, [1-9][0-9]+ triangles; the interval volume is 0.[0-9]+")
 add_test(NAME cli.implicit_surfaces_need_an_interval COMMAND ${fc} implicit --field uniform --field-dims 5 -q -o ${scratch}/implicit_no.vti --surfaces-out ${scratch}/implicit_no.vtk)
 set_tests_properties(cli.implicit_surfaces_need_an_interval PROPERTIES PASS_REGULAR_EXPRESSION "--surfaces-out: the scene has no .interval. to extract surfaces of")
+# The stream tube drawn by the renderer (MBOIT), and a wall of it tile by tile as one frustum.
+add_test(NAME cli.render_stream_surfaces COMMAND ${fc} render --scene ${PROJECT_SOURCE_DIR}/config/scenes/stream_surfaces.json --window no --cache none
+         --width 160 --height 120 --out ${scratch}/cli_stream_surfaces)
+set_tests_properties(cli.render_stream_surfaces PROPERTIES PASS_REGULAR_EXPRESSION "rendered [1-9][0-9]+ triangles, 1 frame at 160x120")
+add_test(NAME cli.check_frustum_stream_surfaces COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/stream_surfaces.json
+         --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none)
+set_tests_properties(cli.check_frustum_stream_surfaces PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
 add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
 set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)

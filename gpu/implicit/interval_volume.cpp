@@ -200,6 +200,7 @@ Mesh iso_surface(const ImplicitVolume& vol, const std::vector<float>& field, flo
     m.ring_binormal.push_back(any_perpendicular(m.normals[i]));
     m.ring_t.push_back(time_scale > 0.f ? std::clamp(time[i] / time_scale, 0.f, 1.f) : 0.f);
     m.ring_value.push_back(stream_surface ? contour[i] : m.ring_t.back());
+    m.ring_color.push_back(m.ring_t.back());  // coloured by the advection time
     m.ring_radius.push_back(0.f);
     m.ring_opacity.push_back(1.f);
     m.ring_ao.push_back(1.f);
@@ -286,6 +287,7 @@ Mesh merged_meshes(const std::vector<Mesh>& meshes) {
     append(all.ring_binormal, m.ring_binormal);
     append(all.ring_t, m.ring_t);
     append(all.ring_value, m.ring_value);
+    append(all.ring_color, m.ring_color);
     append(all.ring_radius, m.ring_radius);
     append(all.ring_opacity, m.ring_opacity);
     append(all.ring_ao, m.ring_ao);

@@ -26,9 +26,10 @@ std::vector<float> implicit_scalar(const ImplicitVolume& volume, const ImplicitS
 float contour_coordinate(const ImplicitScalar& phi, float u, float v);
 
 // The iso-surface `field` = `value` as a mesh of one ring per vertex (the renderer's surface
-// path): normals towards larger values, ring_t the advection time over `time_scale`, ring_value
-// the contour coordinate (stream surfaces) or Phi's value; per-ring arc length the contour
-// coordinate too (the stripes' texture coordinate). Vertices on a grid edge are shared.
+// path): normals towards larger values, ring_t and ring_color the advection time over
+// `time_scale` (what the colour map shows), ring_value the contour coordinate (stream
+// surfaces) or the time; per-ring arc length the contour coordinate too (the stripes' texture
+// coordinate). Vertices on a grid edge are shared.
 Mesh iso_surface(const ImplicitVolume& volume, const std::vector<float>& field, float value, const ImplicitScalar& phi, float time_scale);
 
 struct Tetrahedra {

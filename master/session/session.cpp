@@ -58,7 +58,7 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
     }
   }
   spec_ = built_spec_ = options_.spec;
-  if (spec_.implicit) say("the scene's implicit flow volume is not drawn yet (flowcave implicit computes it and writes a .vti); the rest of the scene is");
+  if (spec_.implicit) say("the scene's implicit flow volume itself is not drawn yet (its stream and time surfaces are; flowcave implicit writes the volume as a .vti)");
   if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
   BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
   scene_ = built.scene;

@@ -132,6 +132,11 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   } catch (const SerializationError& e) {
     EXPECT_NE(std::string(e.what()).find("surface 0"), std::string::npos) << e.what();
   }
+  Scene flow = s;  // the last surface an implicit flow's
+  flow.flow_surfaces = 1;
+  EXPECT_EQ(deserialize_scene(serialize(flow)).flow_surfaces, 1u);
+  flow.flow_surfaces = std::uint32_t(s.surfaces.size() + 1);
+  EXPECT_THROW(deserialize_scene(serialize(flow)), SerializationError);
   Scene short_lines = s;
   short_lines.lines[0].lines.arc_length.pop_back();
   try {

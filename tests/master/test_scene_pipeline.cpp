@@ -151,3 +151,57 @@ TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+// An implicit flow's stream and time surfaces join the scene after the lines' surfaces, with
+// the render settings' material; editing the interval reruns only the surfaces, painting
+// reruns nothing of the flow, and the advection reruns for a new grid.
+TEST(ScenePipeline, AnImplicitFlowsSurfacesJoinTheSceneAndRerunOnTheirOwn) {
+  const Backend backend = Backend::cpu(1);
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"data": {"field": "uniform", "dims": 9}, "seeding": {"count": 0},
+      "implicit": {"surfaces": [{"id": 0, "face": "x-"}],
+                   "interval": {"phi": {"kind": "u", "surface": 0}, "range": [0.25, 0.75], "times": [1]}},
+      "render": {"transparency": "mboit", "alpha": 0.5}})"));
+  ScenePipeline p;
+  const auto first = p.build(s, backend);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->flow_surfaces, 3u);  // u = 0.25, u = 0.75, t = 1
+  ASSERT_EQ(first->surfaces.size(), 4u);  // after the (empty) lines' surface
+  EXPECT_EQ(first->surfaces[0].mesh.triangle_count(), 0u);
+  for (std::size_t i = 1; i < 4; ++i) {
+    EXPECT_GT(first->surfaces[i].mesh.triangle_count(), 0u);
+    EXPECT_TRUE(first->surfaces[i].material.transparent);
+    EXPECT_FLOAT_EQ(first->surfaces[i].material.alpha, 0.5f);
+  }
+  // The plane u = 0.25 is y = -0.5.
+  for (const glm::vec3& q : first->surfaces[1].mesh.positions) EXPECT_NEAR(q.y, -0.5f, 3.1e-5f);
+  EXPECT_EQ(p.runs().implicit, 1);
+  EXPECT_EQ(p.runs().flow_surfaces, 1);
+  ASSERT_TRUE(p.implicit_volume());
+
+  const auto wider = p.build(patched(s, R"({"implicit": {"interval": {"range": [0.1, 0.9], "times": []}}})"), backend);
+  EXPECT_EQ(wider->flow_surfaces, 2u);
+  EXPECT_NE(wider->version, first->version);
+  EXPECT_EQ(p.runs().implicit, 1);  // the same advection
+  EXPECT_EQ(p.runs().flow_surfaces, 2);
+  EXPECT_EQ(p.runs().lines, 1);
+
+  const SceneSpec painted = patched(s, R"({"implicit": {"inflow": [{"surface": 0, "pattern": "checker"}]}})");
+  p.build(s, backend);
+  const int flow_runs = p.runs().flow_surfaces;
+  p.build(painted, backend);
+  EXPECT_EQ(p.runs().implicit, 1);
+  EXPECT_EQ(p.runs().flow_surfaces, flow_runs);  // Phi = u does not read the paint
+
+  p.build(patched(s, R"({"implicit": {"grid": {"dims": 5}}})"), backend);
+  EXPECT_EQ(p.runs().implicit, 2);
+
+  const auto none = p.build(patched(s, R"({"implicit": null, "seeding": {"count": 5}})"), backend);
+  EXPECT_EQ(none->flow_surfaces, 0u);
+  EXPECT_FALSE(p.implicit_volume());
+}
+
+}  // namespace
+}  // namespace fc
