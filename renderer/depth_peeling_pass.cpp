@@ -3,6 +3,7 @@
 // the opaque depth, and puts it "under" the layers already accumulated. An occlusion query
 // ends the loop when a pass peels nothing. The sum then goes "over" the opaque image.
 #include "renderer/passes.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -31,16 +32,16 @@ void draw_depth_peeling(const PassInputs& in) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     set_frame_uniforms(peel, in.frame);
-    glBindTextureUnit(8, previous.get());
-    glBindTextureUnit(12, t.depth.get());
-    glUniform1i(glGetUniformLocation(peel, "u_previous_depth"), 8);
-    glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), 12);
+    glBindTextureUnit(unit::kPreviousDepth, previous.get());
+    glBindTextureUnit(unit::kOpaqueDepth, t.depth.get());
+    glUniform1i(glGetUniformLocation(peel, "u_previous_depth"), unit::kPreviousDepth);
+    glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), unit::kOpaqueDepth);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
     for (const SurfaceBuffers* s : in.transparent) s->draw(peel, in.frame.exact);
     if (!in.transparent_lines.empty()) {
       const GLuint lines = use_line_program(in, 4);
-      glUniform1i(glGetUniformLocation(lines, "u_previous_depth"), 8);
-      glUniform1i(glGetUniformLocation(lines, "u_opaque_depth"), 12);
+      glUniform1i(glGetUniformLocation(lines, "u_previous_depth"), unit::kPreviousDepth);
+      glUniform1i(glGetUniformLocation(lines, "u_opaque_depth"), unit::kOpaqueDepth);
       draw_transparent_lines(in, lines);
     }
     glEndQuery(GL_ANY_SAMPLES_PASSED);
@@ -53,8 +54,8 @@ void draw_depth_peeling(const PassInputs& in) {
     glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // "under"
     glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
     glUseProgram(copy);
-    glBindTextureUnit(9, t.peel_color.get());
-    glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+    glBindTextureUnit(unit::kCopySource, t.peel_color.get());
+    glUniform1i(glGetUniformLocation(copy, "u_source"), unit::kCopySource);
     draw_fullscreen_triangle(in.fullscreen_vao);
   }
   glDeleteQueries(1, &query);
@@ -65,8 +66,8 @@ void draw_depth_peeling(const PassInputs& in) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
   glUseProgram(copy);
-  glBindTextureUnit(9, t.accum.get());
-  glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+  glBindTextureUnit(unit::kCopySource, t.accum.get());
+  glUniform1i(glGetUniformLocation(copy, "u_source"), unit::kCopySource);
   draw_fullscreen_triangle(in.fullscreen_vao);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);

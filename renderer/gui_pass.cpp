@@ -9,6 +9,7 @@
 
 #include "core/colormap.h"
 #include "renderer/gl/program.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -71,8 +72,8 @@ void GuiPass::draw(const GuiDrawList& list, GLuint framebuffer, const glm::ivec4
   glEnable(GL_SCISSOR_TEST);
   glUseProgram(program_.get());
   glUniform2f(glGetUniformLocation(program_.get(), "u_size"), float(viewport.z), float(viewport.w));
-  glBindTextureUnit(0, font_.get());
-  glUniform1i(glGetUniformLocation(program_.get(), "u_font"), 0);
+  glBindTextureUnit(unit::kGuiFont, font_.get());
+  glUniform1i(glGetUniformLocation(program_.get(), "u_font"), unit::kGuiFont);
   glBindVertexArray(vao_.get());
   for (const GuiCommand& c : list.commands) {
     const int x0 = std::max(0, int(std::floor(c.clip.x))), y0 = std::max(0, int(std::floor(c.clip.y)));

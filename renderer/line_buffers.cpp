@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include "renderer/gl/upload.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -85,8 +86,8 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
   glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
   textures.bind(prog);
-  glBindTextureUnit(14, shading.get());
-  glUniform1i(glGetUniformLocation(prog, "u_shading"), 14);
+  glBindTextureUnit(unit::kLineShading, shading.get());
+  glUniform1i(glGetUniformLocation(prog, "u_shading"), unit::kLineShading);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
   glBindVertexArray(strips ? halo_vao.get() : vao.get());

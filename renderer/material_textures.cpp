@@ -6,6 +6,7 @@
 
 #include "core/colormap.h"
 #include "renderer/gl/upload.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -24,12 +25,12 @@ MaterialTextures MaterialTextures::upload(const Material& m) {
 }
 
 void MaterialTextures::bind(GLuint prog) const {
-  glBindTextureUnit(0, transfer.get());
-  glUniform1i(glGetUniformLocation(prog, "u_transfer"), 0);
-  glBindTextureUnit(10, opacity_map.get());
-  glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), 10);
-  glBindTextureUnit(13, ao_opacity_map.get());
-  glUniform1i(glGetUniformLocation(prog, "u_ao_opacity_map"), 13);
+  glBindTextureUnit(unit::kTransfer, transfer.get());
+  glUniform1i(glGetUniformLocation(prog, "u_transfer"), unit::kTransfer);
+  glBindTextureUnit(unit::kOpacityMap, opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_opacity_map"), unit::kOpacityMap);
+  glBindTextureUnit(unit::kAoOpacityMap, ao_opacity_map.get());
+  glUniform1i(glGetUniformLocation(prog, "u_ao_opacity_map"), unit::kAoOpacityMap);
 }
 
 }  // namespace fc

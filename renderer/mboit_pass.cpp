@@ -6,6 +6,7 @@
 #include <string>
 
 #include "renderer/passes.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -37,13 +38,13 @@ void draw_mboit_passes(const PassInputs& in) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
   set_frame_uniforms(resolve, in.frame);
-  glBindTextureUnit(3, t.b0.get());
-  glBindTextureUnit(4, t.b.get());
-  glBindTextureUnit(11, t.b_extra.get());
+  glBindTextureUnit(unit::kMomentB0, t.b0.get());
+  glBindTextureUnit(unit::kMoments, t.b.get());
+  glBindTextureUnit(unit::kMomentsExtra, t.b_extra.get());
   auto moment_samplers = [](GLuint prog) {
-    glUniform1i(glGetUniformLocation(prog, "u_b0"), 3);
-    glUniform1i(glGetUniformLocation(prog, "u_b"), 4);
-    glUniform1i(glGetUniformLocation(prog, "u_b_extra"), 11);
+    glUniform1i(glGetUniformLocation(prog, "u_b0"), unit::kMomentB0);
+    glUniform1i(glGetUniformLocation(prog, "u_b"), unit::kMoments);
+    glUniform1i(glGetUniformLocation(prog, "u_b_extra"), unit::kMomentsExtra);
   };
   moment_samplers(resolve);
   for (const SurfaceBuffers* s : in.transparent) s->draw(resolve, in.frame.exact);
@@ -60,10 +61,10 @@ void draw_mboit_passes(const PassInputs& in) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
   glNamedFramebufferDrawBuffer(t.fbo.get(), GL_COLOR_ATTACHMENT0);
   glUseProgram(composite);
-  glBindTextureUnit(3, t.b0.get());
-  glBindTextureUnit(5, t.accum.get());
-  glUniform1i(glGetUniformLocation(composite, "u_b0"), 3);
-  glUniform1i(glGetUniformLocation(composite, "u_accum"), 5);
+  glBindTextureUnit(unit::kMomentB0, t.b0.get());
+  glBindTextureUnit(unit::kAccumulated, t.accum.get());
+  glUniform1i(glGetUniformLocation(composite, "u_b0"), unit::kMomentB0);
+  glUniform1i(glGetUniformLocation(composite, "u_accum"), unit::kAccumulated);
   draw_fullscreen_triangle(in.fullscreen_vao);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "renderer/passes.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -19,8 +20,8 @@ void draw_outline_pass(const PassInputs& in) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   const GLuint o = in.programs.get({"fullscreen.vert", "outline.frag"});
   glUseProgram(o);
-  glBindTextureUnit(7, in.targets.normal.get());
-  glUniform1i(glGetUniformLocation(o, "u_normal"), 7);
+  glBindTextureUnit(unit::kNormals, in.targets.normal.get());
+  glUniform1i(glGetUniformLocation(o, "u_normal"), unit::kNormals);
   glUniform1f(glGetUniformLocation(o, "u_width"), v.outline_width);
   glUniform1f(glGetUniformLocation(o, "u_depth_jump"), v.outline_depth_jump);
   glUniform1f(glGetUniformLocation(o, "u_crease_cos"), std::cos(glm::radians(v.crease_degrees)));

@@ -12,6 +12,7 @@
 #include <glm/matrix.hpp>
 
 #include "renderer/passes.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -304,8 +305,8 @@ void Renderer::present(unsigned framebuffer, unsigned draw_buffer, const glm::iv
   glColorMask(mask.r, mask.g, mask.b, GL_TRUE);
   const GLuint copy = state_->programs.get({"fullscreen.vert", "copy_texture.frag"});
   glUseProgram(copy);
-  glBindTextureUnit(9, s.current->color.get());
-  glUniform1i(glGetUniformLocation(copy, "u_source"), 9);
+  glBindTextureUnit(unit::kCopySource, s.current->color.get());
+  glUniform1i(glGetUniformLocation(copy, "u_source"), unit::kCopySource);
   glUniform2i(glGetUniformLocation(copy, "u_source_offset"), s.last.guard_band - vp.x, s.last.guard_band - vp.y);
   draw_fullscreen_triangle(s.fullscreen_vao.get());
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "renderer/passes.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -19,8 +20,8 @@ void draw_room_panel(const PassInputs& in) {
   glUseProgram(prog);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(in.frame.view_projection));
   glUniform3fv(glGetUniformLocation(prog, "u_corners"), 4, glm::value_ptr(in.view.panel_corners[0]));
-  glBindTextureUnit(0, in.view.panel_texture);
-  glUniform1i(glGetUniformLocation(prog, "u_gui"), 0);
+  glBindTextureUnit(unit::kGuiPanel, in.view.panel_texture);
+  glUniform1i(glGetUniformLocation(prog, "u_gui"), unit::kGuiPanel);
   glBindVertexArray(in.fullscreen_vao);
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }

@@ -10,6 +10,7 @@
 #include "renderer/display_frame.h"
 #include "renderer/gl/gl_object.h"
 #include "renderer/gl/program.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -148,13 +149,13 @@ void SimulatorView::draw(Renderer& renderer, const FrameState& f, const Bounds& 
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const GLuint prog = g.program.get();
   glUseProgram(prog);
-  glUniform1i(glGetUniformLocation(prog, "u_image"), 0);
+  glUniform1i(glGetUniformLocation(prog, "u_image"), unit::kChannelImage);
   glBindVertexArray(g.vao.get());
   glViewport(0, 0, outside_w, height);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
   glUniform1i(glGetUniformLocation(prog, "u_textured"), 1);
   for (std::size_t i = 0; i < g.channels.size(); ++i) {
-    glBindTextureUnit(0, g.channels[i].texture.get());
+    glBindTextureUnit(unit::kChannelImage, g.channels[i].texture.get());
     glDrawArrays(GL_TRIANGLES, GLint(6 * i), 6);
   }
   glUniform1i(glGetUniformLocation(prog, "u_textured"), 0);
@@ -180,7 +181,7 @@ void SimulatorView::draw(Renderer& renderer, const FrameState& f, const Bounds& 
     if (h > cell_h - 4) h = cell_h - 4, w = int(float(h) * aspect);
     const int x = grid_x + (i % cols) * cell_w + (cell_w - w) / 2, y = height - (i / cols + 1) * cell_h + (cell_h - h) / 2;
     glViewport(x, y, std::max(w, 1), std::max(h, 1));
-    glBindTextureUnit(0, g.channels[std::size_t(i)].texture.get());
+    glBindTextureUnit(unit::kChannelImage, g.channels[std::size_t(i)].texture.get());
     glDrawArrays(GL_TRIANGLES, 0, 6);
   }
   glBindVertexArray(0);

@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include "renderer/gl/upload.h"
+#include "renderer/texture_units.h"
 
 namespace fc {
 
@@ -107,11 +108,11 @@ void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
   textures.bind(prog);
   if (distance) {
-    glBindTextureUnit(1, distance.get());
-    glBindTextureUnit(2, layer_of_value.get());
+    glBindTextureUnit(unit::kDistance, distance.get());
+    glBindTextureUnit(unit::kLayerOfValue, layer_of_value.get());
   }
-  glUniform1i(glGetUniformLocation(prog, "u_distance"), 1);
-  glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), 2);
+  glUniform1i(glGetUniformLocation(prog, "u_distance"), unit::kDistance);
+  glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), unit::kLayerOfValue);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
   // Exact mode: the rasterizer's winding test rounds like its interpolation, so the shader
   // culls, by the triangle's plane.
