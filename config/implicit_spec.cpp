@@ -160,7 +160,7 @@ std::vector<float> numbers_of(const json& j, const std::string& path) {
 
 IntervalSpec parse_interval(const json& j, const std::string& at, const ImplicitParams& p) {
   if (!j.is_object()) throw ConfigError(at, "must be an object: phi, range, iso, times");
-  allow_keys(j, at, {"phi", "range", "iso", "times"});
+  allow_keys(j, at, {"phi", "range", "iso", "times", "stripes"});
   IntervalSpec s;
   if (j.contains("phi")) {
     const std::string pa = at + "/phi";
@@ -199,6 +199,18 @@ IntervalSpec parse_interval(const json& j, const std::string& at, const Implicit
     s.lo = r[0], s.hi = r[1];
   }
   if (j.contains("iso")) s.iso = numbers_of(j["iso"], at + "/iso");
+  if (j.contains("stripes")) {
+    const std::string sa = at + "/stripes";
+    const json& st = j["stripes"];
+    if (!st.is_object()) throw ConfigError(sa, "must be an object: streamlines, time, width");
+    allow_keys(st, sa, {"streamlines", "time", "width"});
+    if (st.contains("streamlines")) {
+      s.stripes = integer(st["streamlines"], sa + "/streamlines", 0, 1024);
+      if (s.stripes & (s.stripes - 1)) throw ConfigError(sa + "/streamlines", "must be a power of two (each coarser mip level has half as many)");
+    }
+    if (st.contains("time")) s.time_stripes = integer(st["time"], sa + "/time", 0, 1024);
+    if (st.contains("width")) s.stripe_width = number_in(st["width"], sa + "/width", 0.01f, 0.9f);
+  }
   if (j.contains("times")) {
     s.times = numbers_of(j["times"], at + "/times");
     for (std::size_t i = 0; i < s.times.size(); ++i)
@@ -220,7 +232,8 @@ json interval_json(const IntervalSpec& s) {
            {"stripes", f.stripes},
            {"along", f.along_v ? "v" : "u"}}},
          {"iso", iso},
-         {"times", times}};
+         {"times", times},
+         {"stripes", {{"streamlines", s.stripes}, {"time", s.time_stripes}, {"width", float_json(s.stripe_width)}}}};
   if (s.lo < s.hi) j["range"] = {float_json(s.lo), float_json(s.hi)};
   return j;
 }

@@ -19,7 +19,8 @@
 //                (core/inflow_texture.h: one texture per surface, its strokes applied in order),
 //              "interval": {"phi": {"kind": "u" | "v" | "t" | "disc" | "stripes" | "texture", "surface": 0,
 //                                   "centre": [u, v], "radius": 0.25, "stripes": 4, "along": "u" | "v"},
-//                           "range": [lo, hi], "iso": [more stream surfaces' values], "times": [time surfaces]}}
+//                           "range": [lo, hi], "iso": [more stream surfaces' values], "times": [time surfaces],
+//                           "stripes": {"streamlines": 16 (a power of two), "time": 0, "width": 0.15}}}
 //                (interval volumes, stream and time surfaces: core/implicit_params.h, §6)
 //
 // Errors are ConfigErrors naming the JSON path; ids are unique, 0..254.

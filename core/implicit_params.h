@@ -63,6 +63,10 @@ struct IntervalSpec {
   float lo = 0.f, hi = 0.f;  // lo < hi: the interval volume's two boundary surfaces
   std::vector<float> iso;    // more stream surfaces
   std::vector<float> times;  // time surfaces
+  // Stripes (Material::stripes): streamlines on the stream surfaces (a power of two), time
+  // lines on every surface, and their width.
+  int stripes = 0, time_stripes = 0;
+  float stripe_width = 0.15f;
   bool operator==(const IntervalSpec&) const = default;
 };
 

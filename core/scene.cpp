@@ -72,6 +72,9 @@ void validate_surface_material(const Material& m, bool has_distance_table, const
   if (m.opacity_map.size() == 1) throw std::invalid_argument(at + "an opacity map needs at least 2 entries");
   if (m.ao_opacity_map.size() == 1) throw std::invalid_argument(at + "an AO opacity map needs at least 2 entries");
   if (m.transparent && m.sigma > 0.f && !has_distance_table) throw std::invalid_argument(at + "a volumetric material (sigma > 0) needs the surface's distance table");
+  if (m.stripes < 0 || m.stripes > 1024 || (m.stripes & (m.stripes - 1)) != 0) throw std::invalid_argument(at + "stripes must be a power of two up to 1024 (0: none)");
+  if (m.time_stripes < 0 || m.time_stripes > 1024) throw std::invalid_argument(at + "time stripes must be in 0..1024");
+  if (!(m.stripe_width > 0.f && m.stripe_width < 1.f)) throw std::invalid_argument(at + "a stripe's width must be in (0, 1) of its period");
   validate_material_maps(m, at);
 }
 

@@ -42,6 +42,14 @@ struct Material {
   // (evenly spaced over occlusion 0..1, at least 2 entries; empty: 1), so lines deep in dense
   // bundles fade and the outer layers remain.
   std::vector<float> ao_opacity_map;
+  // Stripes on an implicit flow's stream surfaces (implicit-flow-volumes paper §6.2.1): dark
+  // lines across the contour coordinate (the mesh's per-ring arc length), `stripes` of them
+  // (a power of two) at the finest level of a square wave whose coarser mip levels halve the
+  // count instead of averaging, so streamlines appear as one zooms in; and `time_stripes`
+  // across the advection time (the ring colour), moving with the animation phase (§6.2.2).
+  // 0: none. `stripe_width`: a stripe's share of its period.
+  int stripes = 0, time_stripes = 0;
+  float stripe_width = 0.15f;
   bool operator==(const Material&) const = default;
 };
 

@@ -195,6 +195,9 @@ void write_material(ByteWriter& w, const Material& m) {
   w.array(m.opacity_map);
   w.f32(m.ao_strength);
   w.array(m.ao_opacity_map);
+  w.u32(std::uint32_t(m.stripes));
+  w.u32(std::uint32_t(m.time_stripes));
+  w.f32(m.stripe_width);
 }
 
 Material read_material(ByteReader& r) {
@@ -214,6 +217,9 @@ Material read_material(ByteReader& r) {
   m.opacity_map = r.array<float>("opacity map");
   m.ao_strength = r.f32("AO strength");
   m.ao_opacity_map = r.array<float>("AO opacity map");
+  m.stripes = int(std::min<std::uint32_t>(r.u32("stripes"), 1u << 20));
+  m.time_stripes = int(std::min<std::uint32_t>(r.u32("time stripes"), 1u << 20));
+  m.stripe_width = r.f32("stripe width");
   return m;
 }
 

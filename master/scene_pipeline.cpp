@@ -103,7 +103,9 @@ StageKeys stage_keys(const SceneSpec& s) {
     k.implicit = nlohmann::json{{"data", j["data"]}, {"implicit", advection}}.dump() + stamp(s.data.field);
     if (s.implicit->interval) {
       const bool textured = s.implicit->interval->phi.kind == PhiKind::Texture;
-      k.flow_surfaces = k.implicit + "\ninterval " + j["implicit"]["interval"].dump() + (textured ? "\ninflow " + j["implicit"]["inflow"].dump() : "");
+      nlohmann::json interval = j["implicit"]["interval"];
+      interval.erase("stripes");  // the surfaces' material, not their shape
+      k.flow_surfaces = k.implicit + "\ninterval " + interval.dump() + (textured ? "\ninflow " + j["implicit"]["inflow"].dump() : "");
     }
   }
   return k;
@@ -307,9 +309,17 @@ SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t 
   // their ring colour), transparency and alpha; no glyph, so no volumetric opacity.
   Material flow = context;
   flow.sigma = 0.f;
+  std::size_t stream_surfaces = scene.flow_surfaces;  // the first ones; then the time surfaces
+  if (spec.implicit && spec.implicit->interval) {
+    const IntervalSpec& iv = *spec.implicit->interval;
+    flow.stripes = iv.stripes, flow.time_stripes = iv.time_stripes, flow.stripe_width = iv.stripe_width;
+    stream_surfaces = (iv.lo < iv.hi ? 2 : 0) + iv.iso.size();  // as this spec builds them; a scene still building may differ briefly
+  }
+  Material on_time_surface = flow;
+  on_time_surface.stripes = 0;  // a time surface has no contour to stripe across
   const std::size_t first_flow = scene.surfaces.size() - std::min<std::size_t>(scene.flow_surfaces, scene.surfaces.size());
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    Material m = i >= first_flow ? flow : i == 0 ? context : focus;
+    Material m = i >= first_flow + stream_surfaces ? on_time_surface : i >= first_flow ? flow : i == 0 ? context : focus;
     if (m.transparent && m.sigma > 0.f && scene.surfaces[i].distance_table.size == 0) m.sigma = 0.f;
     y.surfaces.push_back(m);
   }

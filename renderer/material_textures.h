@@ -8,11 +8,17 @@ namespace fc {
 
 struct MaterialTextures {
   GlTexture transfer, opacity_map, ao_opacity_map;
+  GlTexture stripes;  // Material::stripes' square wave with its halving mip levels; empty without
 
   static MaterialTextures upload(const Material& material);
-  // Binds them to units 0, 10 and 13 and points `program`'s samplers (u_transfer,
-  // u_opacity_map, u_ao_opacity_map) there; the program must be current.
+  // Binds them to their units (renderer/texture_units.h) and points `program`'s samplers
+  // (u_transfer, u_opacity_map, u_ao_opacity_map, u_stripe_texture) there; the program must be
+  // current.
   void bind(GLuint program) const;
 };
+
+// The square wave of `stripes` periods (a power of two) with `width` of each period dark, its
+// mip levels each half as many periods (Material::stripes).
+GlTexture stripe_texture(int stripes, float width);
 
 }  // namespace fc

@@ -28,6 +28,7 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform1f(glGetUniformLocation(prog, "u_pulse_length"), f.pulse.length);
   glUniform1f(glGetUniformLocation(prog, "u_pulse_spacing"), f.pulse.spacing);
   glUniform1f(glGetUniformLocation(prog, "u_phase"), f.phase);
+  glUniform1f(glGetUniformLocation(prog, "u_stripe_phase"), f.phase);
   glUniform1i(glGetUniformLocation(prog, "u_pulse_per_segment"), f.pulse_per_segment);
   glUniform2fv(glGetUniformLocation(prog, "u_color_depth_range"), 1, glm::value_ptr(f.color_depth_range));
   glUniform1f(glGetUniformLocation(prog, "u_pixels_per_unit"), f.pixels_per_unit);

@@ -106,6 +106,9 @@ void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
   glUniform1f(glGetUniformLocation(prog, "u_table_radius"), table_radius);
   glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
+  glUniform1i(glGetUniformLocation(prog, "u_stripes"), textures.stripes ? material.stripes : 0);
+  glUniform1i(glGetUniformLocation(prog, "u_time_stripes"), material.time_stripes);
+  glUniform1f(glGetUniformLocation(prog, "u_stripe_width"), material.stripe_width);
   textures.bind(prog);
   if (distance) {
     glBindTextureUnit(unit::kDistance, distance.get());

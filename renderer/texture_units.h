@@ -20,6 +20,7 @@ inline constexpr GLuint kMomentsExtra = 11;  // MBOIT: moments 5-8
 inline constexpr GLuint kOpaqueDepth = 12;   // depth peeling: the opaque depth
 inline constexpr GLuint kAoOpacityMap = 13;  // a material's opacity over the line AO
 inline constexpr GLuint kLineShading = 14;   // illuminated lines' shading texture
+inline constexpr GLuint kStripes = 15;       // a flow surface's streamline stripes (shaders/stripes.glsl)
 inline constexpr GLuint kGuiFont = 0;        // the console's font (its own program)
 inline constexpr GLuint kGuiPanel = 0;       // the console's panel in the room (its own program)
 inline constexpr GLuint kChannelImage = 0;   // the simulator's channel images (its own program)

@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+in float v_contour;
 flat in float v_facing;
 #if FC_AO
 in float v_occlusion;
@@ -19,6 +20,7 @@ uniform bool u_orthographic;
 uniform sampler1D u_transfer;
 uniform float u_roughness;
 #include "exact_fragment.glsl"
+#include "stripes.glsl"
 
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_normal;  // facing the viewer and the eye distance, for the outline pass
@@ -38,7 +40,7 @@ void main() {
   // Two-sided (ribbons, caps seen from inside), by the triangle's facing.
   vec3 n = facing * normalize(v_normal);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
-  vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
+  vec3 base = striped(texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb, v_contour, v_value);
   out_color = vec4(occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION), 1.0);
 #if FC_EXACT
   // The outline pass decides from the triangle's own plane: the face normal and the exact point.

@@ -41,6 +41,7 @@ out float v_occlusion;  // line AO of the three hemispheres facing the viewer (Â
 #if FC_PULSE
 out float v_arc;        // arc length along the line
 #endif
+out float v_contour;    // flow surfaces: the contour coordinate their stripes run across
 
 #include "ring_placement.glsl"
 
@@ -50,6 +51,7 @@ void main() {
 #if FC_PULSE
   v_arc = d.y;
 #endif
+  v_contour = d.y;
   float width = pulse_width() ? max(pulse_factor(d.y), 0.15) : 1.0;
   vec3 position = placed(in_position, in_ring);
   v_world = position;

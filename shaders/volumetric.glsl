@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in float v_value;
+in float v_contour;
 flat in float v_facing;
 in float v_glyph_value;
 in vec3 v_glyph_position;
@@ -42,6 +43,7 @@ uniform vec2 u_depth_range;
 #endif
 
 #include "exact_fragment.glsl"
+#include "stripes.glsl"
 
 // What a fragment's opacity is made of. Interpolated by the rasterizer; in exact mode, where
 // the pass sums what it computes (the MBOIT moments: EXACT_INPUTS), interpolated here from
@@ -229,6 +231,6 @@ float fragment_alpha(vec3 ray) {
 vec3 fragment_color(vec3 ray) {
   vec3 n = fragment_facing() * normalize(v_normal);  // by the triangle's facing, as in mesh.frag
   vec3 v = -ray;
-  vec3 base = texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
+  vec3 base = striped(texture(u_transfer, color_input(v_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb, v_contour, v_value);
   return occluded(shade_surface(n, v, v_world, base, u_roughness), OCCLUSION);
 }

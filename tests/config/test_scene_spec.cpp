@@ -245,12 +245,16 @@ TEST(ImplicitSpec, InflowTexturesAndTheirStrokesReadBack) {
   EXPECT_EQ(t.strokes[1].points, std::vector<glm::vec2>{glm::vec2(0.5f, 0.5f)});
   EXPECT_TRUE(scene_spec_from_json(to_json(s)) == s);
   const SceneSpec with_interval = scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"surfaces": [{"box": true}],
-      "interval": {"phi": {"kind": "stripes", "surface": 3, "stripes": 6, "along": "v"}, "range": [0.2, 0.8], "iso": [0.5], "times": [1, 2.5]}}})"));
+      "interval": {"phi": {"kind": "stripes", "surface": 3, "stripes": 6, "along": "v"}, "range": [0.2, 0.8], "iso": [0.5], "times": [1, 2.5],
+                   "stripes": {"streamlines": 64, "time": 3, "width": 0.2}}}})"));
   const IntervalSpec& iv = *with_interval.implicit->interval;
   EXPECT_EQ(iv.phi.kind, PhiKind::Stripes);
   EXPECT_TRUE(iv.phi.along_v);
   EXPECT_EQ(iv.phi.stripes, 6);
   EXPECT_EQ(iv.times, (std::vector<float>{1.f, 2.5f}));
+  EXPECT_EQ(iv.stripes, 64);
+  EXPECT_EQ(iv.time_stripes, 3);
+  EXPECT_FLOAT_EQ(iv.stripe_width, 0.2f);
   EXPECT_TRUE(scene_spec_from_json(to_json(with_interval)) == with_interval);
   // An edit that paints one more stroke (a merge patch replaces the list).
   nlohmann::json patch = to_json(s);
@@ -287,6 +291,9 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
             "surface 2 has no inflow texture to take the grey level of"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"range": [0.5, 0.2]}}})", "/implicit/interval/range", "must be [lo, hi] with lo < hi"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"times": [1, -2]}}})", "/implicit/interval/times/1", "must be positive (an advection time)"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"stripes": {"streamlines": 12}}}})", "/implicit/interval/stripes/streamlines",
+            "must be a power of two (each coarser mip level has half as many)"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"stripes": {"width": 0.95}}}})", "/implicit/interval/stripes/width", "must be in [0.01, 0.9]"},
            {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 9}]}})", "/implicit/inflow/0/surface", "9 is not the id of a termination surface"},
            {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1}, {"surface": 1}]}})", "/implicit/inflow/1/surface",
             "surface 1 already has an inflow texture"},

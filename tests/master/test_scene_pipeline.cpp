@@ -194,6 +194,14 @@ TEST(ScenePipeline, AnImplicitFlowsSurfacesJoinTheSceneAndRerunOnTheirOwn) {
   p.build(painted, backend);
   EXPECT_EQ(p.runs().implicit, 1);
   EXPECT_EQ(p.runs().flow_surfaces, flow_runs);  // Phi = u does not read the paint
+  const SceneSpec striped = patched(s, R"({"implicit": {"interval": {"stripes": {"streamlines": 8, "time": 2}}}})");
+  const auto with_stripes = p.build(striped, backend);
+  EXPECT_EQ(p.runs().flow_surfaces, flow_runs);  // stripes are the material
+  const SceneStyle look = scene_style(striped, *with_stripes, 1);
+  EXPECT_EQ(look.surfaces[1].stripes, 8);  // stream surfaces: streamlines and time lines
+  EXPECT_EQ(look.surfaces[3].stripes, 0);  // the time surface: time lines only
+  EXPECT_EQ(look.surfaces[3].time_stripes, 2);
+  EXPECT_EQ(look.surfaces[0].stripes, 0);  // the lines' surface
 
   p.build(patched(s, R"({"implicit": {"grid": {"dims": 5}}})"), backend);
   EXPECT_EQ(p.runs().implicit, 2);

@@ -573,5 +573,82 @@ TEST(Renderer, CapturesDistanceFromTheEyeIntoExr) {
   EXPECT_EQ(back.depth, img.depth);
 }
 
+// A flow surface's square, each corner its own ring: the contour coordinate rises with y over
+// [0, 1] across it, the advection time (the colour value) with x.
+Mesh striped_square() {
+  Mesh m = square();
+  m.ring_of_vertex = {0, 1, 2, 3};
+  m.ring_line.assign(4, 0);
+  m.ring_center = m.positions;
+  m.ring_normal.assign(4, {0, 1, 0});
+  m.ring_binormal.assign(4, {1, 0, 0});
+  m.ring_t = {0, 1, 1, 0};
+  m.ring_value.assign(4, 1.f);
+  m.ring_color = {0, 1, 1, 0};
+  m.ring_radius.assign(4, 0.f);
+  m.ring_opacity.assign(4, 1.f);
+  m.ring_ao.assign(4, 1.f);
+  m.ring_arc_length = {0, 0, 1, 1};
+  return m;
+}
+
+// Dark runs along the image's middle column (or row), inside the square.
+int dark_runs(const Image& img, bool column) {
+  const int n = column ? img.height : img.width;
+  float bright = 0.f;
+  for (int i = 0; i < n; ++i) bright = std::max(bright, column ? img.at(img.width / 2, i).r : img.at(i, img.height / 2).r);
+  int runs = 0;
+  bool dark = false;
+  for (int i = n / 4 + 1; i < 3 * n / 4 - 1; ++i) {  // the square's pixels, less its edges
+    const float v = column ? img.at(img.width / 2, i).r : img.at(i, img.height / 2).r;
+    const bool now = v < 0.6f * bright;
+    runs += now && !dark;
+    dark = now;
+  }
+  return runs;
+}
+
+// §6.2.1, Fig. 9: the streamline texture's coarser mip levels have half as many lines, so a
+// surface seen smaller shows fewer, and all of them up close.
+TEST(Renderer, StreamlineStripesHalveAsTheSurfaceShrinks) {
+  FC_REQUIRE_GL();
+  Material m = grey();
+  m.stripes = 16;
+  m.stripe_width = 0.3f;
+  const auto r = renderer_for(striped_square(), m);
+  const int near = dark_runs(r->render(orthographic(256, 256)), true);  // 8 pixels a stripe: the finest level
+  EXPECT_EQ(near, 16);
+  const int far = dark_runs(r->render(orthographic(32, 32)), true);  // 1 pixel a stripe: a level of 2 or 4
+  EXPECT_GE(far, 1);
+  EXPECT_LE(far, 4);
+  Material plain = grey();
+  EXPECT_EQ(dark_runs(renderer_for(striped_square(), plain)->render(orthographic(256, 256)), true), 0);
+}
+
+// §6.2.2: time lines across the advection time move downstream with the phase.
+TEST(Renderer, TimeStripesMoveWithThePhase) {
+  FC_REQUIRE_GL();
+  Material m;
+  m.color = glm::vec3(1.f);  // one colour: the time value only places the lines
+  m.time_stripes = 4;
+  m.stripe_width = 0.2f;
+  const auto r = renderer_for(striped_square(), m);
+  auto first_line = [&](float phase) {  // the middle row's first dark pixel inside the square
+    View v = orthographic(256, 256);
+    v.phase = phase;
+    const Image img = r->render(v);
+    EXPECT_EQ(dark_runs(img, false), 4);
+    float bright = 0.f;
+    for (int x = 64; x < 192; ++x) bright = std::max(bright, img.at(x, 128).r);
+    for (int x = 66; x < 190; ++x)
+      if (img.at(x, 128).r < 0.6f * bright) return x;
+    return -1;
+  };
+  const int at0 = first_line(0.1f), later = first_line(0.35f);
+  // A quarter of the phase moves the lines a quarter of their period: 128 / 4 / 4 = 8 pixels
+  // along x, the way the time grows.
+  EXPECT_NEAR(later - at0, 8, 1.5);
+}
+
 }  // namespace
 }  // namespace fc
