@@ -242,7 +242,7 @@ json interval_json(const IntervalSpec& s) {
 
 ImplicitParams parse_implicit(const json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: grid, surfaces, max_time, ...");
-  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval"});
+  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval", "density"});
   ImplicitParams p;
   if (j.contains("grid")) {
     const std::string at = path + "/grid";
@@ -305,6 +305,7 @@ ImplicitParams parse_implicit(const json& j, const std::string& path) {
     if (p.min_speed < 0.f) throw ConfigError(path + "/min_speed", "must not be negative");
   }
   if (j.contains("max_speed")) p.max_speed = boolean(j["max_speed"], path + "/max_speed");
+  if (j.contains("density")) p.density = number_in(j["density"], path + "/density", 0.f, 1e6f);
   if (j.contains("inflow")) {
     const json& list = j["inflow"];
     const std::string at = path + "/inflow";
@@ -344,7 +345,8 @@ json implicit_json(const ImplicitParams& p) {
          {"max_step", float_json(p.max_step)},
          {"tolerance", float_json(p.tolerance)},
          {"min_speed", float_json(p.min_speed)},
-         {"max_speed", p.max_speed}};
+         {"max_speed", p.max_speed},
+         {"density", float_json(p.density)}};
   if (!p.inflow.empty()) {
     json list = json::array();
     for (const InflowSpec& t : p.inflow) {

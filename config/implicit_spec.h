@@ -12,6 +12,7 @@
 //              "max_time": 0 (flow time; 0: 4 box diagonals at the field's mean speed), "max_steps": 4000,
 //              "step": 0.5, "min_step": 0.01, "max_step": 4, "tolerance": 0.001  (cells, RK45),
 //              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path),
+//              "density": 8  (drawing the volume: opacity per unit length of opaque paint; 0: not drawn),
 //              "inflow": [{"surface": 0, "size": 256 | [w, h], "pattern": "clear" | "solid" | "checker" | "stripes_u" |
 //                          "stripes_v" | "grid", "color": [r, g, b, a], "cells": 8,
 //                          "strokes": [{"points": [[u, v], ...], "radius": 0.05, "color": [r, g, b, a],

@@ -84,6 +84,8 @@ struct ImplicitParams {
   // never recomputes the volume).
   std::vector<InflowSpec> inflow;
   std::optional<IntervalSpec> interval;
+  // Drawing the volume: the opacity per unit length of fully opaque paint (0: none drawn).
+  float density = 8.f;
   bool operator==(const ImplicitParams&) const = default;
 };
 

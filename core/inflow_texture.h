@@ -41,6 +41,13 @@ struct BrushStroke {
   bool operator==(const BrushStroke&) const = default;
 };
 
+// The inflow texture of the termination surface with this id, as drawn (Scene, SceneStyle).
+struct SurfaceInflow {
+  std::uint8_t surface = 0;
+  InflowTexture texture;
+  bool operator==(const SurfaceInflow&) const = default;
+};
+
 // One surface's inflow texture as a scene says it: a pattern, then its strokes in order.
 struct InflowSpec {
   std::uint8_t surface = 0;  // the termination surface's id

@@ -13,6 +13,8 @@
 #include "core/colormap.h"
 #include "core/distance_table.h"
 #include "core/illuminated_lines.h"
+#include "core/implicit_volume.h"
+#include "core/inflow_texture.h"
 #include "core/mesh.h"
 
 namespace fc {
@@ -106,6 +108,12 @@ struct Scene {
   // implicit-flow-volumes paper §6), drawn with a material of their own; the ones before are
   // the lines' (the context, then the focus).
   std::uint32_t flow_surfaces = 0;
+  // The implicit flow volume itself (implicit-flow-volumes paper §3), ray-marched by the
+  // renderer with the style's inflow textures (§5); none without one.
+  std::optional<ImplicitVolume> implicit;
+  // The look it was built with, as its surfaces' materials are (a style replaces them).
+  std::vector<SurfaceInflow> inflow;
+  float volume_density = 8.f;
   bool operator==(const Scene&) const = default;
 };
 

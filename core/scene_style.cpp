@@ -15,6 +15,8 @@ SceneStyle style_of(const Scene& scene, const RenderStyle& view, std::uint64_t v
     s.lines.push_back(l.material);
     s.line_styles.push_back(l.style);
   }
+  s.inflow = scene.inflow;
+  s.volume_density = scene.volume_density;
   return s;
 }
 

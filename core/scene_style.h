@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/inflow_texture.h"
 #include "core/render_style.h"
 #include "core/scene.h"
 
@@ -18,6 +19,12 @@ struct SceneStyle {
   std::vector<Material> surfaces;      // one per Scene::surfaces
   std::vector<Material> lines;         // one per Scene::lines
   std::vector<LineStyle> line_styles;  // one per Scene::lines
+  // The implicit flow volume's look: per termination surface its inflow texture (§5.1; a
+  // stroke is a new style, one small texture uploaded again), and the opacity per unit length
+  // of fully opaque paint.
+  using Inflow = SurfaceInflow;
+  std::vector<Inflow> inflow;
+  float volume_density = 8.f;
   bool operator==(const SceneStyle&) const = default;
 };
 

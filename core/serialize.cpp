@@ -223,6 +223,33 @@ Material read_material(ByteReader& r) {
   return m;
 }
 
+void write_inflow(ByteWriter& w, const std::vector<SurfaceInflow>& inflow, float density) {
+  w.u32(std::uint32_t(inflow.size()));
+  for (const SurfaceInflow& f : inflow) {
+    w.u32(f.surface);
+    w.u32(std::uint32_t(f.texture.width));
+    w.u32(std::uint32_t(f.texture.height));
+    w.array(f.texture.texels);
+  }
+  w.f32(density);
+}
+
+void read_inflow(ByteReader& r, std::vector<SurfaceInflow>& inflow, float& density, const char* what) {
+  const std::uint32_t n = r.u32("inflow texture count");
+  if (n > 255) throw SerializationError(std::string(what) + ": " + std::to_string(n) + " inflow textures (at most one per surface id)");
+  for (std::uint32_t i = 0; i < n; ++i) {
+    SurfaceInflow f;
+    f.surface = std::uint8_t(std::min<std::uint32_t>(r.u32("inflow surface"), 255));
+    f.texture.width = int(std::min<std::uint32_t>(r.u32("inflow width"), 1u << 20));
+    f.texture.height = int(std::min<std::uint32_t>(r.u32("inflow height"), 1u << 20));
+    f.texture.texels = r.array<glm::vec4>("inflow texels");
+    if (f.texture.width < 1 || f.texture.height < 1 || f.texture.texels.size() != std::size_t(f.texture.width) * std::size_t(f.texture.height))
+      throw SerializationError(std::string(what) + ": inflow texture " + std::to_string(i) + " does not hold width x height texels");
+    inflow.push_back(std::move(f));
+  }
+  density = r.f32("volume density");
+}
+
 void write_line_style(ByteWriter& w, const LineStyle& y) {
   w.f32(y.width);
   w.u32(y.world_width ? 1u : 0u);
@@ -285,6 +312,20 @@ std::vector<std::byte> serialize(const Scene& scene) {
   w.pod(scene.domain.lo);
   w.pod(scene.domain.hi);
   w.u32(scene.flow_surfaces);
+  w.u32(scene.implicit ? 1u : 0u);
+  if (scene.implicit) {
+    const ImplicitVolume& v = *scene.implicit;
+    w.pod(v.dims);
+    w.pod(v.origin);
+    w.pod(v.spacing);
+    w.array(v.surface);
+    w.array(v.flag);
+    w.array(v.u);
+    w.array(v.v);
+    w.array(v.time);
+    w.array(v.max_speed);
+  }
+  write_inflow(w, scene.inflow, scene.volume_density);
   return frame(kSceneMagic, std::move(w.buffer()));
 }
 
@@ -327,6 +368,24 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
   scene.domain.lo = r.pod<glm::vec3>("domain");
   scene.domain.hi = r.pod<glm::vec3>("domain");
   scene.flow_surfaces = r.u32("flow surface count");
+  if (r.u32("implicit flag") != 0) {
+    ImplicitVolume v;
+    v.dims = r.pod<glm::ivec3>("implicit dims");
+    v.origin = r.pod<glm::vec3>("implicit origin");
+    v.spacing = r.pod<glm::vec3>("implicit spacing");
+    v.surface = r.array<std::uint8_t>("implicit surfaces");
+    v.flag = r.array<std::uint8_t>("implicit flags");
+    v.u = r.array<std::uint16_t>("implicit u");
+    v.v = r.array<std::uint16_t>("implicit v");
+    v.time = r.array<float>("implicit times");
+    v.max_speed = r.array<float>("implicit max speeds");
+    if (v.dims.x < 2 || v.dims.y < 2 || v.dims.z < 2) throw SerializationError("scene: an implicit volume of fewer than 2 samples an axis");
+    const std::size_t n = v.samples();
+    if (v.surface.size() != n || v.flag.size() != n || v.u.size() != n || v.v.size() != n || v.time.size() != n || (!v.max_speed.empty() && v.max_speed.size() != n))
+      throw SerializationError("scene: the implicit volume's arrays do not hold one value per sample");
+    scene.implicit = std::move(v);
+  }
+  read_inflow(r, scene.inflow, scene.volume_density, "scene");
   if (scene.flow_surfaces > scene.surfaces.size())
     throw SerializationError("scene: " + std::to_string(scene.flow_surfaces) + " flow surfaces of " + std::to_string(scene.surfaces.size()));
   expect_end(r, "scene");
@@ -346,6 +405,7 @@ std::vector<std::byte> serialize(const SceneStyle& style) {
     write_material(w, style.lines[i]);
     write_line_style(w, style.line_styles[i]);
   }
+  write_inflow(w, style.inflow, style.volume_density);
   return frame(kStyleMagic, std::move(w.buffer()));
 }
 
@@ -365,6 +425,7 @@ SceneStyle deserialize_scene_style(std::span<const std::byte> bytes) {
     s.lines.push_back(read_material(r));
     s.line_styles.push_back(read_line_style(r));
   }
+  read_inflow(r, s.inflow, s.volume_density, "style");
   expect_end(r, "style");
   try {
     validate(s);

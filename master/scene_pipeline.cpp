@@ -100,6 +100,7 @@ StageKeys stage_keys(const SceneSpec& s) {
     nlohmann::json advection = j["implicit"];
     advection.erase("inflow");
     advection.erase("interval");
+    advection.erase("density");
     k.implicit = nlohmann::json{{"data", j["data"]}, {"implicit", advection}}.dump() + stamp(s.data.field);
     if (s.implicit->interval) {
       const bool textured = s.implicit->interval->phi.kind == PhiKind::Texture;
@@ -283,12 +284,15 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   }
   for (const Mesh& m : flow_meshes_) scene.surfaces.push_back(Surface{m, {}, {}});  // small: copied, kept for the next scene
   scene.flow_surfaces = std::uint32_t(flow_meshes_.size());
+  if (implicit_) scene.implicit = *implicit_;
   geometry_in_scene_ = true;
   // The scene carries the look it was built with; style edits change it without a rebuild.
   const SceneStyle look = scene_style(s, scene, 0);
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) scene.surfaces[i].material = look.surfaces[i];
   for (std::size_t i = 0; i < scene.lines.size(); ++i) scene.lines[i].material = look.lines[i];
   scene.lighting = look.lighting;
+  scene.inflow = look.inflow;
+  scene.volume_density = look.volume_density;
   scene.domain = domain_;
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
@@ -322,6 +326,10 @@ SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t 
     Material m = i >= first_flow + stream_surfaces ? on_time_surface : i >= first_flow ? flow : i == 0 ? context : focus;
     if (m.transparent && m.sigma > 0.f && scene.surfaces[i].distance_table.size == 0) m.sigma = 0.f;
     y.surfaces.push_back(m);
+  }
+  if (spec.implicit && scene.implicit) {  // the paint the volume shows
+    for (const InflowSpec& t : spec.implicit->inflow) y.inflow.push_back({t.surface, make_inflow_texture(t)});
+    y.volume_density = spec.implicit->density;
   }
   const LineStyle line_style = spec.render.lines ? spec.render.lines->style : LineStyle{};
   for (std::size_t i = 0; i < scene.lines.size(); ++i) {

@@ -24,6 +24,8 @@ add_library(fc_renderer STATIC
   material_textures.cpp
   mboit_pass.cpp
   opaque_pass.cpp
+  volume_buffers.cpp
+  volume_pass.cpp
   outline_pass.cpp
   renderer.cpp
   room_panel_pass.cpp

@@ -31,6 +31,9 @@ void FrameTargets::resize(int w, int h) {
   glNamedFramebufferTexture(fbo.get(), GL_COLOR_ATTACHMENT1, normal.get(), 0);
   glNamedFramebufferTexture(fbo.get(), GL_DEPTH_ATTACHMENT, depth.get(), 0);
   check_complete(fbo, "offscreen");
+  color_fbo = GlFramebuffer::create();
+  glNamedFramebufferTexture(color_fbo.get(), GL_COLOR_ATTACHMENT0, color.get(), 0);
+  check_complete(color_fbo, "colour");
 }
 
 void FrameTargets::ensure_mboit() {

@@ -11,6 +11,7 @@ struct FrameTargets {
   int width = 0, height = 0;
   GlTexture color, normal, depth;
   GlFramebuffer fbo;  // color + normal + depth
+  GlFramebuffer color_fbo;  // color alone: passes that read the depth while drawing (the volume)
   // MBOIT: b0 (R32F), moments 1-4 and 5-8 (RGBA32F), the weighted colour sum (RGBA32F).
   GlTexture b0, b, b_extra, accum;
   GlFramebuffer moment_fbo, accum_fbo;  // both depth-test against `depth`

@@ -15,6 +15,7 @@
 #include "renderer/line_buffers.h"
 #include "renderer/surface_buffers.h"
 #include "renderer/view.h"
+#include "renderer/volume_buffers.h"
 
 namespace fc {
 
@@ -57,6 +58,7 @@ struct PassInputs {
   const std::vector<const LineBuffers*>& transparent_lines;
   float scene_radius;  // halo depth is a share of it
   GLuint fullscreen_vao;  // empty: full-screen passes make their triangle in the shader
+  const VolumeBuffers* volume = nullptr;  // an implicit flow volume to draw (drawable())
 };
 
 void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
@@ -84,5 +86,9 @@ void draw_outline_pass(const PassInputs& in);
 void draw_blended_pass(const PassInputs& in);
 void draw_mboit_passes(const PassInputs& in);
 void draw_depth_peeling(const PassInputs& in);
+// The implicit flow volume ray-marched over the opaque image, each ray ended at the opaque
+// depth; transparent surfaces are composited over it afterwards, whatever their depth
+// (order-dependent against the volume, as blended transparency is).
+void draw_volume_pass(const PassInputs& in);
 
 }  // namespace fc

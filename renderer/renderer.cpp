@@ -26,6 +26,7 @@ struct Renderer::State {
   int uploads = 0;
   std::vector<SurfaceBuffers> surfaces;
   std::vector<LineBuffers> lines;
+  std::optional<VolumeBuffers> volume;  // the implicit flow volume
   // The wand's ray, uploaded again when it moves.
   std::optional<LineBuffers> wand;
   glm::vec3 wand_from{0.f}, wand_to{0.f}, wand_color{0.f};
@@ -77,8 +78,14 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
       throw std::invalid_argument("scene lines " + std::to_string(i) + ": " + e.what());
     }
   }
+  std::optional<VolumeBuffers> volume;
+  if (scene->implicit) {
+    volume = VolumeBuffers::upload(*scene->implicit);
+    volume->set_inflow(scene->inflow, scene->volume_density);  // the look it was built with
+  }
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
   s.lines = std::move(lines);
+  s.volume = std::move(volume);
   s.all_bounds = bounds_of(*scene);
   s.lighting = scene->lighting;
   s.version = scene->version;
@@ -95,6 +102,7 @@ void Renderer::set_style(const SceneStyle& style) {
   validate(style, *s.scene);
   for (std::size_t i = 0; i < s.surfaces.size(); ++i) s.surfaces[i].set_material(style.surfaces[i]);
   for (std::size_t i = 0; i < s.lines.size(); ++i) s.lines[i].set_look(style.lines[i], style.line_styles[i]);
+  if (s.volume) s.volume->set_inflow(style.inflow, style.volume_density);
   s.lighting = style.lighting;
   s.style_version = style.version;
   update_look();
@@ -231,12 +239,14 @@ void Renderer::draw(const View& v) {
   // The normal target directly: the framebuffer's draw buffers may name the colour alone.
   glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
-  const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get()};
+  const VolumeBuffers* volume = s.volume && s.volume->drawable() ? &*s.volume : nullptr;
+  const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume};
   const bool opaque_depth = writes_opaque_depth(in);
   s.timer.begin();
   if (opaque_depth) draw_opaque_pass(in);
   s.timer.mark(1);
   if (opaque_depth && v.outlines) draw_outline_pass(in);
+  if (volume) draw_volume_pass(in);
   s.timer.mark(2);
   if (has_transparent(in)) {
     switch (v.transparency) {

@@ -21,6 +21,11 @@ inline constexpr GLuint kOpaqueDepth = 12;   // depth peeling: the opaque depth
 inline constexpr GLuint kAoOpacityMap = 13;  // a material's opacity over the line AO
 inline constexpr GLuint kLineShading = 14;   // illuminated lines' shading texture
 inline constexpr GLuint kStripes = 15;       // a flow surface's streamline stripes (shaders/stripes.glsl)
+// The volume pass's own program (renderer/volume_pass.cpp), with kOpaqueDepth.
+inline constexpr GLuint kVolumeSurface = 1;  // f per sample
+inline constexpr GLuint kVolumeUv = 2;       // (u, v) per sample
+inline constexpr GLuint kInflow = 4;         // the inflow textures, one layer per surface
+inline constexpr GLuint kInflowLayers = 5;   // each surface id's layer
 inline constexpr GLuint kGuiFont = 0;        // the console's font (its own program)
 inline constexpr GLuint kGuiPanel = 0;       // the console's panel in the room (its own program)
 inline constexpr GLuint kChannelImage = 0;   // the simulator's channel images (its own program)

@@ -303,6 +303,13 @@ set_tests_properties(cli.render_stream_surfaces PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli.check_frustum_stream_surfaces COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/stream_surfaces.json
          --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none)
 set_tests_properties(cli.check_frustum_stream_surfaces PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
+# The implicit flow volume ray-marched: the painted uniform flow, and its wall tile by tile.
+add_test(NAME cli.render_painted_volume COMMAND ${fc} render --scene ${PROJECT_SOURCE_DIR}/config/scenes/uniform_painted.json --window no --cache none
+         --width 96 --height 72 --out ${scratch}/cli_painted_volume)
+set_tests_properties(cli.render_painted_volume PROPERTIES PASS_REGULAR_EXPRESSION "1 frame at 96x72 headless")
+add_test(NAME cli.check_frustum_volume COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/uniform_painted.json
+         --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none)
+set_tests_properties(cli.check_frustum_volume PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
 add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
 set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)

@@ -58,7 +58,8 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
     }
   }
   spec_ = built_spec_ = options_.spec;
-  if (spec_.implicit) say("the scene's implicit flow volume itself is not drawn yet (its stream and time surfaces are; flowcave implicit writes the volume as a .vti)");
+  if (spec_.implicit && spec_.implicit->inflow.empty())
+    say("the scene's implicit flow volume has no inflow texture to show (\"implicit\": {\"inflow\": [...]}): only its stream and time surfaces are drawn");
   if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
   BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
   scene_ = built.scene;

@@ -284,7 +284,7 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
            {R"({"implicit": {"min_step": 2, "max_step": 1}})", "/implicit/min_step", "must not exceed max_step"},
            {R"({"implicit": {"max_time": -1}})", "/implicit/max_time", "must not be negative (0: the default)"},
            {R"({"implicit": {"sufaces": []}})", "/implicit/sufaces",
-            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval)"},
+            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval, density)"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "w"}}}})", "/implicit/interval/phi/kind", "'w' is not u, v, t, disc, stripes or texture"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"surface": 8}}}})", "/implicit/interval/phi/surface", "8 is not the id of a termination surface"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "texture", "surface": 2}}}})", "/implicit/interval/phi/surface",

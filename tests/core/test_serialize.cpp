@@ -137,6 +137,21 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   EXPECT_EQ(deserialize_scene(serialize(flow)).flow_surfaces, 1u);
   flow.flow_surfaces = std::uint32_t(s.surfaces.size() + 1);
   EXPECT_THROW(deserialize_scene(serialize(flow)), SerializationError);
+  Scene volume = s;  // an implicit flow volume and its paint travel with the scene
+  ImplicitVolume iv;
+  iv.dims = {2, 2, 3};
+  iv.surface.assign(12, 1);
+  iv.flag.assign(12, 0);
+  iv.flag[5] = 2;
+  iv.u.assign(12, 100);
+  iv.v.assign(12, 65535);
+  iv.time.assign(12, 0.5f);
+  volume.implicit = iv;
+  volume.inflow.push_back({1, inflow_pattern("checker", 4, 2, glm::vec4(1.f), 2)});
+  volume.volume_density = 3.f;
+  EXPECT_EQ(deserialize_scene(serialize(volume)), volume);
+  volume.implicit->time.pop_back();
+  EXPECT_THROW(deserialize_scene(serialize(volume)), SerializationError);
   Scene short_lines = s;
   short_lines.lines[0].lines.arc_length.pop_back();
   try {

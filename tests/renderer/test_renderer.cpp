@@ -5,6 +5,8 @@
 
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/frames.h"
+#include "gpu/implicit/implicit_flow.h"
+#include "master/fields/analytic_fields.h"
 #include "renderer/gl/program.h"
 #include "renderer/renderer.h"
 #include "tests/renderer/gl_test_context.h"
@@ -648,6 +650,46 @@ TEST(Renderer, TimeStripesMoveWithThePhase) {
   // A quarter of the phase moves the lines a quarter of their period: 128 / 4 / 4 = 8 pixels
   // along x, the way the time grows.
   EXPECT_NEAR(later - at0, 8, 1.5);
+}
+
+// The implicit flow volume of a uniform flow along +z with a checker on its inflow face z-,
+// seen along the flow: every ray meets one (u, v), so the image is the texture, each cell as
+// opaque as the paint's density over the box's depth makes it (§5).
+TEST(Renderer, AVolumeSeenAlongAUniformFlowIsItsInflowTexture) {
+  FC_REQUIRE_GL();
+  const VectorField field = uniform_field({17, 17, 17}, {0.f, 0.f, 1.f});
+  ImplicitParams p;
+  p.surfaces = {TerminationSurface{SurfaceKind::Face, 4, 4}};
+  Scene scene = single_surface_scene(Mesh{});
+  scene.implicit = compute_implicit_flow(field, p, Backend::cpu(2));
+  Renderer r;
+  r.set_scene(std::make_shared<const Scene>(scene));
+  SceneStyle style = style_of(scene, RenderStyle{}, 2);
+  const glm::vec4 paint{1.f, 0.5f, 0.25f, 1.f};
+  style.inflow.push_back({4, inflow_pattern("checker", 64, 64, paint, 2)});
+  style.volume_density = 1.f;
+  r.set_style(style);
+  View v = orthographic(64, 64);
+  v.background = {0.f, 0.f, 0.f, 1.f};
+  const Image img = r.render(v);
+  // Through 2 units of paint at density 1: 1 - exp(-2) of the colour, over black.
+  const float coverage = 1.f - std::exp(-2.f);
+  auto expect_pixel = [&](int x, int y, bool painted) {
+    const glm::vec4 c = img.at(x, y);
+    SCOPED_TRACE(std::to_string(x) + ", " + std::to_string(y));
+    EXPECT_NEAR(c.r, painted ? paint.r * coverage : 0.f, 0.03f);
+    EXPECT_NEAR(c.g, painted ? paint.g * coverage : 0.f, 0.03f);
+  };
+  // The checker's cell (0, 0) is u, v < 0.5: x, y < 0, the image's lower left (rows top first).
+  expect_pixel(16, 48, true);
+  expect_pixel(48, 16, true);
+  expect_pixel(48, 48, false);
+  expect_pixel(16, 16, false);
+  // Half the density is less opaque, exactly as the exponential says.
+  style.version = 3;
+  style.volume_density = 0.5f;
+  r.set_style(style);
+  EXPECT_NEAR(r.render(v).at(16, 48).r, paint.r * (1.f - std::exp(-1.f)), 0.03f);
 }
 
 }  // namespace
