@@ -379,7 +379,9 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     v.v = r.array<std::uint16_t>("implicit v");
     v.time = r.array<float>("implicit times");
     v.max_speed = r.array<float>("implicit max speeds");
-    if (v.dims.x < 2 || v.dims.y < 2 || v.dims.z < 2) throw SerializationError("scene: an implicit volume of fewer than 2 samples an axis");
+    // Checked before the sample count is formed from them (it must not overflow).
+    if (v.dims.x < 2 || v.dims.y < 2 || v.dims.z < 2 || v.dims.x > 4096 || v.dims.y > 4096 || v.dims.z > 4096)
+      throw SerializationError("scene: an implicit volume's dims must be 2..4096 an axis");
     const std::size_t n = v.samples();
     if (v.surface.size() != n || v.flag.size() != n || v.u.size() != n || v.v.size() != n || v.time.size() != n || (!v.max_speed.empty() && v.max_speed.size() != n))
       throw SerializationError("scene: the implicit volume's arrays do not hold one value per sample");

@@ -32,11 +32,6 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
   std::vector<std::uint16_t> uv(2 * n);
   for (std::size_t i = 0; i < n; ++i) uv[2 * i] = v.u[i], uv[2 * i + 1] = v.v[i];
   b.uv = texture_3d(GL_RG16, GL_RG, GL_UNSIGNED_SHORT, v.dims, uv.data(), GL_LINEAR);
-  b.time = texture_3d(GL_R32F, GL_RED, GL_FLOAT, v.dims, v.time.data(), GL_LINEAR);
-  b.max_time = 0.f;
-  for (std::size_t i = 0; i < n; ++i)
-    if (v.flag[i] == 0) b.max_time = std::max(b.max_time, v.time[i]);
-  if (!(b.max_time > 0.f)) b.max_time = 1.f;
   return b;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its (f, u, v, t) as 3D
-// textures (f and the flag nearest, as R8UI; u, v as RG16 and t as R32F, filtered), and the
+// An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its f and (u, v) as 3D
+// textures (f and the flag nearest, as R8UI; u, v as RG16, filtered; t joins them with the
+// animation table, which is not drawn yet), and the
 // inflow textures as one 2D array with each surface id's layer in a 256-entry table. Made once
 // per scene version; the inflow textures again for each style that changes them.
 #include <vector>
@@ -14,10 +15,9 @@
 namespace fc {
 
 struct VolumeBuffers {
-  GlTexture surface, uv, time;  // 3D
+  GlTexture surface, uv;  // 3D
   glm::ivec3 dims{0};
   glm::vec3 origin{0.f}, spacing{1.f};
-  float max_time = 1.f;  // the longest advection time (animation tables span it)
   GlTexture inflow_array, layer_of_surface;  // 2D array RGBA16F; 1D R8UI, 0: no texture, else layer + 1
   std::vector<SceneStyle::Inflow> inflow_uploaded;
   float density = 0.f;
