@@ -123,7 +123,7 @@ BrushStroke parse_stroke(const json& j, const std::string& at, std::uint8_t surf
 
 InflowSpec parse_inflow(const json& j, const std::string& at) {
   if (!j.is_object()) throw ConfigError(at, "an inflow texture is an object: surface, size, pattern, color, cells, strokes");
-  allow_keys(j, at, {"surface", "size", "pattern", "color", "cells", "strokes"});
+  allow_keys(j, at, {"surface", "size", "pattern", "image", "color", "cells", "strokes"});
   InflowSpec s;
   s.surface = std::uint8_t(integer(member(j, "surface", at), at + "/surface", 0, 254));
   if (j.contains("size")) {
@@ -141,6 +141,11 @@ InflowSpec parse_inflow(const json& j, const std::string& at) {
       throw ConfigError(at + "/pattern", "'" + s.pattern + "' is not an inflow pattern (" + known + ")");
     }
   }
+  if (j.contains("image")) {
+    if (j.contains("pattern")) throw ConfigError(at + "/image", "an inflow texture has a pattern or an image, not both");
+    s.image = text(j["image"], at + "/image");
+    if (s.image.empty()) throw ConfigError(at + "/image", "must name a PNG or EXR file");
+  }
   if (j.contains("color")) s.colour = colour_of(j["color"], at + "/color");
   if (j.contains("cells")) s.cells = integer(j["cells"], at + "/cells", 1, 1024);
   if (j.contains("strokes")) {
@@ -156,6 +161,60 @@ std::vector<float> numbers_of(const json& j, const std::string& path) {
   std::vector<float> out;
   for (std::size_t i = 0; i < j.size(); ++i) out.push_back(number(j[i], path + "/" + std::to_string(i)));
   return out;
+}
+
+std::string one_of(const json& j, const std::string& at, const std::vector<std::string>& names, const char* what) {
+  const std::string s = text(j, at);
+  if (std::find(names.begin(), names.end(), s) != names.end()) return s;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw ConfigError(at, "'" + s + "' is not " + what + " (" + known + ")");
+}
+
+OpacityTableSpec parse_table(const json& j, const std::string& at) {
+  if (!j.is_object()) throw ConfigError(at, "must be an object: table, period, cycles");
+  allow_keys(j, at, {"table", "period", "cycles"});
+  OpacityTableSpec t;
+  if (j.contains("table")) {
+    const json& v = j["table"];
+    if (v.is_array()) {
+      if (v.size() < 2 || v.size() > 4096) throw ConfigError(at + "/table", "must hold 2..4096 opacities");
+      for (std::size_t i = 0; i < v.size(); ++i) t.values.push_back(number_in(v[i], at + "/table/" + std::to_string(i), 0.f, 1.f));
+    } else {
+      t.name = one_of(v, at + "/table", opacity_table_names(), "an opacity table");
+    }
+  }
+  if (j.contains("period")) t.period = positive(j["period"], at + "/period");
+  if (j.contains("cycles")) t.cycles = number_in(j["cycles"], at + "/cycles", -1000.f, 1000.f);
+  return t;
+}
+
+json table_json(const OpacityTableSpec& t) {
+  json values = json::array();
+  for (float v : t.values) values.push_back(float_json(v));
+  return {{"table", t.values.empty() ? json(t.name) : values}, {"period", float_json(t.period)}, {"cycles", float_json(t.cycles)}};
+}
+
+DetailSpec parse_detail(const json& j, const std::string& at) {
+  if (!j.is_object()) throw ConfigError(at, "must be an object: pattern, size, cells, color, tiles, mode, animation");
+  allow_keys(j, at, {"pattern", "size", "cells", "color", "tiles", "mode", "animation"});
+  DetailSpec d;
+  if (j.contains("pattern")) d.pattern = one_of(j["pattern"], at + "/pattern", detail_pattern_names(), "a detail pattern");
+  if (j.contains("size")) d.size = integer(j["size"], at + "/size", 4, 2048);
+  if (j.contains("cells")) d.cells = integer(j["cells"], at + "/cells", 1, d.size / 2);
+  if (j.contains("color")) d.colour = colour_of(j["color"], at + "/color");
+  if (j.contains("tiles")) {
+    const json& t = j["tiles"];
+    if (t.is_number()) d.tiles = glm::vec2(number_in(t, at + "/tiles", 1e-3f, 1e4f));
+    else if (t.is_array() && t.size() == 2) d.tiles = {number_in(t[0], at + "/tiles/0", 1e-3f, 1e4f), number_in(t[1], at + "/tiles/1", 1e-3f, 1e4f)};
+    else throw ConfigError(at + "/tiles", "must be N or [along u, along v]");
+  }
+  if (j.contains("mode")) {
+    const std::vector<std::string> modes{kDetailModeNames[0], kDetailModeNames[1]};
+    d.mode = one_of(j["mode"], at + "/mode", modes, "a detail mode") == "over" ? DetailMode::Over : DetailMode::Replace;
+  }
+  if (j.contains("animation") && !j["animation"].is_null()) d.animation = parse_table(j["animation"], at + "/animation");
+  return d;
 }
 
 IntervalSpec parse_interval(const json& j, const std::string& at, const ImplicitParams& p) {
@@ -242,7 +301,7 @@ json interval_json(const IntervalSpec& s) {
 
 ImplicitParams parse_implicit(const json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: grid, surfaces, max_time, ...");
-  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval", "density"});
+  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval", "density", "animation", "age", "detail"});
   ImplicitParams p;
   if (j.contains("grid")) {
     const std::string at = path + "/grid";
@@ -321,6 +380,15 @@ ImplicitParams parse_implicit(const json& j, const std::string& path) {
     }
   }
   if (j.contains("interval") && !j["interval"].is_null()) p.interval = parse_interval(j["interval"], path + "/interval", p);
+  if (j.contains("animation") && !j["animation"].is_null()) p.animation = parse_table(j["animation"], path + "/animation");
+  if (j.contains("age") && !j["age"].is_null()) {
+    const json& a = j["age"];
+    const std::string at = path + "/age";
+    if (a.is_number()) p.age = glm::vec2(number_in(a, at, 0.f, 1e9f));
+    else if (a.is_array() && a.size() == 2) p.age = glm::vec2(number_in(a[0], at + "/0", 0.f, 1e9f), number_in(a[1], at + "/1", 0.f, 1e9f));
+    else throw ConfigError(at, "must be an advection time, or [from, to] swept over each animation period");
+  }
+  if (j.contains("detail") && !j["detail"].is_null()) p.detail = parse_detail(j["detail"], path + "/detail");
   return p;
 }
 
@@ -356,11 +424,22 @@ json implicit_json(const ImplicitParams& p) {
         for (const glm::vec2& q : s.points) points.push_back({float_json(q.x), float_json(q.y)});
         strokes.push_back({{"points", points}, {"radius", float_json(s.radius)}, {"color", rgba(s.colour)}, {"mode", kPaintModeNames[int(s.mode)]}, {"fade", float_json(s.fade)}});
       }
-      list.push_back({{"surface", t.surface}, {"size", {t.width, t.height}}, {"pattern", t.pattern}, {"color", rgba(t.colour)}, {"cells", t.cells}, {"strokes", strokes}});
+      json one{{"surface", t.surface}, {"size", {t.width, t.height}}, {"color", rgba(t.colour)}, {"cells", t.cells}, {"strokes", strokes}};
+      if (t.image.empty()) one["pattern"] = t.pattern;
+      else one["image"] = t.image;
+      list.push_back(one);
     }
     j["inflow"] = list;
   }
   if (p.interval) j["interval"] = interval_json(*p.interval);
+  if (p.animation) j["animation"] = table_json(*p.animation);
+  if (p.age) j["age"] = {float_json(p.age->x), float_json(p.age->y)};
+  if (p.detail) {
+    const DetailSpec& d = *p.detail;
+    j["detail"] = {{"pattern", d.pattern}, {"size", d.size}, {"cells", d.cells}, {"color", rgba(d.colour)}, {"tiles", {float_json(d.tiles.x), float_json(d.tiles.y)}},
+                   {"mode", kDetailModeNames[int(d.mode)]}};
+    if (d.animation) j["detail"]["animation"] = table_json(*d.animation);
+  }
   if (p.dims != glm::ivec3(0)) {
     j["grid"] = {{"dims", {p.dims.x, p.dims.y, p.dims.z}}};
     if (p.box) {

@@ -13,8 +13,14 @@
 //              "step": 0.5, "min_step": 0.01, "max_step": 4, "tolerance": 0.001  (cells, RK45),
 //              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path),
 //              "density": 8  (drawing the volume: opacity per unit length of opaque paint; 0: not drawn),
+//              "animation": {"table": "puffs" | "bands" | "saw" | [opacities], "period": 1, "cycles": 1},
+//                (§5.2: opacity over the advection time, moving `cycles` periods downstream per phase cycle)
+//              "age": a | [from, to]  (release: paint only where the advection time is below the age)
+//              "detail": {"pattern": "grid" | "dots", "size": 128, "cells": 4, "color": [r, g, b, a], "tiles": 4 | [u, v],
+//                         "mode": "replace" | "over", "animation": {...}}  (§5.3: the dual inflow texture)
+//                (core/volume_look.h; all of these, density and inflow are render-only: no stage reruns)
 //              "inflow": [{"surface": 0, "size": 256 | [w, h], "pattern": "clear" | "solid" | "checker" | "stripes_u" |
-//                          "stripes_v" | "grid", "color": [r, g, b, a], "cells": 8,
+//                          "stripes_v" | "grid", "image": "file.png" | "file.exr" (instead of a pattern), "color": [r, g, b, a], "cells": 8,
 //                          "strokes": [{"points": [[u, v], ...], "radius": 0.05, "color": [r, g, b, a],
 //                                       "mode": "clear" | "add" | "erase" | "fade", "fade": 0.9}]}]}
 //                (core/inflow_texture.h: one texture per surface, its strokes applied in order),

@@ -13,6 +13,7 @@ add_library(fc_core STATIC
   glyph.cpp
   implicit_volume.cpp
   inflow_texture.cpp
+  volume_look.cpp
   line_set.cpp
   mesh.cpp
   serialize.cpp

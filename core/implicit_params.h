@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/inflow_texture.h"
+#include "core/volume_look.h"
 
 namespace fc {
 
@@ -70,6 +71,26 @@ struct IntervalSpec {
   bool operator==(const IntervalSpec&) const = default;
 };
 
+// An opacity table over the advection time as a scene says it (core/volume_look.h OpacityTable):
+// a built-in name or the values themselves.
+struct OpacityTableSpec {
+  std::string name = "puffs";
+  std::vector<float> values;  // when not empty, instead of the name
+  float period = 1.f, cycles = 1.f;
+  bool operator==(const OpacityTableSpec&) const = default;
+};
+
+// The dual inflow texture (§5.3) as a scene says it: a built-in tileable pattern.
+struct DetailSpec {
+  std::string pattern = "grid";
+  int size = 128, cells = 4;
+  glm::vec4 colour{1.f, 1.f, 1.f, 1.f};
+  glm::vec2 tiles{4.f, 4.f};
+  DetailMode mode = DetailMode::Replace;
+  std::optional<OpacityTableSpec> animation;
+  bool operator==(const DetailSpec&) const = default;
+};
+
 struct ImplicitParams {
   glm::ivec3 dims{0};            // the sample grid; 0: the field's own grid
   std::optional<std::array<float, 6>> box;  // a superimposed grid's box (lower, upper); default: the field's
@@ -86,6 +107,11 @@ struct ImplicitParams {
   std::optional<IntervalSpec> interval;
   // Drawing the volume: the opacity per unit length of fully opaque paint (0: none drawn).
   float density = 8.f;
+  // Its animation (§5.2): an opacity table over the advection time moving with the phase, and
+  // a release age sweeping from the first value to the second over each phase cycle.
+  std::optional<OpacityTableSpec> animation;
+  std::optional<glm::vec2> age;
+  std::optional<DetailSpec> detail;
   bool operator==(const ImplicitParams&) const = default;
 };
 

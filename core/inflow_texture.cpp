@@ -88,8 +88,8 @@ glm::vec4 sample(const InflowTexture& t, glm::vec2 uv) {
   return a + fy * (b - a);
 }
 
-InflowTexture make_inflow_texture(const InflowSpec& spec) {
-  InflowTexture t = inflow_pattern(spec.pattern, spec.width, spec.height, spec.colour, spec.cells);
+InflowTexture make_inflow_texture(const InflowSpec& spec, const InflowTexture* image) {
+  InflowTexture t = image ? *image : inflow_pattern(spec.pattern, spec.width, spec.height, spec.colour, spec.cells);
   for (const BrushStroke& s : spec.strokes) apply_stroke(t, s);
   return t;
 }

@@ -53,6 +53,9 @@ struct InflowSpec {
   std::uint8_t surface = 0;  // the termination surface's id
   int width = 256, height = 256;
   std::string pattern = "clear";
+  // An image file instead of the pattern (PNG or EXR, its own size; read by the master,
+  // master/inflow_textures.h): the path as the scene gives it.
+  std::string image;
   glm::vec4 colour{1.f, 1.f, 1.f, 1.f};  // the pattern's
   int cells = 8;
   std::vector<BrushStroke> strokes;
@@ -70,8 +73,9 @@ const std::vector<std::string>& inflow_pattern_names();
 // Applies one stroke (its surface is the caller's business).
 void apply_stroke(InflowTexture& texture, const BrushStroke& stroke);
 
-// The pattern with every stroke applied, in order: the same spec gives the same texels.
-InflowTexture make_inflow_texture(const InflowSpec& spec);
+// The pattern (or `image`, the spec's image file as read) with every stroke applied, in order:
+// the same spec gives the same texels.
+InflowTexture make_inflow_texture(const InflowSpec& spec, const InflowTexture* image = nullptr);
 
 // Bilinear between texel centres at (u, v), clamped to the edge.
 glm::vec4 sample(const InflowTexture& texture, glm::vec2 uv);

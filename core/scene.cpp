@@ -48,7 +48,15 @@ Bounds bounds_where(const Scene& scene, int transparent) {
 }
 }  // namespace
 
-Bounds bounds_of(const Scene& scene) { return bounds_where(scene, -1); }
+Bounds bounds_of(const Scene& scene) {
+  Bounds b = bounds_where(scene, -1);
+  if (scene.implicit && scene.implicit->samples()) {  // the volume is drawn too: its box
+    const ImplicitVolume& v = *scene.implicit;
+    b.add(v.origin);
+    b.add(v.origin + v.spacing * glm::vec3(v.dims - 1));
+  }
+  return b;
+}
 Bounds framing_bounds(const Scene& scene) { return scene.domain.empty ? bounds_of(scene) : scene.domain; }
 Bounds bounds_of(const Scene& scene, bool transparent) { return bounds_where(scene, transparent ? 1 : 0); }
 

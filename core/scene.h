@@ -16,6 +16,7 @@
 #include "core/implicit_volume.h"
 #include "core/inflow_texture.h"
 #include "core/mesh.h"
+#include "core/volume_look.h"
 
 namespace fc {
 
@@ -113,12 +114,13 @@ struct Scene {
   std::optional<ImplicitVolume> implicit;
   // The look it was built with, as its surfaces' materials are (a style replaces them).
   std::vector<SurfaceInflow> inflow;
-  float volume_density = 8.f;
+  VolumeLook volume_look;
   bool operator==(const Scene&) const = default;
 };
 
 Bounds bounds_of(const Mesh& mesh);
-// Of every surface, or of the transparent (or the opaque) ones only.
+// Of every surface and line and an implicit volume's box; or of the transparent (or the
+// opaque) surfaces and lines only.
 Bounds bounds_of(const Scene& scene);
 Bounds bounds_of(const Scene& scene, bool transparent);
 

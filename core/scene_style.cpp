@@ -16,7 +16,7 @@ SceneStyle style_of(const Scene& scene, const RenderStyle& view, std::uint64_t v
     s.line_styles.push_back(l.style);
   }
   s.inflow = scene.inflow;
-  s.volume_density = scene.volume_density;
+  s.volume_look = scene.volume_look;
   return s;
 }
 
@@ -30,6 +30,11 @@ void validate(const SceneStyle& s) {
                                                                          std::to_string(s.line_styles.size()) + " line styles");
   if (s.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("style: more than " + std::to_string(kMaxPointLights) + " lights");
   for (std::size_t i = 0; i < s.lines.size(); ++i) validate_line_look(s.lines[i], s.line_styles[i], "style lines " + std::to_string(i) + ": ");
+  try {
+    validate(s.volume_look);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("style: ") + e.what());
+  }
 }
 
 void validate(const SceneStyle& s, const Scene& scene) {

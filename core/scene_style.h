@@ -20,11 +20,11 @@ struct SceneStyle {
   std::vector<Material> lines;         // one per Scene::lines
   std::vector<LineStyle> line_styles;  // one per Scene::lines
   // The implicit flow volume's look: per termination surface its inflow texture (§5.1; a
-  // stroke is a new style, one small texture uploaded again), and the opacity per unit length
-  // of fully opaque paint.
+  // stroke is a new style, one small texture uploaded again), and the rest of how it is drawn
+  // (core/volume_look.h: density, animation table, release age, dual texture).
   using Inflow = SurfaceInflow;
   std::vector<Inflow> inflow;
-  float volume_density = 8.f;
+  VolumeLook volume_look;
   bool operator==(const SceneStyle&) const = default;
 };
 

@@ -223,31 +223,78 @@ Material read_material(ByteReader& r) {
   return m;
 }
 
-void write_inflow(ByteWriter& w, const std::vector<SurfaceInflow>& inflow, float density) {
+void write_table(ByteWriter& w, const OpacityTable& t) {
+  w.array(t.values);
+  w.f32(t.period);
+  w.f32(t.cycles);
+}
+
+OpacityTable read_table(ByteReader& r) {
+  OpacityTable t;
+  t.values = r.array<float>("opacity table");
+  t.period = r.f32("opacity table period");
+  t.cycles = r.f32("opacity table cycles");
+  return t;
+}
+
+void write_texture(ByteWriter& w, const InflowTexture& t) {
+  w.u32(std::uint32_t(t.width));
+  w.u32(std::uint32_t(t.height));
+  w.array(t.texels);
+}
+
+InflowTexture read_texture(ByteReader& r, const std::string& what) {
+  InflowTexture t;
+  t.width = int(std::min<std::uint32_t>(r.u32("texture width"), 1u << 20));
+  t.height = int(std::min<std::uint32_t>(r.u32("texture height"), 1u << 20));
+  t.texels = r.array<glm::vec4>("texels");
+  if (t.texels.size() != std::size_t(t.width) * std::size_t(t.height))
+    throw SerializationError(what + " does not hold width x height texels");
+  return t;
+}
+
+// The inflow textures and the rest of the volume's look (core/volume_look.h).
+void write_inflow(ByteWriter& w, const std::vector<SurfaceInflow>& inflow, const VolumeLook& look) {
   w.u32(std::uint32_t(inflow.size()));
   for (const SurfaceInflow& f : inflow) {
     w.u32(f.surface);
-    w.u32(std::uint32_t(f.texture.width));
-    w.u32(std::uint32_t(f.texture.height));
-    w.array(f.texture.texels);
+    write_texture(w, f.texture);
   }
-  w.f32(density);
+  w.f32(look.density);
+  write_table(w, look.table);
+  w.f32(look.age_from);
+  w.f32(look.age_to);
+  write_texture(w, look.detail);
+  w.pod(look.detail_tiles);
+  w.u32(std::uint32_t(look.detail_mode));
+  write_table(w, look.detail_table);
 }
 
-void read_inflow(ByteReader& r, std::vector<SurfaceInflow>& inflow, float& density, const char* what) {
+void read_inflow(ByteReader& r, std::vector<SurfaceInflow>& inflow, VolumeLook& look, const char* what) {
   const std::uint32_t n = r.u32("inflow texture count");
   if (n > 255) throw SerializationError(std::string(what) + ": " + std::to_string(n) + " inflow textures (at most one per surface id)");
   for (std::uint32_t i = 0; i < n; ++i) {
     SurfaceInflow f;
     f.surface = std::uint8_t(std::min<std::uint32_t>(r.u32("inflow surface"), 255));
-    f.texture.width = int(std::min<std::uint32_t>(r.u32("inflow width"), 1u << 20));
-    f.texture.height = int(std::min<std::uint32_t>(r.u32("inflow height"), 1u << 20));
-    f.texture.texels = r.array<glm::vec4>("inflow texels");
-    if (f.texture.width < 1 || f.texture.height < 1 || f.texture.texels.size() != std::size_t(f.texture.width) * std::size_t(f.texture.height))
-      throw SerializationError(std::string(what) + ": inflow texture " + std::to_string(i) + " does not hold width x height texels");
+    f.texture = read_texture(r, std::string(what) + ": inflow texture " + std::to_string(i));
+    if (f.texture.width < 1 || f.texture.height < 1) throw SerializationError(std::string(what) + ": inflow texture " + std::to_string(i) + " is empty");
     inflow.push_back(std::move(f));
   }
-  density = r.f32("volume density");
+  look.density = r.f32("volume density");
+  look.table = read_table(r);
+  look.age_from = r.f32("release age");
+  look.age_to = r.f32("release age");
+  look.detail = read_texture(r, std::string(what) + ": detail texture");
+  look.detail_tiles = r.pod<glm::vec2>("detail tiles");
+  const std::uint32_t mode = r.u32("detail mode");
+  if (mode > std::uint32_t(DetailMode::Over)) throw SerializationError(std::string(what) + ": detail mode " + std::to_string(mode) + " is unknown");
+  look.detail_mode = DetailMode(mode);
+  look.detail_table = read_table(r);
+  try {
+    validate(look);
+  } catch (const std::invalid_argument& e) {
+    throw SerializationError(std::string(what) + ": " + e.what());
+  }
 }
 
 void write_line_style(ByteWriter& w, const LineStyle& y) {
@@ -325,7 +372,7 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.array(v.time);
     w.array(v.max_speed);
   }
-  write_inflow(w, scene.inflow, scene.volume_density);
+  write_inflow(w, scene.inflow, scene.volume_look);
   return frame(kSceneMagic, std::move(w.buffer()));
 }
 
@@ -387,7 +434,7 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
       throw SerializationError("scene: the implicit volume's arrays do not hold one value per sample");
     scene.implicit = std::move(v);
   }
-  read_inflow(r, scene.inflow, scene.volume_density, "scene");
+  read_inflow(r, scene.inflow, scene.volume_look, "scene");
   if (scene.flow_surfaces > scene.surfaces.size())
     throw SerializationError("scene: " + std::to_string(scene.flow_surfaces) + " flow surfaces of " + std::to_string(scene.surfaces.size()));
   expect_end(r, "scene");
@@ -407,7 +454,7 @@ std::vector<std::byte> serialize(const SceneStyle& style) {
     write_material(w, style.lines[i]);
     write_line_style(w, style.line_styles[i]);
   }
-  write_inflow(w, style.inflow, style.volume_density);
+  write_inflow(w, style.inflow, style.volume_look);
   return frame(kStyleMagic, std::move(w.buffer()));
 }
 
@@ -427,7 +474,7 @@ SceneStyle deserialize_scene_style(std::span<const std::byte> bytes) {
     s.lines.push_back(read_material(r));
     s.line_styles.push_back(read_line_style(r));
   }
-  read_inflow(r, s.inflow, s.volume_density, "style");
+  read_inflow(r, s.inflow, s.volume_look, "style");
   expect_end(r, "style");
   try {
     validate(s);

@@ -20,6 +20,8 @@ add_library(fc_master STATIC
   io/seed_file.cpp
   io/vti.cpp
   io/implicit_file.cpp
+  io/image_file.cpp
+  inflow_textures.cpp
   io/vtk_legacy.cpp
   built_scene.cpp
   progress_bar.cpp
@@ -37,10 +39,12 @@ add_library(fc_master STATIC
 )
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(PNG REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
-                      MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI)
+                      MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI OpenEXR::OpenEXR PNG::PNG)
 
 # Command-line options that fill a scene spec, shared by the commands and the benchmarks.
 add_library(fc_cli STATIC

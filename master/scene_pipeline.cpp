@@ -16,6 +16,7 @@
 #include "gpu/implicit/implicit_flow.h"
 #include "gpu/implicit/interval_volume.h"
 #include "gpu/lines/line_geometry.h"
+#include "master/inflow_textures.h"
 #include "master/io/field_file.h"
 #include "master/progress_bar.h"
 #include "master/trace_job.h"
@@ -100,7 +101,7 @@ StageKeys stage_keys(const SceneSpec& s) {
     nlohmann::json advection = j["implicit"];
     advection.erase("inflow");
     advection.erase("interval");
-    advection.erase("density");
+    for (const char* look : {"density", "animation", "age", "detail"}) advection.erase(look);
     k.implicit = nlohmann::json{{"data", j["data"]}, {"implicit", advection}}.dump() + stamp(s.data.field);
     if (s.implicit->interval) {
       const bool textured = s.implicit->interval->phi.kind == PhiKind::Texture;
@@ -252,7 +253,9 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   if (rerun(keys_.flow_surfaces, k.flow_surfaces, {})) {
     flow_meshes_.clear();
     if (implicit_ && s.implicit->interval) {
-      flow_meshes_ = implicit_surfaces(*implicit_, *s.implicit).meshes;
+      const ImplicitScalar& phi = s.implicit->interval->phi;
+      const std::vector<SurfaceInflow> inflow = phi.kind == PhiKind::Texture ? inflow_textures(*s.implicit) : std::vector<SurfaceInflow>{};
+      flow_meshes_ = implicit_surfaces(*implicit_, *s.implicit, inflow_of(inflow, phi.surface)).meshes;
       ++runs_.flow_surfaces;
     }
     keys_.flow_surfaces = k.flow_surfaces;
@@ -292,7 +295,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   for (std::size_t i = 0; i < scene.lines.size(); ++i) scene.lines[i].material = look.lines[i];
   scene.lighting = look.lighting;
   scene.inflow = look.inflow;
-  scene.volume_density = look.volume_density;
+  scene.volume_look = look.volume_look;
   scene.domain = domain_;
   ++runs_.scenes;
   scene_ = std::make_shared<const Scene>(std::move(scene));
@@ -328,8 +331,8 @@ SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t 
     y.surfaces.push_back(m);
   }
   if (spec.implicit && scene.implicit) {  // the paint the volume shows
-    for (const InflowSpec& t : spec.implicit->inflow) y.inflow.push_back({t.surface, make_inflow_texture(t)});
-    y.volume_density = spec.implicit->density;
+    y.inflow = inflow_textures(*spec.implicit);
+    y.volume_look = volume_look(*spec.implicit);
   }
   const LineStyle line_style = spec.render.lines ? spec.render.lines->style : LineStyle{};
   for (std::size_t i = 0; i < scene.lines.size(); ++i) {

@@ -1,7 +1,8 @@
 // Exact transparency by depth peeling to completion (the reference mode): each pass keeps,
 // per pixel, the nearest transparent fragment behind the last peeled layer and in front of
 // the opaque depth, and puts it "under" the layers already accumulated. An occlusion query
-// ends the loop when a pass peels nothing. The sum then goes "over" the opaque image.
+// ends the loop when a pass peels nothing. The sum then goes "over" the opaque image. An
+// implicit flow volume is marched stretch by stretch between the layers: the ground truth.
 #include "renderer/passes.h"
 #include "renderer/texture_units.h"
 
@@ -23,6 +24,7 @@ void draw_depth_peeling(const PassInputs& in) {
     const GlTexture& current = t.peel_depth[layer % 2];
     glNamedFramebufferTexture(t.peel_fbo.get(), GL_DEPTH_ATTACHMENT, current.get(), 0);
     glBindFramebuffer(GL_FRAMEBUFFER, t.peel_fbo.get());
+    glDepthMask(GL_TRUE);  // a depth clear obeys the mask
     glClearNamedFramebufferfv(t.peel_fbo.get(), GL_COLOR, 0, zero);
     glClearNamedFramebufferfv(t.peel_fbo.get(), GL_DEPTH, 0, &far_depth);
     glDisable(GL_BLEND);
@@ -47,12 +49,15 @@ void draw_depth_peeling(const PassInputs& in) {
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     GLuint any = 0;
     glGetQueryObjectuiv(query, GL_QUERY_RESULT, &any);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // "under"
+    glBindFramebuffer(GL_FRAMEBUFFER, t.accum_color_fbo.get());
+    // The volume between the last layer and this one (where none is left, `current` is the
+    // far plane: the stretch up to the opaque depth), under the layers in front.
+    if (in.volume) draw_volume_segment(in, previous.get(), current.get());
     if (!any) break;
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // "under"
-    glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
     glUseProgram(copy);
     glBindTextureUnit(unit::kCopySource, t.peel_color.get());
     glUniform1i(glGetUniformLocation(copy, "u_source"), unit::kCopySource);

@@ -48,6 +48,11 @@ void FrameTargets::ensure_mboit() {
   glNamedFramebufferTexture(moment_fbo.get(), GL_COLOR_ATTACHMENT2, b_extra.get(), 0);
   glNamedFramebufferTexture(moment_fbo.get(), GL_DEPTH_ATTACHMENT, depth.get(), 0);
   check_complete(moment_fbo, "MBOIT moment");
+  moment_color_fbo = GlFramebuffer::create();
+  glNamedFramebufferTexture(moment_color_fbo.get(), GL_COLOR_ATTACHMENT0, b0.get(), 0);
+  glNamedFramebufferTexture(moment_color_fbo.get(), GL_COLOR_ATTACHMENT1, b.get(), 0);
+  glNamedFramebufferTexture(moment_color_fbo.get(), GL_COLOR_ATTACHMENT2, b_extra.get(), 0);
+  check_complete(moment_color_fbo, "MBOIT moment (colour)");
 }
 
 void FrameTargets::ensure_accumulation() {
@@ -57,6 +62,9 @@ void FrameTargets::ensure_accumulation() {
   glNamedFramebufferTexture(accum_fbo.get(), GL_COLOR_ATTACHMENT0, accum.get(), 0);
   glNamedFramebufferTexture(accum_fbo.get(), GL_DEPTH_ATTACHMENT, depth.get(), 0);
   check_complete(accum_fbo, "accumulation");
+  accum_color_fbo = GlFramebuffer::create();
+  glNamedFramebufferTexture(accum_color_fbo.get(), GL_COLOR_ATTACHMENT0, accum.get(), 0);
+  check_complete(accum_color_fbo, "accumulation (colour)");
 }
 
 void FrameTargets::ensure_peeling() {

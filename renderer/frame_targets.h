@@ -15,6 +15,8 @@ struct FrameTargets {
   // MBOIT: b0 (R32F), moments 1-4 and 5-8 (RGBA32F), the weighted colour sum (RGBA32F).
   GlTexture b0, b, b_extra, accum;
   GlFramebuffer moment_fbo, accum_fbo;  // both depth-test against `depth`
+  // The same without the depth: for the volume's full-screen passes, which read it.
+  GlFramebuffer moment_color_fbo, accum_color_fbo;
   // Depth peeling: the current layer and two alternating layer depths.
   GlTexture peel_color, peel_depth[2];
   GlFramebuffer peel_fbo;

@@ -2,7 +2,8 @@
 // fragment adds its absorbance moments, additively; (2) every fragment adds its colour weighted
 // by alpha and the transmittance the moments reconstruct in front of it; (3) a full-screen
 // pass normalizes that sum and puts it "over" the opaque image, covering 1 - exp(-b0). The
-// opaque depth rejects fragments behind opaque surfaces in (1) and (2).
+// opaque depth rejects fragments behind opaque surfaces in (1) and (2). An implicit flow volume's
+// samples take part in (1) and (2) as fragments (renderer/volume_pass.cpp).
 #include <string>
 
 #include "renderer/passes.h"
@@ -34,6 +35,14 @@ void draw_mboit_passes(const PassInputs& in) {
   set_frame_uniforms(moments, in.frame);
   for (const SurfaceBuffers* s : in.transparent) s->draw(moments, in.frame.exact);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 1, moment_defines(in.view)));
+  if (in.volume) {  // its samples add their moments as fragments do
+    glNamedFramebufferDrawBuffers(t.moment_color_fbo.get(), extra ? 3 : 2, targets);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.moment_color_fbo.get());
+    use_volume_program(in, "volume_moments.frag", defines);
+    draw_fullscreen_triangle(in.fullscreen_vao);
+    begin_transparent_geometry(in);
+    glBlendFunc(GL_ONE, GL_ONE);
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
@@ -53,6 +62,12 @@ void draw_mboit_passes(const PassInputs& in) {
     moment_samplers(lines);
     draw_transparent_lines(in, lines);
     glEnable(GL_CULL_FACE);
+  }
+  if (in.volume) {
+    glBindFramebuffer(GL_FRAMEBUFFER, t.accum_color_fbo.get());
+    const GLuint volume = use_volume_program(in, "volume_resolve.frag", defines);
+    moment_samplers(volume);
+    draw_fullscreen_triangle(in.fullscreen_vao);
   }
 
   glDisable(GL_DEPTH_TEST);

@@ -51,6 +51,10 @@ bool writes_opaque_depth(const PassInputs& in) {
   return false;
 }
 
+bool volume_in_transparency(const PassInputs& in) {
+  return in.volume && has_transparent(in) && in.view.transparency != View::Transparency::Blended;
+}
+
 bool has_transparent(const PassInputs& in) { return !in.transparent.empty() || !in.transparent_lines.empty(); }
 
 void begin_transparent_geometry(const PassInputs& in) {

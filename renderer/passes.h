@@ -86,9 +86,20 @@ void draw_outline_pass(const PassInputs& in);
 void draw_blended_pass(const PassInputs& in);
 void draw_mboit_passes(const PassInputs& in);
 void draw_depth_peeling(const PassInputs& in);
-// The implicit flow volume ray-marched over the opaque image, each ray ended at the opaque
-// depth; transparent surfaces are composited over it afterwards, whatever their depth
-// (order-dependent against the volume, as blended transparency is).
+// The implicit flow volume (renderer/volume_pass.cpp). Alone, ray-marched over the opaque image,
+// each ray ended at the opaque depth: when there is no transparent geometry, and with blended
+// transparency, whose surfaces are then composited over it whatever their depth
+// (order-dependent against the volume, as blended transparency is). With MBOIT its samples
+// join the moment and resolve passes; with exact transparency each stretch between two peeled
+// layers is marched and put under the layers in front (draw_volume_segment).
 void draw_volume_pass(const PassInputs& in);
+// Whether the transparency technique composites the volume itself (MBOIT, exact).
+bool volume_in_transparency(const PassInputs& in);
+// The volume program `fragment` current, its textures and uniforms set, depth test off.
+GLuint use_volume_program(const PassInputs& in, const char* fragment, const std::string& defines = {});
+// Into the bound framebuffer, premultiplied, with the blending the caller set: the stretch of
+// each pixel's ray behind `previous_depth` (0: none) and in front of `layer_depth` and the
+// opaque depth.
+void draw_volume_segment(const PassInputs& in, GLuint previous_depth, GLuint layer_depth);
 
 }  // namespace fc

@@ -81,7 +81,7 @@ void Renderer::set_scene(std::shared_ptr<const Scene> scene) {
   std::optional<VolumeBuffers> volume;
   if (scene->implicit) {
     volume = VolumeBuffers::upload(*scene->implicit);
-    volume->set_inflow(scene->inflow, scene->volume_density);  // the look it was built with
+    volume->set_look(scene->inflow, scene->volume_look);  // the look it was built with
   }
   s.surfaces = std::move(uploaded);  // only now: a failed upload keeps the previous scene
   s.lines = std::move(lines);
@@ -102,7 +102,7 @@ void Renderer::set_style(const SceneStyle& style) {
   validate(style, *s.scene);
   for (std::size_t i = 0; i < s.surfaces.size(); ++i) s.surfaces[i].set_material(style.surfaces[i]);
   for (std::size_t i = 0; i < s.lines.size(); ++i) s.lines[i].set_look(style.lines[i], style.line_styles[i]);
-  if (s.volume) s.volume->set_inflow(style.inflow, style.volume_density);
+  if (s.volume) s.volume->set_look(style.inflow, style.volume_look);
   s.lighting = style.lighting;
   s.style_version = style.version;
   update_look();
@@ -240,13 +240,19 @@ void Renderer::draw(const View& v) {
   glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
   const VolumeBuffers* volume = s.volume && s.volume->drawable() ? &*s.volume : nullptr;
+  if (volume) {  // the moments' depth range covers the volume's box too
+    Bounds b = s.transparent_bounds;
+    b.add(volume->origin);
+    b.add(volume->origin + volume->spacing * glm::vec3(volume->dims - 1));
+    frame.moment_range = moment_depth_range(b, v.eye, frame.view_dir, frame.orthographic);
+  }
   const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume};
   const bool opaque_depth = writes_opaque_depth(in);
   s.timer.begin();
   if (opaque_depth) draw_opaque_pass(in);
   s.timer.mark(1);
   if (opaque_depth && v.outlines) draw_outline_pass(in);
-  if (volume) draw_volume_pass(in);
+  if (volume && !volume_in_transparency(in)) draw_volume_pass(in);
   s.timer.mark(2);
   if (has_transparent(in)) {
     switch (v.transparency) {

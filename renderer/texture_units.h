@@ -21,11 +21,16 @@ inline constexpr GLuint kOpaqueDepth = 12;   // depth peeling: the opaque depth
 inline constexpr GLuint kAoOpacityMap = 13;  // a material's opacity over the line AO
 inline constexpr GLuint kLineShading = 14;   // illuminated lines' shading texture
 inline constexpr GLuint kStripes = 15;       // a flow surface's streamline stripes (shaders/stripes.glsl)
-// The volume pass's own program (renderer/volume_pass.cpp), with kOpaqueDepth.
+// The implicit flow volume's programs (renderer/volume_pass.cpp), beside kOpaqueDepth, the MBOIT
+// moments (kMomentB0, kMoments, kMomentsExtra) and depth peeling's kPreviousDepth.
 inline constexpr GLuint kVolumeSurface = 1;  // f per sample
 inline constexpr GLuint kVolumeUv = 2;       // (u, v) per sample
-inline constexpr GLuint kInflow = 4;         // the inflow textures, one layer per surface
-inline constexpr GLuint kInflowLayers = 5;   // each surface id's layer
+inline constexpr GLuint kVolumeTime = 6;     // t per sample
+inline constexpr GLuint kInflow = 7;         // the inflow textures, one layer per surface
+inline constexpr GLuint kInflowLayers = 10;  // each surface id's layer
+inline constexpr GLuint kVolumeTables = 13;  // the opacity tables over t
+inline constexpr GLuint kVolumeDetail = 14;  // the dual (detail) texture
+inline constexpr GLuint kLayerDepth = 15;    // depth peeling: the layer just peeled
 inline constexpr GLuint kGuiFont = 0;        // the console's font (its own program)
 inline constexpr GLuint kGuiPanel = 0;       // the console's panel in the room (its own program)
 inline constexpr GLuint kChannelImage = 0;   // the simulator's channel images (its own program)

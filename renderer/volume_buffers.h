@@ -1,9 +1,9 @@
 #pragma once
-// An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its f and (u, v) as 3D
-// textures (f and the flag nearest, as R8UI; u, v as RG16, filtered; t joins them with the
-// animation table, which is not drawn yet), and the
-// inflow textures as one 2D array with each surface id's layer in a 256-entry table. Made once
-// per scene version; the inflow textures again for each style that changes them.
+// An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its f, (u, v) and t as 3D
+// textures (f and the flag as one R8UI, nearest; u, v as RG16 and t as R32F, filtered), made
+// once per scene version; and its look, made again for each style that changes it: the inflow
+// textures as one 2D array with each surface id's layer in a 256-entry table, the opacity
+// tables over t (a 1D array: the paint's, the detail's) and the tileable detail texture.
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -15,17 +15,23 @@
 namespace fc {
 
 struct VolumeBuffers {
-  GlTexture surface, uv;  // 3D
+  GlTexture surface, uv, time;  // 3D
   glm::ivec3 dims{0};
   glm::vec3 origin{0.f}, spacing{1.f};
   GlTexture inflow_array, layer_of_surface;  // 2D array RGBA16F; 1D R8UI, 0: no texture, else layer + 1
+  GlTexture tables;                          // 1D array R16F: layer 0 the paint's, 1 the detail's
+  GlTexture detail;                          // 2D RGBA8, repeating, mipmapped
   std::vector<SceneStyle::Inflow> inflow_uploaded;
-  float density = 0.f;
+  VolumeLook look;
 
   static VolumeBuffers upload(const ImplicitVolume& volume);
-  // The style's inflow textures, unless they are the ones uploaded.
-  void set_inflow(const std::vector<SceneStyle::Inflow>& inflow, float density);
-  bool drawable() const { return density > 0.f && !inflow_uploaded.empty(); }
+  // The style's inflow textures and look; only what changed is uploaded again.
+  void set_look(const std::vector<SceneStyle::Inflow>& inflow, const VolumeLook& look);
+  bool drawable() const { return look.density > 0.f && !inflow_uploaded.empty(); }
+
+ private:
+  void upload_tables();
+  void upload_detail();
 };
 
 }  // namespace fc

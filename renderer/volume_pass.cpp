@@ -1,4 +1,5 @@
-// The implicit flow volume's pass (shaders/volume.frag).
+// The implicit flow volume's passes (shaders/volume*.frag): alone over the opaque image, inside
+// the MBOIT moment and resolve passes, and between the peeled layers of exact transparency.
 #include <algorithm>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -8,10 +9,19 @@
 
 namespace fc {
 
-void draw_volume_pass(const PassInputs& in) {
+namespace {
+
+void sampler(GLuint prog, const char* name, GLuint unit, GLuint texture) {
+  glBindTextureUnit(unit, texture);
+  glUniform1i(glGetUniformLocation(prog, name), GLint(unit));
+}
+
+}  // namespace
+
+GLuint use_volume_program(const PassInputs& in, const char* fragment, const std::string& defines) {
   const VolumeBuffers& v = *in.volume;
-  FrameTargets& t = in.targets;
-  const GLuint prog = in.programs.get({"fullscreen.vert", "volume.frag"});
+  const VolumeLook& look = v.look;
+  const GLuint prog = in.programs.get({"fullscreen.vert", fragment}, defines);
   set_frame_uniforms(prog, in.frame);
   glUniform4fv(glGetUniformLocation(prog, "u_pixel_to_ndc"), 1, glm::value_ptr(in.frame.pixel_to_ndc));
   const glm::vec3 hi = v.origin + v.spacing * glm::vec3(v.dims - 1);
@@ -20,21 +30,33 @@ void draw_volume_pass(const PassInputs& in) {
   glUniform3fv(glGetUniformLocation(prog, "u_dims"), 1, glm::value_ptr(glm::vec3(v.dims)));
   // Half a sample spacing a step: every sample of the grid is met.
   glUniform1f(glGetUniformLocation(prog, "u_step"), 0.5f * std::min({v.spacing.x, v.spacing.y, v.spacing.z}));
-  glUniform1f(glGetUniformLocation(prog, "u_density"), v.density);
-  glBindTextureUnit(unit::kOpaqueDepth, t.depth.get());
-  glBindTextureUnit(unit::kVolumeSurface, v.surface.get());
-  glBindTextureUnit(unit::kVolumeUv, v.uv.get());
-  glBindTextureUnit(unit::kInflow, v.inflow_array.get());
-  glBindTextureUnit(unit::kInflowLayers, v.layer_of_surface.get());
-  glUniform1i(glGetUniformLocation(prog, "u_opaque_depth"), unit::kOpaqueDepth);
-  glUniform1i(glGetUniformLocation(prog, "u_surface"), unit::kVolumeSurface);
-  glUniform1i(glGetUniformLocation(prog, "u_uv"), unit::kVolumeUv);
-  glUniform1i(glGetUniformLocation(prog, "u_inflow"), unit::kInflow);
-  glUniform1i(glGetUniformLocation(prog, "u_layer_of_surface"), unit::kInflowLayers);
-  glBindFramebuffer(GL_FRAMEBUFFER, t.color_fbo.get());
+  glUniform1f(glGetUniformLocation(prog, "u_density"), look.density);
+  const float phase = in.view.phase;
+  const glm::vec4 shift{1.f / look.table.period, look.table.cycles * phase, 1.f / look.detail_table.period, look.detail_table.cycles * phase};
+  glUniform4fv(glGetUniformLocation(prog, "u_table_shift"), 1, glm::value_ptr(shift));
+  glUniform1f(glGetUniformLocation(prog, "u_age"), release_age(look, phase));
+  const bool detail = bool(v.detail);
+  glUniform1i(glGetUniformLocation(prog, "u_detail_mode"), detail ? 1 + int(look.detail_mode) : 0);
+  glUniform2fv(glGetUniformLocation(prog, "u_detail_tiles"), 1, glm::value_ptr(look.detail_tiles));
+  sampler(prog, "u_opaque_depth", unit::kOpaqueDepth, in.targets.depth.get());
+  sampler(prog, "u_surface", unit::kVolumeSurface, v.surface.get());
+  sampler(prog, "u_uv", unit::kVolumeUv, v.uv.get());
+  sampler(prog, "u_time", unit::kVolumeTime, v.time.get());
+  sampler(prog, "u_inflow", unit::kInflow, v.inflow_array.get());
+  sampler(prog, "u_layer_of_surface", unit::kInflowLayers, v.layer_of_surface.get());
+  sampler(prog, "u_tables", unit::kVolumeTables, v.tables.get());
+  sampler(prog, "u_detail", unit::kVolumeDetail, detail ? v.detail.get() : 0);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
+  return prog;
+}
+
+void draw_volume_pass(const PassInputs& in) {
+  FrameTargets& t = in.targets;
+  const GLuint prog = use_volume_program(in, "volume.frag");
+  glUniform1i(glGetUniformLocation(prog, "u_segment"), 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.color_fbo.get());
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
   draw_fullscreen_triangle(in.fullscreen_vao);
@@ -42,6 +64,16 @@ void draw_volume_pass(const PassInputs& in) {
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+}
+
+void draw_volume_segment(const PassInputs& in, GLuint previous_depth, GLuint layer_depth) {
+  const GLuint prog = use_volume_program(in, "volume.frag");
+  glUniform1i(glGetUniformLocation(prog, "u_segment"), 1);
+  sampler(prog, "u_previous_depth", unit::kPreviousDepth, previous_depth);
+  sampler(prog, "u_layer_depth", unit::kLayerDepth, layer_depth);
+  draw_fullscreen_triangle(in.fullscreen_vao);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace fc

@@ -310,6 +310,14 @@ set_tests_properties(cli.render_painted_volume PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.check_frustum_volume COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/uniform_painted.json
          --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none)
 set_tests_properties(cli.check_frustum_volume PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
+# With transparent surfaces around it: the volume's samples in the MBOIT moments, and marched
+# between the peeled layers with exact transparency; the dual texture and its animation.
+add_test(NAME cli.check_frustum_volume_exact COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/stream_surfaces.json
+         --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none --transparency exact)
+set_tests_properties(cli.check_frustum_volume_exact PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
+add_test(NAME cli.check_frustum_dual_texture COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/dual_texture.json
+         --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none --dims 24)
+set_tests_properties(cli.check_frustum_dual_texture PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
 add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
 set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)

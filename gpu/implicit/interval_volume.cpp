@@ -240,16 +240,12 @@ Tetrahedra interval_tetrahedra(const ImplicitVolume& vol, const std::vector<floa
   return out;
 }
 
-ImplicitSurfaces implicit_surfaces(const ImplicitVolume& vol, const ImplicitParams& p) {
+ImplicitSurfaces implicit_surfaces(const ImplicitVolume& vol, const ImplicitParams& p, const InflowTexture* texture) {
   if (!p.interval) throw std::invalid_argument("implicit surfaces: no interval");
   const IntervalSpec& s = *p.interval;
-  std::optional<InflowTexture> texture;
-  if (s.phi.kind == PhiKind::Texture) {
-    for (const InflowSpec& t : p.inflow)
-      if (t.surface == s.phi.surface) texture = make_inflow_texture(t);
-    if (!texture) throw std::invalid_argument("implicit surfaces: surface " + std::to_string(s.phi.surface) + " has no inflow texture");
-  }
-  const std::vector<float> phi = implicit_scalar(vol, s.phi, texture ? &*texture : nullptr);
+  if (s.phi.kind == PhiKind::Texture && !texture)
+    throw std::invalid_argument("implicit surfaces: surface " + std::to_string(s.phi.surface) + " has no inflow texture");
+  const std::vector<float> phi = implicit_scalar(vol, s.phi, s.phi.kind == PhiKind::Texture ? texture : nullptr);
   float time_scale = 0.f;
   for (std::size_t i = 0; i < vol.samples(); ++i)
     if (vol.flag[i] == std::uint8_t(ImplicitFlag::Terminated)) time_scale = std::max(time_scale, vol.time[i]);

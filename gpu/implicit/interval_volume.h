@@ -42,13 +42,14 @@ Tetrahedra interval_tetrahedra(const ImplicitVolume& volume, const std::vector<f
 // Every surface the parameters' interval asks for, in order: Phi = lo and Phi = hi (when lo <
 // hi), the other iso-values of Phi, then the time surfaces (of the samples inside the interval,
 // or of Phi's surface without one); and the interval volume's size.
-// Throws std::invalid_argument without an interval, or for a texture Phi whose surface has no
-// inflow texture.
+// `texture` is the inflow texture of Phi's surface, for a texture Phi (made by the master, which
+// reads image files). Throws std::invalid_argument without an interval, or for a texture Phi
+// without its texture.
 struct ImplicitSurfaces {
   std::vector<Mesh> meshes;
   double interval_volume = 0.0;
 };
-ImplicitSurfaces implicit_surfaces(const ImplicitVolume& volume, const ImplicitParams& params);
+ImplicitSurfaces implicit_surfaces(const ImplicitVolume& volume, const ImplicitParams& params, const InflowTexture* texture = nullptr);
 
 // The meshes as one (rings renumbered), for files.
 Mesh merged_meshes(const std::vector<Mesh>& meshes);

@@ -8,13 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "master/cli/commands.h"
-#include "renderer/image.h"
+#include "master/io/image_file.h"
 
 namespace fc {
-
-namespace {
-Image read_image(const std::string& path) { return path.ends_with(".exr") ? read_exr(path) : read_png(path); }
-}  // namespace
 
 CommandRun add_compare_command(CLI::App& app) {
   auto a = std::make_shared<std::string>(), b = std::make_shared<std::string>();

@@ -17,6 +17,7 @@
 #include "master/progress_bar.h"
 #include "master/scene_file.h"
 #include "master/trace_job.h"
+#include "master/inflow_textures.h"
 #include "renderer/image.h"
 
 namespace fc {
@@ -94,8 +95,10 @@ CommandRun add_implicit_command(CLI::App& app) {
 
     if (!c.write_inflow.empty()) {
       std::filesystem::create_directories(c.write_inflow);
-      for (const InflowSpec& spec : params.inflow) {
-        const InflowTexture t = make_inflow_texture(spec);
+      const std::vector<SurfaceInflow> textures = inflow_textures(params);
+      for (std::size_t k = 0; k < textures.size(); ++k) {
+        const InflowSpec& spec = params.inflow[k];
+        const InflowTexture& t = textures[k].texture;
         Image image{t.width, t.height, std::vector<glm::vec4>(t.texels.size()), {}};
         for (int j = 0; j < t.height; ++j)
           for (int i = 0; i < t.width; ++i) image.pixels[std::size_t(t.height - 1 - j) * std::size_t(t.width) + std::size_t(i)] = t.at(i, j);
@@ -116,7 +119,8 @@ CommandRun add_implicit_command(CLI::App& app) {
 
     if (!c.surfaces_out.empty()) {
       if (!params.interval) throw CLI::ValidationError("--surfaces-out", "the scene has no \"interval\" to extract surfaces of (config/implicit_spec.h)");
-      const ImplicitSurfaces made = implicit_surfaces(vol, params);
+      const std::vector<SurfaceInflow> textures = inflow_textures(params);
+      const ImplicitSurfaces made = implicit_surfaces(vol, params, inflow_of(textures, params.interval->phi.surface));
       std::size_t triangles = 0;
       for (const Mesh& m : made.meshes) triangles += m.triangle_count();
       write_vtk_mesh(c.surfaces_out, merged_meshes(made.meshes), VtkEncoding::Binary);

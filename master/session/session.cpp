@@ -113,9 +113,12 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
   out.style_version = style_->version;
   SceneSpec next;
   StageKeys keys;
+  std::shared_ptr<const SceneStyle> style;
   try {
     next = patched_spec(spec_, patch);
     keys = stage_keys(next);
+    // Made before anything changes: an inflow image that cannot be read refuses the edit.
+    style = std::make_shared<const SceneStyle>(scene_style(next, *scene_, style_versions_ + 1));
   } catch (const ConfigError& e) {
     out.path = e.path.empty() ? "/" : e.path;
     out.error = e.message;
@@ -138,7 +141,9 @@ EditOutcome Session::edit(const nlohmann::json& patch) {
     requested_keys_ = keys;
     out.rebuild = true;
   }
-  restyle();  // the render settings show at once, on the current scene
+  style_ = std::move(style);  // the render settings show at once, on the current scene
+  ++style_versions_;
+  new_style_ = true;
   out.style_version = style_->version;
   return out;
 }

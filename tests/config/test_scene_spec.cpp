@@ -263,6 +263,32 @@ TEST(ImplicitSpec, InflowTexturesAndTheirStrokesReadBack) {
   EXPECT_EQ(painted.implicit->inflow[0].strokes.size(), 3u);
 }
 
+// The volume's look (§5.2-5.3): the animation table, the release age and the dual texture, read
+// back exactly.
+TEST(ImplicitSpec, AnimationAgeAndDualTextureReadBack) {
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"surfaces": [{"box": true}],
+      "inflow": [{"surface": 2, "image": "logo.png", "strokes": [{"points": [[0.5, 0.5]]}]}],
+      "animation": {"table": [0, 1, 0.5], "period": 0.25, "cycles": -2}, "age": [0.5, 3],
+      "detail": {"pattern": "dots", "size": 64, "cells": 6, "color": [1, 0, 0], "tiles": [2, 3], "mode": "over",
+                 "animation": {"table": "saw", "period": 2}}}})"));
+  const ImplicitParams& p = *s.implicit;
+  EXPECT_EQ(p.inflow[0].image, "logo.png");
+  ASSERT_TRUE(p.animation);
+  EXPECT_EQ(p.animation->values, (std::vector<float>{0.f, 1.f, 0.5f}));
+  EXPECT_FLOAT_EQ(p.animation->period, 0.25f);
+  EXPECT_FLOAT_EQ(p.animation->cycles, -2.f);
+  EXPECT_EQ(p.age, glm::vec2(0.5f, 3.f));
+  ASSERT_TRUE(p.detail);
+  EXPECT_EQ(p.detail->pattern, "dots");
+  EXPECT_EQ(p.detail->cells, 6);
+  EXPECT_EQ(p.detail->tiles, glm::vec2(2.f, 3.f));
+  EXPECT_EQ(p.detail->mode, DetailMode::Over);
+  ASSERT_TRUE(p.detail->animation);
+  EXPECT_EQ(p.detail->animation->name, "saw");
+  EXPECT_TRUE(scene_spec_from_json(to_json(s)) == s);
+  EXPECT_EQ(scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"age": 2}})")).implicit->age, glm::vec2(2.f));
+}
+
 TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
   for (const auto& [text, path, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {R"({"implicit": 3})", "/implicit", "must be an object: grid, surfaces, max_time, ..."},
@@ -284,7 +310,7 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
            {R"({"implicit": {"min_step": 2, "max_step": 1}})", "/implicit/min_step", "must not exceed max_step"},
            {R"({"implicit": {"max_time": -1}})", "/implicit/max_time", "must not be negative (0: the default)"},
            {R"({"implicit": {"sufaces": []}})", "/implicit/sufaces",
-            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval, density)"},
+            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval, density, animation, age, detail)"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "w"}}}})", "/implicit/interval/phi/kind", "'w' is not u, v, t, disc, stripes or texture"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"surface": 8}}}})", "/implicit/interval/phi/surface", "8 is not the id of a termination surface"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "texture", "surface": 2}}}})", "/implicit/interval/phi/surface",
@@ -306,6 +332,16 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
             "/implicit/inflow/0/strokes/0/mode", "'smear' is not a painting mode: clear, add, erase or fade"},
            {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "strokes": [{"points": [[0.5, 0.5]], "color": [1, 2, 0]}]}]}})",
             "/implicit/inflow/0/strokes/0/color/1", "must be in [0, 1]"},
+           {R"({"implicit": {"surfaces": [{"box": true}], "inflow": [{"surface": 1, "pattern": "grid", "image": "a.png"}]}})", "/implicit/inflow/0/image",
+            "an inflow texture has a pattern or an image, not both"},
+           {R"({"implicit": {"animation": {"table": "smoke"}}})", "/implicit/animation/table", "'smoke' is not an opacity table (puffs, bands, saw)"},
+           {R"({"implicit": {"animation": {"table": [0.5, 1.5]}}})", "/implicit/animation/table/1", "must be in [0, 1]"},
+           {R"({"implicit": {"animation": {"period": 0}}})", "/implicit/animation/period", "must be positive"},
+           {R"({"implicit": {"age": [1, -2]}})", "/implicit/age/1", "must be in [0, 1e+09]"},
+           {R"({"implicit": {"detail": {"pattern": "waves"}}})", "/implicit/detail/pattern", "'waves' is not a detail pattern (grid, dots)"},
+           {R"({"implicit": {"detail": {"mode": "under"}}})", "/implicit/detail/mode", "'under' is not a detail mode (replace, over)"},
+           {R"({"implicit": {"detail": {"size": 16, "cells": 9}}})", "/implicit/detail/cells", "must be in 1..8"},
+           {R"({"implicit": {"detail": {"animation": {"cycles": "fast"}}}})", "/implicit/detail/animation/cycles", "must be a finite number"},
        }) {
     try {
       scene_spec_from_json(nlohmann::json::parse(text));

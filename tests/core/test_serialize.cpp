@@ -45,8 +45,8 @@ TEST(Serialize, CorruptionTruncationAndWrongTypeAreErrors) {
   b.resize(good.size() - 3);
   expect_error(b, "truncated");
   b = good;
-  b[4] = std::byte{9};  // version
-  expect_error(b, "format version 9");
+  b[4] = std::byte{kSerializationVersion + 1};  // version
+  expect_error(b, "format version " + std::to_string(kSerializationVersion + 1));
   expect_error(serialize(abc_field({2, 2, 2})), "wrong magic");
   expect_error({}, "shorter than the header");
 }
@@ -148,8 +148,17 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   iv.time.assign(12, 0.5f);
   volume.implicit = iv;
   volume.inflow.push_back({1, inflow_pattern("checker", 4, 2, glm::vec4(1.f), 2)});
-  volume.volume_density = 3.f;
+  volume.volume_look.density = 3.f;
+  volume.volume_look.table = {opacity_table("puffs", 16), 0.25f, -2.f};
+  volume.volume_look.age_from = 0.5f, volume.volume_look.age_to = 4.f;
+  volume.volume_look.detail = detail_pattern("dots", 16, glm::vec4(0.f, 0.f, 1.f, 1.f), 4);
+  volume.volume_look.detail_tiles = {2.f, 3.f};
+  volume.volume_look.detail_mode = DetailMode::Over;
+  volume.volume_look.detail_table = {opacity_table("bands", 8), 2.f, 1.f};
   EXPECT_EQ(deserialize_scene(serialize(volume)), volume);
+  Scene bad_age = volume;  // a release that starts but never ends
+  bad_age.volume_look.age_to = -1.f;
+  EXPECT_THROW(deserialize_scene(serialize(bad_age)), SerializationError);
   volume.implicit->time.pop_back();
   EXPECT_THROW(deserialize_scene(serialize(volume)), SerializationError);
   Scene short_lines = s;

@@ -1,9 +1,12 @@
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "config/config_error.h"
 #include "master/scene_pipeline.h"
+#include "renderer/image.h"
 #include "tests/test_paths.h"
 
 namespace fc {
@@ -209,6 +212,51 @@ TEST(ScenePipeline, AnImplicitFlowsSurfacesJoinTheSceneAndRerunOnTheirOwn) {
   const auto none = p.build(patched(s, R"({"implicit": null, "seeding": {"count": 5}})"), backend);
   EXPECT_EQ(none->flow_surfaces, 0u);
   EXPECT_FALSE(p.implicit_volume());
+}
+
+
+// The volume's look is render-only: an image file as an inflow texture (read by the master, its
+// rows turned so v runs up), the animation table, the release age and the dual texture reach
+// the style, and editing them reruns no stage. An image that cannot be read names its JSON path.
+TEST(ScenePipeline, TheVolumesLookIsRenderOnlyAndReadsImageFiles) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "flowcave_inflow_image";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path png = dir / "inflow.png";
+  Image image{2, 2, {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 0}}, {}};  // rows top first
+  write_png(png, image);
+  const Backend backend = Backend::cpu(1);
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"data": {"field": "uniform", "dims": 5}, "seeding": {"count": 0},
+      "implicit": {"surfaces": [{"id": 0, "face": "x-"}], "inflow": [{"surface": 0, "image": ")" + png.string() + R"("}],
+                   "animation": {"table": "bands", "period": 0.5}, "age": [0, 2], "detail": {"pattern": "grid", "size": 32}}})"));
+  ScenePipeline p;
+  const auto scene = p.build(s, backend);
+  ASSERT_TRUE(scene);
+  const SceneStyle look = scene_style(s, *scene, 1);
+  ASSERT_EQ(look.inflow.size(), 1u);
+  const InflowTexture& t = look.inflow[0].texture;
+  ASSERT_EQ(t.width, 2);
+  EXPECT_NEAR(t.at(0, 0).b, 1.f, 1e-3f);  // the image's bottom left
+  EXPECT_NEAR(t.at(0, 1).r, 1.f, 1e-3f);  // its top left
+  EXPECT_NEAR(t.at(1, 0).a, 0.f, 1e-3f);
+  EXPECT_EQ(look.volume_look.table.values, opacity_table("bands"));
+  EXPECT_FLOAT_EQ(look.volume_look.table.period, 0.5f);
+  EXPECT_FLOAT_EQ(release_age(look.volume_look, 0.5f), 1.f);
+  EXPECT_EQ(look.volume_look.detail.width, 32);
+  EXPECT_EQ(scene->volume_look, look.volume_look);  // the scene carries the look it was built with
+  for (const char* edit : {R"({"implicit": {"animation": {"cycles": 3}}})", R"({"implicit": {"age": null}})",
+                           R"({"implicit": {"detail": {"tiles": 8, "mode": "over"}}})", R"({"implicit": {"density": 2}})",
+                           R"({"implicit": {"inflow": [{"surface": 0, "pattern": "checker"}]}})"})
+    p.build(patched(s, edit), backend);
+  EXPECT_EQ(p.runs().implicit, 1);
+  const SceneSpec missing = patched(s, R"({"implicit": {"inflow": [{"surface": 0, "image": "/no/such/inflow.png"}]}})");
+  try {
+    scene_style(missing, *scene, 2);
+    FAIL() << "a missing image was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.path, "/implicit/inflow/0/image");
+    EXPECT_NE(e.message.find("/no/such/inflow.png"), std::string::npos) << e.message;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "gpu/extrude/frames.h"
 #include "gpu/implicit/implicit_flow.h"
 #include "master/fields/analytic_fields.h"
+#include "master/io/image_file.h"
 #include "renderer/gl/program.h"
 #include "renderer/renderer.h"
 #include "tests/renderer/gl_test_context.h"
@@ -667,7 +668,7 @@ TEST(Renderer, AVolumeSeenAlongAUniformFlowIsItsInflowTexture) {
   SceneStyle style = style_of(scene, RenderStyle{}, 2);
   const glm::vec4 paint{1.f, 0.5f, 0.25f, 1.f};
   style.inflow.push_back({4, inflow_pattern("checker", 64, 64, paint, 2)});
-  style.volume_density = 1.f;
+  style.volume_look.density = 1.f;
   r.set_style(style);
   View v = orthographic(64, 64);
   v.background = {0.f, 0.f, 0.f, 1.f};
@@ -687,9 +688,168 @@ TEST(Renderer, AVolumeSeenAlongAUniformFlowIsItsInflowTexture) {
   expect_pixel(16, 16, false);
   // Half the density is less opaque, exactly as the exponential says.
   style.version = 3;
-  style.volume_density = 0.5f;
+  style.volume_look.density = 0.5f;
   r.set_style(style);
   EXPECT_NEAR(r.render(v).at(16, 48).r, paint.r * (1.f - std::exp(-1.f)), 0.03f);
+}
+
+
+// A uniform flow along +z through [-1, 1]^3 with one inflow face, z-, painted by `texture`, and
+// a renderer holding it with `mesh` as the one surface.
+struct UniformVolume {
+  Scene scene;
+  SceneStyle style;
+  std::unique_ptr<Renderer> renderer = std::make_unique<Renderer>();
+  UniformVolume(Mesh mesh, Material material, InflowTexture texture, float density) {
+    const VectorField field = uniform_field({17, 17, 17}, {0.f, 0.f, 1.f});
+    ImplicitParams p;
+    p.surfaces = {TerminationSurface{SurfaceKind::Face, 4, 4}};
+    scene = single_surface_scene(std::move(mesh), material);
+    scene.implicit = compute_implicit_flow(field, p, Backend::cpu(2));
+    renderer->set_scene(std::make_shared<const Scene>(scene));
+    style = style_of(scene, RenderStyle{}, 2);
+    style.inflow.push_back({4, std::move(texture)});
+    style.volume_look.density = density;
+    renderer->set_style(style);
+  }
+  void restyle() {
+    ++style.version;
+    renderer->set_style(style);
+  }
+};
+
+View black_view(int size, View::Transparency transparency = View::Transparency::Mboit) {
+  View v = orthographic(size, size);
+  v.background = {0.f, 0.f, 0.f, 1.f};
+  v.transparency = transparency;
+  return v;
+}
+
+// An opaque square at z = 0 inside the volume: where it covers a pixel, only the paint in front
+// of it (one unit of the two) covers the square, by the exponential's opacity (§5 composited).
+TEST(Renderer, AnOpaqueSurfaceEndsTheVolumeAtItsDepth) {
+  FC_REQUIRE_GL();
+  const glm::vec4 paint{1.f, 0.5f, 0.25f, 1.f};
+  UniformVolume u(square(), grey(), inflow_pattern("solid", 8, 8, paint), 0.f);
+  const View v = black_view(64);
+  const glm::vec3 bare = glm::vec3(u.renderer->render(v).at(32, 32));  // the square, no volume drawn
+  ASSERT_GT(bare.r, 0.1f);
+  u.style.volume_look.density = 1.f;
+  u.restyle();
+  const Image img = u.renderer->render(v);
+  const float front = 1.f - std::exp(-1.f), whole = 1.f - std::exp(-2.f);
+  const glm::vec3 expected = glm::vec3(paint) * front + (1.f - front) * bare;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(32, 32)[c], expected[c], 0.02f) << c;
+  EXPECT_NEAR(img.at(4, 4).r, paint.r * whole, 0.02f);  // beside the square: the whole depth
+  EXPECT_NEAR(img.at(4, 4).b, paint.b * whole, 0.02f);
+}
+
+// A transparent square at z = 0 inside the volume. Exact transparency marches the volume
+// between the peeled layers: front paint, the square, back paint, as the compositing equation
+// says; MBOIT's order-independent sum (the volume's samples among the moments) stays close.
+TEST(Renderer, AVolumeAroundATransparentSurfaceCompositesInDepthOrder) {
+  FC_REQUIRE_GL();
+  const glm::vec4 paint{0.2f, 0.4f, 1.f, 1.f};
+  UniformVolume u(square(), transparent(0.5f, 0.f, "grey"), inflow_pattern("solid", 8, 8, paint), 0.f);
+  // The square alone over black and over white: its premultiplied colour and its opacity.
+  View v = black_view(64, View::Transparency::Exact);
+  const glm::vec3 on_black = glm::vec3(u.renderer->render(v).at(32, 32));
+  v.background = glm::vec4(1.f);
+  const glm::vec3 on_white = glm::vec3(u.renderer->render(v).at(32, 32));
+  const float alpha = 1.f - (on_white.g - on_black.g);
+  ASSERT_GT(alpha, 0.2f);
+  ASSERT_LT(alpha, 0.8f);
+  u.style.volume_look.density = 1.f;
+  u.restyle();
+  const float c = 1.f - std::exp(-1.f);  // a unit of paint: in front, and behind, of the square
+  const glm::vec3 behind = glm::vec3(paint) * c;
+  const glm::vec3 expected = glm::vec3(paint) * c + (1.f - c) * (on_black + (1.f - alpha) * behind);
+  const Image exact = u.renderer->render(black_view(64, View::Transparency::Exact));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(exact.at(32, 32)[k], expected[k], 0.02f) << k;
+  EXPECT_NEAR(exact.at(4, 4).b, paint.b * (1.f - std::exp(-2.f)), 0.02f);  // beside it, the volume alone
+  // Blended puts the square over the whole volume: visibly another colour.
+  const Image blended = u.renderer->render(black_view(64, View::Transparency::Blended));
+  EXPECT_GT(std::abs(blended.at(32, 32).r - exact.at(32, 32).r), 0.1f);
+  for (int moments : {4, 8}) {
+    View m = black_view(64, View::Transparency::Mboit);
+    m.moments = moments;
+    const Image mboit = u.renderer->render(m);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < mboit.pixels.size(); ++i) {
+      const glm::vec3 d = glm::vec3(mboit.pixels[i]) - glm::vec3(exact.pixels[i]);
+      sum += double(glm::dot(d, d)) / 3.0;
+    }
+    const double rmse = std::sqrt(sum / double(mboit.pixels.size()));
+    std::printf("MBOIT-%d against exact with a volume: RMSE %.4f\n", moments, rmse);
+    EXPECT_LT(rmse, 0.03) << moments << " moments";
+    EXPECT_GT(rmse, 0.0) << "MBOIT is an estimate: an exact match would mean the volume bypassed it";
+  }
+}
+
+// The middle row's first x where the paint's red passes half its brightest.
+int first_bright(const Image& img) {
+  float bright = 0.f;
+  for (int x = 0; x < img.width; ++x) bright = std::max(bright, img.at(x, img.height / 2).r);
+  for (int x = 1; x < img.width; ++x)
+    if ((img.at(x, img.height / 2).r > 0.5f * bright) != (img.at(x - 1, img.height / 2).r > 0.5f * bright)) return x;
+  return -1;
+}
+
+View side_view(int size) {
+  View v = black_view(size);
+  v.eye = {5.f, 0.f, 0.f};  // looking down -x: the image's x runs along -z, against the flow
+  v.view = glm::lookAt(v.eye, glm::vec3(0.f), glm::vec3(0.f, 1.f, 0.f));
+  return v;
+}
+
+// §5.2: the opacity table over the advection time makes bands across the flow, and the phase
+// moves them downstream by cycles x phase x period; the release age cuts the paint off where
+// the flow took longer than it from the inflow face.
+TEST(Renderer, TheOpacityTableMovesDownstreamWithThePhase) {
+  FC_REQUIRE_GL();
+  UniformVolume u(Mesh{}, Material{}, inflow_pattern("solid", 8, 8, glm::vec4(1.f)), 4.f);
+  u.style.volume_look.table = {opacity_table("bands", 256), 0.5f, 1.f};
+  u.restyle();
+  View v = side_view(128);
+  v.phase = 0.1f;
+  const int at = first_bright(u.renderer->render(v));
+  v.phase = 0.35f;
+  const int later = first_bright(u.renderer->render(v));
+  ASSERT_GT(at, 0);
+  // A quarter phase moves the bands a quarter of 0.5 units downstream (+z): 0.125 of the image's
+  // 2 units, 8 pixels toward the image's left.
+  EXPECT_NEAR(later - at, -8, 1.5);
+  u.style.volume_look.table = {};
+  u.style.volume_look.age_from = u.style.volume_look.age_to = 1.f;  // paint one unit in, from z = -1
+  u.restyle();
+  const Image released = u.renderer->render(v);
+  EXPECT_GT(released.at(96, 64).r, 0.5f);   // z = -0.5
+  EXPECT_LT(released.at(32, 64).r, 0.01f);  // z = 0.5: not reached yet
+  u.style.volume_look.age_from = 0.f, u.style.volume_look.age_to = 2.f;  // the front sweeps over the phase
+  u.restyle();
+  v.phase = 0.5f;  // age 1: the same front
+  EXPECT_NEAR(first_bright(u.renderer->render(v)), first_bright(released), 1);
+}
+
+// §5.3: a tileable grid as the dual texture replaces the paint's colour along its lines.
+TEST(Renderer, TheDualTextureReplacesThePaintAlongItsLines) {
+  FC_REQUIRE_GL();
+  UniformVolume u(Mesh{}, Material{}, inflow_pattern("solid", 8, 8, glm::vec4(1.f)), 4.f);
+  u.style.volume_look.detail = detail_pattern("grid", 128, glm::vec4(1.f, 0.f, 0.f, 1.f), 4);
+  u.style.volume_look.detail_tiles = {1.f, 1.f};
+  u.restyle();
+  const Image img = u.renderer->render(black_view(128));
+  // Grid lines at u = 0.25 .. 0.275: pixels 32 to 35; a cell's middle at u = 0.125: pixel 16.
+  const glm::vec4 line = img.at(33, 16), cell = img.at(16, 16);
+  EXPECT_GT(line.r, 0.8f);
+  EXPECT_LT(line.g, 0.1f);
+  EXPECT_GT(cell.g, 0.8f);  // white paint
+  u.style.volume_look.detail_mode = DetailMode::Over;
+  u.style.inflow[0].texture = inflow_pattern("clear", 8, 8, glm::vec4(0.f));
+  u.restyle();
+  const Image over = u.renderer->render(black_view(128));  // no paint: the grid alone
+  EXPECT_GT(over.at(33, 16).r, 0.8f);
+  EXPECT_LT(over.at(16, 16).r, 0.01f);
 }
 
 }  // namespace
