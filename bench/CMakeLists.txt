@@ -8,5 +8,6 @@ add_library(fc_bench STATIC
   bench_edits.cpp
   bench_input.cpp
   bench_implicit.cpp
+  bench_scenes.cpp
 )
 target_link_libraries(fc_bench PUBLIC fc_cli fc_master fc_renderer CLI11::CLI11)

@@ -21,6 +21,7 @@
 #include "renderer/renderer.h"
 #include "gpu/seed/seeding.h"
 #include "gpu/trace/trace.h"
+#include "bench/bench_scenes.h"
 #include "bench/bench_timing.h"
 #include "bench/bench_commands.h"
 #include "master/cli/trace_options.h"
@@ -65,17 +66,6 @@ std::size_t mesh_bytes(const Mesh& m) {
          m.ring_count() * (4 + 3 * 12 + 5 * 4);
 }
 
-
-// Stratified seeds in the field traced with RK4, with their curve and field attributes.
-LineSet traced_lines(const VectorField& field, int seeds, int max_steps, Direction direction, const Backend& backend) {
-  TraceParams tp;
-  tp.max_steps = max_steps;
-  tp.direction = direction;
-  TraceResult r = trace_lines(field, seed_stratified(bounds(field), std::size_t(seeds), 1), tp, backend);
-  compute_curve_attributes(r.lines, backend);
-  compute_field_attributes(r.lines, field, backend);
-  return std::move(r.lines);
-}
 
 // The dense-lines rows of bench render: the tornado's lines traced both ways, line AO (the
 // paper's 128 x 20 x 2), drawn as illuminated lines with invisible halos, transparent through
@@ -167,19 +157,13 @@ CommandRun add_bench_command(CLI::App& app) {
       const Backend backend = Backend::cpu(0);
       const VectorField field = tornado_field(glm::ivec3(64));
       const LineSet lines = traced_lines(field, rb->seeds, rb->max_steps, Direction::Forward, backend);
-      ExtrudeParams p;
-      p.radius = rb->radius;
-      Mesh mesh = extrude_lines(lines, p, backend);
-      if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, mesh, VtkEncoding::Binary);
+      Surface tubes = tube_surface(lines, rb->radius, backend);
+      if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, tubes.mesh, VtkEncoding::Binary);
       const auto context = HeadlessContext::create();
-      View v = framing_view(bounds_of(mesh), rb->width, rb->height);
-      const std::size_t triangles = mesh.triangle_count();
-      Material tubes;
-      tubes.transparent = true;
-      tubes.sigma = 150.f;
+      View v = framing_view(bounds_of(tubes.mesh), rb->width, rb->height);
+      const std::size_t triangles = tubes.mesh.triangle_count();
       Renderer renderer;
-      renderer.set_scene(std::make_shared<const Scene>(
-          single_surface_scene(std::move(mesh), tubes, build_distance_table(p.glyphs.stops[0].glyph, 256, backend))));
+      renderer.set_scene(std::make_shared<const Scene>(single_surface_scene(std::move(tubes.mesh), tubes.material, std::move(tubes.distance_table))));
       struct Mode {
         const char* name;
         View::Transparency transparency;
@@ -192,16 +176,6 @@ CommandRun add_bench_command(CLI::App& app) {
       View reference_view = v;
       reference_view.transparency = View::Transparency::Exact;
       const Image reference = renderer.render(reference_view);
-      auto error_against_reference = [&](const Image& img) {
-        double sum = 0.0, worst = 0.0;
-        for (std::size_t i = 0; i < img.pixels.size(); ++i)
-          for (int c = 0; c < 3; ++c) {
-            const double d = double(img.pixels[i][c]) - double(reference.pixels[i][c]);
-            sum += d * d;
-            worst = std::max(worst, std::abs(d));
-          }
-        return std::pair{std::sqrt(sum / double(3 * std::max<std::size_t>(img.pixels.size(), 1))), worst};
-      };
       for (const Mode& m : {Mode{"opaque", View::Transparency::Opaque, 4, false}, Mode{"mboit4", View::Transparency::Mboit, 4, false},
                             Mode{"mboit6", View::Transparency::Mboit, 6, false}, Mode{"mboit8", View::Transparency::Mboit, 8, false},
                             Mode{"mboit4_trigonometric", View::Transparency::Mboit, 4, true},
@@ -220,7 +194,7 @@ CommandRun add_bench_command(CLI::App& app) {
         nlohmann::json row{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height}, {"triangles", triangles},
                            {"median_ms", med * 1e3}, {"min_ms", mn * 1e3}, {"exact_mode", v.exact}, {"renderer", context->info().renderer}};
         if (m.transparency != View::Transparency::Opaque && m.transparency != View::Transparency::Exact) {
-          const auto [rmse, worst] = error_against_reference(renderer.render(v));
+          const auto [rmse, worst] = image_error(renderer.render(v), reference);
           row["rmse_vs_exact"] = rmse;
           row["max_error_vs_exact"] = worst;
         }

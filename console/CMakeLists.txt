@@ -13,6 +13,7 @@ add_library(fc_console STATIC
   panels/seeds_panel.cpp
   panels/tracing_panel.cpp
   panels/view_panel.cpp
+  panels/volume_panel.cpp
   room_panel.cpp
 )
 target_link_libraries(fc_console PUBLIC fc_config fc_core PRIVATE PkgConfig::IMGUI)

@@ -163,7 +163,7 @@ ConsoleFrame Console::frame_once(const ConsoleState& state, const GuiInput& inpu
     }
     if (ImGui::BeginTabBar("panels")) {
       using Panel = void (*)(PanelContext&);
-      const Panel panels[kConsolePanelCount] = {data_panel, seeds_panel, tracing_panel, filters_panel, glyphs_panel, colour_panel, appearance_panel, view_panel};
+      const Panel panels[kConsolePanelCount] = {data_panel, seeds_panel, tracing_panel, filters_panel, glyphs_panel, colour_panel, appearance_panel, view_panel, volume_panel};
       for (int p = 0; p < kConsolePanelCount; ++p) {
         const ImGuiTabItemFlags flags = m.select && int(*m.select) == p ? ImGuiTabItemFlags_SetSelected : 0;
         const bool open = ImGui::BeginTabItem(kConsolePanelNames[p], nullptr, flags);

@@ -82,9 +82,9 @@ struct ConsoleFrame {
   GuiDrawList draw;
 };
 
-enum class ConsolePanel { Data, Seeds, Tracing, Filters, Glyphs, Colour, Appearance, View };
-inline constexpr const char* kConsolePanelNames[] = {"Data", "Seeds", "Tracing", "Filters", "Glyphs", "Colour", "Appearance", "View"};
-inline constexpr int kConsolePanelCount = 8;
+enum class ConsolePanel { Data, Seeds, Tracing, Filters, Glyphs, Colour, Appearance, View, Volume };
+inline constexpr const char* kConsolePanelNames[] = {"Data", "Seeds", "Tracing", "Filters", "Glyphs", "Colour", "Appearance", "View", "Volume"};
+inline constexpr int kConsolePanelCount = 9;
 
 class Console {
  public:

@@ -22,6 +22,10 @@ struct Console::Memory {
   // The current folder's field and line files, listed again at most once a second.
   std::vector<std::string> field_files, line_files;
   double files_age = 1e9;
+  // The Volume panel's brush, and whether a stroke is being dragged in the view.
+  int paint_surface = 0;
+  BrushStroke brush{0, {}, 0.03f, {1.f, 0.55f, 0.15f, 0.9f}, PaintMode::Add, 0.9f};
+  bool paint_in_view = false, stroke_open = false;
 };
 
 struct PanelContext {
@@ -57,6 +61,7 @@ std::string float_text(float x);
 
 void data_panel(PanelContext& c);
 void seeds_panel(PanelContext& c);
+void volume_panel(PanelContext& c);
 void tracing_panel(PanelContext& c);
 void filters_panel(PanelContext& c);
 void glyphs_panel(PanelContext& c);

@@ -67,9 +67,9 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
   b.spacing = v.spacing;
   const std::size_t n = v.samples();
   // f, with the samples that did not terminate as 255: one nearest lookup decides both. Beside
-  // it, whether the cell this sample is the lower corner of has corners of another f: there the
+  // it, whether a sample within one step on any axis has another f: in the cells about it the
   // (u, v) and t of two surfaces' parameterizations would be mixed by filtering, so the shader
-  // takes the nearest sample's instead.
+  // takes the nearest sample's instead (the same nearest lookup tells it).
   std::vector<std::uint8_t> f(2 * n);
   for (std::size_t i = 0; i < n; ++i) f[2 * i] = v.flag[i] == 0 ? v.surface[i] : kNoSurface;
   const glm::ivec3 d = v.dims;
@@ -78,8 +78,8 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
       for (int x = 0; x < d.x; ++x) {
         const std::size_t i = (std::size_t(z) * std::size_t(d.y) + std::size_t(y)) * std::size_t(d.x) + std::size_t(x);
         bool mixed = false;
-        for (int c = 1; c < 8 && !mixed; ++c) {
-          const glm::ivec3 q = glm::min(glm::ivec3(x + (c & 1), y + ((c >> 1) & 1), z + (c >> 2)), d - 1);
+        for (int c = 0; c < 27 && !mixed; ++c) {
+          const glm::ivec3 q = glm::clamp(glm::ivec3(x + c % 3 - 1, y + (c / 3) % 3 - 1, z + c / 9 - 1), glm::ivec3(0), d - 1);
           mixed = f[2 * ((std::size_t(q.z) * std::size_t(d.y) + std::size_t(q.y)) * std::size_t(d.x) + std::size_t(q.x))] != f[2 * i];
         }
         f[2 * i + 1] = mixed ? 1 : 0;

@@ -28,14 +28,19 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
   glUniform3fv(glGetUniformLocation(prog, "u_box_lo"), 1, glm::value_ptr(v.origin));
   glUniform3fv(glGetUniformLocation(prog, "u_box_hi"), 1, glm::value_ptr(hi));
   glUniform3fv(glGetUniformLocation(prog, "u_dims"), 1, glm::value_ptr(glm::vec3(v.dims)));
-  // Half a sample spacing a step: every sample of the grid is met.
-  glUniform1f(glGetUniformLocation(prog, "u_step"), 0.5f * std::min({v.spacing.x, v.spacing.y, v.spacing.z}));
+  const glm::vec3 dims(v.dims), scale = (dims - 1.f) / ((hi - v.origin) * dims), offset = (0.5f - v.origin * (dims - 1.f) / (hi - v.origin)) / dims;
+  glUniform3fv(glGetUniformLocation(prog, "u_tc_scale"), 1, glm::value_ptr(scale));
+  glUniform3fv(glGetUniformLocation(prog, "u_tc_offset"), 1, glm::value_ptr(offset));
+  // A sample spacing a step, as the paper's slices are spaced.
+  glUniform1f(glGetUniformLocation(prog, "u_step"), std::min({v.spacing.x, v.spacing.y, v.spacing.z}));
   glUniform1f(glGetUniformLocation(prog, "u_density"), look.density);
   const float phase = in.view.phase;
   const glm::vec4 shift{1.f / look.table.period, look.table.cycles * phase, 1.f / look.detail_table.period, look.detail_table.cycles * phase};
   glUniform4fv(glGetUniformLocation(prog, "u_table_shift"), 1, glm::value_ptr(shift));
   glUniform1f(glGetUniformLocation(prog, "u_age"), release_age(look, phase));
   const bool detail = bool(v.detail);
+  const bool timed = !look.table.values.empty() || look.age_from >= 0.f || (detail && !look.detail_table.values.empty());
+  glUniform1i(glGetUniformLocation(prog, "u_timed"), timed);
   glUniform1i(glGetUniformLocation(prog, "u_detail_mode"), detail ? 1 + int(look.detail_mode) : 0);
   glUniform2fv(glGetUniformLocation(prog, "u_detail_tiles"), 1, glm::value_ptr(look.detail_tiles));
   sampler(prog, "u_opaque_depth", unit::kOpaqueDepth, in.targets.depth.get());

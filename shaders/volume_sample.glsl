@@ -13,7 +13,7 @@ uniform vec3 u_eye;
 uniform vec3 u_view_dir;
 uniform bool u_orthographic;
 uniform vec2 u_pixel_origin;  // where this target's pixel (0, 0) lies in the whole image
-uniform usampler3D u_surface;  // f (255 where no surface), and whether the cell has corners of another f
+uniform usampler3D u_surface;  // f (255 where no surface), and whether a neighbour has another f
 uniform sampler3D u_uv;
 uniform sampler3D u_time;
 uniform sampler2DArray u_inflow;
@@ -28,7 +28,7 @@ uniform vec4 u_table_shift;  // per table (paint xy, detail zw): 1 / period, and
 uniform float u_age;         // the release age; negative: none
 uniform int u_detail_mode;   // 0: no detail, 1: replace the paint's colour, 2: over the paint
 uniform vec2 u_detail_tiles;
-
+uniform bool u_timed;        // the advection time is read: a table, a release age
 struct VolumeRay {
   vec3 o, d;
   float t0, t1;           // the stretch inside the box
@@ -76,28 +76,30 @@ float step_alpha(float a) { return 1.0 - exp(-u_density * a * u_step); }
 // The distance the moments' depth is measured in (shaders/volumetric.glsl moment_distance).
 float eye_distance(vec3 p) { return u_orthographic ? dot(p - u_eye, u_view_dir) : length(p - u_eye); }
 
-vec3 texture_coordinate(vec3 p) {  // texel centres at the samples
-  return ((p - u_box_lo) / (u_box_hi - u_box_lo) * (u_dims - 1.0) + 0.5) / u_dims;
-}
+uniform vec3 u_tc_scale, u_tc_offset;  // world -> texture coordinate, texel centres at the samples
+vec3 texture_coordinate(vec3 p) { return p * u_tc_scale + u_tc_offset; }
 
 // The paint at p, straight (not premultiplied); alpha 0 where there is none. `footprint` is the
 // world size of the pixel there: the detail texture's level of detail follows it.
 vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
   vec3 tc = texture_coordinate(p);
-  vec3 index = tc * u_dims - 0.5;  // in samples
-  ivec3 nearest = clamp(ivec3(round(index)), ivec3(0), ivec3(u_dims) - 1);
-  uint surface = texelFetch(u_surface, nearest, 0).r;
-  if (surface == 255u) return vec4(0.0);
-  uint layer = texelFetch(u_layer_of_surface, int(surface), 0).r;
+  ivec3 nearest = clamp(ivec3(tc * u_dims), ivec3(0), ivec3(u_dims) - 1);  // the sample whose texel holds p
+  uvec2 f = texelFetch(u_surface, nearest, 0).rg;
+  if (f.r == 255u) return vec4(0.0);
+  uint layer = texelFetch(u_layer_of_surface, int(f.r), 0).r;
   if (layer == 0u) return vec4(0.0);
-  // Where the cell's corners came from different surfaces, filtering would mix their
+  // Where the samples about it came from different surfaces, filtering would mix their
   // parameterizations: the nearest sample's (u, v) and t instead.
-  bool mixed = texelFetch(u_surface, clamp(ivec3(floor(index)), ivec3(0), ivec3(u_dims) - 1), 0).g != 0u;
+  bool mixed = f.g != 0u;
   vec2 uv = mixed ? texelFetch(u_uv, nearest, 0).rg : texture(u_uv, tc).rg;
   vec4 paint = texture(u_inflow, vec3(uv, float(layer - 1u)));
-  float t = mixed ? texelFetch(u_time, nearest, 0).r : texture(u_time, tc).r;
-  if (u_age >= 0.0 && t > u_age) return vec4(0.0);
-  paint.a *= texture(u_tables, vec2(t * u_table_shift.x - u_table_shift.y, 0.0)).r;
+  if (paint.a <= 0.0 && u_detail_mode != 2) return vec4(0.0);
+  float t = 0.0;
+  if (u_timed) {
+    t = mixed ? texelFetch(u_time, nearest, 0).r : texture(u_time, tc).r;
+    if (u_age >= 0.0 && t > u_age) return vec4(0.0);
+    paint.a *= texture(u_tables, vec2(t * u_table_shift.x - u_table_shift.y, 0.0)).r;
+  }
   if (u_detail_mode != 0) {
     // The detail's gradients across the pixel: (u, v) a footprint away, across the ray.
     vec3 e1 = normalize(cross(r.d, abs(r.d.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));

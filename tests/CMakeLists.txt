@@ -318,8 +318,9 @@ set_tests_properties(cli.check_frustum_volume_exact PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME cli.check_frustum_dual_texture COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/dual_texture.json
          --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json --tile-resolution 160x90 --cache none --dims 24)
 set_tests_properties(cli.check_frustum_dual_texture PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
-add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12)
-set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01]")
+add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12 --width 96 --height 54 --frames 1 --seeds 20 --max-steps 50)
+set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01].*\"bench\":\"implicit_render\",.*\"tubes\":true,\"volume\":false.*\"tubes\":false,\"volume\":true.*\"rmse_vs_exact\":[0-9.e-]+.*\"tubes\":true,\"volume\":true")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)
 set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"line_ao\"")
 # A row of the paper's tables carries the paper's time for it.

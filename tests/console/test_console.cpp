@@ -301,6 +301,54 @@ TEST(Console, DraggingTheRakesHandleInTheViewMovesItsEndInTheScreensPlane) {
   for (const nlohmann::json& e : d.edits) EXPECT_EQ(e.begin().key(), "seeding") << e.dump();
 }
 
+// Painting in the view (§5.1): the brush's stroke lands at the (u, v) the ray through the mouse
+// meets on the chosen surface, grows while the mouse drags, and is an edit of the inflow list.
+TEST(Console, DraggingThePaintBrushOverAFacePaintsAStrokeAtItsUv) {
+  Driver d;
+  d.state = state_of(scene_spec_from_json(nlohmann::json::parse(R"({"implicit": {"surfaces": [{"box": true}]}})")));
+  d.state.clip_from_world = glm::ortho(0.f, 1.f, 0.f, 1.f, -2.f, 2.f);  // down -z at the unit box
+  d.state.viewport = {480.f, 0.f, 800.f, 720.f};
+  d.console.select(ConsolePanel::Volume);
+  d.step({});
+  d.click(centre(d.rect("surface")));
+  d.click(centre(d.rect("surface/4 (z-)")));
+  d.click(centre(d.rect("paint in the view")));
+  const std::size_t before = d.edits.size();
+  auto screen = [](glm::vec2 uv) { return glm::vec2(480.f + uv.x * 800.f, (1.f - uv.y) * 720.f); };
+  GuiInput in;
+  in.mouse = screen({0.25f, 0.25f});
+  d.step(in);
+  in.buttons[0] = true;
+  EXPECT_TRUE(d.step(in).wants_mouse);  // the brush's, not the navigation's
+  for (float u = 0.3f; u <= 0.5f + 1e-4f; u += 0.05f) {
+    in.mouse = screen({u, 0.25f});
+    d.step(in);
+  }
+  in.buttons[0] = false;
+  d.step(in);
+  d.step(in);
+  ASSERT_GT(d.edits.size(), before);
+  for (std::size_t i = before; i < d.edits.size(); ++i) EXPECT_TRUE(d.edits[i].contains("implicit")) << d.edits[i].dump();
+  const ImplicitParams& p = *d.state.spec.implicit;
+  ASSERT_EQ(p.inflow.size(), 1u);
+  EXPECT_EQ(p.inflow[0].surface, 4);
+  ASSERT_EQ(p.inflow[0].strokes.size(), 1u);
+  const BrushStroke& s = p.inflow[0].strokes[0];
+  EXPECT_EQ(s.surface, 4);
+  ASSERT_GE(s.points.size(), 3u);
+  EXPECT_NEAR(s.points.front().x, 0.25f, 2e-3f);
+  EXPECT_NEAR(s.points.front().y, 0.25f, 2e-3f);
+  EXPECT_NEAR(s.points.back().x, 0.5f, 2e-3f);
+  EXPECT_NEAR(s.points.back().y, 0.25f, 2e-3f);
+  // Over the console itself the brush paints nothing.
+  in.mouse = {100.f, 300.f};
+  in.buttons[0] = true;
+  d.step(in);
+  in.buttons[0] = false;
+  d.step(in);
+  EXPECT_EQ(d.state.spec.implicit->inflow[0].strokes.size(), 1u);
+}
+
 TEST(RoomPanel, AWandAimedAtAPanelPointHitsItsPixel) {
   const Display display = load_display(std::string(FC_TEST_DATA_DIR) + "/../../config/displays/cave4.json");
   const RoomPanel panel = default_room_panel(display);
