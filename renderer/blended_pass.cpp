@@ -5,6 +5,7 @@
 namespace fc {
 
 void draw_blended_pass(const PassInputs& in) {
+  const PassStateGuard guard;
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   begin_transparent_geometry(in);

@@ -18,6 +18,7 @@ std::string moment_defines(const View& v) {
 }  // namespace
 
 void draw_mboit_passes(const PassInputs& in) {
+  const PassStateGuard guard;
   FrameTargets& t = in.targets;
   t.ensure_mboit();
   const std::string defines = moment_defines(in.view) + "\n" + in.frame.features;

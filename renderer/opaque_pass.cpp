@@ -6,6 +6,7 @@
 namespace fc {
 
 void draw_opaque_pass(const PassInputs& in) {
+  const PassStateGuard guard;
   const GLenum color_and_normal[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glNamedFramebufferDrawBuffers(in.targets.fbo.get(), 2, color_and_normal);
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());

@@ -9,6 +9,22 @@
 
 namespace fc {
 
+namespace {
+void baseline_state() {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ZERO);
+  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+}  // namespace
+
+PassStateGuard::PassStateGuard() { baseline_state(); }
+PassStateGuard::~PassStateGuard() { baseline_state(); }
+
 void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUseProgram(prog);
   glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(f.view_projection));

@@ -62,6 +62,15 @@ struct PassInputs {
 };
 
 void set_frame_uniforms(GLuint program, const FrameUniforms& frame);
+// Every pass starts from, and leaves, the same GL state: depth test on (less, writes on), no
+// blending (one, zero), no face culling, every colour channel written. A pass opens one of these
+// first, so no pass depends on what the one before it left (a depth clear obeys the depth mask).
+struct PassStateGuard {
+  PassStateGuard();
+  ~PassStateGuard();
+  PassStateGuard(const PassStateGuard&) = delete;
+  PassStateGuard& operator=(const PassStateGuard&) = delete;
+};
 // Whether the opaque pass writes depth: opaque surfaces, opaque lines or halos.
 bool writes_opaque_depth(const PassInputs& in);
 bool has_transparent(const PassInputs& in);

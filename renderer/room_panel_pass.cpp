@@ -8,6 +8,7 @@
 namespace fc {
 
 void draw_room_panel(const PassInputs& in) {
+  const PassStateGuard guard;
   if (!in.view.panel_texture) return;
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
