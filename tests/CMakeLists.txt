@@ -10,6 +10,7 @@ add_executable(flowcave_tests
   renderer/test_display_threads.cpp
   core/test_glyph.cpp
   core/test_inflow_texture.cpp
+  core/test_volume_look.cpp
   core/test_illuminated_lines.cpp
   core/test_line_set.cpp
   core/test_moment_oit.cpp
