@@ -42,7 +42,7 @@ struct BenchImplicit {
 std::vector<SurfaceInflow> tornado_paint() {
   std::vector<SurfaceInflow> paint;
   for (std::uint8_t f = 0; f < 4; ++f)
-    paint.push_back({f, inflow_pattern(f < 2 ? "stripes_v" : "stripes_v", 256, 256, f < 2 ? glm::vec4(0.95f, 0.55f, 0.25f, 0.25f) : glm::vec4(0.35f, 0.75f, 0.95f, 0.25f), 8)});
+    paint.push_back({f, inflow_pattern("stripes_v", 256, 256, f < 2 ? glm::vec4(0.95f, 0.55f, 0.25f, 0.25f) : glm::vec4(0.35f, 0.75f, 0.95f, 0.25f), 8)});
   InflowTexture floor = inflow_pattern("stripes_u", 512, 512, {0.95f, 0.55f, 0.2f, 0.7f}, 48);
   apply_stroke(floor, BrushStroke{4, {{0.5f, 0.61f}}, 0.02f, {0.3f, 0.6f, 1.f, 1.f}, PaintMode::Add, 0.9f});
   apply_stroke(floor, BrushStroke{4, {{0.47f, 0.58f}, {0.53f, 0.64f}}, 0.006f, glm::vec4(1.f), PaintMode::Add, 0.9f});

@@ -115,8 +115,9 @@ void validate(const VolumeLook& look) {
   if (!std::isfinite(look.age_from) || !std::isfinite(look.age_to)) throw std::invalid_argument("release age must be finite");
   if (look.age_from >= 0.f && look.age_to < 0.f) throw std::invalid_argument("release age: the end must not be negative");
   if (!look.detail.texels.empty()) {
-    if (look.detail.width < 1 || look.detail.height < 1 || look.detail.texels.size() != std::size_t(look.detail.width) * std::size_t(look.detail.height))
-      throw std::invalid_argument("detail texture does not hold width x height texels");
+    if (look.detail.width < 1 || look.detail.height < 1 || look.detail.width > 2048 || look.detail.height > 2048 ||
+        look.detail.texels.size() != std::size_t(look.detail.width) * std::size_t(look.detail.height))
+      throw std::invalid_argument("detail texture: each side must be 1..2048 and hold width x height texels");
     if (!(look.detail_tiles.x > 0.f && look.detail_tiles.y > 0.f)) throw std::invalid_argument("detail tiles must be positive");
   }
   if (std::uint8_t(look.detail_mode) > std::uint8_t(DetailMode::Over)) throw std::invalid_argument("detail mode out of range");

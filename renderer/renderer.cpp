@@ -191,7 +191,13 @@ void Renderer::draw(const View& v) {
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;
   frame.phase = v.phase;
-  frame.moment_range = moment_depth_range(s.transparent_bounds, v.eye, frame.view_dir, frame.orthographic);
+  const VolumeBuffers* volume = s.volume && s.volume->drawable() ? &*s.volume : nullptr;
+  Bounds transparent_bounds = s.transparent_bounds;
+  if (volume) {  // the moments' depth range covers the volume's box too
+    transparent_bounds.add(volume->origin);
+    transparent_bounds.add(volume->origin + volume->spacing * glm::vec3(volume->dims - 1));
+  }
+  frame.moment_range = moment_depth_range(transparent_bounds, v.eye, frame.view_dir, frame.orthographic);
   frame.color_depth_range = moment_depth_range(s.all_bounds, v.eye, frame.view_dir, frame.orthographic);
   frame.pulse_per_segment = v.pulse_per_segment;
   frame.pixels_per_unit = frame.projection[1][1] * 0.5f * frame.viewport_size.y;
@@ -239,13 +245,6 @@ void Renderer::draw(const View& v) {
   // The normal target directly: the framebuffer's draw buffers may name the colour alone.
   glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
-  const VolumeBuffers* volume = s.volume && s.volume->drawable() ? &*s.volume : nullptr;
-  if (volume) {  // the moments' depth range covers the volume's box too
-    Bounds b = s.transparent_bounds;
-    b.add(volume->origin);
-    b.add(volume->origin + volume->spacing * glm::vec3(volume->dims - 1));
-    frame.moment_range = moment_depth_range(b, v.eye, frame.view_dir, frame.orthographic);
-  }
   const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume};
   const bool opaque_depth = writes_opaque_depth(in);
   s.timer.begin();

@@ -66,9 +66,6 @@ void draw_volume_pass(const PassInputs& in) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
   draw_fullscreen_triangle(in.fullscreen_vao);
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
 }
 
@@ -78,7 +75,7 @@ void draw_volume_segment(const PassInputs& in, GLuint previous_depth, GLuint lay
   sampler(prog, "u_previous_depth", unit::kPreviousDepth, previous_depth);
   sampler(prog, "u_layer_depth", unit::kLayerDepth, layer_depth);
   draw_fullscreen_triangle(in.fullscreen_vao);
-  glDepthMask(GL_TRUE);
+  glDepthMask(GL_TRUE);  // depth peeling goes on with its next layer
   glEnable(GL_DEPTH_TEST);
 }
 

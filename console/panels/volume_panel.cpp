@@ -24,7 +24,7 @@ const std::vector<std::string>& mode_names() {
   return names;
 }
 
-bool table_widgets(PanelContext& c, const char* label, std::optional<OpacityTableSpec>& table) {
+void table_widgets(PanelContext& c, const char* label, std::optional<OpacityTableSpec>& table) {
   bool on = table.has_value();
   ImGui::PushID(label);
   if (ImGui::Checkbox(label, &on)) table = on ? std::optional<OpacityTableSpec>(OpacityTableSpec{}) : std::nullopt;
@@ -38,7 +38,6 @@ bool table_widgets(PanelContext& c, const char* label, std::optional<OpacityTabl
     track(c, std::string(label) + "/cycles");
   }
   ImGui::PopID();
-  return on;
 }
 
 // The (u, v) on `surface` under the mouse in the 3D view, if the ray through it meets it.
