@@ -10,7 +10,7 @@
 //                           {"id": 3, "sphere": {"centre": [...], "radius": r}},
 //                           {"id": 4, "cylinder": {"base": [...], "axis": [...], "radius": r}}],
 //              "max_time": 0 (flow time; 0: 4 box diagonals at the field's mean speed), "max_steps": 4000,
-//              "step": 0.5, "min_step": 0.01, "max_step": 4, "tolerance": 0.001  (cells, RK45),
+//              "step": 0.5, "min_step": 0.01, "max_step": 8, "tolerance": 0.001  (cells, RK45),
 //              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path),
 //              "density": 8  (drawing the volume: opacity per unit length of opaque paint; 0: not drawn),
 //              "animation": {"table": "puffs" | "bands" | "saw" | [opacities], "period": 1, "cycles": 1},

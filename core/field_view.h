@@ -28,11 +28,12 @@ struct FieldView {
 
 enum class SampleStatus : std::uint8_t { Ok, Outside };
 
-// True when p lies in the closed box [origin, upper].
+// True when p lies in the closed box [origin, upper] (false for NaN).
 inline bool inside(const FieldView& f, glm::vec3 p) {
   return p.x >= f.origin.x && p.y >= f.origin.y && p.z >= f.origin.z && p.x <= f.upper.x &&
          p.y <= f.upper.y && p.z <= f.upper.z;
 }
+inline bool inside(const FieldView& f, F4 p) { return all3((p >= f.origin4) & (p <= f.upper4)); }
 
 // Trilinear interpolation at world position p. `use_gradient(gx, gy, gz)` receives the
 // velocity's partial derivatives inside the cell in grid units (dv/dx = gx / spacing.x, ...),
@@ -43,12 +44,9 @@ struct NoGradient {
 };
 inline constexpr NoGradient no_gradient{};
 
+// The interpolation at grid-space position g in [0, dims - 1].
 template <class UseGradient>
-__attribute__((always_inline)) inline SampleStatus sample_with_gradient(const FieldView& f, F4 p, F4& out,
-                                                                        UseGradient&& use_gradient) {
-  const F4 g = (p - f.origin4) * f.inv_spacing4;
-  // Ordered comparisons are false for NaN, so a NaN position fails too.
-  if (!all3((g >= F4{}) & (g <= f.grid_max4))) return SampleStatus::Outside;
+__attribute__((always_inline)) inline void interpolate_at(const FieldView& f, F4 g, F4& out, UseGradient&& use_gradient) {
   const I4 i = truncate_to_int(min4(g, f.cell_max4));  // a point on the upper face uses the last cell
   const F4 t = g - to_float(i);
   const std::int64_t sx = 3, sy = f.stride_y, sz = f.stride_z;
@@ -78,7 +76,22 @@ __attribute__((always_inline)) inline SampleStatus sample_with_gradient(const Fi
   } else {
     interpolate([](const float* q) { return f4(q[0], q[1], q[2]); });  // the last corner: nothing after it
   }
+}
+
+template <class UseGradient>
+__attribute__((always_inline)) inline SampleStatus sample_with_gradient(const FieldView& f, F4 p, F4& out,
+                                                                        UseGradient&& use_gradient) {
+  const F4 g = (p - f.origin4) * f.inv_spacing4;
+  // Ordered comparisons are false for NaN, so a NaN position fails too.
+  if (!all3((g >= F4{}) & (g <= f.grid_max4))) return SampleStatus::Outside;
+  interpolate_at(f, g, out, use_gradient);
   return SampleStatus::Ok;
+}
+
+// At the point of the box nearest p: the field continued outward, constant along each face's
+// normal (a NaN coordinate takes the box's lower bound; callers check their results).
+__attribute__((always_inline)) inline void sample_nearest_inside(const FieldView& f, F4 p, F4& out) {
+  interpolate_at(f, min4(max4((p - f.origin4) * f.inv_spacing4, F4{}), f.grid_max4), out, no_gradient);
 }
 
 __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out) {

@@ -96,7 +96,7 @@ struct ImplicitParams {
   std::optional<std::array<float, 6>> box;  // a superimposed grid's box (lower, upper); default: the field's
   std::vector<TerminationSurface> surfaces;
   // Advection bounds. Steps are in cells of the field (its smallest spacing), RK45 as tracing.
-  float step = 0.5f, min_step = 0.01f, max_step = 4.f, tolerance = 1e-3f;
+  float step = 0.5f, min_step = 0.01f, max_step = 8.f, tolerance = 1e-3f;
   int max_steps = 4000;
   float max_time = 0.f;   // flow time; 0: 4 times the box diagonal over the field's mean speed
   float min_speed = 1e-6f;

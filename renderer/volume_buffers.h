@@ -1,9 +1,10 @@
 #pragma once
 // An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its f, (u, v) and t as 3D
-// textures (f and the flag as one R8UI, nearest; u, v as RG16 and t as R32F, filtered), made
+// textures (u, v, f and a mixed-surfaces flag as one RGBA16, t as R32F, both filtered), made
 // once per scene version; and its look, made again for each style that changes it: the inflow
 // textures as one 2D array with each surface id's layer in a 256-entry table, the opacity
 // tables over t (a 1D array: the paint's, the detail's) and the tileable detail texture.
+#include <array>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -15,10 +16,11 @@
 namespace fc {
 
 struct VolumeBuffers {
-  GlTexture surface, uv, time;  // 3D
+  GlTexture uvf, time;  // 3D
   glm::ivec3 dims{0};
   glm::vec3 origin{0.f}, spacing{1.f};
-  GlTexture inflow_array, layer_of_surface;  // 2D array RGBA16F; 1D R8UI, 0: no texture, else layer + 1
+  GlTexture inflow_array;                    // 2D array RGBA16F
+  std::array<GLint, 256> layer_of_surface{};  // per surface id: 0 no texture, else its layer + 1
   GlTexture tables;                          // 1D array R16F: layer 0 the paint's, 1 the detail's
   GlTexture detail;                          // 2D RGBA8, repeating, mipmapped
   std::vector<SceneStyle::Inflow> inflow_uploaded;

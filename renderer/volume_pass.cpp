@@ -21,7 +21,13 @@ void sampler(GLuint prog, const char* name, GLuint unit, GLuint texture) {
 GLuint use_volume_program(const PassInputs& in, const char* fragment, const std::string& defines) {
   const VolumeBuffers& v = *in.volume;
   const VolumeLook& look = v.look;
-  const GLuint prog = in.programs.get({"fullscreen.vert", fragment}, defines);
+  const bool detail = bool(v.detail);
+  const bool timed = !look.table.values.empty() || look.age_from >= 0.f || (detail && !look.detail_table.values.empty());
+  // The detail mode and whether t is read are compiled in, not uniforms: a rasterizer on the CPU
+  // (llvmpipe) runs both sides of a branch under a mask, so the untaken detail lookups cost as
+  // much as taken ones (there they took two thirds of the march).
+  const std::string look_defines = "#define DETAIL_MODE " + std::to_string(detail ? 1 + int(look.detail_mode) : 0) + "\n#define TIMED " + (timed ? "1" : "0");
+  const GLuint prog = in.programs.get({"fullscreen.vert", fragment}, defines.empty() ? look_defines : defines + "\n" + look_defines);
   set_frame_uniforms(prog, in.frame);
   glUniform4fv(glGetUniformLocation(prog, "u_pixel_to_ndc"), 1, glm::value_ptr(in.frame.pixel_to_ndc));
   const glm::vec3 hi = v.origin + v.spacing * glm::vec3(v.dims - 1);
@@ -38,17 +44,13 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
   const glm::vec4 shift{1.f / look.table.period, look.table.cycles * phase, 1.f / look.detail_table.period, look.detail_table.cycles * phase};
   glUniform4fv(glGetUniformLocation(prog, "u_table_shift"), 1, glm::value_ptr(shift));
   glUniform1f(glGetUniformLocation(prog, "u_age"), release_age(look, phase));
-  const bool detail = bool(v.detail);
-  const bool timed = !look.table.values.empty() || look.age_from >= 0.f || (detail && !look.detail_table.values.empty());
-  glUniform1i(glGetUniformLocation(prog, "u_timed"), timed);
-  glUniform1i(glGetUniformLocation(prog, "u_detail_mode"), detail ? 1 + int(look.detail_mode) : 0);
   glUniform2fv(glGetUniformLocation(prog, "u_detail_tiles"), 1, glm::value_ptr(look.detail_tiles));
   sampler(prog, "u_opaque_depth", unit::kOpaqueDepth, in.targets.depth.get());
-  sampler(prog, "u_surface", unit::kVolumeSurface, v.surface.get());
-  sampler(prog, "u_uv", unit::kVolumeUv, v.uv.get());
+  sampler(prog, "u_uvf", unit::kVolumeUvf, v.uvf.get());
   sampler(prog, "u_time", unit::kVolumeTime, v.time.get());
   sampler(prog, "u_inflow", unit::kInflow, v.inflow_array.get());
-  sampler(prog, "u_layer_of_surface", unit::kInflowLayers, v.layer_of_surface.get());
+  // A uniform array, not a texture: one lookup per sample fewer on the march's hot path.
+  glUniform1iv(glGetUniformLocation(prog, "u_layer_of_surface"), GLsizei(v.layer_of_surface.size()), v.layer_of_surface.data());
   sampler(prog, "u_tables", unit::kVolumeTables, v.tables.get());
   sampler(prog, "u_detail", unit::kVolumeDetail, detail ? v.detail.get() : 0);
   glDisable(GL_DEPTH_TEST);

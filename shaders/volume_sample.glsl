@@ -13,11 +13,10 @@ uniform vec3 u_eye;
 uniform vec3 u_view_dir;
 uniform bool u_orthographic;
 uniform vec2 u_pixel_origin;  // where this target's pixel (0, 0) lies in the whole image
-uniform usampler3D u_surface;  // f (255 where no surface), and whether a neighbour has another f
-uniform sampler3D u_uv;
+uniform sampler3D u_uvf;  // u, v, f / 255 (1 where no surface), and whether a neighbour has another f
 uniform sampler3D u_time;
 uniform sampler2DArray u_inflow;
-uniform usampler1D u_layer_of_surface;  // 0: none, else layer + 1
+uniform int u_layer_of_surface[256];  // 0: none, else layer + 1
 uniform sampler1DArray u_tables;        // opacity over t: layer 0 the paint's, 1 the detail's
 uniform sampler2D u_detail;
 uniform vec3 u_box_lo, u_box_hi;
@@ -26,9 +25,10 @@ uniform float u_step;
 uniform float u_density;
 uniform vec4 u_table_shift;  // per table (paint xy, detail zw): 1 / period, and the shift cycles x phase
 uniform float u_age;         // the release age; negative: none
-uniform int u_detail_mode;   // 0: no detail, 1: replace the paint's colour, 2: over the paint
 uniform vec2 u_detail_tiles;
-uniform bool u_timed;        // the advection time is read: a table, a release age
+// Compiled in (renderer/volume_pass.cpp): DETAIL_MODE 0 no detail, 1 the detail replaces the
+// paint's colour, 2 it goes over the paint; TIMED 1 where the advection time is read (a table,
+// a release age).
 struct VolumeRay {
   vec3 o, d;
   float t0, t1;           // the stretch inside the box
@@ -84,37 +84,48 @@ vec3 texture_coordinate(vec3 p) { return p * u_tc_scale + u_tc_offset; }
 vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
   vec3 tc = texture_coordinate(p);
   ivec3 nearest = clamp(ivec3(tc * u_dims), ivec3(0), ivec3(u_dims) - 1);  // the sample whose texel holds p
-  uvec2 f = texelFetch(u_surface, nearest, 0).rg;
-  if (f.r == 255u) return vec4(0.0);
-  uint layer = texelFetch(u_layer_of_surface, int(f.r), 0).r;
-  if (layer == 0u) return vec4(0.0);
-  // Where the samples about it came from different surfaces, filtering would mix their
-  // parameterizations: the nearest sample's (u, v) and t instead.
-  bool mixed = f.g != 0u;
-  vec2 uv = mixed ? texelFetch(u_uv, nearest, 0).rg : texture(u_uv, tc).rg;
-  vec4 paint = texture(u_inflow, vec3(uv, float(layer - 1u)));
-  if (paint.a <= 0.0 && u_detail_mode != 2) return vec4(0.0);
-  float t = 0.0;
-  if (u_timed) {
-    t = mixed ? texelFetch(u_time, nearest, 0).r : texture(u_time, tc).r;
-    if (u_age >= 0.0 && t > u_age) return vec4(0.0);
-    paint.a *= texture(u_tables, vec2(t * u_table_shift.x - u_table_shift.y, 0.0)).r;
+  vec4 s = textureLod(u_uvf, tc, 0.0);
+  vec2 uv = s.rg;
+  bool mixed = false;
+  // A flag of 0 about p: the eight samples share one f, so the filtered f is it.
+  if (s.a > 0.0) {
+    // Beside another surface: the nearest sample's f, and where filtering would mix two
+    // surfaces' parameterizations, its (u, v) and t too.
+    s = texelFetch(u_uvf, nearest, 0);
+    mixed = s.a > 0.0;
+    if (mixed) uv = s.rg;
   }
-  if (u_detail_mode != 0) {
+  int f = int(s.b * 255.0 + 0.5);
+  if (f == 255) return vec4(0.0);
+  int layer = u_layer_of_surface[f];
+  if (layer == 0) return vec4(0.0);
+  vec4 paint = textureLod(u_inflow, vec3(uv, float(layer - 1)), 0.0);
+#if DETAIL_MODE != 2
+  if (paint.a <= 0.0) return vec4(0.0);
+#endif
+  float t = 0.0;
+#if TIMED
+  t = mixed ? texelFetch(u_time, nearest, 0).r : textureLod(u_time, tc, 0.0).r;
+  if (u_age >= 0.0 && t > u_age) return vec4(0.0);
+  paint.a *= textureLod(u_tables, vec2(t * u_table_shift.x - u_table_shift.y, 0.0), 0.0).r;
+#endif
+#if DETAIL_MODE != 0
+  {
     // The detail's gradients across the pixel: (u, v) a footprint away, across the ray.
     vec3 e1 = normalize(cross(r.d, abs(r.d.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 e2 = cross(r.d, e1);
-    vec2 dx = (texture(u_uv, texture_coordinate(p + footprint * e1)).rg - uv) * u_detail_tiles;
-    vec2 dy = (texture(u_uv, texture_coordinate(p + footprint * e2)).rg - uv) * u_detail_tiles;
+    vec2 dx = (textureLod(u_uvf, texture_coordinate(p + footprint * e1), 0.0).rg - uv) * u_detail_tiles;
+    vec2 dy = (textureLod(u_uvf, texture_coordinate(p + footprint * e2), 0.0).rg - uv) * u_detail_tiles;
     vec4 d = textureGrad(u_detail, uv * u_detail_tiles, dx, dy);
-    d.a *= texture(u_tables, vec2(t * u_table_shift.z - u_table_shift.w, 1.0)).r;
-    if (u_detail_mode == 1) {
-      paint.rgb = mix(paint.rgb, d.rgb, d.a);
-    } else {
-      float a = d.a + paint.a * (1.0 - d.a);
-      paint.rgb = a > 0.0 ? (d.rgb * d.a + paint.rgb * paint.a * (1.0 - d.a)) / a : vec3(0.0);
-      paint.a = a;
-    }
+    d.a *= textureLod(u_tables, vec2(t * u_table_shift.z - u_table_shift.w, 1.0), 0.0).r;
+#if DETAIL_MODE == 1
+    paint.rgb = mix(paint.rgb, d.rgb, d.a);
+#else
+    float a = d.a + paint.a * (1.0 - d.a);
+    paint.rgb = a > 0.0 ? (d.rgb * d.a + paint.rgb * paint.a * (1.0 - d.a)) / a : vec3(0.0);
+    paint.a = a;
+#endif
   }
+#endif
   return paint;
 }

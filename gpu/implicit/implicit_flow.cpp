@@ -60,6 +60,7 @@ ImplicitConfig resolve_implicit(const VectorField& f, const ImplicitParams& p) {
   require(p.min_speed >= 0.f, "min_speed must not be negative");
   require(!p.surfaces.empty(), "no termination surface: every sample would run to the time limit");
   for (std::size_t k = 0; k < p.surfaces.size(); ++k) check_surface(p.surfaces[k], k);
+  const bool other = std::any_of(p.surfaces.begin(), p.surfaces.end(), [](const TerminationSurface& m) { return m.kind != SurfaceKind::Face; });
   const float unit = std::min({f.spacing.x, f.spacing.y, f.spacing.z});
   ImplicitConfig c;
   c.h_min = p.min_step * unit;
@@ -67,6 +68,7 @@ ImplicitConfig resolve_implicit(const VectorField& f, const ImplicitParams& p) {
   c.h = std::clamp(p.step * unit, c.h_min, c.h_max);
   c.tolerance = p.tolerance * unit;
   c.max_steps = p.max_steps;
+  c.other_surfaces = other;
   c.min_speed = p.min_speed;
   c.max_time = p.max_time;
   if (c.max_time == 0.f) {  // four crossings of the box at the field's mean speed

@@ -5,6 +5,7 @@
 // exceptions, no std containers: the same bodies serve the CPU backend and a CUDA kernel.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -22,6 +23,7 @@ struct ImplicitConfig {
   float h = 0.f, h_min = 0.f, h_max = 0.f, tolerance = 0.f;
   float max_time = 0.f, min_speed = 0.f;
   int max_steps = 0;
+  bool other_surfaces = false;  // a surface that is not a box face: steps are tested against it
 };
 
 struct ImplicitSample {
@@ -77,21 +79,77 @@ inline bool first_crossing(const TerminationSurface* surfaces, int n, glm::vec3 
 // round a vortex: its chord misses the arc by 3 % of the radius at the middle).
 inline constexpr int kStepChords = 8;
 
-inline bool first_crossing_on_step(const TerminationSurface* surfaces, int n, F4 p, F4 v, F4 pn, F4 vn, float dt, float t, float max_speed,
-                                   ImplicitSample& out) {
-  bool any = false;
-  for (int k = 0; k < n; ++k) any |= surfaces[k].kind != SurfaceKind::Face;
-  if (!any) return false;
-  const glm::vec3 a = to_vec3(p), b = to_vec3(pn), ta = dt * to_vec3(v), tb = dt * to_vec3(vn);
-  glm::vec3 from = a;
-  for (int c = 1; c <= kStepChords; ++c) {
-    const float s = float(c) / float(kStepChords), s2 = s * s, s3 = s2 * s;
-    const glm::vec3 to = c == kStepChords ? b : (2.f * s3 - 3.f * s2 + 1.f) * a + (s3 - 2.f * s2 + s) * ta + (-2.f * s3 + 3.f * s2) * b + (s3 - s2) * tb;
-    const float chord_dt = -dt / float(kStepChords);
-    if (first_crossing(surfaces, n, from, to, t + float(c - 1) * chord_dt, chord_dt, max_speed, out)) return true;
+// The step's path at s in [0, 1] of its time: the Hermite of its ends p, pn and their tangents
+// ta, tb (the velocities times the step's time).
+inline F4 hermite_at(F4 p, F4 ta, F4 pn, F4 tb, float s) {
+  const float s2 = s * s, s3 = s2 * s;
+  return (2.f * s3 - 3.f * s2 + 1.f) * p + (s3 - 2.f * s2 + s) * ta + (-2.f * s3 + 3.f * s2) * pn + (s3 - s2) * tb;
+}
+
+// Whether the whole path stays in the box: its Bezier control points do, so the curve does.
+inline bool path_stays_inside(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
+  return inside(f, p + (1.f / 3.f) * ta) && inside(f, pn - (1.f / 3.f) * tb) && inside(f, pn);
+}
+
+// The share of the step's time at which its path first leaves the box (2: it does not).
+inline float box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
+  F4 from = p;
+  for (int k = 1; k <= kStepChords; ++k) {
+    const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
+    if (!inside(f, to)) {
+      const F4 q = clip_to_boundary(f, from, to);
+      const float full = length3(to - from);
+      return (float(k - 1) + (full > 0.f ? length3(q - from) / full : 0.f)) / float(kStepChords);
+    }
+    from = to;
+  }
+  return 2.f;
+}
+
+// Where the path of the step from p (inside the box) to pn, taking dt (negative: backward) from
+// flow time t, ends the sample: its first crossing of a surface that is not a face, or the face
+// it leaves the box through (terminated there when that face is a termination surface).
+inline bool ends_on_step(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, F4 p, F4 ta, F4 pn, F4 tb,
+                         bool stays, float dt, float t, float max_speed, ImplicitSample& out) {
+  if (stays && !c.other_surfaces) return false;
+  const float chord_time = -dt / float(kStepChords);
+  F4 from = p;
+  for (int k = 1; k <= kStepChords; ++k) {
+    const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
+    const float at = t + float(k - 1) * chord_time;
+    if (!stays && !inside(f, to)) {
+      const F4 q = clip_to_boundary(f, from, to);
+      const float full = length3(to - from), frac = full > 0.f ? length3(q - from) / full : 0.f;
+      if (!first_crossing(surfaces, n, to_vec3(from), to_vec3(q), at, frac * chord_time, max_speed, out))
+        out = at_boundary(f, surfaces, n, to_vec3(q), at + frac * chord_time, max_speed);
+      return true;
+    }
+    if (c.other_surfaces && first_crossing(surfaces, n, to_vec3(from), to_vec3(to), at, chord_time, max_speed, out)) return true;
     from = to;
   }
   return false;
+}
+
+// x^(1/5) for 5e-4 <= x <= 6e3 (all the step factor needs; powf took a tenth of the advection):
+// the exponent's fifth from the bits, then Newton on y^5 = x, to within 1e-7 relative.
+inline float fifth_root(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 5u + 0x32CCCCCDu;  // 4/5 of the bits of 1.0f
+  float y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int k = 0; k < 3; ++k) {
+    const float y2 = y * y;
+    y = 0.2f * (4.f * y + x / (y2 * y2));
+  }
+  return y;
+}
+
+// The next step over this one for an error err against the tolerance (the classic controller of
+// a 5th-order pair: 0.9 (tolerance / err)^(1/5), between 0.2 and 5).
+inline float step_factor(float tolerance, float err) {
+  if (!(err > 0.f)) return 5.f;
+  return glm::clamp(0.9f * fifth_root(glm::clamp(tolerance / err, 5e-4f, 6e3f)), 0.2f, 5.f);
 }
 
 // One sample's backward path in flight: what a launcher keeps between attempts, so that it can
@@ -153,49 +211,36 @@ inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed
   return !s.done;
 }
 
-// After an attempt of the step dt = -h / speed (the Dormand-Prince outcome): an accepted step
-// moves the lane on (or ends it on a surface, the boundary or a limit); a rejected one shrinks
-// h for the next attempt.
+// After an attempt of the step dt = -h / speed (the Dormand-Prince outcome, its stages outside
+// the box on the field continued outward): an accepted step moves the lane on, or ends it where
+// its path meets a surface or leaves the box, or at a limit; a rejected one shrinks h for the
+// next attempt.
 inline void finish_attempt(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane& s, float speed,
-                           SampleStatus st, F4 pn, F4 vn, float err, bool last_outside) {
-  float dt = -s.h / speed, moved = s.h;  // the step's time (negative) and length
-  bool leaves = false;
-  if (st == SampleStatus::Ok) {
-    if (!std::isfinite(err)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
-    if (err > c.tolerance && s.h > c.h_min) {
-      s.h = glm::max(s.h * glm::max(0.2f, 0.9f * std::pow(c.tolerance / err, 0.2f)), c.h_min);
+                           F4 pn, F4 vn, float err) {
+  if (!std::isfinite(err) || !finite3(pn)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
+  if (err > c.tolerance && s.h > c.h_min) {
+    s.h = glm::max(s.h * step_factor(c.tolerance, err), c.h_min);
+    return;
+  }
+  const float dt = -s.h / speed, moved = s.h;  // the step's time (negative) and length
+  const F4 ta = dt * s.v, tb = dt * vn;
+  const bool stays = path_stays_inside(f, s.p, ta, pn, tb);
+  if (!stays) {
+    // The stages past the boundary sampled the field continued outward, which bends the part
+    // of the path inside as well: a step that leaves early is taken again, cut to end just past
+    // where it left, so that only a sliver of it lies outside.
+    const float exit = box_exit_along_step(f, s.p, ta, pn, tb);
+    if (exit < 0.9f && s.h > c.h_min) {
+      s.h = glm::max(s.h * exit * 1.02f, c.h_min);
       return;
     }
-    const float grow = err > 0.f ? 0.9f * std::pow(c.tolerance / err, 0.2f) : 5.f;
-    s.h = glm::clamp(s.h * glm::min(grow, 5.f), c.h_min, c.h_max);
-  } else if (last_outside) {
-    leaves = true;
-  } else if (s.h > c.h_min) {
-    s.h = glm::max(0.5f * s.h, c.h_min);
-    return;
-  } else {  // at the smallest step a stage still leaves: straight on to the boundary
-    const F4 d = (-1.f / speed) * s.v;
-    const float dist = distance_to_boundary(f, s.p, d);
-    moved = dist < s.h ? dist : s.h;
-    pn = s.p + moved * d;
-    dt = -moved / speed;
-    leaves = dist <= s.h || sample(f, pn, vn) != SampleStatus::Ok;
   }
-  if (!finite3(pn)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
+  s.h = glm::clamp(s.h * step_factor(c.tolerance, err), c.h_min, c.h_max);
   ++s.step;
-  const float step_time = -dt;
   ImplicitSample out;
-  if (leaves) {
-    const F4 q = clip_to_boundary(f, s.p, pn);
-    const float full = length3(pn - s.p), part = length3(q - s.p);
-    const glm::vec3 a = to_vec3(s.p), b = to_vec3(q);
-    const float frac = full > 0.f ? part / full : 0.f;
-    if (!first_crossing(surfaces, n, a, b, s.t, frac * step_time, s.max_speed, out)) out = at_boundary(f, surfaces, n, b, s.t + frac * step_time, s.max_speed);
+  if (ends_on_step(f, c, surfaces, n, s.p, ta, pn, tb, stays, dt, s.t, s.max_speed, out))
     return finish_lane(s, out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
-  }
-  if (first_crossing_on_step(surfaces, n, s.p, s.v, pn, vn, dt, s.t, s.max_speed, out))
-    return finish_lane(s, out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
-  s.t += step_time;
+  s.t -= dt;
   if (s.t > c.max_time) return finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
   // A step that moves far less than asked has met a critical point (as tracing says).
   if (length3(pn - s.p) < 0.1f * moved) return finish_lane(s, not_terminated(ImplicitFlag::CriticalPoint, s.max_speed));
@@ -209,7 +254,7 @@ template <int K>
 inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
   F4 p[K], v[K], pn[K], vn[K];
   float speed[K], dt[K], err[K];
-  bool live[K], last_outside[K];
+  bool live[K], last_outside[K];  // never set: stages outside the box sample its nearest point
   SampleStatus st[K];
   for (int j = 0; j < K; ++j) {
     live[j] = !lanes[j].done && begin_attempt(c, lanes[j], speed[j]);
@@ -217,9 +262,9 @@ inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const Ter
     dt[j] = live[j] ? -lanes[j].h / speed[j] : 0.f;
     err[j] = 0.f;
   }
-  dopri5_lanes<K>(f, p, v, dt, live, pn, vn, err, st, last_outside);
+  dopri5_lanes<K, /*Extend=*/true>(f, p, v, dt, live, pn, vn, err, st, last_outside);
   for (int j = 0; j < K; ++j)
-    if (live[j]) finish_attempt(f, c, surfaces, n, lanes[j], speed[j], st[j], pn[j], vn[j], err[j], last_outside[j]);
+    if (live[j]) finish_attempt(f, c, surfaces, n, lanes[j], speed[j], pn[j], vn[j], err[j]);
 }
 
 inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {

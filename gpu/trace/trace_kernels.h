@@ -87,36 +87,49 @@ inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out)
 // form, dopri5_step). From p with k1 = v(p): on success `out` is the 5th-order point, `k_out`
 // = v(out) (first-same-as-last), `err` the norm of the 5th-4th order difference. `status` is
 // Outside if a stage left the domain; `last_stage_outside` tells whether only the final point
-// (out) did, in which case `out` is still valid.
-template <int K>
+// (out) did, in which case `out` is still valid. With Extend, a stage outside samples the field
+// at its nearest point of the box instead (the field continued outward, constant along each
+// face's normal; a NaN position lands on the box too, and the caller's finiteness check of
+// `out` catches it): every attempt completes, and the caller finds where its path leaves.
+template <bool Extend>
+__attribute__((always_inline)) inline bool stage_sample(const FieldView& f, F4 q, F4& out) {
+  if constexpr (Extend) {
+    sample_nearest_inside(f, q, out);
+    return true;
+  } else {
+    return sample(f, q, out) == SampleStatus::Ok;
+  }
+}
+
+template <int K, bool Extend = false>
 inline void dopri5_lanes(const FieldView& f, const F4* p, const F4* k1, const float* dt, const bool* live, F4* out, F4* k_out, float* err,
                          SampleStatus* status, bool* last_stage_outside) {
   F4 k2[K], k3[K], k4[K], k5[K], k6[K], k7[K];
   bool ok[K];
   for (int j = 0; j < K; ++j) {
     last_stage_outside[j] = false;
-    ok[j] = live[j] && sample(f, p[j] + dt[j] * (0.2f * k1[j]), k2[j]) == SampleStatus::Ok;
+    ok[j] = live[j] && stage_sample<Extend>(f, p[j] + dt[j] * (0.2f * k1[j]), k2[j]);
   }
   for (int j = 0; j < K; ++j)
-    ok[j] = ok[j] && sample(f, p[j] + dt[j] * ((3.f / 40.f) * k1[j] + (9.f / 40.f) * k2[j]), k3[j]) == SampleStatus::Ok;
+    ok[j] = ok[j] && stage_sample<Extend>(f, p[j] + dt[j] * ((3.f / 40.f) * k1[j] + (9.f / 40.f) * k2[j]), k3[j]);
   for (int j = 0; j < K; ++j)
-    ok[j] = ok[j] && sample(f, p[j] + dt[j] * ((44.f / 45.f) * k1[j] - (56.f / 15.f) * k2[j] + (32.f / 9.f) * k3[j]), k4[j]) == SampleStatus::Ok;
+    ok[j] = ok[j] && stage_sample<Extend>(f, p[j] + dt[j] * ((44.f / 45.f) * k1[j] - (56.f / 15.f) * k2[j] + (32.f / 9.f) * k3[j]), k4[j]);
   for (int j = 0; j < K; ++j)
-    ok[j] = ok[j] && sample(f,
-                            p[j] + dt[j] * ((19372.f / 6561.f) * k1[j] - (25360.f / 2187.f) * k2[j] + (64448.f / 6561.f) * k3[j] -
-                                            (212.f / 729.f) * k4[j]),
-                            k5[j]) == SampleStatus::Ok;
+    ok[j] = ok[j] && stage_sample<Extend>(f,
+                                          p[j] + dt[j] * ((19372.f / 6561.f) * k1[j] - (25360.f / 2187.f) * k2[j] + (64448.f / 6561.f) * k3[j] -
+                                                          (212.f / 729.f) * k4[j]),
+                                          k5[j]);
   for (int j = 0; j < K; ++j)
-    ok[j] = ok[j] && sample(f,
-                            p[j] + dt[j] * ((9017.f / 3168.f) * k1[j] - (355.f / 33.f) * k2[j] + (46732.f / 5247.f) * k3[j] +
-                                            (49.f / 176.f) * k4[j] - (5103.f / 18656.f) * k5[j]),
-                            k6[j]) == SampleStatus::Ok;
+    ok[j] = ok[j] && stage_sample<Extend>(f,
+                                          p[j] + dt[j] * ((9017.f / 3168.f) * k1[j] - (355.f / 33.f) * k2[j] + (46732.f / 5247.f) * k3[j] +
+                                                          (49.f / 176.f) * k4[j] - (5103.f / 18656.f) * k5[j]),
+                                          k6[j]);
   for (int j = 0; j < K; ++j) {
     status[j] = SampleStatus::Outside;
     if (!ok[j]) continue;
     out[j] = p[j] + dt[j] * ((35.f / 384.f) * k1[j] + (500.f / 1113.f) * k3[j] + (125.f / 192.f) * k4[j] - (2187.f / 6784.f) * k5[j] +
                              (11.f / 84.f) * k6[j]);
-    if (sample(f, out[j], k7[j]) != SampleStatus::Ok) {
+    if (!stage_sample<Extend>(f, out[j], k7[j])) {
       last_stage_outside[j] = true;
       continue;
     }

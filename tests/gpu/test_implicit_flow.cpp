@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "gpu/implicit/implicit_flow.h"
+#include "gpu/implicit/implicit_kernels.h"
 #include "master/fields/analytic_fields.h"
 
 namespace fc {
@@ -115,6 +116,40 @@ TEST(ImplicitFlow, ARotationEndsOnAHalfPlaneWhereTheGeometryDictates) {
   }
   EXPECT_GT(terminated, 400u);
   EXPECT_GT(left, 20u);
+}
+
+// A rotation about an axis outside the box, so that each circle through it leaves through a
+// face: a backward path, in steps of up to eight cells, ends on the face where its circle meets
+// it, at the circle's own time (the step that leaves is cut on its curve, not its chord).
+TEST(ImplicitFlow, ACurvedPathLeavesThroughTheFaceWhereItsCircleMeetsIt) {
+  const Box box{{0.5f, -0.5f, 0.f}, {1.5f, 0.5f, 0.2f}};
+  const VectorField field = sample_field({33, 33, 3}, box, [](glm::vec3 p) { return glm::vec3(-p.y, p.x, 0.f); });
+  ImplicitParams p;
+  p.surfaces = {face(2, 2)};  // y-: u from x over [0.5, 1.5], v from z
+  const ImplicitVolume vol = compute_implicit_flow(field, p, cpu());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < vol.samples(); ++i) {
+    const glm::vec3 x = vol.position(i);
+    const float r = std::hypot(x.x, x.y), exit_x = std::sqrt(r * r - 0.25f);
+    if (exit_x < 0.55f || r > 1.49f || x.y <= -0.5f) continue;  // circles that meet the face before x+, starting off it
+    SCOPED_TRACE("sample at " + std::to_string(x.x) + " " + std::to_string(x.y));
+    ASSERT_EQ(vol.flag[i], std::uint8_t(ImplicitFlag::Terminated));
+    EXPECT_EQ(vol.surface[i], 2);
+    EXPECT_NEAR(from_unorm16(vol.u[i]), exit_x - 0.5f, 5e-4f);
+    EXPECT_NEAR(from_unorm16(vol.v[i]), x.z / 0.2f, 1e-4f);
+    // Backward (clockwise) from the sample's angle to the exit's, at unit angular speed.
+    EXPECT_NEAR(vol.time[i], std::atan2(x.y, x.x) - std::atan2(-0.5f, exit_x), 5e-4f);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
+}
+
+// The step controller's fifth root, over the range it is used in, against the library's.
+TEST(ImplicitFlow, TheStepFactorsFifthRootIsThePowersOne) {
+  for (float x = 5e-4f; x <= 6e3f; x *= 1.01f) EXPECT_NEAR(fifth_root(x), std::pow(x, 0.2f), 2e-7f * std::pow(x, 0.2f)) << x;
+  EXPECT_FLOAT_EQ(step_factor(1e-3f, 0.f), 5.f);
+  EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e-3f), 0.9f);
+  EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e3f), 0.2f);  // a huge error: the smallest factor
 }
 
 // The same rotation with only a box face to end on: the circles inside never reach it.
