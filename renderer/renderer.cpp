@@ -43,6 +43,7 @@ struct Renderer::State {
   GlVertexArray fullscreen_vao;
   PassTimer timer;
   View last;  // the last view drawn, for capture
+  glm::ivec2 last_origin{0};  // where its image's pixel (0, 0) lies in the target
   glm::mat4 last_projection{1.f};
   glm::vec4 pixel_to_ndc{0.f};  // ndc = (pixel + 0.5) * xy + zw
   GLint max_viewport[2] = {0, 0};  // GL_MAX_VIEWPORT_DIMS, asked once
@@ -141,7 +142,11 @@ void Renderer::draw(const View& v) {
   if (v.moments != 4 && v.moments != 6 && v.moments != 8) throw std::invalid_argument("MBOIT moments must be 4, 6 or 8, not " + std::to_string(v.moments));
   State& s = *state_;
   const int g = v.guard_band;
-  const int tw = v.width + 2 * g, th = v.height + 2 * g;
+  // A tile at an odd offset gets one more pixel on that side, so that its target's 2 x 2 pixel
+  // quads are the whole image's: derivatives (fwidth, a texture's level of detail) are taken
+  // across the same pixels in both.
+  const glm::ivec2 pad(v.image_offset.x & 1, v.image_offset.y & 1);
+  const int tw = v.width + 2 * g + pad.x, th = v.height + 2 * g + pad.y;
   s.current = nullptr;
   for (auto& t : s.targets)
     if (t->width == tw && t->height == th) s.current = t.get();
@@ -152,6 +157,7 @@ void Renderer::draw(const View& v) {
     s.current->resize(tw, th);
   }
   s.last = v;
+  s.last_origin = glm::ivec2(g) + pad;
   const glm::ivec2 full = v.full_size.x > 0 ? v.full_size : glm::ivec2(v.width, v.height);
   if (v.full_size.x > 0 && (v.image_offset.x < 0 || v.image_offset.y < 0 || v.image_offset.x + v.width > full.x || v.image_offset.y + v.height > full.y)) {
     throw std::invalid_argument("view tile is not inside its full image");
@@ -164,9 +170,10 @@ void Renderer::draw(const View& v) {
   const int k = std::max(0, std::min({kClipMargin, (s.max_viewport[0] - full.x - 2 * g) / 2, (s.max_viewport[1] - full.y - 2 * g) / 2}));
   const int m = g + k;  // pixels from the image's edge to the clip planes
   s.last_projection = with_guard_band(v.projection, full.x, full.y, m);
-  // Target pixel i is pixel i + image_offset + k of the full image with its margins.
-  s.pixel_to_ndc = glm::vec4(2.f / float(full.x + 2 * m), 2.f / float(full.y + 2 * m), 2.f * float(v.image_offset.x + k) / float(full.x + 2 * m) - 1.f,
-                             2.f * float(v.image_offset.y + k) / float(full.y + 2 * m) - 1.f);
+  // Target pixel i is pixel i + image_offset + k - pad of the full image with its margins.
+  const glm::ivec2 first = v.image_offset + k - pad;
+  s.pixel_to_ndc = glm::vec4(2.f / float(full.x + 2 * m), 2.f / float(full.y + 2 * m), 2.f * float(first.x) / float(full.x + 2 * m) - 1.f,
+                             2.f * float(first.y) / float(full.y + 2 * m) - 1.f);
 
   FrameUniforms frame;
   frame.projection = s.last_projection;
@@ -186,7 +193,7 @@ void Renderer::draw(const View& v) {
                    (v.exact ? "1" : "0") + "\n";
   frame.exact = v.exact;
   frame.inverse_view_projection = glm::inverse(frame.view_projection);
-  frame.pixel_origin = glm::vec2(v.image_offset + k);
+  frame.pixel_origin = glm::vec2(first);
   frame.pulse_enabled = v.pulse_enabled;
   frame.pulse_width = v.pulse_width;
   frame.pulse = v.pulse;
@@ -238,7 +245,7 @@ void Renderer::draw(const View& v) {
       for (const SurfaceBuffers* b : *list) b->update_planes(planes, v.pulse_enabled && v.pulse_width);
   }
   FrameTargets& t = *s.current;
-  glViewport(-v.image_offset.x - k, -v.image_offset.y - k, full.x + 2 * m, full.y + 2 * m);
+  glViewport(-first.x, -first.y, full.x + 2 * m, full.y + 2 * m);
   const float no_normal[4] = {0, 0, 0, 0};
   const float far_depth = 1.f;
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
@@ -277,19 +284,20 @@ Image Renderer::capture(bool with_depth) const {
   Image img;
   if (!s.current) return img;
   const FrameTargets& t = *s.current;
-  const int g = s.last.guard_band, w = s.last.width, h = s.last.height;
+  const glm::ivec2 o = s.last_origin;
+  const int w = s.last.width, h = s.last.height;
   img.width = w;
   img.height = h;
   img.pixels.resize(std::size_t(w) * std::size_t(h));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   std::vector<glm::vec4> rows(img.pixels.size());
-  glGetTextureSubImage(t.color.get(), 0, g, g, 0, w, h, 1, GL_RGBA, GL_FLOAT, GLsizei(rows.size() * sizeof(glm::vec4)), rows.data());
+  glGetTextureSubImage(t.color.get(), 0, o.x, o.y, 0, w, h, 1, GL_RGBA, GL_FLOAT, GLsizei(rows.size() * sizeof(glm::vec4)), rows.data());
   for (int y = 0; y < h; ++y) {  // GL rows start at the bottom
     std::copy_n(rows.begin() + std::ptrdiff_t(y) * w, w, img.pixels.begin() + std::ptrdiff_t(h - 1 - y) * w);
   }
   if (with_depth) {
     std::vector<float> d(img.pixels.size());
-    glGetTextureSubImage(t.depth.get(), 0, g, g, 0, w, h, 1, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(d.size() * sizeof(float)), d.data());
+    glGetTextureSubImage(t.depth.get(), 0, o.x, o.y, 0, w, h, 1, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(d.size() * sizeof(float)), d.data());
     const glm::mat4 inverse = glm::inverse(s.last_projection);
     img.depth.resize(d.size());
     for (int y = 0; y < h; ++y)
@@ -297,8 +305,8 @@ Image Renderer::capture(bool with_depth) const {
         const float z = d[std::size_t(y) * std::size_t(w) + std::size_t(x)];
         float distance = std::numeric_limits<float>::infinity();
         if (z < 1.f) {
-          const glm::vec4 ndc((float(x + g) + 0.5f) * s.pixel_to_ndc.x + s.pixel_to_ndc.z,
-                              (float(y + g) + 0.5f) * s.pixel_to_ndc.y + s.pixel_to_ndc.w, 2.f * z - 1.f, 1.f);
+          const glm::vec4 ndc((float(x + o.x) + 0.5f) * s.pixel_to_ndc.x + s.pixel_to_ndc.z,
+                              (float(y + o.y) + 0.5f) * s.pixel_to_ndc.y + s.pixel_to_ndc.w, 2.f * z - 1.f, 1.f);
           const glm::vec4 p = inverse * ndc;
           distance = glm::length(glm::vec3(p) / p.w);
         }
@@ -322,7 +330,7 @@ void Renderer::present(unsigned framebuffer, unsigned draw_buffer, const glm::iv
   glUseProgram(copy);
   glBindTextureUnit(unit::kCopySource, s.current->color.get());
   glUniform1i(glGetUniformLocation(copy, "u_source"), unit::kCopySource);
-  glUniform2i(glGetUniformLocation(copy, "u_source_offset"), s.last.guard_band - vp.x, s.last.guard_band - vp.y);
+  glUniform2i(glGetUniformLocation(copy, "u_source_offset"), s.last_origin.x - vp.x, s.last_origin.y - vp.y);
   draw_fullscreen_triangle(s.fullscreen_vao.get());
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glEnable(GL_DEPTH_TEST);
@@ -332,15 +340,15 @@ void Renderer::present(unsigned framebuffer, unsigned draw_buffer, const glm::iv
 void Renderer::copy_color_to(unsigned texture) const {
   const State& s = *state_;
   if (!s.current) return;
-  const int g = s.last.guard_band;
-  glCopyImageSubData(s.current->color.get(), GL_TEXTURE_2D, 0, g, g, 0, texture, GL_TEXTURE_2D, 0, 0, 0, 0, s.last.width, s.last.height, 1);
+  const glm::ivec2 o = s.last_origin;
+  glCopyImageSubData(s.current->color.get(), GL_TEXTURE_2D, 0, o.x, o.y, 0, texture, GL_TEXTURE_2D, 0, 0, 0, 0, s.last.width, s.last.height, 1);
 }
 
 void Renderer::blit_to(unsigned framebuffer, int width, int height) const {
   const State& s = *state_;
   if (!s.current) return;
-  const int g = s.last.guard_band;
-  glBlitNamedFramebuffer(s.current->fbo.get(), framebuffer, g, g, g + s.last.width, g + s.last.height, 0, 0, width, height,
+  const glm::ivec2 o = s.last_origin;
+  glBlitNamedFramebuffer(s.current->fbo.get(), framebuffer, o.x, o.y, o.x + s.last.width, o.y + s.last.height, 0, 0, width, height,
                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 

@@ -23,7 +23,8 @@ inline constexpr GLuint kLineShading = 14;   // illuminated lines' shading textu
 inline constexpr GLuint kStripes = 15;       // a flow surface's streamline stripes (shaders/stripes.glsl)
 // The implicit flow volume's programs (renderer/volume_pass.cpp), beside kOpaqueDepth, the MBOIT
 // moments (kMomentB0, kMoments, kMomentsExtra) and depth peeling's kPreviousDepth.
-inline constexpr GLuint kVolumeUvf = 1;      // (u, v), f and the mixed flag per sample
+inline constexpr GLuint kVolumeSurface = 1;  // f and the mixed flag per sample
+inline constexpr GLuint kVolumeUv = 2;       // (u, v) per sample
 inline constexpr GLuint kVolumeTime = 6;     // t per sample
 inline constexpr GLuint kInflow = 7;         // the inflow textures, one layer per surface
 inline constexpr GLuint kVolumeTables = 13;  // the opacity tables over t

@@ -66,15 +66,12 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
   b.origin = v.origin;
   b.spacing = v.spacing;
   const std::size_t n = v.samples();
-  // One RGBA16 texture, filtered: u, v, f / 255 (f 255 for the samples that did not terminate)
-  // and whether a sample within one step on any axis has another f. Where the filtered flag is
-  // 0, none of the eight samples about the point is beside another surface, so all eight have
-  // the same f and one lookup gives f and the filtered (u, v); elsewhere the shader reads the
-  // nearest sample, whose flag tells whether filtering would mix two surfaces' (u, v) and t.
-  std::vector<std::uint8_t> f(n);
-  for (std::size_t i = 0; i < n; ++i) f[i] = v.flag[i] == 0 ? v.surface[i] : kNoSurface;
-  const std::vector<std::uint16_t> u = filled(v, v.u), w = filled(v, v.v);
-  std::vector<std::uint16_t> uvf(4 * n);
+  // f (255 for the samples that did not terminate) and whether a sample within one step on any
+  // axis has another f, nearest; u and v filtered. Where the nearest sample is beside another
+  // surface, filtering would mix two surfaces' parameterizations: the shader reads its own
+  // (u, v) and t instead, by filtering at its texel's centre (one lookup either way).
+  std::vector<std::uint8_t> f(2 * n);
+  for (std::size_t i = 0; i < n; ++i) f[2 * i] = v.flag[i] == 0 ? v.surface[i] : kNoSurface;
   const glm::ivec3 d = v.dims;
   for (int z = 0; z < d.z; ++z)
     for (int y = 0; y < d.y; ++y)
@@ -83,14 +80,15 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
         bool mixed = false;
         for (int c = 0; c < 27 && !mixed; ++c) {
           const glm::ivec3 q = glm::clamp(glm::ivec3(x + c % 3 - 1, y + (c / 3) % 3 - 1, z + c / 9 - 1), glm::ivec3(0), d - 1);
-          mixed = f[(std::size_t(q.z) * std::size_t(d.y) + std::size_t(q.y)) * std::size_t(d.x) + std::size_t(q.x)] != f[i];
+          mixed = f[2 * ((std::size_t(q.z) * std::size_t(d.y) + std::size_t(q.y)) * std::size_t(d.x) + std::size_t(q.x))] != f[2 * i];
         }
-        uvf[4 * i] = u[i];
-        uvf[4 * i + 1] = w[i];
-        uvf[4 * i + 2] = std::uint16_t(f[i] * 257u);  // f / 255, exactly, as a normalized 16-bit value
-        uvf[4 * i + 3] = mixed ? 65535 : 0;
+        f[2 * i + 1] = mixed ? 1 : 0;
       }
-  b.uvf = texture_3d(GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, v.dims, uvf.data(), GL_LINEAR);
+  b.surface = texture_3d(GL_RG8UI, GL_RG_INTEGER, GL_UNSIGNED_BYTE, v.dims, f.data(), GL_NEAREST);
+  const std::vector<std::uint16_t> u = filled(v, v.u), w = filled(v, v.v);
+  std::vector<std::uint16_t> uv(2 * n);
+  for (std::size_t i = 0; i < n; ++i) uv[2 * i] = u[i], uv[2 * i + 1] = w[i];
+  b.uv = texture_3d(GL_RG16, GL_RG, GL_UNSIGNED_SHORT, v.dims, uv.data(), GL_LINEAR);
   b.time = texture_3d(GL_R32F, GL_RED, GL_FLOAT, v.dims, filled(v, v.time).data(), GL_LINEAR);
   return b;
 }
@@ -107,7 +105,7 @@ void VolumeBuffers::set_look(const std::vector<SceneStyle::Inflow>& inflow, cons
   int w = 1, h = 1;
   for (const SceneStyle::Inflow& f : inflow) w = std::max(w, f.texture.width), h = std::max(h, f.texture.height);
   GlTexture array = GlTexture::create_texture(GL_TEXTURE_2D_ARRAY);
-  glTextureStorage3D(array.get(), 1, GL_RGBA16F, w, h, GLsizei(inflow.size()));
+  glTextureStorage3D(array.get(), 1, GL_RGBA8, w, h, GLsizei(inflow.size()));
   layer_of_surface.fill(0);
   for (std::size_t k = 0; k < inflow.size(); ++k) {
     const InflowTexture& t = inflow[k].texture;

@@ -1,8 +1,9 @@
 #pragma once
 // An implicit flow volume on the GPU (implicit-flow-volumes paper §5): its f, (u, v) and t as 3D
-// textures (u, v, f and a mixed-surfaces flag as one RGBA16, t as R32F, both filtered), made
-// once per scene version; and its look, made again for each style that changes it: the inflow
-// textures as one 2D array with each surface id's layer in a 256-entry table, the opacity
+// textures (f and a mixed-surfaces flag as one RG8UI, nearest; u, v as RG16 and t as R32F,
+// filtered), made once per scene version; and its look, made again for each style that changes
+// it: the inflow textures as one 2D array of 8 bits a channel (as the paper's hardware had them;
+// the master paints in float) with each surface id's layer in a 256-entry table, the opacity
 // tables over t (a 1D array: the paint's, the detail's) and the tileable detail texture.
 #include <array>
 #include <vector>
@@ -16,11 +17,11 @@
 namespace fc {
 
 struct VolumeBuffers {
-  GlTexture uvf, time;  // 3D
+  GlTexture surface, uv, time;  // 3D
   glm::ivec3 dims{0};
   glm::vec3 origin{0.f}, spacing{1.f};
-  GlTexture inflow_array;                    // 2D array RGBA16F
-  std::array<GLint, 256> layer_of_surface{};  // per surface id: 0 no texture, else its layer + 1
+  GlTexture inflow_array;                    // 2D array RGBA8
+  std::array<GLint, 256> layer_of_surface{};  // per surface id: 0 no texture (always for 255), else its layer + 1
   GlTexture tables;                          // 1D array R16F: layer 0 the paint's, 1 the detail's
   GlTexture detail;                          // 2D RGBA8, repeating, mipmapped
   std::vector<SceneStyle::Inflow> inflow_uploaded;

@@ -29,7 +29,6 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
   const std::string look_defines = "#define DETAIL_MODE " + std::to_string(detail ? 1 + int(look.detail_mode) : 0) + "\n#define TIMED " + (timed ? "1" : "0");
   const GLuint prog = in.programs.get({"fullscreen.vert", fragment}, defines.empty() ? look_defines : defines + "\n" + look_defines);
   set_frame_uniforms(prog, in.frame);
-  glUniform4fv(glGetUniformLocation(prog, "u_pixel_to_ndc"), 1, glm::value_ptr(in.frame.pixel_to_ndc));
   const glm::vec3 hi = v.origin + v.spacing * glm::vec3(v.dims - 1);
   glUniform3fv(glGetUniformLocation(prog, "u_box_lo"), 1, glm::value_ptr(v.origin));
   glUniform3fv(glGetUniformLocation(prog, "u_box_hi"), 1, glm::value_ptr(hi));
@@ -46,11 +45,13 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
   glUniform1f(glGetUniformLocation(prog, "u_age"), release_age(look, phase));
   glUniform2fv(glGetUniformLocation(prog, "u_detail_tiles"), 1, glm::value_ptr(look.detail_tiles));
   sampler(prog, "u_opaque_depth", unit::kOpaqueDepth, in.targets.depth.get());
-  sampler(prog, "u_uvf", unit::kVolumeUvf, v.uvf.get());
+  sampler(prog, "u_surface", unit::kVolumeSurface, v.surface.get());
+  sampler(prog, "u_uv", unit::kVolumeUv, v.uv.get());
   sampler(prog, "u_time", unit::kVolumeTime, v.time.get());
   sampler(prog, "u_inflow", unit::kInflow, v.inflow_array.get());
-  // A uniform array, not a texture: one lookup per sample fewer on the march's hot path.
-  glUniform1iv(glGetUniformLocation(prog, "u_layer_of_surface"), GLsizei(v.layer_of_surface.size()), v.layer_of_surface.data());
+  // A uniform array, not a texture: one lookup per sample fewer on the march's hot path; four
+  // to a vector, so 256 uniform components however a driver pads arrays of scalars.
+  glUniform4iv(glGetUniformLocation(prog, "u_layer_of_surface"), GLsizei(v.layer_of_surface.size() / 4), v.layer_of_surface.data());
   sampler(prog, "u_tables", unit::kVolumeTables, v.tables.get());
   sampler(prog, "u_detail", unit::kVolumeDetail, detail ? v.detail.get() : 0);
   glDisable(GL_DEPTH_TEST);

@@ -8,15 +8,16 @@
 // shifted with the phase (§5.2), cut at the release age, and combined with the tileable detail
 // texture (§5.3). Needs the frame uniforms (renderer/pass_state.cpp).
 uniform mat4 u_inverse_view_projection;
-uniform vec4 u_pixel_to_ndc;  // target pixel -> NDC: (pixel + 0.5) * xy + zw
 uniform vec3 u_eye;
 uniform vec3 u_view_dir;
 uniform bool u_orthographic;
-uniform vec2 u_pixel_origin;  // where this target's pixel (0, 0) lies in the whole image
-uniform sampler3D u_uvf;  // u, v, f / 255 (1 where no surface), and whether a neighbour has another f
+uniform vec2 u_viewport_size;  // of the whole image, its guard band and clip margin included
+uniform vec2 u_pixel_origin;   // where this target's pixel (0, 0) lies in it (whole pixels)
+uniform usampler3D u_surface;  // f (255 where no surface), and whether a neighbour has another f
+uniform sampler3D u_uv;
 uniform sampler3D u_time;
 uniform sampler2DArray u_inflow;
-uniform int u_layer_of_surface[256];  // 0: none, else layer + 1
+uniform ivec4 u_layer_of_surface[64];  // per f, four to an entry: 0 none (always for f 255), else layer + 1
 uniform sampler1DArray u_tables;        // opacity over t: layer 0 the paint's, 1 the detail's
 uniform sampler2D u_detail;
 uniform vec3 u_box_lo, u_box_hi;
@@ -36,7 +37,9 @@ struct VolumeRay {
   float offset;           // the samples lie at (k + offset) x step
 };
 
-vec2 pixel_ndc(vec2 frag) { return frag * u_pixel_to_ndc.xy + u_pixel_to_ndc.zw; }
+// From the pixel's place in the whole image (whole numbers + 0.5: exact), so that a tile's rays
+// are bit for bit the whole image's (shaders/exact_fragment.glsl does the same).
+vec2 pixel_ndc(vec2 frag) { return (frag + u_pixel_origin) * (2.0 / u_viewport_size) - 1.0; }
 
 vec3 unproject(vec2 ndc, float z) {
   vec4 p = u_inverse_view_projection * vec4(ndc, z, 1.0);
@@ -84,28 +87,22 @@ vec3 texture_coordinate(vec3 p) { return p * u_tc_scale + u_tc_offset; }
 vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
   vec3 tc = texture_coordinate(p);
   ivec3 nearest = clamp(ivec3(tc * u_dims), ivec3(0), ivec3(u_dims) - 1);  // the sample whose texel holds p
-  vec4 s = textureLod(u_uvf, tc, 0.0);
-  vec2 uv = s.rg;
-  bool mixed = false;
-  // A flag of 0 about p: the eight samples share one f, so the filtered f is it.
-  if (s.a > 0.0) {
-    // Beside another surface: the nearest sample's f, and where filtering would mix two
-    // surfaces' parameterizations, its (u, v) and t too.
-    s = texelFetch(u_uvf, nearest, 0);
-    mixed = s.a > 0.0;
-    if (mixed) uv = s.rg;
-  }
-  int f = int(s.b * 255.0 + 0.5);
-  if (f == 255) return vec4(0.0);
-  int layer = u_layer_of_surface[f];
+  uvec2 f = texelFetch(u_surface, nearest, 0).rg;
+  int layer = u_layer_of_surface[f.r >> 2u][f.r & 3u];
   if (layer == 0) return vec4(0.0);
+  // Where the samples about it came from different surfaces, filtering would mix their
+  // parameterizations: the nearest sample's (u, v) and t instead, filtered at its texel's
+  // centre, so that either way it is one lookup and no branch (a CPU rasterizer runs both
+  // sides of one).
+  vec3 at = f.g != 0u ? (vec3(nearest) + 0.5) / u_dims : tc;
+  vec2 uv = textureLod(u_uv, at, 0.0).rg;
   vec4 paint = textureLod(u_inflow, vec3(uv, float(layer - 1)), 0.0);
 #if DETAIL_MODE != 2
   if (paint.a <= 0.0) return vec4(0.0);
 #endif
   float t = 0.0;
 #if TIMED
-  t = mixed ? texelFetch(u_time, nearest, 0).r : textureLod(u_time, tc, 0.0).r;
+  t = textureLod(u_time, at, 0.0).r;
   if (u_age >= 0.0 && t > u_age) return vec4(0.0);
   paint.a *= textureLod(u_tables, vec2(t * u_table_shift.x - u_table_shift.y, 0.0), 0.0).r;
 #endif
@@ -114,8 +111,8 @@ vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
     // The detail's gradients across the pixel: (u, v) a footprint away, across the ray.
     vec3 e1 = normalize(cross(r.d, abs(r.d.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 e2 = cross(r.d, e1);
-    vec2 dx = (textureLod(u_uvf, texture_coordinate(p + footprint * e1), 0.0).rg - uv) * u_detail_tiles;
-    vec2 dy = (textureLod(u_uvf, texture_coordinate(p + footprint * e2), 0.0).rg - uv) * u_detail_tiles;
+    vec2 dx = (textureLod(u_uv, texture_coordinate(p + footprint * e1), 0.0).rg - uv) * u_detail_tiles;
+    vec2 dy = (textureLod(u_uv, texture_coordinate(p + footprint * e2), 0.0).rg - uv) * u_detail_tiles;
     vec4 d = textureGrad(u_detail, uv * u_detail_tiles, dx, dy);
     d.a *= textureLod(u_tables, vec2(t * u_table_shift.z - u_table_shift.w, 1.0), 0.0).r;
 #if DETAIL_MODE == 1

@@ -183,6 +183,24 @@ foreach(check ${full_res_checks})
   add_test(NAME cli.check_frustum_full_${name} COMMAND ${fc} check-frustum ${full_scene} --display ${wall} ${options})
   set_tests_properties(cli.check_frustum_full_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true" TIMEOUT 300)
 endforeach()
+# With implicit flow volumes (the rays are each pixel's of the whole image, its samples anchored
+# in the world): alone, with exact transparency; inside an MBOIT stream tube whose stripes need
+# derivatives (a tile at an odd offset keeps the whole image's 2 x 2 quads); with the animated
+# dual texture. The turned wall's odd tiles put them at odd offsets.
+set(implicit_checks
+    "volume_exact|tornado_implicit_box.json|${turned}|--tile-resolution 161x91 --transparency exact"
+    "stream_tube_stripes|stream_surfaces.json|${turned}|--tile-resolution 161x91"
+    "dual_texture|dual_texture.json|${wall3x2}|--tile-resolution 160x90")
+foreach(check ${implicit_checks})
+  string(REPLACE "|" ";" parts "${check}")
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  list(GET parts 2 wall)
+  list(GET parts 3 options)
+  separate_arguments(options)
+  add_test(NAME cli.check_frustum_implicit_${name} COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/${scene} --display ${wall} ${options})
+  set_tests_properties(cli.check_frustum_implicit_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
+endforeach()
 add_test(NAME cli.check_frustum_needs_a_wall COMMAND ${fc} check-frustum --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json)
 set_tests_properties(cli.check_frustum_needs_a_wall PROPERTIES PASS_REGULAR_EXPRESSION "needs a display with a \"wall\"")
 add_test(NAME cli.check_frustum_bad_display COMMAND ${fc} check-frustum --display ${scratch}/no_such_display.json)
