@@ -164,6 +164,11 @@ set_tests_properties(cli.check_frustum_without_guard_band_says_so PROPERTIES PAS
 set(full_scene --field tornado --dims 32 --seeds 120 --max-steps 150)
 set(turned ${PROJECT_SOURCE_DIR}/tests/data/wall4x3_turned.json)
 set(wall3x2 ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json)
+# A check-frustum test that passes when the stitched tiles match the whole wall.
+function(add_frustum_check name)
+  add_test(NAME cli.check_frustum_${name} COMMAND ${fc} check-frustum ${ARGN})
+  set_tests_properties(cli.check_frustum_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true" TIMEOUT 300)
+endfunction()
 set(full_res_checks
     "wall3x2_mboit_outlines_focus|${wall3x2}|--outlines --sigma 60 --focus length>=0.3"
     "wall3x2_mboit8|${wall3x2}|--sigma 60 --moments 8"
@@ -180,27 +185,16 @@ foreach(check ${full_res_checks})
   list(GET parts 1 wall)
   list(GET parts 2 options)
   separate_arguments(options)
-  add_test(NAME cli.check_frustum_full_${name} COMMAND ${fc} check-frustum ${full_scene} --display ${wall} ${options})
-  set_tests_properties(cli.check_frustum_full_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true" TIMEOUT 300)
+  add_frustum_check(full_${name} ${full_scene} --display ${wall} ${options})
 endforeach()
 # With implicit flow volumes (the rays are each pixel's of the whole image, its samples anchored
 # in the world): alone, with exact transparency; inside an MBOIT stream tube whose stripes need
 # derivatives (a tile at an odd offset keeps the whole image's 2 x 2 quads); with the animated
 # dual texture. The turned wall's odd tiles put them at odd offsets.
-set(implicit_checks
-    "volume_exact|tornado_implicit_box.json|${turned}|--tile-resolution 161x91 --transparency exact"
-    "stream_tube_stripes|stream_surfaces.json|${turned}|--tile-resolution 161x91"
-    "dual_texture|dual_texture.json|${wall3x2}|--tile-resolution 160x90")
-foreach(check ${implicit_checks})
-  string(REPLACE "|" ";" parts "${check}")
-  list(GET parts 0 name)
-  list(GET parts 1 scene)
-  list(GET parts 2 wall)
-  list(GET parts 3 options)
-  separate_arguments(options)
-  add_test(NAME cli.check_frustum_implicit_${name} COMMAND ${fc} check-frustum --scene ${PROJECT_SOURCE_DIR}/config/scenes/${scene} --display ${wall} ${options})
-  set_tests_properties(cli.check_frustum_implicit_${name} PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
-endforeach()
+set(scenes ${PROJECT_SOURCE_DIR}/config/scenes)
+add_frustum_check(implicit_volume_exact --scene ${scenes}/tornado_implicit_box.json --display ${turned} --tile-resolution 161x91 --transparency exact)
+add_frustum_check(implicit_stream_tube_stripes --scene ${scenes}/stream_surfaces.json --display ${turned} --tile-resolution 161x91)
+add_frustum_check(implicit_dual_texture --scene ${scenes}/dual_texture.json --display ${wall3x2} --tile-resolution 160x90)
 add_test(NAME cli.check_frustum_needs_a_wall COMMAND ${fc} check-frustum --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json)
 set_tests_properties(cli.check_frustum_needs_a_wall PROPERTIES PASS_REGULAR_EXPRESSION "needs a display with a \"wall\"")
 add_test(NAME cli.check_frustum_bad_display COMMAND ${fc} check-frustum --display ${scratch}/no_such_display.json)
