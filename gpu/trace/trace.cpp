@@ -50,7 +50,7 @@ TraceConfig resolve(const VectorField& f, const TraceParams& p) {
 
 TraceResult trace_lines(const VectorField& field, const std::vector<glm::vec3>& seeds,
                         const TraceParams& params, const Backend& backend,
-                        const ProgressFn& progress) {
+                        const ProgressFn& progress, TraceForm form) {
   validate(field, /*allow_non_finite=*/true);
   const TraceConfig config = resolve(field, params);
   const std::int64_t n = std::int64_t(seeds.size());
@@ -75,7 +75,7 @@ TraceResult trace_lines(const VectorField& field, const std::vector<glm::vec3>& 
     const std::int64_t bn = std::min(batch, n - b0);
     ProgressFn batch_progress;
     if (progress) batch_progress = [&](std::int64_t done, std::int64_t) { progress(b0 + done, n); };
-    trace_seeds_cpu(backend, view(field), config, params.direction, seeds.data() + b0, bn, slots, batch_progress);
+    trace_seeds_cpu(backend, view(field), config, params.direction, seeds.data() + b0, bn, slots, batch_progress, form);
 
     // Stream compaction (count, scan, write): lines of at least two points, in seed order.
     const std::size_t line0 = out.seed_of_line.size();

@@ -12,6 +12,7 @@
 #include "core/vector_field.h"
 #include "gpu/backend/backend.h"
 #include "core/trace_params.h"
+#include "gpu/trace/trace_kernels.h"
 
 namespace fc {
 
@@ -26,8 +27,9 @@ struct TraceResult {
 // Traces one line per seed. Lines with fewer than two vertices are dropped (seed_of_line tells
 // which seed each kept line came from). Throws std::invalid_argument for bad parameters or an
 // invalid field. Per-vertex attributes are computed separately (compute_curve_attributes).
+// `form`: the CPU's lockstep lanes, or the plain per-seed form a GPU thread runs (the same lines).
 TraceResult trace_lines(const VectorField& field, const std::vector<glm::vec3>& seeds,
                         const TraceParams& params, const Backend& backend,
-                        const ProgressFn& progress = {});
+                        const ProgressFn& progress = {}, TraceForm form = TraceForm::Lanes);
 
 }  // namespace fc

@@ -60,10 +60,13 @@ void trace_chunk(const FieldView& f, const TraceConfig& c, Direction direction, 
 
 void trace_seeds_cpu(const Backend& backend, const FieldView& field, const TraceConfig& config,
                      Direction direction, const glm::vec3* seeds, std::int64_t count,
-                     const SlotView& slots, const ProgressFn& progress) {
+                     const SlotView& slots, const ProgressFn& progress, TraceForm form) {
   backend.pool().run(
       count, 512,
-      [&](std::int64_t begin, std::int64_t end) { trace_chunk(field, config, direction, seeds, slots, begin, end); },
+      [&](std::int64_t begin, std::int64_t end) {
+        if (form == TraceForm::Lanes) return trace_chunk(field, config, direction, seeds, slots, begin, end);
+        for (std::int64_t i = begin; i < end; ++i) trace_one_seed(field, config, direction, seeds, slots, i);
+      },
       progress);
 }
 

@@ -443,4 +443,31 @@ inline void finish_particle(const SlotView& slots, std::int64_t i, const Particl
   }
 }
 
+// How a launcher runs the element functions: kLanes particles in lockstep per CPU thread (the
+// fast CPU path), or one seed at a time, its particles one after the other (the plain form a GPU
+// thread runs; on the CPU it checks that both forms give the same lines).
+enum class TraceForm : std::uint8_t { Lanes, Plain };
+
+// The plain form for seed i: its line in its slot, as the lockstep lanes leave it.
+inline void trace_one_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds, const SlotView& slots,
+                           std::int64_t i) {
+  Particle parts[2];
+  const int n = start_seed(f, c, direction, seeds, slots, i, parts);
+  for (int k = 0; k < n; ++k) {
+    Particle& s = parts[k];
+    while (!s.done) {
+      if (c.integrator == Integrator::Rk4) {
+        switch (c.frame) {
+          case FrameMode::None: advance_rk4<1, FrameMode::None>(f, c, &s); break;
+          case FrameMode::Linearized: advance_rk4<1, FrameMode::Linearized>(f, c, &s); break;
+          case FrameMode::Companion: advance_rk4<1, FrameMode::Companion>(f, c, &s); break;
+        }
+      } else {
+        advance_rk45(f, c, s);
+      }
+    }
+    finish_particle(slots, i, s);
+  }
+}
+
 }  // namespace fc

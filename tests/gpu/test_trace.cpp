@@ -225,5 +225,38 @@ TEST(Trace, ResultDoesNotDependOnThreadCount) {
   EXPECT_EQ(a.lines, b.lines);
 }
 
+// The plain per-seed form (what a GPU thread runs) traces the lines the CPU's lockstep lanes do,
+// bit for bit: RK4 with each frame mode and RK45, in each direction, on the tornado with seeds
+// that leave the box, stall and run to the step limit.
+TEST(Trace, ThePlainPerSeedFormEqualsTheLockstepLanes) {
+  const VectorField f = tornado_field({24, 24, 24});
+  std::vector<glm::vec3> seeds;
+  for (int i = 0; i < 97; ++i) seeds.push_back({0.03f + 0.0097f * float(i), 0.5f + 0.3f * std::sin(0.7f * float(i)), 0.02f + 0.0099f * float(i)});
+  seeds.push_back({2.f, 2.f, 2.f});  // outside: no line either way
+  for (Integrator integrator : {Integrator::Rk4, Integrator::Rk45})
+    for (FrameMode frame : {FrameMode::None, FrameMode::Linearized, FrameMode::Companion})
+      for (Direction direction : {Direction::Forward, Direction::Backward, Direction::Both}) {
+        if (integrator == Integrator::Rk45 && frame == FrameMode::Linearized) continue;  // RK45 frames are Companion
+        SCOPED_TRACE("integrator " + std::to_string(int(integrator)) + ", frame " + std::to_string(int(frame)) + ", direction " +
+                     std::to_string(int(direction)));
+        TraceParams p;
+        p.integrator = integrator;
+        p.frame = frame;
+        p.direction = direction;
+        p.max_steps = 200;
+        const TraceResult lanes = trace_lines(f, seeds, p, cpu(), {}, TraceForm::Lanes);
+        const TraceResult plain = trace_lines(f, seeds, p, cpu(), {}, TraceForm::Plain);
+        ASSERT_GT(lanes.lines.line_count(), 80u);
+        EXPECT_EQ(plain.lines, lanes.lines);
+        EXPECT_EQ(plain.seed_of_line, lanes.seed_of_line);
+        EXPECT_EQ(plain.seeds_outside, 1u);
+        ASSERT_EQ(plain.ends.size(), lanes.ends.size());
+        for (std::size_t l = 0; l < plain.ends.size(); ++l) {
+          EXPECT_EQ(plain.ends[l].start, lanes.ends[l].start) << l;
+          EXPECT_EQ(plain.ends[l].end, lanes.ends[l].end) << l;
+        }
+      }
+}
+
 }  // namespace
 }  // namespace fc
