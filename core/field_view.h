@@ -29,24 +29,23 @@ struct FieldView {
 enum class SampleStatus : std::uint8_t { Ok, Outside };
 
 // True when p lies in the closed box [origin, upper] (false for NaN).
-inline bool inside(const FieldView& f, glm::vec3 p) {
+FC_HOST_DEVICE inline bool inside(const FieldView& f, glm::vec3 p) {
   return p.x >= f.origin.x && p.y >= f.origin.y && p.z >= f.origin.z && p.x <= f.upper.x &&
          p.y <= f.upper.y && p.z <= f.upper.z;
 }
-inline bool inside(const FieldView& f, F4 p) { return all3((p >= f.origin4) & (p <= f.upper4)); }
+FC_HOST_DEVICE inline bool inside(const FieldView& f, F4 p) { return all3((p >= f.origin4) & (p <= f.upper4)); }
 
 // Trilinear interpolation at world position p. `use_gradient(gx, gy, gz)` receives the
 // velocity's partial derivatives inside the cell in grid units (dv/dx = gx / spacing.x, ...),
-// computed from the same eight corners; pass no_gradient when they are not needed (the compiler
+// computed from the same eight corners; pass NoGradient{} when they are not needed (the compiler
 // then drops them). A NaN position counts as outside.
 struct NoGradient {
-  void operator()(F4, F4, F4) const {}
+  FC_HOST_DEVICE void operator()(F4, F4, F4) const {}
 };
-inline constexpr NoGradient no_gradient{};
 
 // The interpolation at grid-space position g in [0, dims - 1].
 template <class UseGradient>
-__attribute__((always_inline)) inline void interpolate_at(const FieldView& f, F4 g, F4& out, UseGradient&& use_gradient) {
+FC_HOST_DEVICE __attribute__((always_inline)) inline void interpolate_at(const FieldView& f, F4 g, F4& out, UseGradient&& use_gradient) {
   const I4 i = truncate_to_int(min4(g, f.cell_max4));  // a point on the upper face uses the last cell
   const F4 t = g - to_float(i);
   const std::int64_t sx = 3, sy = f.stride_y, sz = f.stride_z;
@@ -66,6 +65,10 @@ __attribute__((always_inline)) inline void interpolate_at(const FieldView& f, F4
     const F4 ex0 = e00 + fy * (e10 - e00), ex1 = e01 + fy * (e11 - e01);
     use_gradient(ex0 + fz * (ex1 - ex0), dy0 + fz * (dy1 - dy0), dz);
   };
+#if defined(__CUDACC__)
+  // Three loads: a 16-byte read at 12-byte strides is misaligned on a GPU.
+  interpolate([](const float* q) { return f4(q[0], q[1], q[2]); });
+#else
   if (index < f.wide_limit) {
     // Each corner as one 16-byte load: x, y, z and the next sample's x (ignored).
     interpolate([](const float* q) {
@@ -76,10 +79,11 @@ __attribute__((always_inline)) inline void interpolate_at(const FieldView& f, F4
   } else {
     interpolate([](const float* q) { return f4(q[0], q[1], q[2]); });  // the last corner: nothing after it
   }
+#endif
 }
 
 template <class UseGradient>
-__attribute__((always_inline)) inline SampleStatus sample_with_gradient(const FieldView& f, F4 p, F4& out,
+FC_HOST_DEVICE __attribute__((always_inline)) inline SampleStatus sample_with_gradient(const FieldView& f, F4 p, F4& out,
                                                                         UseGradient&& use_gradient) {
   const F4 g = (p - f.origin4) * f.inv_spacing4;
   // Ordered comparisons are false for NaN, so a NaN position fails too.
@@ -90,16 +94,16 @@ __attribute__((always_inline)) inline SampleStatus sample_with_gradient(const Fi
 
 // At the point of the box nearest p: the field continued outward, constant along each face's
 // normal (a NaN coordinate takes the box's lower bound; callers check their results).
-__attribute__((always_inline)) inline void sample_nearest_inside(const FieldView& f, F4 p, F4& out) {
-  interpolate_at(f, min4(max4((p - f.origin4) * f.inv_spacing4, F4{}), f.grid_max4), out, no_gradient);
+FC_HOST_DEVICE __attribute__((always_inline)) inline void sample_nearest_inside(const FieldView& f, F4 p, F4& out) {
+  interpolate_at(f, min4(max4((p - f.origin4) * f.inv_spacing4, F4{}), f.grid_max4), out, NoGradient{});
 }
 
-__attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out) {
-  return sample_with_gradient(f, p, out, no_gradient);
+FC_HOST_DEVICE __attribute__((always_inline)) inline SampleStatus sample(const FieldView& f, F4 p, F4& out) {
+  return sample_with_gradient(f, p, out, NoGradient{});
 }
 
 // With the world-space gradient: gradient[a] = dv/dx_a.
-inline SampleStatus sample(const FieldView& f, F4 p, F4& out, F4* gradient) {
+FC_HOST_DEVICE inline SampleStatus sample(const FieldView& f, F4 p, F4& out, F4* gradient) {
   return sample_with_gradient(f, p, out, [&](F4 gx, F4 gy, F4 gz) {
     gradient[0] = gx * f.inv_spacing[0];
     gradient[1] = gy * f.inv_spacing[1];
@@ -108,9 +112,9 @@ inline SampleStatus sample(const FieldView& f, F4 p, F4& out, F4* gradient) {
 }
 
 // The gradient applied to d: (J d) = sum_a d_a dv/dx_a.
-inline F4 apply_gradient(const F4* gradient, F4 d) { return d[0] * gradient[0] + d[1] * gradient[1] + d[2] * gradient[2]; }
+FC_HOST_DEVICE inline F4 apply_gradient(const F4* gradient, F4 d) { return d[0] * gradient[0] + d[1] * gradient[1] + d[2] * gradient[2]; }
 
-inline SampleStatus sample(const FieldView& f, glm::vec3 p, glm::vec3& out) {
+FC_HOST_DEVICE inline SampleStatus sample(const FieldView& f, glm::vec3 p, glm::vec3& out) {
   F4 o;
   const SampleStatus s = sample(f, f4(p), o);
   if (s == SampleStatus::Ok) out = to_vec3(o);
@@ -118,7 +122,7 @@ inline SampleStatus sample(const FieldView& f, glm::vec3 p, glm::vec3& out) {
 }
 
 // p clamped into the domain box.
-inline F4 clamp_to_domain(const FieldView& f, F4 p) { return min4(max4(p, f.origin4), f.upper4); }
-inline glm::vec3 clamp_to_domain(const FieldView& f, glm::vec3 p) { return to_vec3(clamp_to_domain(f, f4(p))); }
+FC_HOST_DEVICE inline F4 clamp_to_domain(const FieldView& f, F4 p) { return min4(max4(p, f.origin4), f.upper4); }
+FC_HOST_DEVICE inline glm::vec3 clamp_to_domain(const FieldView& f, glm::vec3 p) { return to_vec3(clamp_to_domain(f, f4(p))); }
 
 }  // namespace fc

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/host_device.h"
 #include "core/implicit_params.h"
 
 namespace fc {
@@ -25,27 +26,27 @@ inline constexpr float kTwoPi = 6.28318530717958647692f;
 
 // An orthonormal basis of the plane perpendicular to unit n (the disc's and the cylinder's
 // angle origin): e1 along the world axis least aligned with n, made perpendicular.
-inline void disc_basis(glm::vec3 n, glm::vec3& e1, glm::vec3& e2) {
+FC_HOST_DEVICE inline void disc_basis(glm::vec3 n, glm::vec3& e1, glm::vec3& e2) {
   const glm::vec3 a = glm::abs(n);
   const glm::vec3 axis = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0) : a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
   e1 = glm::normalize(axis - glm::dot(axis, n) * n);
   e2 = glm::cross(n, e1);
 }
 
-inline float turn_of(float y, float x) {  // atan2 as a fraction of a turn in [0, 1), 0 at -x
+FC_HOST_DEVICE inline float turn_of(float y, float x) {  // atan2 as a fraction of a turn in [0, 1), 0 at -x
   const float t = std::atan2(y, x) / kTwoPi + 0.5f;
   return t >= 1.f ? 0.f : t;
 }
 
 // Plane crossing of a -> b with signed distances da, db: s of the first touch.
-inline float plane_crossing(float da, float db) {
+FC_HOST_DEVICE inline float plane_crossing(float da, float db) {
   if (da == 0.f) return 0.f;
   if ((da > 0.f) == (db > 0.f) && db != 0.f) return 2.f;
   return da / (da - db);
 }
 
 // Smallest root in [0, 1] of A s^2 + B s + C (C: the start's value; 0 means on the surface).
-inline float first_root(float A, float B, float C) {
+FC_HOST_DEVICE inline float first_root(float A, float B, float C) {
   if (C == 0.f) return 0.f;
   if (std::fabs(A) < 1e-30f) {
     if (B == 0.f) return 2.f;
@@ -65,7 +66,7 @@ inline float first_root(float A, float B, float C) {
 }
 
 // Rectangle, disc, sphere or cylinder (faces are the domain's boundary: see advect_sample).
-inline SurfaceHit hit_surface(const TerminationSurface& m, glm::vec3 a, glm::vec3 b) {
+FC_HOST_DEVICE inline SurfaceHit hit_surface(const TerminationSurface& m, glm::vec3 a, glm::vec3 b) {
   SurfaceHit h;
   const glm::vec3 d = b - a;
   switch (m.kind) {
@@ -115,14 +116,14 @@ inline SurfaceHit hit_surface(const TerminationSurface& m, glm::vec3 a, glm::vec
 }
 
 // (u, v) of a point on face `face` of the box [lo, hi].
-inline void face_uv(int face, glm::vec3 p, glm::vec3 lo, glm::vec3 hi, float& u, float& v) {
+FC_HOST_DEVICE inline void face_uv(int face, glm::vec3 p, glm::vec3 lo, glm::vec3 hi, float& u, float& v) {
   const int axis = face / 2, a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
   u = glm::clamp((p[a1] - lo[a1]) / (hi[a1] - lo[a1]), 0.f, 1.f);
   v = glm::clamp((p[a2] - lo[a2]) / (hi[a2] - lo[a2]), 0.f, 1.f);
 }
 
 // The face of the box [lo, hi] a boundary point p lies on (the nearest).
-inline int face_of(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
+FC_HOST_DEVICE inline int face_of(glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
   int best = 0;
   float nearest = 3.4e38f;
   for (int a = 0; a < 3; ++a) {

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/field_view.h"
+#include "core/host_device.h"
 #include "core/implicit_params.h"
 #include "core/implicit_volume.h"
 #include "core/surface_hit.h"
@@ -34,7 +35,7 @@ struct ImplicitSample {
 
 // A path that reached the box's boundary at q (t: its time there): terminated when the face it
 // is on is a termination surface.
-inline ImplicitSample at_boundary(const FieldView& f, const TerminationSurface* surfaces, int n, glm::vec3 q, float t, float max_speed) {
+FC_HOST_DEVICE inline ImplicitSample at_boundary(const FieldView& f, const TerminationSurface* surfaces, int n, glm::vec3 q, float t, float max_speed) {
   ImplicitSample out;
   out.time = t;
   out.max_speed = max_speed;
@@ -50,7 +51,7 @@ inline ImplicitSample at_boundary(const FieldView& f, const TerminationSurface* 
   return out;
 }
 
-inline ImplicitSample not_terminated(ImplicitFlag flag, float max_speed) {
+FC_HOST_DEVICE inline ImplicitSample not_terminated(ImplicitFlag flag, float max_speed) {
   ImplicitSample out;
   out.flag = flag;
   out.max_speed = max_speed;
@@ -59,7 +60,7 @@ inline ImplicitSample not_terminated(ImplicitFlag flag, float max_speed) {
 
 // The first crossing of segment a -> b (taking `dt` of flow time from time t) with the
 // surfaces that are not faces.
-inline bool first_crossing(const TerminationSurface* surfaces, int n, glm::vec3 a, glm::vec3 b, float t, float dt, float max_speed,
+FC_HOST_DEVICE inline bool first_crossing(const TerminationSurface* surfaces, int n, glm::vec3 a, glm::vec3 b, float t, float dt, float max_speed,
                            ImplicitSample& out) {
   SurfaceHit best;
   int which = -1;
@@ -81,18 +82,18 @@ inline constexpr int kStepChords = 8;
 
 // The step's path at s in [0, 1] of its time: the Hermite of its ends p, pn and their tangents
 // ta, tb (the velocities times the step's time).
-inline F4 hermite_at(F4 p, F4 ta, F4 pn, F4 tb, float s) {
+FC_HOST_DEVICE inline F4 hermite_at(F4 p, F4 ta, F4 pn, F4 tb, float s) {
   const float s2 = s * s, s3 = s2 * s;
   return (2.f * s3 - 3.f * s2 + 1.f) * p + (s3 - 2.f * s2 + s) * ta + (-2.f * s3 + 3.f * s2) * pn + (s3 - s2) * tb;
 }
 
 // Whether the whole path stays in the box: its Bezier control points do, so the curve does.
-inline bool path_stays_inside(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
+FC_HOST_DEVICE inline bool path_stays_inside(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
   return inside(f, p + (1.f / 3.f) * ta) && inside(f, pn - (1.f / 3.f) * tb) && inside(f, pn);
 }
 
 // The share of the step's time at which its path first leaves the box (2: it does not).
-inline float box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
+FC_HOST_DEVICE inline float box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
   F4 from = p;
   for (int k = 1; k <= kStepChords; ++k) {
     const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
@@ -109,7 +110,7 @@ inline float box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) 
 // Where the path of the step from p (inside the box) to pn, taking dt (negative: backward) from
 // flow time t, ends the sample: its first crossing of a surface that is not a face, or the face
 // it leaves the box through (terminated there when that face is a termination surface).
-inline bool ends_on_step(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, F4 p, F4 ta, F4 pn, F4 tb,
+FC_HOST_DEVICE inline bool ends_on_step(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, F4 p, F4 ta, F4 pn, F4 tb,
                          bool stays, float dt, float t, float max_speed, ImplicitSample& out) {
   if (stays && !c.other_surfaces) return false;
   const float chord_time = -dt / float(kStepChords);
@@ -132,7 +133,7 @@ inline bool ends_on_step(const FieldView& f, const ImplicitConfig& c, const Term
 
 // x^(1/5) for 5e-4 <= x <= 6e3 (all the step factor needs; powf took a tenth of the advection):
 // the exponent's fifth from the bits, then Newton on y^5 = x, to within 1e-7 relative.
-inline float fifth_root(float x) {
+FC_HOST_DEVICE inline float fifth_root(float x) {
   std::uint32_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   bits = bits / 5u + 0x32CCCCCDu;  // 4/5 of the bits of 1.0f
@@ -147,7 +148,7 @@ inline float fifth_root(float x) {
 
 // The next step over this one for an error err against the tolerance (the classic controller of
 // a 5th-order pair: 0.9 (tolerance / err)^(1/5), between 0.2 and 5).
-inline float step_factor(float tolerance, float err) {
+FC_HOST_DEVICE inline float step_factor(float tolerance, float err) {
   if (!(err > 0.f)) return 5.f;
   return glm::clamp(0.9f * fifth_root(glm::clamp(tolerance / err, 5e-4f, 6e3f)), 0.2f, 5.f);
 }
@@ -163,14 +164,14 @@ struct ImplicitLane {
   ImplicitSample result;
 };
 
-inline void finish_lane(ImplicitLane& s, const ImplicitSample& result) {
+FC_HOST_DEVICE inline void finish_lane(ImplicitLane& s, const ImplicitSample& result) {
   s.result = result;
   s.done = true;
 }
 
 // One sample: backward along the flow from p0 until a termination surface (§3). Samples on a
 // face that is one, where the flow comes in through it, are terminated there at time 0.
-inline ImplicitLane start_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
+FC_HOST_DEVICE inline ImplicitLane start_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
   ImplicitLane s;
   s.p = f4(p0);
   s.h = c.h;
@@ -199,7 +200,7 @@ inline ImplicitLane start_sample(const FieldView& f, const ImplicitConfig& c, co
 }
 
 // Before an attempt: false (and the lane done) at the step limit, a stall or a NaN.
-inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed) {
+FC_HOST_DEVICE inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed) {
   if (s.step >= c.max_steps) {
     finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
     return false;
@@ -215,7 +216,7 @@ inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed
 // the box on the field continued outward): an accepted step moves the lane on, or ends it where
 // its path meets a surface or leaves the box, or at a limit; a rejected one shrinks h for the
 // next attempt.
-inline void finish_attempt(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane& s, float speed,
+FC_HOST_DEVICE inline void finish_attempt(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane& s, float speed,
                            F4 pn, F4 vn, float err) {
   if (!std::isfinite(err) || !finite3(pn)) return finish_lane(s, not_terminated(ImplicitFlag::InvalidField, s.max_speed));
   if (err > c.tolerance && s.h > c.h_min) {
@@ -251,7 +252,7 @@ inline void finish_attempt(const FieldView& f, const ImplicitConfig& c, const Te
 // One attempt for each of K lanes, the field samples interleaved across them (K = 1: the plain
 // per-sample form of a GPU thread).
 template <int K>
-inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
+FC_HOST_DEVICE inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
   F4 p[K], v[K], pn[K], vn[K];
   float speed[K], dt[K], err[K];
   bool live[K], last_outside[K];  // never set: stages outside the box sample its nearest point
@@ -267,7 +268,7 @@ inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const Ter
     if (live[j]) finish_attempt(f, c, surfaces, n, lanes[j], speed[j], pn[j], vn[j], err[j]);
 }
 
-inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
+FC_HOST_DEVICE inline ImplicitSample advect_sample(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, glm::vec3 p0) {
   ImplicitLane s = start_sample(f, c, surfaces, n, p0);
   while (!s.done) advance_lanes<1>(f, c, surfaces, n, &s);
   return s.result;

@@ -42,7 +42,7 @@ struct DirectionResult {
 
 // The point where segment p->q (p inside, q outside) leaves the domain box, placed exactly on
 // the face it crosses.
-inline F4 clip_to_boundary(const FieldView& f, F4 p, F4 q) {
+FC_HOST_DEVICE inline F4 clip_to_boundary(const FieldView& f, F4 p, F4 q) {
   float s = 1.f;
   int axis = -1;
   float face = 0.f;
@@ -63,7 +63,7 @@ inline F4 clip_to_boundary(const FieldView& f, F4 p, F4 q) {
 }
 
 // Distance from p (inside) along unit direction d to the domain boundary.
-inline float distance_to_boundary(const FieldView& f, F4 p, F4 d) {
+FC_HOST_DEVICE inline float distance_to_boundary(const FieldView& f, F4 p, F4 d) {
   float s = 3.4e38f;
   for (int a = 0; a < 3; ++a) {
     if (d[a] > 0.f) s = glm::min(s, (f.upper[a] - p[a]) / d[a]);
@@ -73,7 +73,7 @@ inline float distance_to_boundary(const FieldView& f, F4 p, F4 d) {
 }
 
 // Classic RK4 from p with k1 = v(p) already known.
-inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out) {
+FC_HOST_DEVICE inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out) {
   F4 k2, k3, k4;
   if (sample(f, p + (0.5f * dt) * k1, k2) != SampleStatus::Ok) return SampleStatus::Outside;
   if (sample(f, p + (0.5f * dt) * k2, k3) != SampleStatus::Ok) return SampleStatus::Outside;
@@ -92,7 +92,7 @@ inline SampleStatus rk4_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out)
 // face's normal; a NaN position lands on the box too, and the caller's finiteness check of
 // `out` catches it): every attempt completes, and the caller finds where its path leaves.
 template <bool Extend>
-__attribute__((always_inline)) inline bool stage_sample(const FieldView& f, F4 q, F4& out) {
+FC_HOST_DEVICE __attribute__((always_inline)) inline bool stage_sample(const FieldView& f, F4 q, F4& out) {
   if constexpr (Extend) {
     sample_nearest_inside(f, q, out);
     return true;
@@ -102,7 +102,7 @@ __attribute__((always_inline)) inline bool stage_sample(const FieldView& f, F4 q
 }
 
 template <int K, bool Extend = false>
-inline void dopri5_lanes(const FieldView& f, const F4* p, const F4* k1, const float* dt, const bool* live, F4* out, F4* k_out, float* err,
+FC_HOST_DEVICE inline void dopri5_lanes(const FieldView& f, const F4* p, const F4* k1, const float* dt, const bool* live, F4* out, F4* k_out, float* err,
                          SampleStatus* status, bool* last_stage_outside) {
   F4 k2[K], k3[K], k4[K], k5[K], k6[K], k7[K];
   bool ok[K];
@@ -141,30 +141,30 @@ inline void dopri5_lanes(const FieldView& f, const F4* p, const F4* k1, const fl
   }
 }
 
-inline SampleStatus dopri5_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out, F4& k_out, float& err, bool& last_stage_outside) {
+FC_HOST_DEVICE inline SampleStatus dopri5_step(const FieldView& f, F4 p, F4 k1, float dt, F4& out, F4& k_out, float& err, bool& last_stage_outside) {
   const bool live = true;
   SampleStatus status;
   dopri5_lanes<1>(f, &p, &k1, &dt, &live, &out, &k_out, &err, &status, &last_stage_outside);
   return status;
 }
 
-inline F4 normalize3(F4 v) { return v / splat(length3(v)); }
+FC_HOST_DEVICE inline F4 normalize3(F4 v) { return v / splat(length3(v)); }
 
 // Any unit vector perpendicular to t (|t| > 0).
-inline F4 any_perpendicular(F4 t) {
+FC_HOST_DEVICE inline F4 any_perpendicular(F4 t) {
   const float ax = std::fabs(t[0]), ay = std::fabs(t[1]), az = std::fabs(t[2]);
   const F4 e = ax <= ay && ax <= az ? f4(1, 0, 0) : ay <= az ? f4(0, 1, 0) : f4(0, 0, 1);
   return normalize3(cross3(t, e));
 }
 
 // n made perpendicular to the unit tangent t (parallel transport's projection step).
-inline F4 transport_normal(F4 n, F4 t) {
+FC_HOST_DEVICE inline F4 transport_normal(F4 n, F4 t) {
   const F4 m = n - dot3(n, t) * t;
   const float l = length3(m);
   return l > 1e-6f ? m / splat(l) : any_perpendicular(t);
 }
 
-inline F4 unit_or(F4 v, F4 fallback) {
+FC_HOST_DEVICE inline F4 unit_or(F4 v, F4 fallback) {
   const float l = length3(v);
   return l > 0.f ? v / splat(l) : fallback;
 }
@@ -184,7 +184,7 @@ struct Particle {
   bool done = false;
 };
 
-inline Particle start_direction(const FieldView& f, const TraceConfig& c, F4 p0, F4 v0, F4 n0, float sign,
+FC_HOST_DEVICE inline Particle start_direction(const FieldView& f, const TraceConfig& c, F4 p0, F4 v0, F4 n0, float sign,
                                 LineCursor out) {
   Particle s;
   s.p = p0;
@@ -201,26 +201,26 @@ inline Particle start_direction(const FieldView& f, const TraceConfig& c, F4 p0,
   return s;
 }
 
-inline void emit(Particle& s, F4 point) {
+FC_HOST_DEVICE inline void emit(Particle& s, F4 point) {
   ++s.r.points;
   s.out.positions[s.r.points * s.out.stride] = to_vec3(point);
   if (s.out.normals) s.out.normals[s.r.points * s.out.stride] = to_vec3(s.n);
 }
 
-inline void stop(Particle& s, StopReason why) {
+FC_HOST_DEVICE inline void stop(Particle& s, StopReason why) {
   s.r.reason = why;
   s.done = true;
 }
 
 // Ends the line at `point` (on the boundary, or at max_length).
-inline void end_at(Particle& s, F4 point, StopReason why) {
+FC_HOST_DEVICE inline void end_at(Particle& s, F4 point, StopReason why) {
   if (s.out.normals) s.n = transport_normal(s.n, unit_or(point - s.p, unit_or(s.v, s.n)));
   if (length3(point - s.p) > 0.f) emit(s, point);
   stop(s, why);
 }
 
 // Before a step: false (and the particle stopped) at max_steps, NaN or below min_speed.
-inline bool begin_step(const TraceConfig& c, Particle& s, float& speed) {
+FC_HOST_DEVICE inline bool begin_step(const TraceConfig& c, Particle& s, float& speed) {
   if (s.step >= c.max_steps) {
     stop(s, StopReason::MaxSteps);
     return false;
@@ -233,7 +233,7 @@ inline bool begin_step(const TraceConfig& c, Particle& s, float& speed) {
 
 // A stage left the domain: end with an Euler step to the boundary, or, when the boundary is
 // further than a step, take that Euler step. Returns false when the line ended.
-inline bool euler_toward_boundary(const FieldView& f, Particle& s, float speed, F4& pn) {
+FC_HOST_DEVICE inline bool euler_toward_boundary(const FieldView& f, Particle& s, float speed, F4& pn) {
   const F4 d = (s.sign / speed) * s.v;
   const float dist = distance_to_boundary(f, s.p, d);
   if (dist <= s.h) {
@@ -247,7 +247,7 @@ inline bool euler_toward_boundary(const FieldView& f, Particle& s, float speed, 
 // After the integrator moved the particle to pn (vn = v(pn) unless `leaves`), with the frame
 // offset carried to `frame_dir` when `frame_ok` (companion minus pn, or the linearized
 // offset): the bookkeeping every integrator shares.
-inline void complete_step(const FieldView& f, const TraceConfig& c, Particle& s, F4 pn, F4 vn,
+FC_HOST_DEVICE inline void complete_step(const FieldView& f, const TraceConfig& c, Particle& s, F4 pn, F4 vn,
                           bool leaves, bool frame_ok, F4 frame_dir) {
   ++s.step;
   if (!finite3(pn)) return stop(s, StopReason::InvalidField);
@@ -286,11 +286,11 @@ inline void complete_step(const FieldView& f, const TraceConfig& c, Particle& s,
 // FrameMode::Linearized the frame offset d rides along: m_i = J(stage i) d_i, the same RK4
 // weights, gradients from the stage samples themselves.
 template <int K, FrameMode M>
-inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lanes) {
+FC_HOST_DEVICE inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lanes) {
   constexpr bool lin = M == FrameMode::Linearized, comp = M == FrameMode::Companion;
   float dt[K], speed[K];
   bool live[K], ok[K], cok[K];
-  F4 k2[K], k3[K], k4[K], pn[K], vn[K], q1[K], q2[K], q3[K], q4[K], qn[K];
+  F4 k2[K]{}, k3[K]{}, k4[K]{}, pn[K]{}, vn[K]{}, q1[K]{}, q2[K]{}, q3[K]{}, q4[K]{}, qn[K]{};  // set before use where ok (zeroed for the compiler)
   // Linearized: J(stage) applied to the stage's offset, straight from the stage sample.
   auto jd = [&f](F4 d, F4& m) {
     const F4 dg = d * f.inv_spacing4;
@@ -358,7 +358,7 @@ inline void advance_rk4(const FieldView& f, const TraceConfig& c, Particle* lane
 // One adaptive Dormand-Prince step (the step length shrinks until the error is within
 // tolerance, then grows for the next step); the frame always uses a real companion here (RK4
 // with the same dt), whatever the frame mode.
-inline void advance_rk45(const FieldView& f, const TraceConfig& c, Particle& s) {
+FC_HOST_DEVICE inline void advance_rk45(const FieldView& f, const TraceConfig& c, Particle& s) {
   float speed;
   if (s.done || !begin_step(c, s, speed)) return;
   F4 pn, vn{};
@@ -407,7 +407,7 @@ struct SlotView {
 // Writes seed i into the middle of its slot and returns its particles: backward points go to
 // the left of mid (nearest first), forward ones to the right, so the slot holds the joined line
 // in order. Returns the number of particles (0: seed outside the domain, already recorded).
-inline int start_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds,
+FC_HOST_DEVICE inline int start_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds,
                       const SlotView& slots, std::int64_t i, Particle out[2]) {
   const F4 p0 = f4(seeds[i]);
   F4 v0;
@@ -433,7 +433,7 @@ inline int start_seed(const FieldView& f, const TraceConfig& c, Direction direct
 }
 
 // Records a finished particle of seed i in its slot.
-inline void finish_particle(const SlotView& slots, std::int64_t i, const Particle& s) {
+FC_HOST_DEVICE inline void finish_particle(const SlotView& slots, std::int64_t i, const Particle& s) {
   slots.count[i] += s.r.points;
   if (s.sign < 0.f) {
     slots.first[i] -= s.r.points;
@@ -449,7 +449,7 @@ inline void finish_particle(const SlotView& slots, std::int64_t i, const Particl
 enum class TraceForm : std::uint8_t { Lanes, Plain };
 
 // The plain form for seed i: its line in its slot, as the lockstep lanes leave it.
-inline void trace_one_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds, const SlotView& slots,
+FC_HOST_DEVICE inline void trace_one_seed(const FieldView& f, const TraceConfig& c, Direction direction, const glm::vec3* seeds, const SlotView& slots,
                            std::int64_t i) {
   Particle parts[2];
   const int n = start_seed(f, c, direction, seeds, slots, i, parts);
