@@ -1,8 +1,12 @@
 // The element functions the CUDA backend will launch (issue 18), compiled for the device: the
 // tracer's plain per-seed form and the implicit flow's per-sample advection, each as the body of
-// a kernel with one thread per element. CTest compiles this with nvcc where it is found
+// a kernel with one thread per element; the extrusion, traveled-distance and curve-attribute
+// kernel headers are parsed as device code too. CTest compiles this with nvcc where it is found
 // (cuda.kernels_compile), so a kernel body that stops compiling for the GPU fails CI even on a
 // machine without one; the launchers and their tests on a device come with the backend.
+#include "gpu/attributes/curve_attributes_kernels.h"
+#include "gpu/distance/traveled_distance_kernels.h"
+#include "gpu/extrude/extrude_kernels.h"
 #include "gpu/implicit/implicit_kernels.h"
 #include "gpu/trace/trace_kernels.h"
 
