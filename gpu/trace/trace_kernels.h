@@ -290,7 +290,12 @@ FC_HOST_DEVICE inline void advance_rk4(const FieldView& f, const TraceConfig& c,
   constexpr bool lin = M == FrameMode::Linearized, comp = M == FrameMode::Companion;
   float dt[K], speed[K];
   bool live[K], ok[K], cok[K];
-  F4 k2[K]{}, k3[K]{}, k4[K]{}, pn[K]{}, vn[K]{}, q1[K]{}, q2[K]{}, q3[K]{}, q4[K]{}, qn[K]{};  // set before use where ok (zeroed for the compiler)
+  F4 k2[K], k3[K], k4[K], pn[K], vn[K], q1[K], q2[K], q3[K], q4[K], qn[K];
+  if constexpr (K == 1) {
+    // Every read is behind its lane's ok, which GCC cannot see through in the one-lane form
+    // (it warns); zeroing the eight-lane form's arrays on every step would cost 5 % of tracing.
+    k2[0] = k3[0] = k4[0] = pn[0] = vn[0] = q1[0] = q2[0] = q3[0] = q4[0] = qn[0] = F4{};
+  }
   // Linearized: J(stage) applied to the stage's offset, straight from the stage sample.
   auto jd = [&f](F4 d, F4& m) {
     const F4 dg = d * f.inv_spacing4;
