@@ -92,40 +92,50 @@ FC_HOST_DEVICE inline bool path_stays_inside(const FieldView& f, F4 p, F4 ta, F4
   return inside(f, p + (1.f / 3.f) * ta) && inside(f, pn - (1.f / 3.f) * tb) && inside(f, pn);
 }
 
-// The share of the step's time at which its path first leaves the box (2: it does not).
-FC_HOST_DEVICE inline float box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
+// Where the step's path first leaves the box: on chord `chord` (1..kStepChords; 0: it does not
+// leave), at q on the face, `share` of the way along that chord.
+struct BoxExit {
+  int chord = 0;
+  float share = 0.f;
+  F4 q{};
+  FC_HOST_DEVICE float step_share() const { return (float(chord - 1) + share) / float(kStepChords); }  // of the step's time
+};
+
+FC_HOST_DEVICE inline BoxExit box_exit_along_step(const FieldView& f, F4 p, F4 ta, F4 pn, F4 tb) {
   F4 from = p;
   for (int k = 1; k <= kStepChords; ++k) {
     const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
     if (!inside(f, to)) {
-      const F4 q = clip_to_boundary(f, from, to);
+      BoxExit e;
+      e.chord = k;
+      e.q = clip_to_boundary(f, from, to);
       const float full = length3(to - from);
-      return (float(k - 1) + (full > 0.f ? length3(q - from) / full : 0.f)) / float(kStepChords);
+      e.share = full > 0.f ? length3(e.q - from) / full : 0.f;
+      return e;
     }
     from = to;
   }
-  return 2.f;
+  return {};
 }
 
 // Where the path of the step from p (inside the box) to pn, taking dt (negative: backward) from
-// flow time t, ends the sample: its first crossing of a surface that is not a face, or the face
-// it leaves the box through (terminated there when that face is a termination surface).
+// flow time t and leaving the box at `exit`, ends the sample: its first crossing of a surface
+// that is not a face, or the face it leaves through (terminated there when that face is a
+// termination surface).
 FC_HOST_DEVICE inline bool ends_on_step(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, F4 p, F4 ta, F4 pn, F4 tb,
-                         bool stays, float dt, float t, float max_speed, ImplicitSample& out) {
-  if (stays && !c.other_surfaces) return false;
+                                        const BoxExit& exit, float dt, float t, float max_speed, ImplicitSample& out) {
+  if (!exit.chord && !c.other_surfaces) return false;
   const float chord_time = -dt / float(kStepChords);
   F4 from = p;
   for (int k = 1; k <= kStepChords; ++k) {
-    const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
     const float at = t + float(k - 1) * chord_time;
-    if (!stays && !inside(f, to)) {
-      const F4 q = clip_to_boundary(f, from, to);
-      const float full = length3(to - from), frac = full > 0.f ? length3(q - from) / full : 0.f;
-      if (!first_crossing(surfaces, n, to_vec3(from), to_vec3(q), at, frac * chord_time, max_speed, out))
-        out = at_boundary(f, surfaces, n, to_vec3(q), at + frac * chord_time, max_speed);
+    if (k == exit.chord) {
+      if (!first_crossing(surfaces, n, to_vec3(from), to_vec3(exit.q), at, exit.share * chord_time, max_speed, out))
+        out = at_boundary(f, surfaces, n, to_vec3(exit.q), at + exit.share * chord_time, max_speed);
       return true;
     }
-    if (c.other_surfaces && first_crossing(surfaces, n, to_vec3(from), to_vec3(to), at, chord_time, max_speed, out)) return true;
+    const F4 to = k == kStepChords ? pn : hermite_at(p, ta, pn, tb, float(k) / float(kStepChords));
+    if (first_crossing(surfaces, n, to_vec3(from), to_vec3(to), at, chord_time, max_speed, out)) return true;
     from = to;
   }
   return false;
@@ -225,21 +235,18 @@ FC_HOST_DEVICE inline void finish_attempt(const FieldView& f, const ImplicitConf
   }
   const float dt = -s.h / speed, moved = s.h;  // the step's time (negative) and length
   const F4 ta = dt * s.v, tb = dt * vn;
-  const bool stays = path_stays_inside(f, s.p, ta, pn, tb);
-  if (!stays) {
-    // The stages past the boundary sampled the field continued outward, which bends the part
-    // of the path inside as well: a step that leaves early is taken again, cut to end just past
-    // where it left, so that only a sliver of it lies outside.
-    const float exit = box_exit_along_step(f, s.p, ta, pn, tb);
-    if (exit < 0.9f && s.h > c.h_min) {
-      s.h = glm::max(s.h * exit * 1.02f, c.h_min);
-      return;
-    }
+  const BoxExit exit = path_stays_inside(f, s.p, ta, pn, tb) ? BoxExit{} : box_exit_along_step(f, s.p, ta, pn, tb);
+  // The stages past the boundary sampled the field continued outward, which bends the part of
+  // the path inside as well: a step that leaves early is taken again, cut to end just past where
+  // it left, so that only a sliver of it lies outside.
+  if (exit.chord && exit.step_share() < 0.9f && s.h > c.h_min) {
+    s.h = glm::max(s.h * exit.step_share() * 1.02f, c.h_min);
+    return;
   }
   s.h = glm::clamp(s.h * step_factor(c.tolerance, err), c.h_min, c.h_max);
   ++s.step;
   ImplicitSample out;
-  if (ends_on_step(f, c, surfaces, n, s.p, ta, pn, tb, stays, dt, s.t, s.max_speed, out))
+  if (ends_on_step(f, c, surfaces, n, s.p, ta, pn, tb, exit, dt, s.t, s.max_speed, out))
     return finish_lane(s, out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
   s.t -= dt;
   if (s.t > c.max_time) return finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
