@@ -58,7 +58,7 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
     if (!sub->parsed()) return -1;
     BenchAo& c = *cmd;
     finish_trace_options(c.trace);
-    const Backend backend = Backend::cpu(c.trace.threads);
+    const Backend backend = open_backend(c.trace.backend);
     const VectorField field = load_field(c.trace.field);
     const LineSet lines = trace_with_attributes(field, place_seeds(c.trace.seeds, field), c.trace.trace, c.trace.filters, backend).lines;
     std::vector<LineAoParams> rows;

@@ -39,7 +39,7 @@ struct BenchDistanceTable {
   int intermediates = 16;
   int vertices = 64;
   int runs = 5;
-  unsigned threads = 0;
+  BackendOptions backend;
 };
 
 struct BenchRender {
@@ -58,7 +58,7 @@ struct BenchExtrude {
   std::string only;  // run just this case
   int glyph_vertices = 16;
   int runs = 7;
-  unsigned threads = 0;
+  BackendOptions backend;
 };
 
 std::size_t mesh_bytes(const Mesh& m) {
@@ -122,13 +122,13 @@ CommandRun add_bench_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(2, 256));
   table->add_option("--vertices", dt->vertices, "glyph vertex count")->capture_default_str()->check(CLI::Range(4, kMaxTableGlyphVertices));
   table->add_option("--runs", dt->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
-  table->add_option("--threads", dt->threads, "worker threads (0: all cores)")->capture_default_str();
+  add_backend_options(*table, dt->backend);
   auto ex = std::make_shared<BenchExtrude>();
   CLI::App* extrude = bench->add_subcommand("extrude", "Time glyph extrusion on the paper's tornado sizes (and the distance tables)");
   extrude->add_option("--glyph-vertices", ex->glyph_vertices, "vertices per glyph")->capture_default_str()->check(CLI::Range(4, 256));
   extrude->add_option("--only", ex->only, "run one case: extrude_tornado_circle or extrude_dense_circle_to_ribbon");
   extrude->add_option("--runs", ex->runs, "timed runs (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
-  extrude->add_option("--threads", ex->threads, "worker threads (0: all cores)")->capture_default_str();
+  add_backend_options(*extrude, ex->backend);
   auto rb = std::make_shared<BenchRender>();
   CLI::App* render = bench->add_subcommand("render", "Time frames of the tornado tubes: opaque, MBOIT with 4/6/8 power and 4 trigonometric moments, blended, exact (depth peeling); then dense illuminated lines with halos and AO (MBOIT and opaque)");
   render->add_option("--width", rb->width, "image width")->capture_default_str();
@@ -204,7 +204,7 @@ CommandRun add_bench_command(CLI::App& app) {
       return 0;
     }
     if (extrude->parsed()) {
-      const Backend backend = Backend::cpu(ex->threads);
+      const Backend backend = open_backend(ex->backend);
       const VectorField field = tornado_field(glm::ivec3(64));
       const int n = ex->glyph_vertices % 2 ? ex->glyph_vertices + 1 : ex->glyph_vertices;
       // The write bandwidth the machine gives, for comparison: memset of a large buffer.
@@ -249,7 +249,7 @@ CommandRun add_bench_command(CLI::App& app) {
       return 0;
     }
     if (table->parsed()) {
-      const Backend backend = Backend::cpu(dt->threads);
+      const Backend backend = open_backend(dt->backend);
       const int n = dt->vertices % 2 ? dt->vertices + 1 : dt->vertices;  // the ribbon needs an even count
       const Glyph circle = make_circle(n);
       const GlyphTransferFunction tf{{{0.f, circle}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f};
@@ -270,7 +270,7 @@ CommandRun add_bench_command(CLI::App& app) {
     finish_trace_options(c.opt);
     const VectorField field = load_field(c.opt.field);
     const std::vector<glm::vec3> seeds = place_seeds(c.opt.seeds, field);
-    const Backend backend = Backend::cpu(c.opt.threads);
+    const Backend backend = open_backend(c.opt.backend);
     std::size_t lines = 0, vertices = 0;
     const auto [med, min] = time_runs(c.runs, [&] {
       const TraceResult r = trace_lines(field, seeds, c.opt.trace, backend);
@@ -293,7 +293,7 @@ CommandRun add_bench_command(CLI::App& app) {
         {"lines", lines},
         {"vertices", vertices},
         {"vertices_per_s", med > 0 ? double(vertices) / med : 0.0},
-        {"threads", backend.threads()},
+        {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()},
     };
     std::printf("%s\n", j.dump().c_str());
     return 0;

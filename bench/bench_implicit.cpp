@@ -20,6 +20,7 @@
 #include "bench/bench_timing.h"
 #include "core/scene_style.h"
 #include "gpu/implicit/implicit_flow.h"
+#include "master/cli/backend_options.h"
 #include "master/fields/analytic_fields.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/renderer.h"
@@ -30,7 +31,7 @@ namespace {
 struct BenchImplicit {
   std::vector<int> dims{64, 128};
   int runs = 1;
-  unsigned threads = 0;
+  BackendOptions backend;
   float tolerance = ImplicitParams{}.tolerance;
   bool render = true;
   int width = 1920, height = 1080, frames = 5;
@@ -115,7 +116,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
   CLI::App* sub = bench.add_subcommand("implicit", "Time the implicit flow's backward advection of the tornado (whole box as inflow) at each grid size");
   sub->add_option("--dims", cmd->dims, "grid sizes (samples per axis; the field and the samples share the grid)")->capture_default_str()->check(CLI::Range(2, 512));
   sub->add_option("--runs", cmd->runs, "timed runs per size (the median is reported; no warm-up: one run is long enough)")->capture_default_str()->check(CLI::Range(1, 100));
-  sub->add_option("--threads", cmd->threads, "worker threads (0: all cores)");
+  add_backend_options(*sub, cmd->backend);
   sub->add_option("--tolerance", cmd->tolerance, "RK45 tolerance, cells")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--render", cmd->render, "also time frames of the first size's volume (headless)")->capture_default_str();
   sub->add_option("--width", cmd->width, "frame width")->capture_default_str()->check(CLI::Range(16, 8192));
@@ -126,7 +127,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
     const BenchImplicit& c = *cmd;
-    const Backend backend = Backend::cpu(c.threads);
+    const Backend backend = open_backend(c.backend);
     std::optional<ImplicitVolume> first;
     for (int n : c.dims) {
       const VectorField field = tornado_field(glm::ivec3(n));
@@ -150,7 +151,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
                                          {"samples", samples},
                                          {"seconds", median},
                                          {"samples_per_s", double(samples) / median},
-                                         {"threads", backend.threads()},
+                                         {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()},
                                          {"runs", c.runs},
                                          {"tolerance", c.tolerance},
                                          {"terminated", double(terminated) / double(samples)}}

@@ -26,6 +26,32 @@ struct FieldView {
   int wide_limit = 0;  // cells with a lower sample index may read 16 bytes per corner
 };
 
+// The view of samples at `data` (xyz interleaved) on a grid of `dims` (each at least 2) from
+// `origin`: the host's (core/vector_field.h view) and, over a copy on a GPU, the device's.
+inline FieldView field_view(const float* data, glm::ivec3 dims, glm::vec3 origin, glm::vec3 spacing) {
+  FieldView v;
+  v.data = data;
+  v.nx = dims.x;
+  v.ny = dims.y;
+  v.nz = dims.z;
+  v.origin = origin;
+  v.spacing = spacing;
+  v.inv_spacing = 1.f / spacing;
+  v.upper = origin + glm::vec3(dims - 1) * spacing;
+  v.origin4 = f4(v.origin);
+  v.inv_spacing4 = f4(v.inv_spacing);
+  v.upper4 = f4(v.upper);
+  v.grid_max4 = f4(glm::vec3(dims - 1));
+  v.cell_max4 = f4(glm::vec3(dims - 2));
+  v.stride_y = 3 * std::int64_t(dims.x);
+  v.stride_z = v.stride_y * dims.y;
+  v.nxy = dims.x * dims.y;
+  // A cell's last corner is index + nxy + nx + 1; its 16-byte load reads one float of the next
+  // sample, which must exist.
+  v.wide_limit = int(std::int64_t(dims.x) * dims.y * dims.z - 1 - (std::int64_t(v.nxy) + dims.x + 1));
+  return v;
+}
+
 enum class SampleStatus : std::uint8_t { Ok, Outside };
 
 // True when p lies in the closed box [origin, upper] (false for NaN).

@@ -11,6 +11,8 @@
 #include <glm/ext/vector_int3.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/host_device.h"
+
 namespace fc {
 
 // Why a sample's backward path did not end on a termination surface (0: it did).
@@ -44,7 +46,7 @@ struct ImplicitVolume {
   }
 };
 
-inline std::uint16_t unorm16(float x) { return std::uint16_t(x <= 0.f ? 0.f : x >= 1.f ? 65535.f : x * 65535.f + 0.5f); }
+FC_HOST_DEVICE inline std::uint16_t unorm16(float x) { return std::uint16_t(x <= 0.f ? 0.f : x >= 1.f ? 65535.f : x * 65535.f + 0.5f); }
 inline float from_unorm16(std::uint16_t x) { return float(x) * (1.f / 65535.f); }
 
 }  // namespace fc

@@ -28,27 +28,7 @@ bool sample(const VectorField& f, glm::vec3 p, glm::vec3& out) {
 }
 
 FieldView view(const VectorField& f) {
-  FieldView v;
-  v.data = f.samples.empty() ? nullptr : &f.samples[0].x;
-  v.nx = f.dims.x;
-  v.ny = f.dims.y;
-  v.nz = f.dims.z;
-  v.origin = f.origin;
-  v.spacing = f.spacing;
-  v.inv_spacing = 1.f / f.spacing;
-  v.upper = bounds(f).upper;
-  v.origin4 = f4(v.origin);
-  v.inv_spacing4 = f4(v.inv_spacing);
-  v.upper4 = f4(v.upper);
-  v.grid_max4 = f4(glm::vec3(f.dims - 1));
-  v.cell_max4 = f4(glm::vec3(f.dims - 2));
-  v.stride_y = 3 * std::int64_t(f.dims.x);
-  v.stride_z = v.stride_y * f.dims.y;
-  v.nxy = f.dims.x * f.dims.y;
-  // A cell's last corner is index + nxy + nx + 1; its 16-byte load reads one float of the next
-  // sample, which must exist.
-  v.wide_limit = int(std::int64_t(sample_count(f.dims)) - 1 - (std::int64_t(v.nxy) + f.dims.x + 1));
-  return v;
+  return field_view(f.samples.empty() ? nullptr : &f.samples[0].x, f.dims, f.origin, f.spacing);
 }
 
 void validate(const VectorField& f, bool allow_non_finite) {

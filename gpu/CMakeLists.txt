@@ -1,5 +1,6 @@
 # Compute stages: per-element functions (usable on host and device) plus the CPU backend that
-# runs them on all cores. The CUDA backend has its own issue and plugs in beside *_cpu.cpp.
+# runs them on all cores, and, where nvcc is found, the CUDA backend that launches the same
+# element functions on a GPU (cuda/).
 add_library(fc_gpu STATIC
   backend/backend.cpp
   backend/thread_pool.cpp
@@ -18,3 +19,20 @@ add_library(fc_gpu STATIC
   implicit/interval_volume.cpp
 )
 target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)
+
+if(FLOWCAVE_CUDA)
+  add_library(fc_cuda STATIC
+    cuda/cuda_context.cu
+    cuda/implicit_cuda.cu
+    cuda/trace_cuda.cu
+  )
+  target_include_directories(fc_cuda PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fc_cuda PUBLIC glm::glm CUDA::cudart_static)
+  # No FMA contraction: the
+  # kernels do the CPU's arithmetic in the CPU's order, so both backends trace the same lines.
+  # 20012: glm's defaulted members carry annotations nvcc ignores (glm's, not ours).
+  target_compile_options(fc_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr --extended-lambda --fmad=false
+                         -diag-suppress 20012 -Werror all-warnings>)
+  target_link_libraries(fc_gpu PRIVATE fc_cuda)
+  target_compile_definitions(fc_gpu PUBLIC FLOWCAVE_HAS_CUDA=1)
+endif()

@@ -48,6 +48,7 @@ target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::n
 
 # Command-line options that fill a scene spec, shared by the commands and the benchmarks.
 add_library(fc_cli STATIC
+  cli/backend_options.cpp
   cli/mesh_source.cpp
   cli/scene_source.cpp
   cli/trace_options.cpp

@@ -18,6 +18,7 @@ add_executable(flowcave_tests
   core/test_serialize.cpp
   core/test_vector_field.cpp
   core/test_volumetric_opacity.cpp
+  gpu/test_backend.cpp
   gpu/test_curve_attributes.cpp
   gpu/test_extrude.cpp
   gpu/test_line_ao.cpp
@@ -333,7 +334,7 @@ add_test(NAME cli.check_frustum_dual_texture COMMAND ${fc} check-frustum --scene
 set_tests_properties(cli.check_frustum_dual_texture PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
 add_test(NAME cli.bench_implicit COMMAND ${fc} bench implicit --dims 12 --width 96 --height 54 --frames 1 --seeds 20 --max-steps 50)
 set_tests_properties(cli.bench_implicit PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"bench\":\"implicit_advection\",\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01].*\"bench\":\"implicit_render\",.*\"tubes\":true,\"volume\":false.*\"tubes\":false,\"volume\":true.*\"rmse_vs_exact\":[0-9.e-]+.*\"tubes\":true,\"volume\":true")
+  "\"bench\":\"implicit_advection\",.*\"dims\":12,.*\"samples\":1728,.*\"terminated\":[01].*\"bench\":\"implicit_render\",.*\"tubes\":true,\"volume\":false.*\"tubes\":false,\"volume\":true.*\"rmse_vs_exact\":[0-9.e-]+.*\"tubes\":true,\"volume\":true")
 add_test(NAME cli.bench_ao COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 16 --radius 3 --subdiv 1)
 set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":\"line_ao\"")
 # A row of the paper's tables carries the paper's time for it.
@@ -344,12 +345,21 @@ set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "
 # found, on the PATH or in the toolkit's usual folder: compile only, so no device is needed, and
 # any warning (a host-only call in a kernel body, say) fails it. glm's defaulted constructors
 # carry annotations nvcc ignores (20012): glm's, not ours.
-find_program(FLOWCAVE_NVCC nvcc HINTS ENV CUDA_HOME PATHS /usr/local/cuda PATH_SUFFIXES bin)
+if(NOT FLOWCAVE_NVCC)
+  find_program(FLOWCAVE_NVCC nvcc HINTS ENV CUDA_HOME PATHS /usr/local/cuda PATH_SUFFIXES bin)
+endif()
 if(FLOWCAVE_NVCC)
   add_test(NAME cuda.kernels_compile
            COMMAND ${FLOWCAVE_NVCC} -std=c++20 --expt-relaxed-constexpr -diag-suppress 20012 -Werror all-warnings -arch=sm_80
                    -I${PROJECT_SOURCE_DIR} -c ${CMAKE_CURRENT_SOURCE_DIR}/cuda/kernels_compile.cu -o ${CMAKE_CURRENT_BINARY_DIR}/kernels_compile.o)
   set_tests_properties(cuda.kernels_compile PROPERTIES LABELS cuda TIMEOUT 600)
+endif()
+
+# The CUDA backend against the CPU's, on a device; without one each test is skipped and says why.
+if(FLOWCAVE_CUDA)
+  add_executable(flowcave_cuda_tests cuda/test_cuda_backend.cpp)
+  target_link_libraries(flowcave_cuda_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(flowcave_cuda_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cuda)
 endif()
 
 # Under the sanitizers (scripts/test.sh), the tests that open windows (GLX under Xvfb) or run

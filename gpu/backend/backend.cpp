@@ -1,11 +1,44 @@
 #include "gpu/backend/backend.h"
 
+#include <cstdio>
 #include <stdexcept>
+
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/cuda_context.h"
+#endif
 
 namespace fc {
 
 Backend Backend::cpu(unsigned threads) {
-  return Backend(BackendKind::Cpu, std::make_unique<ThreadPool>(threads));
+  Backend b(BackendKind::Cpu, std::make_unique<ThreadPool>(threads));
+  b.note_ = "cpu: " + std::to_string(b.threads()) + " threads";
+  return b;
+}
+
+Backend Backend::create(const BackendOptions& options) {
+  Backend b = cpu(options.threads);
+  if (options.choice == BackendChoice::Cpu) return b;
+#if FLOWCAVE_HAS_CUDA
+  std::string why;
+  if (std::optional<CudaDeviceInfo> device = find_cuda_device(why)) {
+    b.kind_ = BackendKind::Cuda;
+    b.note_ = "cuda: " + describe(*device) + ", with " + b.note_;
+    b.device_ = device->name;
+    b.cuda_ = std::make_shared<CudaContext>(std::move(*device));
+    b.cuda_required_ = options.choice == BackendChoice::Cuda;
+    return b;
+  }
+  why = "no CUDA device: " + why;
+#else
+  const std::string why = "this flowcave was built without CUDA (CMake found no nvcc)";
+#endif
+  if (options.choice == BackendChoice::Cuda) throw CudaError("--backend cuda: " + why);
+  b.note_ += " (" + why + ")";
+  return b;
+}
+
+void report_cuda_fallback(std::string_view stage, std::string_view why) {
+  std::fprintf(stderr, "flowcave: %.*s on CUDA failed (%.*s); running it on the CPU\n", int(stage.size()), stage.data(), int(why.size()), why.data());
 }
 
 std::uint64_t exclusive_scan(const std::uint32_t* counts, std::size_t n, std::uint32_t* offsets) {

@@ -5,6 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/implicit_cuda.h"
+#endif
+
 namespace fc {
 
 namespace {
@@ -105,23 +109,20 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
     if (m.kind == SurfaceKind::Disc) m.normal = glm::normalize(m.normal);
   const TerminationSurface* surfaces = unit.data();
   const int count = int(params.surfaces.size());
-  const glm::ivec3 dims = grid.dims;
-  const glm::vec3 origin = grid.origin, spacing = grid.spacing;
-  std::uint8_t *surface = out.surface.data(), *flag = out.flag.data();
-  std::uint16_t *u = out.u.data(), *v = out.v.data();
-  float *time = out.time.data(), *max_speed = params.max_speed ? out.max_speed.data() : nullptr;
-  auto position = [=](std::int64_t i) {
-    const std::int64_t nx = dims.x, nxy = nx * dims.y;
-    return origin + spacing * glm::vec3(float(i % nx), float(i / nx % dims.y), float(i / nxy));
-  };
-  auto store = [=](std::int64_t i, const ImplicitSample& s) {
-    surface[i] = s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface;
-    flag[i] = std::uint8_t(s.flag);
-    u[i] = unorm16(s.u);
-    v[i] = unorm16(s.v);
-    time[i] = s.flag == ImplicitFlag::Terminated ? s.time : 0.f;
-    if (max_speed) max_speed[i] = s.max_speed;
-  };
+  const ImplicitArrays arrays{out.surface.data(), out.flag.data(), out.u.data(), out.v.data(), out.time.data(),
+                              params.max_speed ? out.max_speed.data() : nullptr};
+#if FLOWCAVE_HAS_CUDA
+  if (run_stage(
+          backend, "the implicit flow's advection",
+          [&](CudaContext& cuda) {
+            if (progress) progress(0, std::int64_t(n));
+            advect_samples_cuda(cuda, field, config, surfaces, count, grid, arrays);
+            if (progress) progress(std::int64_t(n), std::int64_t(n));
+            return true;
+          },
+          [] { return false; }))
+    return out;
+#endif
   // Each task keeps kLanes paths in flight, refilling a lane from its range as its path ends.
   constexpr int kLanes = 8;
   backend.pool().run(
@@ -138,9 +139,9 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
               return;
             }
             index[j] = next++;
-            lanes[j] = start_sample(f, config, surfaces, count, position(index[j]));
+            lanes[j] = start_sample(f, config, surfaces, count, grid.position(index[j]));
             if (!lanes[j].done) return;
-            store(index[j], lanes[j].result);  // ended where it starts
+            store_sample(arrays, index[j], lanes[j].result);  // ended where it starts
           }
         };
         for (int j = 0; j < kLanes; ++j) refill(j);
@@ -151,7 +152,7 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
           advance_lanes<kLanes>(f, config, surfaces, count, lanes);
           for (int j = 0; j < kLanes; ++j)
             if (index[j] >= 0 && lanes[j].done) {
-              store(index[j], lanes[j].result);
+              store_sample(arrays, index[j], lanes[j].result);
               refill(j);
             }
         }

@@ -18,10 +18,6 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
 ImplicitConfig resolve_implicit(const VectorField& field, const ImplicitParams& params);
 
 // The grid the samples are on: the field's own, or the superimposed one the parameters name.
-struct SampleGrid {
-  glm::ivec3 dims{0};
-  glm::vec3 origin{0.f}, spacing{1.f};
-};
 SampleGrid implicit_grid(const VectorField& field, const ImplicitParams& params);
 
 // At most this many samples (each takes 10 bytes, 14 with the maximum speed).

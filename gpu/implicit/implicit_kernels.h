@@ -33,6 +33,33 @@ struct ImplicitSample {
   float u = 0.f, v = 0.f, time = 0.f, max_speed = 0.f;
 };
 
+// The grid the samples are on (x fastest, then y, then z), and sample i's place on it.
+struct SampleGrid {
+  glm::ivec3 dims{0};
+  glm::vec3 origin{0.f}, spacing{1.f};
+  FC_HOST_DEVICE glm::vec3 position(std::int64_t i) const {
+    const std::int64_t nx = dims.x, nxy = nx * dims.y;
+    return origin + spacing * glm::vec3(float(i % nx), float(i / nx % dims.y), float(i / nxy));
+  }
+};
+
+// Where the samples' results go: an ImplicitVolume's arrays, or their copies on a device.
+struct ImplicitArrays {
+  std::uint8_t *surface = nullptr, *flag = nullptr;
+  std::uint16_t *u = nullptr, *v = nullptr;
+  float *time = nullptr, *max_speed = nullptr;  // max_speed null: not asked for
+};
+
+FC_HOST_DEVICE inline void store_sample(const ImplicitArrays& a, std::int64_t i, const ImplicitSample& s) {
+  const bool terminated = s.flag == ImplicitFlag::Terminated;
+  a.surface[i] = terminated ? s.surface : kNoSurface;
+  a.flag[i] = std::uint8_t(s.flag);
+  a.u[i] = unorm16(s.u);
+  a.v[i] = unorm16(s.v);
+  a.time[i] = terminated ? s.time : 0.f;
+  if (a.max_speed) a.max_speed[i] = s.max_speed;
+}
+
 // A path that reached the box's boundary at q (t: its time there): terminated when the face it
 // is on is a termination surface.
 FC_HOST_DEVICE inline ImplicitSample at_boundary(const FieldView& f, const TerminationSurface* surfaces, int n, glm::vec3 q, float t, float max_speed) {

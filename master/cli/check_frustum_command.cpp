@@ -51,7 +51,7 @@ CommandRun add_check_frustum_command(CLI::App& app) {
         for (Channel& ch : wall_display.windows[std::size_t(i)].channels) ch.viewport = {0, 0, size.x, size.y};
       }
     }
-    const Backend backend = Backend::cpu(c.source.mesh.trace.threads);
+    const Backend backend = open_backend(c.source.mesh.trace.backend);
     const BuiltScene built = build_scene(c.source, backend);
     const auto context = HeadlessContext::create(c.device);
     Renderer renderer;

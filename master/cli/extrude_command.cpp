@@ -25,7 +25,7 @@ CommandRun add_extrude_command(CLI::App& app) {
   sub->add_flag("--ascii", cmd->ascii, "write ASCII VTK instead of binary");
   return [cmd, sub]() -> int {
     if (!sub->parsed()) return -1;
-    const Backend backend = Backend::cpu(cmd->source.trace.threads);
+    const Backend backend = open_backend(cmd->source.trace.backend);
     const BuiltMesh b = build_mesh(cmd->source, backend);
     write_vtk_mesh(cmd->out, b.mesh, cmd->ascii ? VtkEncoding::Ascii : VtkEncoding::Binary);
     std::printf("extruded %zu lines (%zu vertices) -> %zu triangles, %zu vertices, %zu rings; wrote %s\n", b.lines, b.line_vertices,

@@ -28,7 +28,7 @@ struct ImplicitCommand {
   float time = 0.f, max_time = -1.f;
   std::vector<float> box;
   bool max_speed = false, quiet = false;
-  unsigned threads = 0;
+  BackendOptions backend;
 };
 
 // "box" (the six faces, ids 0-5) or faces by name ("x-,z+"), numbered in order.
@@ -64,7 +64,7 @@ CommandRun add_implicit_command(CLI::App& app) {
   sub->add_option("--inflow", c.inflow, "termination faces: box (all six, ids 0-5) or a list such as x-,z+ (default: the scene's surfaces, else box)");
   sub->add_option("--max-time", c.max_time, "advection time limit (0: four box diagonals at the field's mean speed)");
   sub->add_flag("--max-speed", c.max_speed, "also store the maximum speed along each path (array max_speed)");
-  sub->add_option("--threads", c.threads, "worker threads (0: all cores)");
+  add_backend_options(*sub, c.backend);
   sub->add_option("-o,--out", c.out, "output file (.vti)")->capture_default_str();
   sub->add_option("--write-inflow", c.write_inflow, "also write each surface's inflow texture, painted, as DIR/inflow_ID.png (v up)");
   sub->add_option("--surfaces-out", c.surfaces_out, "also extract the scene's interval stream surfaces and time surfaces (\"interval\") and write them as one VTK mesh");
@@ -108,7 +108,7 @@ CommandRun add_implicit_command(CLI::App& app) {
       }
     }
     const VectorField f = load_field(field);
-    const Backend backend = Backend::cpu(c.threads);
+    const Backend backend = open_backend(c.backend);
     const SampleGrid grid = implicit_grid(f, params);
     ProgressBar bar("implicit flow of " + std::to_string(grid.dims.x) + "x" + std::to_string(grid.dims.y) + "x" + std::to_string(grid.dims.z) + " samples", !c.quiet);
     const auto t0 = std::chrono::steady_clock::now();

@@ -44,7 +44,7 @@ SessionOptions session_options_of(SceneSource& s) {
   SessionOptions o;
   o.spec = scene_spec_of(s);
   o.cache = s.cache;
-  o.threads = s.mesh.trace.threads;
+  o.backend = s.mesh.trace.backend;
   return o;
 }
 

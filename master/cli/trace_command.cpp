@@ -49,7 +49,7 @@ CommandRun add_trace_command(CLI::App& app) {
     const std::vector<glm::vec3> seeds = place_seeds(c.opt.seeds, field);
     if (!c.write_field.empty()) write_field_file(c.write_field, field);
     if (!c.write_seeds.empty()) write_seed_file(c.write_seeds, seeds);
-    const Backend backend = Backend::cpu(c.opt.threads);
+    const Backend backend = open_backend(c.opt.backend);
     ProgressBar trace_bar("tracing " + std::to_string(seeds.size()) + " seeds", !c.quiet);
     ProgressBar attribute_bar("attributes", !c.quiet);
     TraceProgress progress;

@@ -74,7 +74,7 @@ void add_trace_options(CLI::App& app, TraceOptions& o) {
       ->capture_default_str();
   app.add_option("--frame-offset", o.trace.frame_offset, "companion particle distance, in step units")->capture_default_str();
   app.add_option("--filter", o.filter_texts, "keep lines whose per-line attribute passes, e.g. length>=0.2 (repeatable)");
-  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->capture_default_str();
+  add_backend_options(app, o.backend);
 }
 
 void finish_trace_options(TraceOptions& o, bool whole) {

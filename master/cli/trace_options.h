@@ -9,6 +9,7 @@
 #include "gpu/filter/filter_lines.h"
 #include "core/trace_params.h"
 #include "config/enum_names.h"
+#include "master/cli/backend_options.h"
 #include "master/trace_job.h"
 
 namespace fc {
@@ -18,7 +19,7 @@ struct TraceOptions {
   SeedSpec seeds;
   TraceParams trace;
   std::vector<LineFilter> filters;
-  unsigned threads = 0;
+  BackendOptions backend;
 
   // Raw strings, checked in finish().
   std::string dims = "64";

@@ -8,8 +8,8 @@
 
 namespace fc {
 
-SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, unsigned threads, bool quiet)
-    : pipeline_(std::move(pipeline)), threads_(threads), quiet_(quiet) {
+SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet)
+    : pipeline_(std::move(pipeline)), backend_(backend), quiet_(quiet) {
   runs_ = pipeline_->runs();
   thread_ = std::thread([this] { run(); });
 }
@@ -40,7 +40,9 @@ void SceneBuilder::run() {
   // Linux gives each thread its own nice value, and threads inherit their creator's: the pool's
   // workers, made here, run at this one's.
   setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
-  const Backend backend = Backend::cpu(threads_);
+  // The session's first build opened the same kind of backend, so this one opens too; its
+  // device buffers stay for every rebuild.
+  const Backend backend = Backend::create(backend_);
   for (;;) {
     std::pair<std::uint64_t, SceneSpec> job;
     {

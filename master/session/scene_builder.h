@@ -32,9 +32,9 @@ struct BuildProgress {
 class SceneBuilder {
  public:
   // Takes the pipeline over (it must not be used elsewhere while the builder lives). Its
-  // `threads` run at a lower priority than the renderers (nice 10), so the frames drawn while
+  // backend's CPU threads run at a lower priority than the renderers (nice 10), so the frames drawn while
   // it works keep most of the machine.
-  SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, unsigned threads, bool quiet);
+  SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet);
   ~SceneBuilder();  // cancels the build in flight and joins the thread
   SceneBuilder(const SceneBuilder&) = delete;
   SceneBuilder& operator=(const SceneBuilder&) = delete;
@@ -67,7 +67,7 @@ class SceneBuilder {
  private:
   void run();
   std::shared_ptr<ScenePipeline> pipeline_;
-  unsigned threads_;
+  BackendOptions backend_;
   bool quiet_;
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;

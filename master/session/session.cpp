@@ -61,7 +61,9 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   if (spec_.implicit && spec_.implicit->inflow.empty())
     say("the scene's implicit flow volume has no inflow texture to show (\"implicit\": {\"inflow\": [...]}): only its stream and time surfaces are drawn");
   if (!options_.edits.empty()) script_ = read_edit_script(options_.edits);  // checked before the long first build
-  BuiltScene built = build_scene(spec_, options_.cache, Backend::cpu(options_.threads));
+  const Backend backend = Backend::create(options_.backend);
+  if (!options_.quiet) std::fprintf(stderr, "flowcave: backend %s\n", backend.note().c_str());
+  BuiltScene built = build_scene(spec_, options_.cache, backend);
   scene_ = built.scene;
   style_ = std::make_shared<const SceneStyle>(scene_style(spec_, *scene_, ++style_versions_));
   bounds_ = built.bounds;
@@ -85,7 +87,7 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   // Rebuilds share the machine with the renderers: by default they take half its cores, so
   // the frames drawn meanwhile stay near their usual time.
   const unsigned build_threads = options_.build_threads ? options_.build_threads : std::max(1u, std::thread::hardware_concurrency() / 2);
-  builder_ = std::make_unique<SceneBuilder>(built.pipeline, build_threads, options_.quiet);
+  builder_ = std::make_unique<SceneBuilder>(built.pipeline, BackendOptions{options_.backend.choice, build_threads}, options_.quiet);
 }
 
 Session::~Session() {

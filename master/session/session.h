@@ -41,7 +41,7 @@ struct ScriptedEdit;
 struct SessionOptions {
   SceneSpec spec;
   std::string cache;             // geometry cache folder; "": the default, "none": off
-  unsigned threads = 0;          // threads of the first build (0: all cores)
+  BackendOptions backend;        // where the stages run; its threads: the first build's (0: all cores)
   unsigned build_threads = 0;    // threads of rebuilds after edits (0: half the cores)
   std::optional<int> frames;     // frames to draw; default: until closed with windows, else one (or a playback's length)
   bool windows = false;          // on screen: real-time clock, runs until closed

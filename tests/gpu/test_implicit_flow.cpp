@@ -256,9 +256,10 @@ TEST(ImplicitFlow, ASuperimposedGridBeyondTheFieldFlagsItsOutsideSamples) {
 }
 
 // The CPU backend's lockstep lanes give, sample for sample, what the plain per-sample form (a
-// GPU thread's) gives: the same arithmetic in another order of samples.
+// GPU thread's) gives: the same arithmetic in another order of samples (on a grid that
+// is not a cube, so that the sample index's axes are told apart).
 TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
-  const VectorField field = tornado_field({20, 20, 20});
+  const VectorField field = tornado_field({20, 13, 11});
   ImplicitParams p;
   for (std::uint8_t f = 0; f < 6; ++f) p.surfaces.push_back(face(f, f));
   TerminationSurface sphere;

@@ -33,7 +33,7 @@ SessionOptions small_tornado() {
                                                           "tracing": {"max_steps": 60, "direction": "both"},
                                                           "extrusion": {"radius": 0.01}})"));
   o.cache = "none";
-  o.threads = 1;
+  o.backend = {BackendChoice::Cpu, 1};
   o.frames = 1000;
   o.quiet = true;
   return o;

@@ -1,0 +1,118 @@
+// The CUDA backend against the CPU's (ctest -L cuda; skipped, saying why, without a device):
+// the same element functions, so the same lines and the same implicit flow volume.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gpu/backend/backend.h"
+#include "gpu/cuda/cuda_context.h"
+#include "gpu/implicit/implicit_flow.h"
+#include "gpu/trace/trace.h"
+#include "master/fields/analytic_fields.h"
+
+namespace fc {
+namespace {
+
+// The CUDA backend, or the reason there is none.
+std::optional<Backend> cuda_backend(std::string& why) {
+  if (!find_cuda_device(why)) return std::nullopt;
+  return Backend::create({BackendChoice::Cuda, 2});
+}
+
+#define FC_REQUIRE_CUDA(backend)                                   \
+  std::string why_no_device;                                       \
+  const std::optional<Backend> backend = cuda_backend(why_no_device); \
+  if (!backend) GTEST_SKIP() << "no CUDA device: " << why_no_device
+
+std::vector<glm::vec3> seeds_across(int n) {
+  std::vector<glm::vec3> seeds;
+  for (int i = 0; i < n; ++i) {
+    const float s = (float(i) + 0.5f) / float(n);
+    seeds.push_back({0.05f + 0.9f * s, 0.5f + 0.4f * std::sin(9.f * s), 0.05f + 0.9f * std::fmod(7.f * s, 1.f)});
+  }
+  seeds.push_back({2.f, 2.f, 2.f});  // outside: no line on either backend
+  return seeds;
+}
+
+void expect_same_lines(const TraceResult& cpu, const TraceResult& gpu, const char* what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(cpu.lines.offsets, gpu.lines.offsets);
+  EXPECT_EQ(cpu.seed_of_line, gpu.seed_of_line);
+  EXPECT_EQ(cpu.seeds_outside, gpu.seeds_outside);
+  EXPECT_EQ(cpu.seeds_stationary, gpu.seeds_stationary);
+  for (std::size_t l = 0; l < cpu.ends.size(); ++l) {
+    EXPECT_EQ(cpu.ends[l].start, gpu.ends[l].start) << "line " << l;
+    EXPECT_EQ(cpu.ends[l].end, gpu.ends[l].end) << "line " << l;
+  }
+  ASSERT_EQ(cpu.lines.normals.size(), gpu.lines.normals.size());
+  float worst = 0.f;
+  for (std::size_t k = 0; k < cpu.lines.positions.size(); ++k)
+    for (int a = 0; a < 3; ++a) {
+      worst = std::max(worst, std::abs(cpu.lines.positions[k][a] - gpu.lines.positions[k][a]) / std::max(1.f, std::abs(cpu.lines.positions[k][a])));
+      if (!cpu.lines.normals.empty()) worst = std::max(worst, std::abs(cpu.lines.normals[k][a] - gpu.lines.normals[k][a]));
+    }
+  EXPECT_LE(worst, 1e-5f);
+}
+
+TEST(CudaBackend, TracesTheCpusLinesWithEveryIntegratorDirectionAndFrame) {
+  FC_REQUIRE_CUDA(cuda);
+  const Backend cpu = Backend::cpu(2);
+  const VectorField field = tornado_field({40, 40, 40});
+  const std::vector<glm::vec3> seeds = seeds_across(300);
+  for (Integrator integrator : {Integrator::Rk4, Integrator::Rk45})
+    for (Direction direction : {Direction::Forward, Direction::Backward, Direction::Both})
+      for (FrameMode frame : {FrameMode::None, FrameMode::Linearized, FrameMode::Companion}) {
+        TraceParams p;
+        p.integrator = integrator;
+        p.direction = direction;
+        p.frame = frame;
+        p.max_steps = 400;
+        const std::string what = std::string(integrator == Integrator::Rk4 ? "rk4" : "rk45") + " direction " + std::to_string(int(direction)) +
+                                 " frame " + std::to_string(int(frame));
+        expect_same_lines(trace_lines(field, seeds, p, cpu), trace_lines(field, seeds, p, *cuda), what.c_str());
+      }
+}
+
+TEST(CudaBackend, ReusesItsDeviceBuffersWhenAStageRunsAgain) {
+  FC_REQUIRE_CUDA(cuda);
+  const VectorField field = tornado_field({32, 32, 32});
+  TraceParams p;
+  trace_lines(field, seeds_across(200), p, *cuda);
+  const std::size_t reserved = cuda->cuda()->reserved_bytes();
+  EXPECT_GT(reserved, 0u);
+  trace_lines(field, seeds_across(100), p, *cuda);  // smaller: fits in what is there
+  EXPECT_EQ(cuda->cuda()->reserved_bytes(), reserved);
+}
+
+TEST(CudaBackend, AdvectsTheCpusImplicitFlowVolume) {
+  FC_REQUIRE_CUDA(cuda);
+  const VectorField field = tornado_field({24, 20, 28});
+  ImplicitParams p;
+  for (std::uint8_t f = 0; f < 6; ++f) p.surfaces.push_back(TerminationSurface{SurfaceKind::Face, f, f});
+  TerminationSurface sphere;
+  sphere.kind = SurfaceKind::Sphere;
+  sphere.id = 9;
+  sphere.centre = {0.5f, 0.5f, 0.3f};
+  sphere.radius = 0.1f;
+  p.surfaces.push_back(sphere);
+  p.max_speed = true;
+  const ImplicitVolume a = compute_implicit_flow(field, p, Backend::cpu(2));
+  const ImplicitVolume b = compute_implicit_flow(field, p, *cuda);
+  ASSERT_EQ(a.samples(), b.samples());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.samples(); ++i) {
+    differ += a.flag[i] != b.flag[i] || a.surface[i] != b.surface[i];
+    if (a.flag[i] != b.flag[i] || a.surface[i] != b.surface[i]) continue;
+    EXPECT_LE(std::abs(int(a.u[i]) - int(b.u[i])), 1) << i;
+    EXPECT_LE(std::abs(int(a.v[i]) - int(b.v[i])), 1) << i;
+    EXPECT_LE(std::abs(a.time[i] - b.time[i]), 1e-5f * std::max(1.f, a.time[i])) << i;
+    EXPECT_LE(std::abs(a.max_speed[i] - b.max_speed[i]), 1e-5f * std::max(1.f, a.max_speed[i])) << i;
+  }
+  EXPECT_EQ(differ, 0u);
+}
+
+}  // namespace
+}  // namespace fc
