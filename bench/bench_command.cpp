@@ -239,7 +239,7 @@ CommandRun add_bench_command(CLI::App& app) {
                                             {"out_vertices", mesh.vertex_count()}, {"out_indices", mesh.indices.size()},
                                             {"glyph_vertices", n}, {"out_mb", double(mesh_bytes(mesh)) / 1e6},
                                             {"write_gb_per_s", gb_s}, {"fraction_of_memset", gb_s / write_gb_s},
-                                            {"threads", backend.threads()}}.dump().c_str());
+                                            {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()}}.dump().c_str());
       }
       const GlyphTransferFunction morph{{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f};
       const double t1 = time_runs(3, [&] { build_distance_table(make_circle(n), 512, backend); }).first;

@@ -8,6 +8,9 @@
 
 #include "gpu/ao/line_ao.h"
 #include "gpu/extrude/extrude_kernels.h"
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/extrude_cuda.h"
+#endif
 
 #include <glm/geometric.hpp>
 
@@ -156,6 +159,13 @@ void resize(Mesh& m, std::size_t vertices, std::size_t indices, std::size_t ring
   m.ring_ao.assign(rings, 1.f);
 }
 
+MeshArrays mesh_arrays(Mesh& m) {
+  auto or_null = [](auto& v) { return v.empty() ? nullptr : v.data(); };  // optional arrays
+  return {m.positions.data(),  m.normals.data(),       m.ring_of_vertex.data(), m.indices.data(),     m.ring_line.data(),
+          m.ring_center.data(), m.ring_normal.data(),  m.ring_binormal.data(),  m.ring_t.data(),      m.ring_value.data(),
+          or_null(m.ring_color), m.ring_radius.data(), m.ring_opacity.data(),   or_null(m.ring_occlusion), or_null(m.ring_arc_length)};
+}
+
 // Segments far shorter than the tube is wide (a boundary hit just past the last step) have a
 // tangent of rounding noise: their rings tilt against their neighbours' and the side quads
 // between them fold. Such vertices are merged into the one before (at a line's end, the one
@@ -198,22 +208,47 @@ void extrude_lines(const LineSet& original, const ExtrudeParams& p, const Backen
   const GlyphTfView g = glyphs.view();
   VertexInputs in = vertex_inputs(lines, p, backend);
   if (p.glyphs.mode == MorphMode::Instant) std::fill(in.value.begin(), in.value.end(), p.glyphs.instant);
-  const LineFrames frames = compute_frames(lines, p.frames, backend);
-  const auto line = lines.line_of_vertex();
+  const std::vector<std::uint32_t> line = lines.line_of_vertex();
   const std::size_t nv = lines.vertex_count();
-  const std::uint32_t* offsets = lines.offsets.data();
-  const float* x = in.value.data();
+  ExtrudeInputs inputs;
+  inputs.line = line.data();
+  inputs.offsets = lines.offsets.data();
+  inputs.positions = lines.positions.data();
+  inputs.value = in.value.data();
+  inputs.param = in.param.data();
+  inputs.radius = in.radius.data();
+  inputs.opacity = in.opacity.data();
+  inputs.color = in.color.empty() ? nullptr : in.color.data();
+  inputs.occlusion = in.occlusion.empty() ? nullptr : in.occlusion.data();
+  inputs.arc = in.arc.empty() ? nullptr : in.arc.data();
+  auto size_mesh = [&](std::uint64_t vertices, std::uint64_t indices, std::uint64_t rings) {
+    resize(mesh, vertices, indices, rings, !in.color.empty(), !in.occlusion.empty(), !in.arc.empty());
+  };
+#if FLOWCAVE_HAS_CUDA
+  // The frames, count, scan and emit on the device; what comes back overwrites all of `mesh`,
+  // so a CUDA failure midway leaves nothing the CPU's run below does not write again.
+  const bool on_cuda = run_stage(
+      backend, "extrusion",
+      [&](CudaContext& cuda) {
+        check_frame_source(lines, p.frames);
+        const CountedExtrusion counted =
+            count_extrusion_cuda(cuda, g, inputs, p.frames == FrameSource::Traced ? lines.normals.data() : nullptr, nv, lines.line_count());
+        size_mesh(counted.totals.vertices, counted.totals.indices, counted.totals.rings);
+        emit_extrusion_cuda(cuda, counted, mesh_arrays(mesh));
+        return true;
+      },
+      [] { return false; });
+  if (on_cuda) return;
+#endif
+  const LineFrames frames = compute_frames(lines, p.frames, backend);
+  inputs.tangents = frames.tangents.data();
+  inputs.normals = frames.normals.data();
+  inputs.binormals = frames.binormals.data();
 
   // Count.
   auto cv = scratch_array<std::uint32_t>(nv), ci = scratch_array<std::uint32_t>(nv), cr = scratch_array<std::uint32_t>(nv);
   parallel_for(backend, std::int64_t(nv), 4096, [&](std::int64_t v) {
-    const std::uint32_t l = line[v], b = offsets[l];
-    const int n = int(offsets[l + 1] - b);
-    if (n < 2) {  // a single point has no extent to extrude
-      cv[v] = ci[v] = cr[v] = 0;
-      return;
-    }
-    const VertexBudget c = count_vertex(g, plan_vertex(g, x + b, int(v - b), n));
+    const VertexBudget c = count_line_vertex(g, inputs, v);
     cv[v] = c.vertices;
     ci[v] = c.indices;
     cr[v] = c.rings;
@@ -222,82 +257,11 @@ void extrude_lines(const LineSet& original, const ExtrudeParams& p, const Backen
   struct {
     std::unique_ptr<std::uint32_t[]> vertices, indices, rings;
   } o{scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1), scratch_array<std::uint32_t>(nv + 1)};
-  resize(mesh, exclusive_scan(cv.get(), nv, o.vertices.get()), exclusive_scan(ci.get(), nv, o.indices.get()),
-         exclusive_scan(cr.get(), nv, o.rings.get()), !in.color.empty(), !in.occlusion.empty(), !in.arc.empty());
+  size_mesh(exclusive_scan(cv.get(), nv, o.vertices.get()), exclusive_scan(ci.get(), nv, o.indices.get()), exclusive_scan(cr.get(), nv, o.rings.get()));
   // Emit.
-  parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) {
-    const std::uint32_t l = line[v], b = offsets[l];
-    const int n = int(offsets[l + 1] - b), i = int(v - b);
-    if (n < 2) return;
-    const VertexPlan plan = plan_vertex(g, x + b, i, n);
-    const RingFrame f{lines.positions[v], frames.normals[v], frames.binormals[v], in.radius[v]};
-    std::uint32_t vert = o.vertices[v], ring = o.rings[v], idx = o.indices[v];
-    auto add_ring = [&](Shape s) {
-      mesh.ring_line[ring] = l;
-      mesh.ring_center[ring] = f.center;
-      mesh.ring_normal[ring] = f.normal;
-      mesh.ring_binormal[ring] = f.binormal;
-      mesh.ring_t[ring] = in.param[v];
-      mesh.ring_value[ring] = x[v];
-      if (!in.color.empty()) mesh.ring_color[ring] = in.color[v];
-      if (!in.occlusion.empty()) mesh.ring_occlusion[ring] = in.occlusion[v];
-      if (!in.arc.empty()) mesh.ring_arc_length[ring] = in.arc[v];
-      mesh.ring_radius[ring] = f.radius;
-      mesh.ring_opacity[ring] = in.opacity[v];
-      const std::uint32_t base = vert;
-      const int k = write_ring(g, s, f, &mesh.positions[vert], &mesh.normals[vert]);
-      for (int j = 0; j < k; ++j) mesh.ring_of_vertex[vert + std::uint32_t(j)] = ring;
-      vert += std::uint32_t(k);
-      ++ring;
-      return std::pair{base, ring - 1};
-    };
-    std::pair<std::uint32_t, std::uint32_t> in_ring{0, 0}, out_ring{0, 0};
-    if (plan.has_in) in_ring = add_ring(plan.in);
-    out_ring = plan.has_out && (plan.split || !plan.has_in) ? add_ring(plan.out) : in_ring;
-    const glm::vec3 tangent = frames.tangents[v];
-    int scratch[kMaxExtrudeGlyphVertices];
-    std::uint32_t tri[3 * (kMaxExtrudeGlyphVertices - 2)];
-    auto add_cap = [&](Shape s, std::uint32_t ring_id, bool start) {
-      const std::uint32_t base = vert;
-      const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;  // as write_ring: identical positions
-      for (int j = 0; j < g.m; ++j) {
-        const glm::vec2 q = shape_point(g, s, j);
-        mesh.positions[vert] = f.center + q.x * N + q.y * B;
-        mesh.normals[vert] = start ? -tangent : tangent;
-        mesh.ring_of_vertex[vert] = ring_id;
-        ++vert;
-      }
-      triangulate_shape(g, s, scratch, tri);
-      for (int t = 0; t < g.m - 2; ++t) {
-        // Counter-clockwise seen from +tangent: the end cap keeps it, the start cap flips it.
-        mesh.indices[idx++] = base + tri[3 * t];
-        mesh.indices[idx++] = base + tri[3 * t + (start ? 2 : 1)];
-        mesh.indices[idx++] = base + tri[3 * t + (start ? 1 : 2)];
-      }
-    };
-    if (plan.end_cap) add_cap(plan.in, in_ring.second, false);
-    if (plan.start_cap) add_cap(plan.out, out_ring.second, true);
-    if (plan.has_out) {
-      // Side quads to the arriving ring of vertex i + 1, which is the first ring it writes.
-      const VertexPlan next = plan_vertex(g, x + b, i + 1, n);
-      const int* a_start = g.slot_start + layout_of(g, plan.out) * g.m;
-      const int* a_end = g.slot_end + layout_of(g, plan.out) * g.m;
-      const int* b_start = g.slot_start + layout_of(g, next.in) * g.m;
-      const int* b_end = g.slot_end + layout_of(g, next.in) * g.m;
-      const std::uint32_t A = out_ring.first, B = o.vertices[v + 1];
-      for (int j = 0; j < g.m; ++j) {
-        const int jn = (j + 1) % g.m;
-        const std::uint32_t a0 = A + std::uint32_t(a_start[j]), a1 = A + std::uint32_t(a_end[jn]);
-        const std::uint32_t b0 = B + std::uint32_t(b_start[j]), b1 = B + std::uint32_t(b_end[jn]);
-        mesh.indices[idx++] = a0;
-        mesh.indices[idx++] = a1;
-        mesh.indices[idx++] = b1;
-        mesh.indices[idx++] = a0;
-        mesh.indices[idx++] = b1;
-        mesh.indices[idx++] = b0;
-      }
-    }
-  });
+  const ExtrudeOffsets offsets{o.vertices.get(), o.indices.get(), o.rings.get()};
+  const MeshArrays out = mesh_arrays(mesh);
+  parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) { emit_line_vertex(g, inputs, offsets, out, v); });
 }
 
 Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {

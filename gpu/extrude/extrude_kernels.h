@@ -1,6 +1,8 @@
 #pragma once
 // Per-line-vertex functions of the extrusion: which rings and caps a vertex owns (count), and
-// writing them (emit). Plain pointers only; a morph is a pair of stops and a fraction.
+// writing them (emit, count_line_vertex and emit_line_vertex at the end: the bodies both
+// backends run). Plain pointers only; a morph is a pair of stops and a fraction.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -203,6 +205,124 @@ FC_HOST_DEVICE inline void triangulate_shape(const GlyphTfView& g, Shape s, int*
   tri[written++] = std::uint32_t(scratch[0]);
   tri[written++] = std::uint32_t(scratch[1]);
   tri[written++] = std::uint32_t(scratch[2]);
+}
+
+// What the extrusion reads per line vertex, as flat arrays (gpu/extrude/extrude.cpp fills them).
+struct ExtrudeInputs {
+  const std::uint32_t* line = nullptr;     // the line of each vertex
+  const std::uint32_t* offsets = nullptr;  // line l is [offsets[l], offsets[l + 1])
+  const glm::vec3 *positions = nullptr, *tangents = nullptr, *normals = nullptr, *binormals = nullptr;
+  const float *value = nullptr, *param = nullptr, *radius = nullptr, *opacity = nullptr;
+  const float* color = nullptr;                       // null: the value is the colour
+  const std::array<float, 6>* occlusion = nullptr;    // null: no line AO
+  const float* arc = nullptr;                         // null: no arc length
+};
+
+// Where it writes: a Mesh's arrays, sized by the count and scan (core/mesh.h names them).
+struct MeshArrays {
+  glm::vec3 *positions = nullptr, *normals = nullptr;
+  std::uint32_t *ring_of_vertex = nullptr, *indices = nullptr, *ring_line = nullptr;
+  glm::vec3 *ring_center = nullptr, *ring_normal = nullptr, *ring_binormal = nullptr;
+  float *ring_t = nullptr, *ring_value = nullptr, *ring_color = nullptr, *ring_radius = nullptr, *ring_opacity = nullptr;
+  std::array<float, 6>* ring_occlusion = nullptr;
+  float* ring_arc_length = nullptr;
+};
+
+// Per line vertex, where its vertices, indices and rings start (the exclusive scans of the counts).
+struct ExtrudeOffsets {
+  const std::uint32_t *vertices = nullptr, *indices = nullptr, *rings = nullptr;
+};
+
+// Count: what line vertex v owns (nothing on a line of one point: it has no extent).
+FC_HOST_DEVICE inline VertexBudget count_line_vertex(const GlyphTfView& g, const ExtrudeInputs& in, std::int64_t v) {
+  const std::uint32_t l = in.line[v], b = in.offsets[l];
+  const int n = int(in.offsets[l + 1] - b);
+  if (n < 2) return {};
+  return count_vertex(g, plan_vertex(g, in.value + b, int(v - b), n));
+}
+
+// Emit: line vertex v's rings, caps and the side quads to the next vertex's arriving ring.
+FC_HOST_DEVICE inline void emit_line_vertex(const GlyphTfView& g, const ExtrudeInputs& in, const ExtrudeOffsets& o, const MeshArrays& mesh, std::int64_t v) {
+  const std::uint32_t l = in.line[v], b = in.offsets[l];
+  const int n = int(in.offsets[l + 1] - b), i = int(v - b);
+  if (n < 2) return;
+  const float* x = in.value;
+  const VertexPlan plan = plan_vertex(g, x + b, i, n);
+  const RingFrame f{in.positions[v], in.normals[v], in.binormals[v], in.radius[v]};
+  std::uint32_t vert = o.vertices[v], ring = o.rings[v], idx = o.indices[v];
+  struct RingAt {
+    std::uint32_t first_vertex = 0, ring = 0;
+  };
+  auto add_ring = [&](Shape s) {
+    mesh.ring_line[ring] = l;
+    mesh.ring_center[ring] = f.center;
+    mesh.ring_normal[ring] = f.normal;
+    mesh.ring_binormal[ring] = f.binormal;
+    mesh.ring_t[ring] = in.param[v];
+    mesh.ring_value[ring] = x[v];
+    if (in.color) mesh.ring_color[ring] = in.color[v];
+    if (in.occlusion) mesh.ring_occlusion[ring] = in.occlusion[v];
+    if (in.arc) mesh.ring_arc_length[ring] = in.arc[v];
+    mesh.ring_radius[ring] = f.radius;
+    mesh.ring_opacity[ring] = in.opacity[v];
+    const RingAt at{vert, ring};
+    const int k = write_ring(g, s, f, &mesh.positions[at.first_vertex], &mesh.normals[at.first_vertex]);
+    std::uint32_t* owner = mesh.ring_of_vertex + at.first_vertex;
+    for (int j = 0; j < k; ++j) owner[j] = at.ring;
+    vert = at.first_vertex + std::uint32_t(k);
+    ring = at.ring + 1;
+    return at;
+  };
+  RingAt in_ring, out_ring;
+  if (plan.has_in) in_ring = add_ring(plan.in);
+  out_ring = plan.has_out && (plan.split || !plan.has_in) ? add_ring(plan.out) : in_ring;
+  const glm::vec3 tangent = in.tangents[v];
+  auto add_cap = [&](Shape s, std::uint32_t ring_id, bool start) {
+    int scratch[kMaxExtrudeGlyphVertices];
+    std::uint32_t tri[3 * (kMaxExtrudeGlyphVertices - 2)];
+    const std::uint32_t base = vert;
+    const glm::vec3 N = f.radius * f.normal, B = f.radius * f.binormal;  // as write_ring: identical positions
+    const glm::vec3 normal = start ? -tangent : tangent;
+    for (int j = 0; j < g.m; ++j) {
+      const glm::vec2 q = shape_point(g, s, j);
+      mesh.positions[base + std::uint32_t(j)] = f.center + q.x * N + q.y * B;
+      mesh.normals[base + std::uint32_t(j)] = normal;
+      mesh.ring_of_vertex[base + std::uint32_t(j)] = ring_id;
+    }
+    vert = base + std::uint32_t(g.m);
+    triangulate_shape(g, s, scratch, tri);
+    std::uint32_t* out = mesh.indices + idx;
+    for (int t = 0; t < g.m - 2; ++t, out += 3) {
+      // Counter-clockwise seen from +tangent: the end cap keeps it, the start cap flips it.
+      out[0] = base + tri[3 * t];
+      out[1] = base + tri[3 * t + (start ? 2 : 1)];
+      out[2] = base + tri[3 * t + (start ? 1 : 2)];
+    }
+    idx += 3u * std::uint32_t(g.m - 2);
+  };
+  if (plan.end_cap) add_cap(plan.in, in_ring.ring, false);
+  if (plan.start_cap) add_cap(plan.out, out_ring.ring, true);
+  if (plan.has_out) {
+    // Side quads to the arriving ring of vertex i + 1, which is the first ring it writes.
+    const VertexPlan next = plan_vertex(g, x + b, i + 1, n);
+    const int* a_start = g.slot_start + layout_of(g, plan.out) * g.m;
+    const int* a_end = g.slot_end + layout_of(g, plan.out) * g.m;
+    const int* b_start = g.slot_start + layout_of(g, next.in) * g.m;
+    const int* b_end = g.slot_end + layout_of(g, next.in) * g.m;
+    const std::uint32_t A = out_ring.first_vertex, B = o.vertices[v + 1];
+    std::uint32_t* quad = mesh.indices + idx;  // a local cursor: stores through it cannot move it
+    for (int j = 0; j < g.m; ++j, quad += 6) {
+      const int jn = (j + 1) % g.m;
+      const std::uint32_t a0 = A + std::uint32_t(a_start[j]), a1 = A + std::uint32_t(a_end[jn]);
+      const std::uint32_t b0 = B + std::uint32_t(b_start[j]), b1 = B + std::uint32_t(b_end[jn]);
+      quad[0] = a0;
+      quad[1] = a1;
+      quad[2] = b1;
+      quad[3] = a0;
+      quad[4] = b1;
+      quad[5] = b0;
+    }
+  }
 }
 
 }  // namespace fc

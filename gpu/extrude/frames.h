@@ -21,4 +21,7 @@ struct LineFrames {
 // Throws std::invalid_argument for FrameSource::Traced on lines without normals.
 LineFrames compute_frames(const LineSet& lines, FrameSource source, const Backend& backend);
 
+// That check alone (for a backend that makes the frames itself).
+void check_frame_source(const LineSet& lines, FrameSource source);
+
 }  // namespace fc

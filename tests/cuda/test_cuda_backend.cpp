@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "gpu/backend/backend.h"
+#include "gpu/attributes/curve_attributes.h"
 #include "gpu/cuda/cuda_context.h"
+#include "gpu/extrude/extrude.h"
 #include "gpu/implicit/implicit_flow.h"
 #include "gpu/trace/trace.h"
 #include "master/fields/analytic_fields.h"
@@ -74,6 +76,49 @@ TEST(CudaBackend, TracesTheCpusLinesWithEveryIntegratorDirectionAndFrame) {
                                  " frame " + std::to_string(int(frame));
         expect_same_lines(trace_lines(field, seeds, p, cpu), trace_lines(field, seeds, p, *cuda), what.c_str());
       }
+}
+
+float worst_difference(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  float worst = 0.f;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[k][c] - b[k][c]) / std::max(1.f, std::abs(a[k][c])));
+  return worst;
+}
+
+// Tubes that morph from a circle to a star along the speed (split rings and caps), and ribbons
+// on the traced frame: the same triangles, rings and per-ring data on both backends.
+TEST(CudaBackend, ExtrudesTheCpusMesh) {
+  FC_REQUIRE_CUDA(cuda);
+  const Backend cpu = Backend::cpu(2);
+  const VectorField field = tornado_field({40, 40, 40});
+  TraceParams t;
+  t.frame = FrameMode::Linearized;
+  t.max_steps = 300;
+  TraceResult traced = trace_lines(field, seeds_across(200), t, cpu);
+  compute_curve_attributes(traced.lines, cpu);
+  std::vector<float> speed(traced.lines.vertex_count());
+  for (std::size_t i = 0; i < speed.size(); ++i) speed[i] = traced.lines.find_vertex_attribute("t")->values[i];
+  traced.lines.set_vertex_attribute("velocity_magnitude", speed);
+  for (MorphMode mode : {MorphMode::Continuous, MorphMode::Threshold}) {
+    for (FrameSource frames : {FrameSource::RotationMinimizing, FrameSource::Traced}) {
+      ExtrudeParams p;
+      p.radius = 0.01f;
+      p.frames = frames;
+      p.glyphs = {{{0.f, make_circle(12)}, {0.5f, make_star(12)}, {1.f, make_circle(12)}}, mode, 0.f};
+      const Mesh a = extrude_lines(traced.lines, p, cpu), b = extrude_lines(traced.lines, p, *cuda);
+      SCOPED_TRACE(std::to_string(int(mode)) + " frames " + std::to_string(int(frames)));
+      ASSERT_EQ(a.indices, b.indices);
+      ASSERT_EQ(a.ring_of_vertex, b.ring_of_vertex);
+      EXPECT_EQ(a.ring_line, b.ring_line);
+      EXPECT_EQ(a.ring_t, b.ring_t);
+      EXPECT_EQ(a.ring_value, b.ring_value);
+      EXPECT_EQ(a.ring_radius, b.ring_radius);
+      EXPECT_LE(worst_difference(a.positions, b.positions), 1e-5f);
+      EXPECT_LE(worst_difference(a.normals, b.normals), 1e-5f);
+      EXPECT_LE(worst_difference(a.ring_normal, b.ring_normal), 1e-5f);
+      EXPECT_LE(worst_difference(a.ring_binormal, b.ring_binormal), 1e-5f);
+    }
+  }
 }
 
 TEST(CudaBackend, ReusesItsDeviceBuffersWhenAStageRunsAgain) {
