@@ -22,7 +22,9 @@ target_link_libraries(fc_gpu PUBLIC fc_core Threads::Threads)
 
 if(FLOWCAVE_CUDA)
   add_library(fc_cuda STATIC
+    cuda/attributes_cuda.cu
     cuda/cuda_context.cu
+    cuda/distance_cuda.cu
     cuda/extrude_cuda.cu
     cuda/implicit_cuda.cu
     cuda/trace_cuda.cu

@@ -3,6 +3,9 @@
 #include <vector>
 
 #include "gpu/attributes/curve_attributes_kernels.h"
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/attributes_cuda.h"
+#endif
 
 namespace fc {
 
@@ -17,14 +20,20 @@ void compute_curve_attributes(LineSet& lines, const Backend& backend) {
                      stats[8].data(), stats[9].data(), stats[10].data()};
   const glm::vec3* r = lines.positions.data();
   const std::uint32_t* offsets = lines.offsets.data();
-  parallel_for(backend, std::int64_t(nl), 32, [=](std::int64_t l) {
-    const std::uint32_t first = offsets[l];
-    const int n = int(offsets[l + 1] - first);
-    if (n == 0) return;
-    curve_attributes_of_line(r + first, n, out, first);
-    line_stats_of_line(r + first, n, out.curvature + first, out.torsion + first,
-                       out.arc_length + first, ls, l);
-  });
+  auto on_cpu = [&] {
+    parallel_for(backend, std::int64_t(nl), 32, [=](std::int64_t l) {
+      const std::uint32_t first = offsets[l];
+      const int n = int(offsets[l + 1] - first);
+      if (n == 0) return;
+      curve_attributes_of_line(r + first, n, out, first);
+      line_stats_of_line(r + first, n, out.curvature + first, out.torsion + first, out.arc_length + first, ls, l);
+    });
+  };
+#if FLOWCAVE_HAS_CUDA
+  run_stage(backend, "curve attributes", [&](CudaContext& cuda) { curve_attributes_cuda(cuda, r, nv, offsets, nl, out, ls); }, on_cpu);
+#else
+  on_cpu();
+#endif
   lines.set_vertex_attribute("arc_length", std::move(arc));
   lines.set_vertex_attribute("t", std::move(t));
   lines.set_vertex_attribute("curvature", std::move(kappa));
@@ -53,15 +62,21 @@ void compute_field_attributes(LineSet& lines, const VectorField& field, const Ba
   validate(field, /*allow_non_finite=*/true);
   const std::size_t nv = lines.vertex_count();
   std::vector<float> speed(nv), vort(nv), hel(nv);
-  const VectorField curl = curl_field(field, backend);
-  const FieldView f = view(field), w = view(curl);
   const glm::vec3* r = lines.positions.data();
   float* sp = speed.data();
   float* vo = vort.data();
   float* he = hel.data();
-  parallel_for(
-      backend, std::int64_t(nv), 4096, [=](std::int64_t i) { field_attributes_at(f, w, r[i], sp[i], vo[i], he[i]); },
-      progress);
+  auto on_cpu = [&] {
+    const VectorField curl = curl_field(field, backend);
+    const FieldView f = view(field), w = view(curl);
+    parallel_for(
+        backend, std::int64_t(nv), 4096, [=](std::int64_t i) { field_attributes_at(f, w, r[i], sp[i], vo[i], he[i]); }, progress);
+  };
+#if FLOWCAVE_HAS_CUDA
+  run_stage(backend, "field attributes", [&](CudaContext& cuda) { field_attributes_cuda(cuda, field, r, nv, sp, vo, he); }, on_cpu);
+#else
+  on_cpu();
+#endif
   lines.set_vertex_attribute("velocity_magnitude", std::move(speed));
   lines.set_vertex_attribute("vorticity_magnitude", std::move(vort));
   lines.set_vertex_attribute("normalized_helicity", std::move(hel));

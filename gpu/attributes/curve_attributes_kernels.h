@@ -108,7 +108,7 @@ FC_HOST_DEVICE inline void line_stats_of_line(const glm::vec3* r, int n, const f
 
 // The curl at grid point (x, y, z) by central differences of the grid samples (one-sided on the
 // boundary): the vorticity field, computed once so each line vertex needs one more sample.
-inline glm::vec3 curl_at_grid_point(const FieldView& f, int x, int y, int z) {
+FC_HOST_DEVICE inline glm::vec3 curl_at_grid_point(const FieldView& f, int x, int y, int z) {
   const int idx[3] = {x, y, z}, dims[3] = {f.nx, f.ny, f.nz};
   const std::int64_t stride[3] = {1, f.nx, std::int64_t(f.nx) * f.ny};
   const std::int64_t at = x + stride[1] * y + stride[2] * z;
@@ -124,7 +124,7 @@ inline glm::vec3 curl_at_grid_point(const FieldView& f, int x, int y, int z) {
 }
 
 // Velocity, vorticity magnitude and normalized helicity at point p (curl: the curl field).
-inline void field_attributes_at(const FieldView& f, const FieldView& curl, glm::vec3 point, float& speed,
+FC_HOST_DEVICE inline void field_attributes_at(const FieldView& f, const FieldView& curl, glm::vec3 point, float& speed,
                                 float& vorticity, float& helicity) {
   const F4 p = clamp_to_domain(f, f4(point));
   F4 v{}, w{};

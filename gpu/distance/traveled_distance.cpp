@@ -1,17 +1,17 @@
 #include "gpu/distance/traveled_distance.h"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "gpu/distance/traveled_distance_kernels.h"
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/distance_cuda.h"
+#endif
 
 namespace fc {
 
 namespace {
-
-constexpr float kPi = std::numbers::pi_v<float>;
 
 void check_glyph(const Glyph& g) {
   validate(g);
@@ -21,18 +21,31 @@ void check_glyph(const Glyph& g) {
   }
 }
 
-// Fills one layer (size * size entries) for glyph g on a circle of radius R.
-void fill_layer(const Glyph& g, float R, const DistanceTable& t, float* out, const Backend& backend) {
-  const glm::vec2* p = g.points.data();
-  const int n = int(g.points.size()), size = t.size;
-  const float step = 2.f * kPi / float(size);
-  parallel_for(backend, std::int64_t(size) * size, 256, [=](std::int64_t e) {
-    const int i = int(e % size), j = int(e / size);
-    const float a_in = -kPi + (float(i) + 0.5f) * step, a_out = -kPi + (float(j) + 0.5f) * step;
-    float scratch[kMaxTableGlyphVertices + 2];
-    out[e] = chord_inside_polygon(p, n, R * glm::vec2(std::cos(a_in), std::sin(a_in)),
-                                  R * glm::vec2(std::cos(a_out), std::sin(a_out)), scratch);
-  });
+// Fills every layer (size * size entries each): shapes[l] (all of n vertices) on the circle of
+// the table's radius.
+void fill_layers(const std::vector<Glyph>& shapes, DistanceTable& t, const Backend& backend) {
+  const int n = int(shapes[0].points.size()), size = t.size;
+  std::vector<glm::vec2> points;
+  for (const Glyph& g : shapes) points.insert(points.end(), g.points.begin(), g.points.end());
+  const std::int64_t entries = std::int64_t(size) * size;
+  auto on_cpu = [&] {
+    for (std::size_t l = 0; l < shapes.size(); ++l) {
+      const glm::vec2* p = points.data() + l * std::size_t(n);
+      float* out = t.distances.data() + l * std::size_t(entries);
+      const float R = t.radius;
+      parallel_for(backend, entries, 256, [=](std::int64_t e) {
+        float scratch[kMaxTableGlyphVertices + 2];
+        out[e] = distance_entry(p, n, R, size, e, scratch);
+      });
+    }
+  };
+#if FLOWCAVE_HAS_CUDA
+  run_stage(
+      backend, "traveled-distance tables",
+      [&](CudaContext& cuda) { fill_distance_layers_cuda(cuda, points.data(), n, int(shapes.size()), t.radius, size, t.distances.data()); }, on_cpu);
+#else
+  on_cpu();
+#endif
 }
 
 DistanceTable empty_table(int size, int layers) {
@@ -57,7 +70,7 @@ DistanceTable build_distance_table(const Glyph& glyph, int size, const Backend& 
   DistanceTable t = empty_table(size, 1);
   t.radius = bounding_radius(glyph);
   t.layer_values = {0.f};
-  fill_layer(glyph, t.radius, t, t.distances.data(), backend);
+  fill_layers({glyph}, t, backend);
   return t;
 }
 
@@ -84,7 +97,7 @@ DistanceTable build_distance_table(const GlyphTransferFunction& tf, int size, in
     t.radius = std::max(t.radius, bounding_radius(g));
   }
   t.layer_values = values;
-  for (int l = 0; l < layers; ++l) fill_layer(shapes[std::size_t(l)], t.radius, t, t.distances.data() + std::size_t(l) * size * size, backend);
+  fill_layers(shapes, t, backend);
   return t;
 }
 

@@ -9,10 +9,10 @@
 #include "core/distance_table.h"
 #include "core/glyph.h"
 #include "gpu/backend/backend.h"
+#include "gpu/distance/traveled_distance_kernels.h"  // kMaxTableGlyphVertices
 
 namespace fc {
 
-inline constexpr int kMaxTableGlyphVertices = 1024;
 
 // Length of the chord a -> b inside the polygon (even-odd rule), exact.
 float chord_inside(const Glyph& g, glm::vec2 a, glm::vec2 b);

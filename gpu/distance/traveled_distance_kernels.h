@@ -4,6 +4,7 @@
 // inside (even-odd). Testing midpoints instead of alternating at crossings keeps rays through
 // vertices and along edges right.
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -11,6 +12,8 @@
 #include "core/host_device.h"
 
 namespace fc {
+
+inline constexpr int kMaxTableGlyphVertices = 1024;
 
 FC_HOST_DEVICE inline bool inside_polygon(const glm::vec2* p, int n, glm::vec2 q) {
   bool in = false;
@@ -56,6 +59,17 @@ FC_HOST_DEVICE inline float chord_inside_polygon(const glm::vec2* p, int n, glm:
     if (inside_polygon(p, n, a + (0.5f * (s0 + s1)) * d)) inside += s1 - s0;
   }
   return inside * len;
+}
+
+// Entry e of a size x size table for the polygon p on the circle of radius R: the chord from
+// the angle of column e % size to that of row e / size (cell centres over [-pi, pi)). `scratch`
+// holds at least n + 2 floats.
+FC_HOST_DEVICE inline float distance_entry(const glm::vec2* p, int n, float R, int size, std::int64_t e, float* scratch) {
+  constexpr float kPi = 3.14159265358979323846f;
+  const int i = int(e % size), j = int(e / size);
+  const float step = 2.f * kPi / float(size);
+  const float a_in = -kPi + (float(i) + 0.5f) * step, a_out = -kPi + (float(j) + 0.5f) * step;
+  return chord_inside_polygon(p, n, R * glm::vec2(std::cos(a_in), std::sin(a_in)), R * glm::vec2(std::cos(a_out), std::sin(a_out)), scratch);
 }
 
 }  // namespace fc

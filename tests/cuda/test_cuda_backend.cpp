@@ -10,6 +10,7 @@
 #include "gpu/backend/backend.h"
 #include "gpu/attributes/curve_attributes.h"
 #include "gpu/cuda/cuda_context.h"
+#include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
 #include "gpu/implicit/implicit_flow.h"
 #include "gpu/trace/trace.h"
@@ -119,6 +120,52 @@ TEST(CudaBackend, ExtrudesTheCpusMesh) {
       EXPECT_LE(worst_difference(a.ring_binormal, b.ring_binormal), 1e-5f);
     }
   }
+}
+
+// Every vertex and line attribute of the same lines, computed on each backend.
+TEST(CudaBackend, ComputesTheCpusCurveAndFieldAttributes) {
+  FC_REQUIRE_CUDA(cuda);
+  const Backend cpu = Backend::cpu(2);
+  const VectorField field = tornado_field({40, 40, 40});
+  TraceParams t;
+  t.direction = Direction::Both;
+  LineSet a = trace_lines(field, seeds_across(200), t, cpu).lines, b = a;
+  compute_curve_attributes(a, cpu);
+  compute_field_attributes(a, field, cpu);
+  compute_curve_attributes(b, *cuda);
+  compute_field_attributes(b, field, *cuda);
+  ASSERT_EQ(a.vertex_attributes.size(), b.vertex_attributes.size());
+  ASSERT_EQ(a.line_attributes.size(), b.line_attributes.size());
+  auto expect_close = [](const Attribute& x, const Attribute& y) {
+    ASSERT_EQ(x.name, y.name);
+    ASSERT_EQ(x.values.size(), y.values.size());
+    float worst = 0.f;
+    for (std::size_t i = 0; i < x.values.size(); ++i) worst = std::max(worst, std::abs(x.values[i] - y.values[i]) / std::max(1.f, std::abs(x.values[i])));
+    EXPECT_LE(worst, 1e-5f) << x.name;
+  };
+  for (std::size_t k = 0; k < a.vertex_attributes.size(); ++k) expect_close(a.vertex_attributes[k], b.vertex_attributes[k]);
+  for (std::size_t k = 0; k < a.line_attributes.size(); ++k) expect_close(a.line_attributes[k], b.line_attributes[k]);
+}
+
+// A morphing stack of tables: the device's sine and cosine differ from the host's in the last
+// bits, which moves a chord that grazes a vertex by as much; every other entry agrees to
+// rounding.
+TEST(CudaBackend, BuildsTheCpusTraveledDistanceTables) {
+  FC_REQUIRE_CUDA(cuda);
+  const GlyphTransferFunction tf{{{0.f, make_circle(16)}, {0.5f, make_star(16)}, {1.f, make_quad(16)}}, MorphMode::Continuous, 0.f};
+  const DistanceTable a = build_distance_table(tf, 128, 6, Backend::cpu(2)), b = build_distance_table(tf, 128, 6, *cuda);
+  ASSERT_EQ(a.distances.size(), b.distances.size());
+  EXPECT_EQ(a.layer_values, b.layer_values);
+  EXPECT_EQ(a.radius, b.radius);
+  std::size_t close = 0;
+  float worst = 0.f;
+  for (std::size_t k = 0; k < a.distances.size(); ++k) {
+    const float d = std::abs(a.distances[k] - b.distances[k]);
+    close += d <= 1e-5f * a.radius;
+    worst = std::max(worst, d);
+  }
+  EXPECT_GE(double(close), 0.999 * double(a.distances.size()));
+  EXPECT_LE(worst, 1e-2f * a.radius);
 }
 
 TEST(CudaBackend, ReusesItsDeviceBuffersWhenAStageRunsAgain) {
