@@ -260,7 +260,7 @@ CommandRun add_bench_command(CLI::App& app) {
                                                   std::tuple{"distance_table_morph_stack", dt->intermediates, stack, stack_min}}) {
         const nlohmann::json j = {{"bench", name}, {"size", dt->size}, {"layers", layers}, {"glyph_vertices", n},
                                   {"runs", dt->runs}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
-                                  {"entries_per_s", entries * layers / med}, {"threads", backend.threads()}};
+                                  {"entries_per_s", entries * layers / med}, {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()}};
         std::printf("%s\n", j.dump().c_str());
       }
       return 0;

@@ -26,6 +26,7 @@ if(FLOWCAVE_CUDA)
     cuda/cuda_context.cu
     cuda/distance_cuda.cu
     cuda/extrude_cuda.cu
+    cuda/filter_cuda.cu
     cuda/implicit_cuda.cu
     cuda/trace_cuda.cu
   )

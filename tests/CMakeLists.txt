@@ -341,21 +341,9 @@ set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":
 add_test(NAME cli.bench_ao_paper_row COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 8 --radius 2 --subdiv 2)
 set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "\"paper_seconds\":0\\.14")
 
-# The element functions compiled for the GPU (tests/cuda/kernels_compile.cu) wherever nvcc is
-# found, on the PATH or in the toolkit's usual folder: compile only, so no device is needed, and
-# any warning (a host-only call in a kernel body, say) fails it. glm's defaulted constructors
-# carry annotations nvcc ignores (20012): glm's, not ours.
-if(NOT FLOWCAVE_NVCC)
-  find_program(FLOWCAVE_NVCC nvcc HINTS ENV CUDA_HOME PATHS /usr/local/cuda PATH_SUFFIXES bin)
-endif()
-if(FLOWCAVE_NVCC)
-  add_test(NAME cuda.kernels_compile
-           COMMAND ${FLOWCAVE_NVCC} -std=c++20 --expt-relaxed-constexpr -diag-suppress 20012 -Werror all-warnings -arch=sm_80
-                   -I${PROJECT_SOURCE_DIR} -c ${CMAKE_CURRENT_SOURCE_DIR}/cuda/kernels_compile.cu -o ${CMAKE_CURRENT_BINARY_DIR}/kernels_compile.o)
-  set_tests_properties(cuda.kernels_compile PROPERTIES LABELS cuda TIMEOUT 600)
-endif()
-
 # The CUDA backend against the CPU's, on a device; without one each test is skipped and says why.
+# (That its kernels compile for the GPU, the build itself shows: it configures CUDA wherever nvcc
+# is found, and nvcc treats every warning as an error there.)
 if(FLOWCAVE_CUDA)
   add_executable(flowcave_cuda_tests cuda/test_cuda_backend.cpp)
   target_link_libraries(flowcave_cuda_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)

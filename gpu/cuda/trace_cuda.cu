@@ -1,6 +1,7 @@
 #include "gpu/cuda/trace_cuda.h"
 
 #include "gpu/cuda/cuda_check.h"
+#include "gpu/cuda/gather_ranges.h"
 
 namespace fc {
 
@@ -9,22 +10,6 @@ namespace {
 __global__ void trace_seeds_kernel(FieldView f, TraceConfig c, Direction direction, const glm::vec3* seeds, SlotView slots, std::int64_t count) {
   const std::int64_t i = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
   if (i < count) trace_one_seed(f, c, direction, seeds, slots, i);
-}
-
-// One thread per point of the gathered lines: its line by binary search over the offsets.
-__global__ void gather_lines_kernel(const glm::vec3* slot_positions, const glm::vec3* slot_normals, const std::int64_t* from, const std::uint32_t* offsets,
-                                    std::int64_t lines, glm::vec3* positions, glm::vec3* normals) {
-  const std::uint32_t k = std::uint32_t(blockIdx.x) * blockDim.x + threadIdx.x;
-  if (k >= offsets[lines]) return;
-  std::int64_t lo = 0, hi = lines;  // offsets[lo] <= k < offsets[hi]
-  while (hi - lo > 1) {
-    const std::int64_t mid = (lo + hi) / 2;
-    if (offsets[mid] <= k) lo = mid;
-    else hi = mid;
-  }
-  const std::int64_t at = from[lo] + (k - offsets[lo]);
-  positions[k] = slot_positions[at];
-  if (normals) normals[k] = slot_normals[at];
 }
 
 }  // namespace
@@ -62,9 +47,8 @@ void gather_lines_cuda(CudaContext& cuda, const std::int64_t* from, const std::u
   const std::uint32_t* device_offsets = upload(cuda, "gather offsets", offsets, lines + 1);
   glm::vec3* out_positions = device_array<glm::vec3>(cuda, "gathered positions", total);
   glm::vec3* out_normals = normals ? device_array<glm::vec3>(cuda, "gathered normals", total) : nullptr;
-  gather_lines_kernel<<<blocks_for(total), kThreadsPerBlock>>>(slot_positions, slot_normals, device_from, device_offsets, std::int64_t(lines), out_positions,
-                                                                out_normals);
-  cuda_check_kernel("gathering the traced lines");
+  gather_ranges(&slot_positions->x, &out_positions->x, 3, device_from, device_offsets, std::int64_t(lines), total, "gathering the traced lines");
+  if (normals) gather_ranges(&slot_normals->x, &out_normals->x, 3, device_from, device_offsets, std::int64_t(lines), total, "gathering the traced normals");
   download(positions, out_positions, total, "tracing: copying the lines back");
   if (normals) download(normals, out_normals, total, "tracing: copying the line normals back");
 }

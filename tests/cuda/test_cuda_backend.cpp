@@ -12,6 +12,7 @@
 #include "gpu/cuda/cuda_context.h"
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/extrude/extrude.h"
+#include "gpu/filter/filter_lines.h"
 #include "gpu/implicit/implicit_flow.h"
 #include "gpu/trace/trace.h"
 #include "master/fields/analytic_fields.h"
@@ -166,6 +167,23 @@ TEST(CudaBackend, BuildsTheCpusTraveledDistanceTables) {
   }
   EXPECT_GE(double(close), 0.999 * double(a.distances.size()));
   EXPECT_LE(worst, 1e-2f * a.radius);
+}
+
+// Filtering copies: the kept lines and every array of theirs are the CPU's exactly.
+TEST(CudaBackend, FiltersTheCpusLines) {
+  FC_REQUIRE_CUDA(cuda);
+  const Backend cpu = Backend::cpu(2);
+  TraceParams t;
+  t.frame = FrameMode::Linearized;
+  LineSet lines = trace_lines(tornado_field({40, 40, 40}), seeds_across(300), t, cpu).lines;
+  compute_curve_attributes(lines, cpu);
+  for (const std::vector<LineFilter>& filters :
+       {std::vector<LineFilter>{{"length", Compare::GreaterEqual, 0.5f}}, {{"length", Compare::Less, 2.f}, {"curvature_max", Compare::Greater, 3.f}},
+        {{"length", Compare::Less, 0.f}}}) {
+    const FilterResult a = filter_lines(lines, filters, cpu), b = filter_lines(lines, filters, *cuda);
+    EXPECT_EQ(a.kept, b.kept);
+    EXPECT_EQ(a.lines, b.lines);
+  }
 }
 
 TEST(CudaBackend, ReusesItsDeviceBuffersWhenAStageRunsAgain) {
