@@ -81,7 +81,7 @@ CommandRun add_bench_ao_command(CLI::App& bench) {
       std::sort(secs.begin(), secs.end());
       nlohmann::json row{{"bench", "line_ao"}, {"voxels", p.voxels}, {"radius", p.max_distance}, {"subdiv", p.subdivisions}, {"coarsen", p.coarsen},
                          {"lines", lines.line_count()}, {"vertices", lines.vertex_count()}, {"voxels_computed", computed},
-                         {"seconds", secs[secs.size() / 2]}, {"threads", backend.threads()}};
+                         {"seconds", secs[secs.size() / 2]}, {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()}};
       for (const PaperRow& paper : kPaperRows)
         if (p.coarsen == 1 && paper.voxels == p.voxels && paper.radius == p.max_distance && paper.subdivisions == p.subdivisions) {
           row["paper_seconds"] = paper.seconds;

@@ -28,6 +28,7 @@ if(FLOWCAVE_CUDA)
     cuda/extrude_cuda.cu
     cuda/filter_cuda.cu
     cuda/implicit_cuda.cu
+    cuda/line_ao_cuda.cu
     cuda/trace_cuda.cu
   )
   target_include_directories(fc_cuda PUBLIC ${PROJECT_SOURCE_DIR})

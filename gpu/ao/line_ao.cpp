@@ -11,13 +11,12 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_precision.hpp>
 
-namespace fc {
+#include "gpu/ao/line_ao_kernels.h"
+#if FLOWCAVE_HAS_CUDA
+#include "gpu/cuda/line_ao_cuda.h"
+#endif
 
-float ao_weight(float d, float r) {
-  if (!(d >= 0.f) || d > r) return 0.f;
-  const float t = 1.f - d / r;
-  return t * t * t * t * (4.f * d / r + 1.f);
-}
+namespace fc {
 
 glm::ivec3 LineDensity::voxel_of(const glm::vec3& p) const {
   const glm::ivec3 v(glm::floor((p - origin) / voxel));
@@ -204,10 +203,21 @@ struct MergedStencil {
   std::vector<std::uint8_t> hemisphere_of;  // per bin
 
   std::size_t row(int dz, int dy) const { return std::size_t(dz + reach) * std::size_t(2 * reach + 1) + std::size_t(dy + reach); }
-  std::int32_t entry(const glm::ivec3& o) const {
-    if (std::abs(o.y) > reach || std::abs(o.z) > reach) return -1;
-    const std::size_t r = row(o.z, o.y);
-    return std::abs(o.x) <= row_reach[r] ? std::int32_t(row_base[r] + std::uint32_t(o.x + row_reach[r])) : -1;
+  // Per entry: its offset from the centre (the order the entries are stored in).
+  std::vector<glm::i16vec3> entry_offsets() const {
+    std::vector<glm::i16vec3> out;
+    out.reserve(squared.size());
+    for (int dz = -reach; dz <= reach; ++dz)
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -row_reach[row(dz, dy)]; dx <= row_reach[row(dz, dy)]; ++dx) out.push_back(glm::i16vec3(dx, dy, dz));
+    return out;
+  }
+  AoStencilView view() const {
+    AoStencilView v{reach,           row_reach.data(), row_base.data(), squared.data(),  bin_set.data(),       set_first.data(),
+                    set_bins.data(), bin_first.data(), bin_sets.data(), hemisphere_of.data(), {},         std::uint32_t(set_first.size() - 1),
+                    std::uint32_t(bin_base[6]), std::uint32_t(squared.size())};
+    for (int h = 0; h < 7; ++h) v.bin_base[h] = bin_base[std::size_t(h)];
+    return v;
   }
 };
 
@@ -282,56 +292,24 @@ MergedStencil merge_hemispheres(float max_distance, int subdivisions) {
 // line crossing it passes about k of them, so n / k^2 lines per fine voxel, over the fine
 // grid's max count (`scale`).
 struct OpenLog {
-  float inverse_max = 0.f, r = 1.f;
-  double layers = 1.0;
+  OpenLogView log;
   std::uint32_t max_count = 0;
-  std::size_t squares = 0;
   std::vector<double> table;  // [n * squares + q]: a neighbour's logs by distance are adjacent
-  OpenLog(std::uint32_t most, float max_distance, float scale, double layers_per_voxel)
-      : inverse_max(scale), r(max_distance), layers(layers_per_voxel), max_count(most) {
-    squares = std::size_t(std::floor(max_distance * max_distance)) + 1;  // every offset within r
-    if (squares * (std::size_t(most) + 1) > (std::size_t(1) << 22)) return;
-    table.resize(squares * (std::size_t(most) + 1));
+  OpenLog(std::uint32_t most, float max_distance, float scale, double layers_per_voxel) : max_count(most) {
+    log.inverse_max = scale;
+    log.r = max_distance;
+    log.layers = layers_per_voxel;
+    log.squares = std::size_t(std::floor(max_distance * max_distance)) + 1;  // every offset within r
+    if (log.squares * (std::size_t(most) + 1) > (std::size_t(1) << 22)) return;
+    table.resize(log.squares * (std::size_t(most) + 1));
     for (std::uint32_t n = 0; n <= most; ++n)
-      for (std::size_t q = 0; q < squares; ++q) table[column(n) + q] = direct(n, std::uint16_t(q));
+      for (std::size_t q = 0; q < log.squares; ++q) table[column(n) + q] = log.direct(n, std::uint32_t(q));
+    log.table = table.data();
   }
-  double direct(std::uint32_t n, std::uint16_t q) const {
-    return layers * std::log1p(-std::min(1.0 - 1e-7, double(float(n) * inverse_max * ao_weight(std::sqrt(float(q)), r))));
-  }
-  std::size_t column(std::uint32_t n) const { return std::size_t(n) * squares; }
-  double operator()(std::uint32_t n, std::uint16_t q) const { return table.empty() ? direct(n, q) : table[column(n) + q]; }
+  OpenLog(const OpenLog&) = delete;  // `log` points into `table`
+  std::size_t column(std::uint32_t n) const { return std::size_t(n) * log.squares; }
+  double operator()(std::uint32_t n, std::uint16_t q) const { return log(n, q); }
 };
-
-// exp(-700) is below what 1 - exp(x) shows next to 1; clamping there keeps 2^k in range.
-constexpr double kLowestLog = -700.0;
-
-// 1 - exp(x) for kLowestLog <= x <= 0, to about 2e-13 absolute: a polynomial the compiler
-// vectorizes, where libm's expm1 was an eighth of the whole run (a call per bin and voxel).
-inline double one_minus_exp(double x) {
-  // x = k ln 2 + r with |r| <= ln 2 / 2; exp(r) by its Taylor series, 2^k by exponent bits.
-  constexpr double kLog2e = 1.4426950408889634, kLn2Hi = 0.693147180369123816490, kLn2Lo = 1.90821492927058770002e-10;
-  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer in the low bits
-  const double shifted = x * kLog2e + kShift;
-  const double k = shifted - kShift;
-  const double r = (x - k * kLn2Hi) - k * kLn2Lo;
-  // Horner's scheme over 1/n!, n = 10 .. 0 (the next term is below 3e-13; two more cost 3%).
-  const double poly =
-      1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 +
-      r * (1.0 / 362880 + r * (1.0 / 3628800))))))))));
-  const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShift);
-  const double scale = std::bit_cast<double>((exponent + 1023) << 52);
-  return 1.0 - poly * scale;
-}
-
-// out[i] = 1 - exp(in[i]) for in[i] in [kLowestLog, 0]. (The clamp stays outside: inside, it
-// keeps GCC from vectorizing the loop.)
-void one_minus_exp(const double* __restrict in, double* __restrict out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = one_minus_exp(in[i]);
-}
-
-// An occlusion below this (as -log(1 - o)) is 0: far below what a float stores next to 1, and
-// above the rounding left when a line's own passes are taken out of a bin only it occupies.
-constexpr double kNegligibleLog = 1e-12;
 
 // What step 5 reads around a voxel: the stencil and the grid's occupied voxels, row by row.
 struct Neighbourhood {
@@ -399,9 +377,46 @@ void dispatch_run(int run, F&& f) {
   [&]<int... N>(std::integer_sequence<int, N...>) { ((run == N + 1 ? (f.template operator()<N + 1>(), 0) : 0), ...); }(std::make_integer_sequence<int, kLongestRun>{});
 }
 
+void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const AoStencilView& stencil_view, const AoLinesView& lines_view,
+                    const OpenLog& open_log, const std::vector<std::pair<glm::ivec3, std::uint32_t>>& occupied,
+                    const std::vector<std::uint32_t>& group_first, std::vector<std::array<float, 6>>& per_voxel, const Backend& backend,
+                    const ProgressFn& progress);
+
+// Step 5 as a GPU block runs it (gpu/cuda/line_ao_cuda.cu), one voxel per task: every stencil
+// entry's neighbour into the voxel's sets (entry_log), then occlusion_of_voxel.
+void occlude_by_entries(const MergedStencil& stencil, const AoStencilView& st, const AoLinesView& lines, const OpenLogView& log,
+                        const std::vector<std::uint32_t>& group_first, std::vector<std::array<float, 6>>& per_voxel, const Backend& backend,
+                        const ProgressFn& progress) {
+  const std::vector<glm::i16vec3> offsets = stencil.entry_offsets();
+  parallel_for(
+      backend, std::int64_t(group_first.size() - 1), 4,
+      [&](std::int64_t k) {
+        thread_local std::vector<double> set_log, bin_log, bin_open, set_delta, bin_delta;
+        thread_local std::vector<std::uint32_t> own_passes, touched_entry, touched_all;
+        thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
+        thread_local std::vector<std::uint8_t> set_changed, bin_changed;
+        set_log.assign(st.set_count, 0.0);
+        bin_log.resize(st.bin_count), bin_open.resize(st.bin_count);
+        set_delta.assign(st.set_count, 0.0), bin_delta.assign(st.bin_count, 0.0);
+        own_passes.assign(st.entry_count, 0u), touched_entry.resize(st.entry_count), touched_all.resize(st.entry_count);
+        changed_sets.resize(st.set_count), changed_bins.resize(st.bin_count);
+        set_changed.assign(st.set_count, 0u), bin_changed.assign(st.bin_count, 0u);
+        const std::uint32_t g0 = group_first[std::size_t(k)], g1 = group_first[std::size_t(k) + 1];
+        const glm::ivec3 c(lines.voxel_of_pair[g0]);
+        for (std::uint32_t e = 0; e < st.entry_count; ++e) {
+          double value;
+          if (entry_log(st, offsets.data(), log, lines, c, e, value)) set_log[st.bin_set[e]] += value;
+        }
+        const AoScratch scratch{bin_log.data(),     bin_open.data(),     set_delta.data(),    bin_delta.data(),   own_passes.data(), touched_entry.data(),
+                                touched_all.data(), changed_sets.data(), changed_bins.data(), set_changed.data(), bin_changed.data()};
+        occlusion_of_voxel(st, log, lines, c, g0, g1, set_log.data(), scratch, per_voxel.data());
+      },
+      progress);
+}
+
 // Steps 2-6 on the density g.
 LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p, const OpenLog& open_log, const Backend& backend,
-               const ProgressFn& progress) {
+               const ProgressFn& progress, LineAoForm form) {
   MergedStencil stencil = merge_hemispheres(p.max_distance, p.subdivisions);
   const std::size_t size = std::size_t(g.size);
   auto voxel_index = [&](const glm::ivec3& c) { return (std::size_t(c.z) * size + std::size_t(c.y)) * size + std::size_t(c.x); };
@@ -434,6 +449,45 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     slot_of_vertex[v] = std::uint32_t(occupied.size() - 1);
   }
   group_first.push_back(std::uint32_t(occupied.size()));
+  std::vector<std::array<float, 6>> per_voxel(occupied.size());
+  const AoStencilView stencil_view = stencil.view();
+  std::vector<std::uint32_t> line_of_pair(occupied.size());
+  std::vector<glm::i16vec3> voxel_of_pair(occupied.size());
+  for (std::size_t i = 0; i < occupied.size(); ++i) line_of_pair[i] = occupied[i].second, voxel_of_pair[i] = glm::i16vec3(occupied[i].first);
+  const AoLinesView lines_view{voxel_of_pair.data(), line_of_pair.data(), path_first.data(), path.data(), g.counts.data(), g.size};
+  auto on_cpu = [&] {
+    if (form == LineAoForm::Rows) return occlude_on_cpu(g, stencil, stencil_view, lines_view, open_log, occupied, group_first, per_voxel, backend, progress);
+    occlude_by_entries(stencil, stencil_view, lines_view, open_log.log, group_first, per_voxel, backend, progress);
+  };
+#if FLOWCAVE_HAS_CUDA
+  run_stage(
+      backend, "line AO",
+      [&](CudaContext& cuda) {
+        if (progress) progress(0, std::int64_t(group_first.size() - 1));
+        const std::vector<glm::i16vec3> offsets = stencil.entry_offsets();
+        occlude_cuda(cuda, stencil_view, offsets.data(), open_log.log, open_log.table.size(), lines_view, occupied.size(), lines.line_count(),
+                     group_first.data(), group_first.size() - 1, per_voxel.data());
+        if (progress) progress(std::int64_t(group_first.size() - 1), std::int64_t(group_first.size() - 1));
+      },
+      on_cpu);
+#else
+  on_cpu();
+#endif
+  // Step 6.
+  LineAo out;
+  out.voxels_computed = occupied.size();
+  out.per_vertex.resize(lines.vertex_count());
+  for (std::size_t v = 0; v < lines.vertex_count(); ++v) out.per_vertex[v] = per_voxel[slot_of_vertex[v]];
+  return out;
+}
+
+// Step 5 on the CPU pool: per run of centre voxels along x, the neighbours summed per set along
+// the occupied row bits (sum_neighbourhoods), then occlusion_of_voxel for each centre.
+void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const AoStencilView& stencil_view, const AoLinesView& lines_view,
+                    const OpenLog& open_log, const std::vector<std::pair<glm::ivec3, std::uint32_t>>& occupied,
+                    const std::vector<std::uint32_t>& group_first, std::vector<std::array<float, 6>>& per_voxel, const Backend& backend,
+                    const ProgressFn& progress) {
+  const std::size_t size = std::size_t(g.size);
   // The density is sparse (most voxels hold no line), so each x row has a bit mask of its
   // occupied voxels and a neighbourhood is read row by row, skipping the empty space.
   const std::size_t words = (size + 63) / 64 + 1;  // + a word of 0, so a 64-bit window can start anywhere
@@ -441,8 +495,6 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
   for (std::size_t i = 0; i < g.counts.size(); ++i)
     if (g.counts[i]) occupancy[(i / size) * words + (i % size) / 64] |= std::uint64_t(1) << ((i % size) % 64);
   const std::size_t bin_count = std::size_t(stencil.bin_base[6]);
-  const int reach = stencil.reach;
-  std::vector<std::array<float, 6>> per_voxel(occupied.size());
   // Step 5, per voxel: the bins' sums with all lines counted, once; then each line with
   // vertices there takes its own passes back out of the few bins they fall in.
   const std::size_t set_count = stencil.set_first.size() - 1;
@@ -465,23 +517,24 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
     const std::uint32_t first = items[std::size_t(item)].first;
     const int run = items[std::size_t(item)].second;
     const glm::ivec3 c = occupied[group_first[first]].first;
-    // Per bin-set and per bin: the sum of log(1 - a); per line, the change when its own passes
-    // are taken out.
-    thread_local std::array<std::vector<double>, kLongestRun> run_log;  // per centre of the run: set_log
-    thread_local std::vector<double> bin_log, bin_clamped, bin_open, set_delta, bin_delta;
-    thread_local std::vector<std::uint32_t> own_passes;                         // per entry: passes of this line
-    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> touched;  // (entry, lines in its voxel)
+    // Per centre of the run, per bin-set: the sum of log(1 - a); then the shared end of step 5.
+    thread_local std::array<std::vector<double>, kLongestRun> run_log;
+    thread_local std::vector<double> bin_log, bin_open, set_delta, bin_delta;
+    thread_local std::vector<std::uint32_t> own_passes, touched_entry, touched_all;
     thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
     thread_local std::vector<std::uint8_t> set_changed, bin_changed;
     for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count + 1, 0.0);  // + the padding's set
     set_delta.assign(set_count, 0.0);
     bin_open.resize(bin_count);
     bin_log.resize(bin_count);
-    bin_clamped.resize(bin_count);
     bin_delta.assign(bin_count, 0.0);
     set_changed.assign(set_count, 0u);
     bin_changed.assign(bin_count, 0u);
+    changed_sets.resize(set_count);
+    changed_bins.resize(bin_count);
     own_passes.resize(stencil.squared.size(), 0u);
+    touched_entry.resize(stencil.squared.size());
+    touched_all.resize(stencil.squared.size());
     std::array<double*, kLongestRun> set_logs{};
     for (int j = 0; j < run; ++j) set_logs[std::size_t(j)] = run_log[std::size_t(j)].data();
     if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
@@ -497,94 +550,23 @@ LineAo occlude(const LineSet& lines, const LineDensity& g, const LineAoParams& p
       };
       dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
     }
-    // Per centre: the sets into bins, then each line's own passes out of them.
-    auto finish = [&](std::uint32_t group, const glm::ivec3& c, const std::vector<double>& set_log) {
-      const std::uint32_t g0 = group_first[group], g1 = group_first[group + 1];
-      for (std::size_t b = 0; b < bin_count; ++b) {
-        double sum = 0.0;
-        for (std::uint32_t s = stencil.bin_first[b]; s < stencil.bin_first[b + 1]; ++s) sum += set_log[stencil.bin_sets[s]];
-        bin_log[b] = sum;
-        bin_clamped[b] = std::max(sum, kLowestLog);
-      }
-      one_minus_exp(bin_clamped.data(), bin_open.data(), bin_count);  // 1 - prod(1 - a)
-      // Per hemisphere: the sum of its bins and how many are not open; a line changes a few.
-      std::array<double, 6> hemisphere_sum{};
-      std::array<int, 6> hemisphere_closed{};
-      for (std::size_t h = 0; h < 6; ++h)
-        for (int b = stencil.bin_base[h]; b < stencil.bin_base[h + 1]; ++b) {
-          hemisphere_sum[h] += bin_open[std::size_t(b)];
-          hemisphere_closed[h] += bin_log[std::size_t(b)] < 0.0;
-        }
-      for (std::uint32_t k = g0; k < g1; ++k) {
-        const std::uint32_t i = k, l = occupied[i].second;
-        touched.clear();
-        changed_sets.clear();
-        changed_bins.clear();
-        for (std::uint32_t q = path_first[l]; q < path_first[l + 1]; ++q) {
-          const glm::ivec3 o = glm::ivec3(path[q]) - c;
-          // A path moves at most one voxel along each axis per step, so the next `beyond - 1`
-          // steps are out of reach too.
-          const int beyond = std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) - reach;
-          if (beyond > 0) {
-            q += std::uint32_t(beyond - 1);
-            continue;
-          }
-          const std::int32_t e = stencil.entry(o);
-          if (e >= 0 && own_passes[std::size_t(e)]++ == 0) touched.push_back({std::uint32_t(e), g.counts[voxel_index(glm::ivec3(path[q]))]});
-        }
-        for (const auto& [e, all] : touched) {
-          const std::uint32_t rest = all - std::min(all, own_passes[e]);
-          const std::uint16_t set = stencil.bin_set[e];
-          if (!set_changed[set]) set_changed[set] = 1, changed_sets.push_back(set);
-          set_delta[set] += (rest ? open_log(rest, stencil.squared[e]) : 0.0) - open_log(all, stencil.squared[e]);
-          own_passes[e] = 0;
-        }
-        for (std::uint16_t set : changed_sets) {
-          for (std::uint32_t s = stencil.set_first[set]; s < stencil.set_first[set + 1]; ++s) {
-            const std::uint16_t b = stencil.set_bins[s];
-            if (!bin_changed[b]) bin_changed[b] = 1, changed_bins.push_back(b);
-            bin_delta[b] += set_delta[set];
-          }
-          set_delta[set] = 0.0, set_changed[set] = 0u;
-        }
-        // The changed bins replace their share of the hemisphere's sum. When they were all its
-        // closed bins, the rest is exactly 0 (no subtraction left to round).
-        std::array<double, 6> removed{}, added{};
-        std::array<int, 6> reopened{};
-        for (std::uint16_t b : changed_bins) {
-          const std::size_t h = std::size_t(stencil.hemisphere_of[b]);
-          removed[h] += bin_open[b];
-          reopened[h] += bin_log[b] < 0.0;
-          // What the line's own passes leave. Where nothing else is in the bin this is 0 up to
-          // rounding, and the bin is exactly open: below kNegligibleLog it counts as 0.
-          const double left = bin_log[b] + bin_delta[b];
-          if (left < -kNegligibleLog) added[h] += one_minus_exp(std::max(left, kLowestLog));
-        }
-        for (std::size_t h = 0; h < 6; ++h) {
-          const double rest = reopened[h] == hemisphere_closed[h] ? 0.0 : hemisphere_sum[h] - removed[h];
-          const int bins = stencil.bin_base[h + 1] - stencil.bin_base[h];
-          per_voxel[i][h] = bins ? float((rest + added[h]) / double(bins)) : 0.f;
-        }
-        for (std::uint16_t b : changed_bins) bin_delta[b] = 0.0, bin_changed[b] = 0u;
-      }
-    };
-    for (int j = 0; j < run; ++j) finish(first + std::uint32_t(j), c + glm::ivec3(j, 0, 0), run_log[std::size_t(j)]);
+    const AoScratch scratch{bin_log.data(),       bin_open.data(),    set_delta.data(),    bin_delta.data(),   own_passes.data(), touched_entry.data(),
+                            touched_all.data(),   changed_sets.data(), changed_bins.data(), set_changed.data(), bin_changed.data()};
+    for (int j = 0; j < run; ++j) {
+      const std::uint32_t group = first + std::uint32_t(j);
+      occlusion_of_voxel(stencil_view, open_log.log, lines_view, c + glm::ivec3(j, 0, 0), group_first[group], group_first[group + 1],
+                         run_log[std::size_t(j)].data(), scratch, per_voxel.data());
+    }
   }, progress);
-  // Step 6.
-  LineAo out;
-  out.voxels_computed = occupied.size();
-  out.per_vertex.resize(lines.vertex_count());
-  for (std::size_t v = 0; v < lines.vertex_count(); ++v) out.per_vertex[v] = per_voxel[slot_of_vertex[v]];
-  return out;
 }
 
 }  // namespace
 
-LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backend& backend, const ProgressFn& progress) {
+LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backend& backend, const ProgressFn& progress, LineAoForm form) {
   if (p.coarsen < 1 || p.coarsen > 16) throw std::invalid_argument("line AO: coarsen must be in 1..16");
   if (p.coarsen == 1) {
     const LineDensity g = rasterize_lines(lines, p.voxels, backend);
-    return occlude(lines, g, p, OpenLog(g.max_count, p.max_distance, g.max_count ? 1.f / float(g.max_count) : 0.f, 1.0), backend, progress);
+    return occlude(lines, g, p, OpenLog(g.max_count, p.max_distance, g.max_count ? 1.f / float(g.max_count) : 0.f, 1.0), backend, progress, form);
   }
   const std::uint32_t fine_max = rasterize_lines(lines, p.voxels, backend).max_count;
   LineAoParams coarse = p;
@@ -593,7 +575,7 @@ LineAo compute_line_ao(const LineSet& lines, const LineAoParams& p, const Backen
   coarse.max_distance = std::max(1.f, p.max_distance / k);
   const LineDensity g = rasterize_lines(lines, coarse.voxels, backend);
   const float scale = fine_max ? 1.f / (k * k * float(fine_max)) : 0.f;
-  return occlude(lines, g, coarse, OpenLog(g.max_count, coarse.max_distance, scale, double(k) * double(k) * double(k)), backend, progress);
+  return occlude(lines, g, coarse, OpenLog(g.max_count, coarse.max_distance, scale, double(k) * double(k) * double(k)), backend, progress, form);
 }
 
 }  // namespace fc

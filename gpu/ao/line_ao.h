@@ -27,6 +27,7 @@
 
 #include "core/line_ao_params.h"
 #include "core/line_set.h"
+#include "gpu/ao/line_ao_kernels.h"  // ao_weight: the attenuation w(d, r) of eq. 6
 #include "gpu/backend/backend.h"
 
 namespace fc {
@@ -60,8 +61,6 @@ struct RayBin {
 };
 std::vector<RayBin> hemisphere_stencil(const glm::ivec3& axis, float max_distance, int subdivisions);
 
-// The attenuation w(d, r) of eq. 6.
-float ao_weight(float d, float r);
 
 // The six values as the lines' vertex attributes ao_px, ao_nx, ao_py, ao_ny, ao_pz, ao_nz
 // (they travel with the lines into files and extrusion).
@@ -70,7 +69,13 @@ void set_line_ao_attributes(LineSet& lines, const LineAo& ao);
 // The six attributes when the lines carry all of them, in that order.
 std::optional<std::array<const Attribute*, 6>> find_line_ao_attributes(const LineSet& lines);
 
+// How step 5 sums a voxel's neighbours on the CPU: along the occupied bits of each row, runs of
+// centres at once (the fast CPU path), or one stencil entry at a time, as a GPU block does (on
+// the CPU it checks that both give the same occlusion, up to the order of the sums).
+enum class LineAoForm : std::uint8_t { Rows, Entries };
+
 // Steps 1-6. `progress` (done, total) reports the voxels computed.
-LineAo compute_line_ao(const LineSet& lines, const LineAoParams& params, const Backend& backend, const ProgressFn& progress = {});
+LineAo compute_line_ao(const LineSet& lines, const LineAoParams& params, const Backend& backend, const ProgressFn& progress = {},
+                       LineAoForm form = LineAoForm::Rows);
 
 }  // namespace fc

@@ -1,5 +1,6 @@
 #include "master/session/scene_builder.h"
 
+#include <cstdio>
 #include <exception>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -40,9 +41,17 @@ void SceneBuilder::run() {
   // Linux gives each thread its own nice value, and threads inherit their creator's: the pool's
   // workers, made here, run at this one's.
   setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 10);
-  // The session's first build opened the same kind of backend, so this one opens too; its
+  // The session's first build opened the same kind of backend, so this one opens too (should
+  // the device be gone by now, the rebuilds run on the CPU rather than end the session); its
   // device buffers stay for every rebuild.
-  const Backend backend = Backend::create(backend_);
+  const Backend backend = [&] {
+    try {
+      return Backend::create(backend_);
+    } catch (const CudaError& e) {
+      std::fprintf(stderr, "flowcave: %s; rebuilds run on the CPU\n", e.what());
+      return Backend::create({BackendChoice::Cpu, backend_.threads});
+    }
+  }();
   for (;;) {
     std::pair<std::uint64_t, SceneSpec> job;
     {

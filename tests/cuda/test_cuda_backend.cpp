@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/backend/backend.h"
+#include "gpu/ao/line_ao.h"
 #include "gpu/attributes/curve_attributes.h"
 #include "gpu/cuda/cuda_context.h"
 #include "gpu/distance/traveled_distance.h"
@@ -183,6 +184,35 @@ TEST(CudaBackend, FiltersTheCpusLines) {
     const FilterResult a = filter_lines(lines, filters, cpu), b = filter_lines(lines, filters, *cuda);
     EXPECT_EQ(a.kept, b.kept);
     EXPECT_EQ(a.lines, b.lines);
+  }
+}
+
+// The exact method on both (the device sums a voxel's neighbours in another order), and the
+// coarser grid's approximation: every vertex's six values within 1e-4.
+TEST(CudaBackend, ComputesTheCpusLineAmbientOcclusion) {
+  FC_REQUIRE_CUDA(cuda);
+  const Backend cpu = Backend::cpu(2);
+  TraceParams t;
+  t.direction = Direction::Both;
+  t.max_steps = 300;
+  const LineSet lines = trace_lines(tornado_field({40, 40, 40}), seeds_across(400), t, cpu).lines;
+  for (int coarsen : {1, 2}) {
+    LineAoParams p;
+    p.voxels = 64;
+    p.max_distance = 8.f;
+    p.subdivisions = 2;
+    p.coarsen = coarsen;
+    const LineAo a = compute_line_ao(lines, p, cpu), b = compute_line_ao(lines, p, *cuda);
+    EXPECT_EQ(a.voxels_computed, b.voxels_computed);
+    ASSERT_EQ(a.per_vertex.size(), b.per_vertex.size());
+    float worst = 0.f, most = 0.f;
+    for (std::size_t v = 0; v < a.per_vertex.size(); ++v)
+      for (int h = 0; h < 6; ++h) {
+        worst = std::max(worst, std::abs(a.per_vertex[v][std::size_t(h)] - b.per_vertex[v][std::size_t(h)]));
+        most = std::max(most, a.per_vertex[v][std::size_t(h)]);
+      }
+    EXPECT_LE(worst, 1e-4f) << "coarsen " << coarsen;
+    EXPECT_GT(most, 0.1f) << "the lines occlude each other";
   }
 }
 

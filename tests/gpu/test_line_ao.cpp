@@ -172,6 +172,32 @@ TEST(LineAo, ALineInADenseBundleIsStronglyOccluded) {
   EXPECT_EQ(one.per_vertex, ao.per_vertex);
 }
 
+// The form a GPU block runs (each stencil entry's neighbour summed into its set, one entry at a
+// time) gives the fast row form's occlusion up to the order of the sums, on a bundle (lines
+// occluding each other, a line's own passes taken out) with the grid's edge within reach.
+TEST(LineAo, TheEntryByEntryFormEqualsTheRowForm) {
+  std::vector<glm::vec2> bundle;
+  for (int j = -3; j <= 3; ++j)
+    for (int i = -3; i <= 3; ++i) bundle.push_back({0.5f + 0.05f * float(i) + 0.01f * float(j * j), 0.5f + 0.04f * float(j)});
+  LineSet s = lines_along_z(bundle);
+  append_line(s, std::vector<glm::vec3>{{0.1f, 0.2f, 0.3f}, {0.9f, 0.7f, 0.6f}, {0.3f, 0.8f, 0.9f}}.data(), 3);  // across the bundle
+  for (int coarsen : {1, 2}) {
+    LineAoParams p = small_params();
+    p.coarsen = coarsen;
+    const LineAo rows = compute_line_ao(s, p, cpu()), entries = compute_line_ao(s, p, cpu(), {}, LineAoForm::Entries);
+    EXPECT_EQ(rows.voxels_computed, entries.voxels_computed);
+    ASSERT_EQ(rows.per_vertex.size(), entries.per_vertex.size());
+    float worst = 0.f, most = 0.f;
+    for (std::size_t v = 0; v < rows.per_vertex.size(); ++v)
+      for (std::size_t h = 0; h < 6; ++h) {
+        worst = std::max(worst, std::abs(rows.per_vertex[v][h] - entries.per_vertex[v][h]));
+        most = std::max(most, rows.per_vertex[v][h]);
+      }
+    EXPECT_LE(worst, 1e-6f) << "coarsen " << coarsen;
+    EXPECT_GT(most, 0.5f);
+  }
+}
+
 // The paper's step 5 as written, bin by bin: walk each bin's sorted voxels, blend
 // o' = o + (1 - o) w a front to back, average the bins of a hemisphere. Lines along z with
 // vertices closer than a voxel pass each voxel once, so a line's own passes are its vertices' voxels.
