@@ -15,17 +15,24 @@ Backend Backend::cpu(unsigned threads) {
   return b;
 }
 
+Backend Backend::on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required) {
+  Backend b = cpu(threads);
+  b.kind_ = BackendKind::Cuda;
+  b.cuda_ = std::move(context);
+  b.cuda_required_ = required;
+  b.note_ = "cuda, with " + b.note_;
+  return b;
+}
+
 Backend Backend::create(const BackendOptions& options) {
-  Backend b = cpu(options.threads);
-  if (options.choice == BackendChoice::Cpu) return b;
+  if (options.choice == BackendChoice::Cpu) return cpu(options.threads);
 #if FLOWCAVE_HAS_CUDA
   std::string why;
   if (std::optional<CudaDeviceInfo> device = find_cuda_device(why)) {
-    b.kind_ = BackendKind::Cuda;
-    b.note_ = "cuda: " + describe(*device) + ", with " + b.note_;
-    b.device_ = device->name;
-    b.cuda_ = std::make_shared<CudaContext>(std::move(*device));
-    b.cuda_required_ = options.choice == BackendChoice::Cuda;
+    const std::string name = device->name, described = describe(*device);
+    Backend b = on_cuda(std::make_shared<CudaContext>(std::move(*device)), options.threads, options.choice == BackendChoice::Cuda);
+    b.device_ = name;
+    b.note_ = "cuda: " + described + ", with cpu: " + std::to_string(b.threads()) + " threads";
     return b;
   }
   why = "no CUDA device: " + why;
@@ -33,6 +40,7 @@ Backend Backend::create(const BackendOptions& options) {
   const std::string why = "this flowcave was built without CUDA (CMake found no nvcc)";
 #endif
   if (options.choice == BackendChoice::Cuda) throw CudaError("--backend cuda: " + why);
+  Backend b = cpu(options.threads);
   b.note_ += " (" + why + ")";
   return b;
 }

@@ -37,6 +37,9 @@ class Backend {
   // Cpu: the thread pool. Cuda: the first CUDA device, or CudaError saying why there is none.
   // Auto: CUDA where a device is present, else the CPU; `note()` says which and why.
   static Backend create(const BackendOptions& options);
+  // The CUDA backend on `context` (Backend::create makes one for the first device; tests make
+  // their own to limit its memory).
+  static Backend on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required);
 
   BackendKind kind() const { return kind_; }
   unsigned threads() const { return pool_->threads(); }

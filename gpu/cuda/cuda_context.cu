@@ -36,6 +36,15 @@ std::string describe(const CudaDeviceInfo& d) {
   return text;
 }
 
+namespace {
+std::string size_text(std::size_t bytes) {
+  char text[32];
+  if (bytes < (std::size_t(1) << 20)) std::snprintf(text, sizeof text, "%zu bytes", bytes);
+  else std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1 << 20));
+  return text;
+}
+}  // namespace
+
 struct CudaContext::Buffers {
   struct Block {
     void* data = nullptr;
@@ -57,8 +66,10 @@ void* CudaContext::buffer(std::string_view name, std::size_t bytes) {
   if (block.bytes >= bytes) return block.data;
   cudaFree(block.data);
   block = {};
+  if (reserved_bytes() + bytes > limit_)
+    throw CudaError("allocating " + size_text(bytes) + " for " + std::string(name) + ": over this context's limit of " + size_text(limit_));
   void* data = nullptr;
-  cuda_check(cudaMalloc(&data, bytes), ("allocating " + std::to_string(bytes >> 20) + " MiB for " + std::string(name)).c_str());
+  cuda_check(cudaMalloc(&data, bytes), ("allocating " + size_text(bytes) + " for " + std::string(name)).c_str());
   block = {data, bytes};
   return data;
 }

@@ -35,11 +35,16 @@ class CudaContext {
   // device is out of memory.
   void* buffer(std::string_view name, std::size_t bytes);
   std::size_t reserved_bytes() const;
+  // At most this much in the buffers together: past it, buffer() throws CudaError as an
+  // exhausted device would (a share of a device that others use too; tests: 0 makes every CUDA
+  // stage fail, to check that it falls back to the CPU).
+  void limit_memory(std::size_t bytes) { limit_ = bytes; }
 
  private:
   struct Buffers;
   CudaDeviceInfo device_;
   std::unique_ptr<Buffers> buffers_;
+  std::size_t limit_ = ~std::size_t(0);
 };
 
 }  // namespace fc

@@ -216,6 +216,53 @@ TEST(CudaBackend, ComputesTheCpusLineAmbientOcclusion) {
   }
 }
 
+// A CUDA backend whose context may allocate nothing, as if its device were full: every stage's
+// CUDA form fails at its first buffer, says so and runs on the CPU, with the CPU's results (on
+// any machine: no device is needed to run out of its memory). Asked for by name, it is an error.
+TEST(CudaBackend, EveryStageRunsOnTheCpuWhenItsCudaFormFails) {
+  auto starved_context = std::make_shared<CudaContext>(CudaDeviceInfo{0, "a full device", 0, 8, 0});
+  starved_context->limit_memory(0);
+  const Backend starved = Backend::on_cuda(starved_context, 2, false), cpu = Backend::cpu(2);
+  const VectorField field = tornado_field({24, 24, 24});
+  TraceParams t;
+  t.direction = Direction::Both;
+  t.frame = FrameMode::Linearized;
+  const TraceResult a = trace_lines(field, seeds_across(100), t, cpu), b = trace_lines(field, seeds_across(100), t, starved);
+  EXPECT_EQ(a.lines, b.lines);
+  EXPECT_EQ(a.seed_of_line, b.seed_of_line);
+  LineSet la = a.lines, lb = b.lines;
+  compute_curve_attributes(la, cpu);
+  compute_field_attributes(la, field, cpu);
+  compute_curve_attributes(lb, starved);
+  compute_field_attributes(lb, field, starved);
+  EXPECT_EQ(la, lb);
+  const std::vector<LineFilter> filters{{"length", Compare::GreaterEqual, 0.2f}};
+  EXPECT_EQ(filter_lines(la, filters, cpu).lines, filter_lines(lb, filters, starved).lines);
+  ExtrudeParams p;
+  p.radius = 0.01f;
+  p.glyphs = {{{0.f, make_circle(8)}, {1.f, make_star(8)}}, MorphMode::Threshold, 0.f};
+  const Mesh ma = extrude_lines(la, p, cpu), mb = extrude_lines(lb, p, starved);
+  EXPECT_EQ(ma.indices, mb.indices);
+  EXPECT_EQ(ma.positions, mb.positions);
+  EXPECT_EQ(build_distance_table(p.glyphs, 32, 4, cpu).distances, build_distance_table(p.glyphs, 32, 4, starved).distances);
+  LineAoParams ao;
+  ao.voxels = 32;
+  ao.max_distance = 4.f;
+  EXPECT_EQ(compute_line_ao(la, ao, cpu).per_vertex, compute_line_ao(lb, ao, starved).per_vertex);
+  ImplicitParams ip;
+  for (std::uint8_t f = 0; f < 6; ++f) ip.surfaces.push_back(TerminationSurface{SurfaceKind::Face, f, f});
+  EXPECT_EQ(compute_implicit_flow(field, ip, cpu), compute_implicit_flow(field, ip, starved));
+  EXPECT_EQ(starved_context->reserved_bytes(), 0u);
+
+  const Backend required = Backend::on_cuda(starved_context, 2, true);
+  try {
+    trace_lines(field, seeds_across(10), t, required);
+    FAIL() << "no error";
+  } catch (const CudaError& e) {
+    EXPECT_NE(std::string(e.what()).find("over this context's limit"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CudaBackend, ReusesItsDeviceBuffersWhenAStageRunsAgain) {
   FC_REQUIRE_CUDA(cuda);
   const VectorField field = tornado_field({32, 32, 32});
