@@ -11,3 +11,4 @@ add_library(fc_bench STATIC
   bench_scenes.cpp
 )
 target_link_libraries(fc_bench PUBLIC fc_cli fc_master fc_renderer CLI11::CLI11)
+add_subdirectory(stages)

@@ -1,7 +1,7 @@
 # The master: readers and writers, analytic fields, the stages, the session and its transport.
 # It never includes renderer/: the flowcave executable is the one place that links both.
+add_subdirectory(fields)
 add_library(fc_master STATIC
-  fields/analytic_fields.cpp
   input/desktop_controls.cpp
   input/dtrack.cpp
   input/line_picking.cpp
@@ -43,7 +43,7 @@ find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
-target_link_libraries(fc_master PUBLIC fc_gpu fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
+target_link_libraries(fc_master PUBLIC fc_gpu fc_fields fc_config fc_core nlohmann_json::nlohmann_json pugixml::pugixml ZLIB::ZLIB
                       MPI::MPI_CXX PkgConfig::LZ4 PkgConfig::HIDAPI OpenEXR::OpenEXR PNG::PNG)
 
 # Command-line options that fill a scene spec, shared by the commands and the benchmarks.

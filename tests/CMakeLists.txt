@@ -341,14 +341,12 @@ set_tests_properties(cli.bench_ao PROPERTIES PASS_REGULAR_EXPRESSION "\"bench\":
 add_test(NAME cli.bench_ao_paper_row COMMAND ${fc} bench ao --dims 16 --seeds 20 --max-steps 40 --voxels 8 --radius 2 --subdiv 2)
 set_tests_properties(cli.bench_ao_paper_row PROPERTIES PASS_REGULAR_EXPRESSION "\"paper_seconds\":0\\.14")
 
-# The CUDA backend against the CPU's, on a device; without one each test is skipped and says why.
-# (That its kernels compile for the GPU, the build itself shows: it configures CUDA wherever nvcc
-# is found, and nvcc treats every warning as an error there.)
 if(FLOWCAVE_CUDA)
-  add_executable(flowcave_cuda_tests cuda/test_cuda_backend.cpp)
-  target_link_libraries(flowcave_cuda_tests PRIVATE fc_master GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(flowcave_cuda_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cuda)
+  add_subdirectory(cuda)
 endif()
+add_test(NAME cli.stage_bench_quick COMMAND $<TARGET_FILE:flowcave_stage_bench> --quick --backend cpu)
+set_tests_properties(cli.stage_bench_quick PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"bench\":\"trace\",\"backend\":\"cpu\".*\"bench\":\"extrude_dense_circle_to_ribbon\".*\"bench\":\"line_ao\".*\"bench\":\"distance_table_morph_stack\".*\"bench\":\"implicit_advection\"")
 
 # Under the sanitizers (scripts/test.sh), the tests that open windows (GLX under Xvfb) or run
 # MPI jobs check memory errors and undefined behaviour but not leaks: the window system's
