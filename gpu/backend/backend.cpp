@@ -37,7 +37,7 @@ Backend Backend::create(const BackendOptions& options) {
   }
   why = "no CUDA device: " + why;
 #else
-  const std::string why = "this flowcave was built without CUDA (CMake found no nvcc)";
+  const std::string why = "this flowcave was built without CUDA (CMake found no nvcc, or FLOWCAVE_CUDA was off)";
 #endif
   if (options.choice == BackendChoice::Cuda) throw CudaError("--backend cuda: " + why);
   Backend b = cpu(options.threads);

@@ -16,7 +16,7 @@ std::string why_no_cuda() {
   std::string why;
   return find_cuda_device(why) ? std::string() : "no CUDA device: " + why;
 #else
-  return "this flowcave was built without CUDA (CMake found no nvcc)";
+  return "this flowcave was built without CUDA (CMake found no nvcc, or FLOWCAVE_CUDA was off)";
 #endif
 }
 
