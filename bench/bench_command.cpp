@@ -215,17 +215,7 @@ CommandRun add_bench_command(CLI::App& app) {
       }).first;
       const double write_gb_s = double(buffer.size()) / set_med / 1e9;
       std::printf("%s\n", nlohmann::json{{"bench", "memset_bandwidth"}, {"gb_per_s", write_gb_s}, {"threads", backend.threads()}}.dump().c_str());
-      struct Case {
-        const char* name;
-        int seeds, max_steps;
-        GlyphTransferFunction glyphs;
-      };
-      const Case cases[] = {
-          // The paper's Table 1 sizes: tornado 353 lines / ~21.7k vertices, dense ~3,000 / ~300k.
-          {"extrude_tornado_circle", 353, 90, {{{0.f, make_circle(n)}}, MorphMode::Continuous, 0.f}},
-          {"extrude_dense_circle_to_ribbon", 3000, 240, {{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f}},
-      };
-      for (const Case& k : cases) {
+      for (const ExtrudeCase& k : paper_extrude_cases(n)) {
         if (!ex->only.empty() && ex->only != k.name) continue;
         LineSet lines = traced_lines(field, k.seeds, k.max_steps, Direction::Forward, backend);
         ExtrudeParams p;

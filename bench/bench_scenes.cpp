@@ -21,6 +21,11 @@ LineSet traced_lines(const VectorField& field, int seeds, int max_steps, Directi
   return std::move(r.lines);
 }
 
+std::vector<ExtrudeCase> paper_extrude_cases(int n) {
+  return {{"extrude_tornado_circle", 353, 90, {{{0.f, make_circle(n)}}, MorphMode::Continuous, 0.f}},
+          {"extrude_dense_circle_to_ribbon", 3000, 240, {{{0.f, make_circle(n)}, {1.f, make_ribbon(n)}}, MorphMode::Continuous, 0.f}}};
+}
+
 Surface tube_surface(const LineSet& lines, float radius, const Backend& backend) {
   ExtrudeParams p;
   p.radius = radius;

@@ -65,15 +65,7 @@ void run_all(const Backend& b, const Sizes& s) {
   }
   {
     const VectorField field = tornado_field(glm::ivec3(64));
-    struct Case {
-      const char* name;
-      int seeds, max_steps;
-      GlyphTransferFunction glyphs;
-    };
-    // bench extrude's cases: the paper's Table 1 sizes, tornado 353 lines, dense ~3,000.
-    const Case cases[] = {{"extrude_tornado_circle", 353, 90, {{{0.f, make_circle(16)}}, MorphMode::Continuous, 0.f}},
-                          {"extrude_dense_circle_to_ribbon", 3000, 240, {{{0.f, make_circle(16)}, {1.f, make_ribbon(16)}}, MorphMode::Continuous, 0.f}}};
-    for (const Case& k : cases) {
+    for (const ExtrudeCase& k : paper_extrude_cases(16)) {
       const LineSet lines = traced_lines(field, k.seeds / s.extrude_seeds_scale, k.max_steps, Direction::Forward, b);
       ExtrudeParams p;
       p.glyphs = k.glyphs;

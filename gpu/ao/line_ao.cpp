@@ -377,6 +377,27 @@ void dispatch_run(int run, F&& f) {
   [&]<int... N>(std::integer_sequence<int, N...>) { ((run == N + 1 ? (f.template operator()<N + 1>(), 0) : 0), ...); }(std::make_integer_sequence<int, kLongestRun>{});
 }
 
+// A CPU thread's working arrays for occlusion_of_voxel, sized for the stencil (grown, never
+// cleared: occlusion_of_voxel leaves the ones it needs zero as they were).
+struct VoxelScratch {
+  std::vector<double> bin_log, bin_open, set_delta, bin_delta;
+  std::vector<std::uint32_t> own_passes, touched_entry, touched_all;
+  std::vector<std::uint16_t> changed_sets, changed_bins;
+  std::vector<std::uint8_t> set_changed, bin_changed;
+  AoScratch for_stencil(const AoStencilView& st) {
+    const std::size_t sets = st.set_count, bins = st.bin_count, entries = st.entry_count;
+    for (auto* v : {&bin_log, &bin_open, &bin_delta}) v->resize(std::max(v->size(), bins), 0.0);
+    set_delta.resize(std::max(set_delta.size(), sets), 0.0);
+    for (auto* v : {&own_passes, &touched_entry, &touched_all}) v->resize(std::max(v->size(), entries), 0u);
+    changed_sets.resize(std::max(changed_sets.size(), sets));
+    changed_bins.resize(std::max(changed_bins.size(), bins));
+    set_changed.resize(std::max(set_changed.size(), sets), 0u);
+    bin_changed.resize(std::max(bin_changed.size(), bins), 0u);
+    return {bin_log.data(),     bin_open.data(),     set_delta.data(),    bin_delta.data(),   own_passes.data(), touched_entry.data(),
+            touched_all.data(), changed_sets.data(), changed_bins.data(), set_changed.data(), bin_changed.data()};
+  }
+};
+
 void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const AoStencilView& stencil_view, const AoLinesView& lines_view,
                     const OpenLog& open_log, const std::vector<std::pair<glm::ivec3, std::uint32_t>>& occupied,
                     const std::vector<std::uint32_t>& group_first, std::vector<std::array<float, 6>>& per_voxel, const Backend& backend,
@@ -391,25 +412,16 @@ void occlude_by_entries(const MergedStencil& stencil, const AoStencilView& st, c
   parallel_for(
       backend, std::int64_t(group_first.size() - 1), 4,
       [&](std::int64_t k) {
-        thread_local std::vector<double> set_log, bin_log, bin_open, set_delta, bin_delta;
-        thread_local std::vector<std::uint32_t> own_passes, touched_entry, touched_all;
-        thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
-        thread_local std::vector<std::uint8_t> set_changed, bin_changed;
+        thread_local VoxelScratch scratch;
+        thread_local std::vector<double> set_log;
         set_log.assign(st.set_count, 0.0);
-        bin_log.resize(st.bin_count), bin_open.resize(st.bin_count);
-        set_delta.assign(st.set_count, 0.0), bin_delta.assign(st.bin_count, 0.0);
-        own_passes.assign(st.entry_count, 0u), touched_entry.resize(st.entry_count), touched_all.resize(st.entry_count);
-        changed_sets.resize(st.set_count), changed_bins.resize(st.bin_count);
-        set_changed.assign(st.set_count, 0u), bin_changed.assign(st.bin_count, 0u);
         const std::uint32_t g0 = group_first[std::size_t(k)], g1 = group_first[std::size_t(k) + 1];
         const glm::ivec3 c(lines.voxel_of_pair[g0]);
         for (std::uint32_t e = 0; e < st.entry_count; ++e) {
           double value;
           if (entry_log(st, offsets.data(), log, lines, c, e, value)) set_log[st.bin_set[e]] += value;
         }
-        const AoScratch scratch{bin_log.data(),     bin_open.data(),     set_delta.data(),    bin_delta.data(),   own_passes.data(), touched_entry.data(),
-                                touched_all.data(), changed_sets.data(), changed_bins.data(), set_changed.data(), bin_changed.data()};
-        occlusion_of_voxel(st, log, lines, c, g0, g1, set_log.data(), scratch, per_voxel.data());
+        occlusion_of_voxel(st, log, lines, c, g0, g1, set_log.data(), scratch.for_stencil(st), per_voxel.data());
       },
       progress);
 }
@@ -494,7 +506,6 @@ void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const Ao
   std::vector<std::uint64_t> occupancy(size * size * words, 0);
   for (std::size_t i = 0; i < g.counts.size(); ++i)
     if (g.counts[i]) occupancy[(i / size) * words + (i % size) / 64] |= std::uint64_t(1) << ((i % size) % 64);
-  const std::size_t bin_count = std::size_t(stencil.bin_base[6]);
   // Step 5, per voxel: the bins' sums with all lines counted, once; then each line with
   // vertices there takes its own passes back out of the few bins they fall in.
   const std::size_t set_count = stencil.set_first.size() - 1;
@@ -519,22 +530,8 @@ void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const Ao
     const glm::ivec3 c = occupied[group_first[first]].first;
     // Per centre of the run, per bin-set: the sum of log(1 - a); then the shared end of step 5.
     thread_local std::array<std::vector<double>, kLongestRun> run_log;
-    thread_local std::vector<double> bin_log, bin_open, set_delta, bin_delta;
-    thread_local std::vector<std::uint32_t> own_passes, touched_entry, touched_all;
-    thread_local std::vector<std::uint16_t> changed_sets, changed_bins;
-    thread_local std::vector<std::uint8_t> set_changed, bin_changed;
+    thread_local VoxelScratch scratch;
     for (int j = 0; j < run; ++j) run_log[std::size_t(j)].assign(set_count + 1, 0.0);  // + the padding's set
-    set_delta.assign(set_count, 0.0);
-    bin_open.resize(bin_count);
-    bin_log.resize(bin_count);
-    bin_delta.assign(bin_count, 0.0);
-    set_changed.assign(set_count, 0u);
-    bin_changed.assign(bin_count, 0u);
-    changed_sets.resize(set_count);
-    changed_bins.resize(bin_count);
-    own_passes.resize(stencil.squared.size(), 0u);
-    touched_entry.resize(stencil.squared.size());
-    touched_all.resize(stencil.squared.size());
     std::array<double*, kLongestRun> set_logs{};
     for (int j = 0; j < run; ++j) set_logs[std::size_t(j)] = run_log[std::size_t(j)].data();
     if (small_counts) {  // the common case: tabled logarithms, byte counts (a quarter of the cache)
@@ -550,12 +547,11 @@ void occlude_on_cpu(const LineDensity& g, const MergedStencil& stencil, const Ao
       };
       dispatch_run(run, [&]<int N>() { sum_neighbourhoods<N>(neighbourhood, c, set_logs.data(), value); });
     }
-    const AoScratch scratch{bin_log.data(),       bin_open.data(),    set_delta.data(),    bin_delta.data(),   own_passes.data(), touched_entry.data(),
-                            touched_all.data(),   changed_sets.data(), changed_bins.data(), set_changed.data(), bin_changed.data()};
+    const AoScratch voxel_scratch = scratch.for_stencil(stencil_view);
     for (int j = 0; j < run; ++j) {
       const std::uint32_t group = first + std::uint32_t(j);
       occlusion_of_voxel(stencil_view, open_log.log, lines_view, c + glm::ivec3(j, 0, 0), group_first[group], group_first[group + 1],
-                         run_log[std::size_t(j)].data(), scratch, per_voxel.data());
+                         run_log[std::size_t(j)].data(), voxel_scratch, per_voxel.data());
     }
   }, progress);
 }

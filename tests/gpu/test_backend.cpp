@@ -20,25 +20,39 @@ std::string why_no_cuda() {
 #endif
 }
 
-TEST(Backend, CudaAskedForByNameWithoutADeviceIsAnErrorThatSaysWhy) {
+// Without a device: an error that says why. With one: the CUDA backend, saying which device.
+TEST(Backend, CudaAskedForByNameIsTheDeviceOrAnErrorThatSaysWhy) {
   const std::string why = why_no_cuda();
-  if (why.empty()) GTEST_SKIP() << "a CUDA device is present (tests/cuda test it)";
-  try {
-    Backend::create({BackendChoice::Cuda, 1});
-    FAIL() << "no error";
-  } catch (const CudaError& e) {
-    EXPECT_EQ(std::string(e.what()), "--backend cuda: " + why);
+  if (!why.empty()) {
+    try {
+      Backend::create({BackendChoice::Cuda, 1});
+      FAIL() << "no error";
+    } catch (const CudaError& e) {
+      EXPECT_EQ(std::string(e.what()), "--backend cuda: " + why);
+    }
+    return;
   }
+  const Backend b = Backend::create({BackendChoice::Cuda, 1});
+  EXPECT_EQ(b.kind(), BackendKind::Cuda);
+  EXPECT_TRUE(b.cuda_required());
+  EXPECT_FALSE(b.device().empty());
+  EXPECT_EQ(b.note().rfind("cuda: " + b.device(), 0), 0u) << b.note();
 }
 
-TEST(Backend, AutoRunsOnTheCpuWithoutADeviceAndSaysWhy) {
+// Without a device: the CPU, saying why. With one: CUDA, where a failing stage may fall back.
+TEST(Backend, AutoRunsOnTheDeviceWhereThereIsOneElseOnTheCpuAndSaysWhy) {
   const std::string why = why_no_cuda();
-  if (why.empty()) GTEST_SKIP() << "a CUDA device is present (tests/cuda test it)";
   const Backend b = Backend::create({BackendChoice::Auto, 3});
-  EXPECT_EQ(b.kind(), BackendKind::Cpu);
-  EXPECT_EQ(b.cuda(), nullptr);
   EXPECT_EQ(b.threads(), 3u);
-  EXPECT_EQ(b.note(), "cpu: 3 threads (" + why + ")");
+  if (!why.empty()) {
+    EXPECT_EQ(b.kind(), BackendKind::Cpu);
+    EXPECT_EQ(b.cuda(), nullptr);
+    EXPECT_EQ(b.note(), "cpu: 3 threads (" + why + ")");
+    return;
+  }
+  EXPECT_EQ(b.kind(), BackendKind::Cuda);
+  EXPECT_NE(b.cuda(), nullptr);
+  EXPECT_FALSE(b.cuda_required());
 }
 
 TEST(Backend, TheCpuAskedForByNameIsTheCpuWithItsThreads) {
