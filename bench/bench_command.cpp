@@ -61,6 +61,21 @@ struct BenchExtrude {
   BackendOptions backend;
 };
 
+// The renderer's GPU time per pass and draw (GL timer queries) over the frames `draw_runs` times:
+// {"total": ms, "<pass>": ms, ...}, the passes in frame order.
+template <class F>
+std::pair<std::pair<double, double>, nlohmann::json> time_frames(Renderer& renderer, int runs, F&& draw) {
+  glFinish();
+  renderer.take_pass_times();  // whatever came before
+  const auto wall = time_runs(runs, draw);
+  glFinish();
+  const PassTimes t = renderer.take_pass_times();
+  nlohmann::json gpu = nlohmann::json::object();
+  gpu["total"] = t.draws ? t.total_ms / t.draws : 0.0;
+  for (const auto& [pass, ms] : ran_passes(t, true)) gpu[pass] = ms;
+  return {wall, gpu};
+}
+
 std::size_t mesh_bytes(const Mesh& m) {
   return m.positions.size() * 12 + m.normals.size() * 12 + m.ring_of_vertex.size() * 4 + m.indices.size() * 4 +
          m.ring_count() * (4 + 3 * 12 + 5 * 4);
@@ -95,14 +110,14 @@ void bench_dense_lines(const BenchRender& rb, const VectorField& field, const st
     renderer.set_scene(std::make_shared<const Scene>(std::move(scene)));
     View v = framing;
     v.transparency = View::Transparency::Mboit;
-    const auto [med, mn] = time_runs(rb.runs, [&] {
+    const auto [wall, gpu] = time_frames(renderer, rb.runs, [&] {
       renderer.draw(v);
       glFinish();
     });
     std::printf("%s\n", nlohmann::json{{"bench", "render"}, {"mode", name}, {"width", rb.width}, {"height", rb.height}, {"lines", line_count},
                                         {"segments", segments}, {"halo", rb.halo}, {"ao", "128x20x2"}, {"ao_seconds", ao_seconds},
-                                        {"transparency", transparent ? "mboit4" : "opaque"}, {"median_ms", med * 1e3}, {"min_ms", mn * 1e3},
-                                        {"renderer", renderer_name}}.dump().c_str());
+                                        {"transparency", transparent ? "mboit4" : "opaque"}, {"median_ms", wall.first * 1e3}, {"min_ms", wall.second * 1e3},
+                                        {"gpu_ms", gpu}, {"renderer", renderer_name}}.dump().c_str());
   }
 }
 
@@ -187,12 +202,13 @@ CommandRun add_bench_command(CLI::App& app) {
         v.moments = m.moments;
         v.trigonometric_moments = m.trigonometric;
         // glFinish inside capture-free timing: draw, then wait for the GPU (or llvmpipe) to finish.
-        const auto [med, mn] = time_runs(rb->runs, [&] {
+        const auto [wall, gpu] = time_frames(renderer, rb->runs, [&] {
           renderer.draw(v);
           glFinish();
         });
         nlohmann::json row{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height}, {"triangles", triangles},
-                           {"median_ms", med * 1e3}, {"min_ms", mn * 1e3}, {"exact_mode", v.exact}, {"renderer", context->info().renderer}};
+                           {"median_ms", wall.first * 1e3}, {"min_ms", wall.second * 1e3}, {"gpu_ms", gpu}, {"exact_mode", v.exact},
+                           {"renderer", context->info().renderer}};
         if (m.transparency != View::Transparency::Opaque && m.transparency != View::Transparency::Exact) {
           const auto [rmse, worst] = image_error(renderer.render(v), reference);
           row["rmse_vs_exact"] = rmse;

@@ -32,7 +32,8 @@ namespace fc {
 struct WindowTiming {
   std::string window;
   int draws = 0;  // eye views drawn
-  double opaque_ms = 0, outlines_ms = 0, transparent_ms = 0, total_ms = 0;
+  std::vector<std::pair<std::string, double>> passes;  // (pass, ms) for the passes that ran
+  double total_ms = 0;
 };
 
 // What the console shows of the session.

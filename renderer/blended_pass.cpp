@@ -6,6 +6,7 @@ namespace fc {
 
 void draw_blended_pass(const PassInputs& in) {
   const PassStateGuard guard;
+  const TimedPass timed(in.timer, Pass::Blended);
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   begin_transparent_geometry(in);

@@ -10,6 +10,7 @@ namespace fc {
 
 void draw_depth_peeling(const PassInputs& in) {
   const PassStateGuard guard;
+  const TimedPass timed(in.timer, Pass::Peeling);
   FrameTargets& t = in.targets;
   t.ensure_peeling();
   const GLuint peel = in.programs.get({"mesh.vert", "peel.frag"}, in.frame.features);

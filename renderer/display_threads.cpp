@@ -222,7 +222,7 @@ void DisplayThreads::start_thread(std::size_t i) {
       {
         std::lock_guard lock(s.mutex);
         s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0, s.scene_style ? s.scene_style->version : 0,
-                           renderer ? renderer->uploads() : 0});
+                           renderer ? renderer->uploads() : 0, s.pass_times[i]});
       }
       s.done.arrive_and_wait();
     }

@@ -4,6 +4,7 @@
 // write depth only, so the background shows through the cut. Then opaque lines. Transparent
 // lines go through the view's technique with the meshes, drawn from both sides (their mitred
 // strips cover each pixel once).
+#include <optional>
 #include <string>
 
 #include "renderer/passes.h"
@@ -18,10 +19,11 @@ GLuint use_line_program(const PassInputs& in, int pass, const std::string& defin
 
 void draw_line_halos(const PassInputs& in) {
   GLuint prog = 0;
+  std::optional<TimedPass> timed;
   for (const auto* list : {&in.opaque_lines, &in.transparent_lines})
     for (const LineBuffers* l : *list) {
       if (!l->has_halo()) continue;
-      if (!prog) prog = use_line_program(in, 0);
+      if (!prog) timed.emplace(in.timer, Pass::Halos), prog = use_line_program(in, 0);
       const bool invisible = l->style.halo == HaloMode::Invisible;
       if (invisible) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       l->draw(prog, true, in.scene_radius, in.view.background, in.frame.exact);
@@ -31,6 +33,7 @@ void draw_line_halos(const PassInputs& in) {
 
 void draw_opaque_lines(const PassInputs& in) {
   if (in.opaque_lines.empty()) return;
+  const TimedPass timed(in.timer, Pass::Lines);
   const GLuint prog = use_line_program(in, 0);
   for (const LineBuffers* l : in.opaque_lines) l->draw(prog, false, in.scene_radius, in.view.background);
 }

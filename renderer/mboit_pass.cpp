@@ -26,6 +26,10 @@ void draw_mboit_passes(const PassInputs& in) {
   const GLuint resolve = in.programs.get({"mesh.vert", "mboit_resolve.frag"}, defines);
   const GLuint composite = in.programs.get({"fullscreen.vert", "mboit_composite.frag"});
   const float zero[4] = {0, 0, 0, 0};
+  auto time = [&](Pass p) {
+    if (in.timer) in.timer->begin(p);
+  };
+  time(Pass::Moments);
   begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE);
   const bool extra = in.view.moments > 4;
@@ -45,6 +49,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glBlendFunc(GL_ONE, GL_ONE);
   }
 
+  time(Pass::Resolve);
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
   set_frame_uniforms(resolve, in.frame);
@@ -71,6 +76,7 @@ void draw_mboit_passes(const PassInputs& in) {
     draw_fullscreen_triangle(in.fullscreen_vao);
   }
 
+  time(Pass::Composite);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
@@ -82,6 +88,7 @@ void draw_mboit_passes(const PassInputs& in) {
   glUniform1i(glGetUniformLocation(composite, "u_b0"), unit::kMomentB0);
   glUniform1i(glGetUniformLocation(composite, "u_accum"), unit::kAccumulated);
   draw_fullscreen_triangle(in.fullscreen_vao);
+  if (in.timer) in.timer->end();
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);

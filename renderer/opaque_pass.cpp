@@ -17,13 +17,17 @@ void draw_opaque_pass(const PassInputs& in) {
   glDisable(GL_CULL_FACE);  // ribbons and caps are seen from both sides
   draw_line_halos(in);
   if (!in.opaque.empty()) {
+    const TimedPass timed(in.timer, Pass::Opaque);
     const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
     set_frame_uniforms(prog, in.frame);
     for (const SurfaceBuffers* s : in.opaque) s->draw(prog, in.frame.exact);
   }
   draw_opaque_lines(in);
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
-  draw_room_panel(in);
+  if (in.view.panel_texture) {
+    const TimedPass timed(in.timer, Pass::Opaque);
+    draw_room_panel(in);
+  }
 }
 
 }  // namespace fc

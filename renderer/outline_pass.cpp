@@ -12,6 +12,7 @@ namespace fc {
 
 void draw_outline_pass(const PassInputs& in) {
   const PassStateGuard guard;
+  const TimedPass timed(in.timer, Pass::Outlines);
   const View& v = in.view;
   glBindFramebuffer(GL_FRAMEBUFFER, in.targets.fbo.get());
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);

@@ -1,44 +1,83 @@
 #include "renderer/pass_timer.h"
 
-#include <utility>
-
 namespace fc {
 
-void PassTimer::begin() {
-  if (!free_.empty()) {
-    current_ = std::move(free_.back());
-    free_.pop_back();
-  } else {
-    for (GlQuery& q : current_) q = GlQuery::create_query(GL_TIMESTAMP);
-  }
-  glQueryCounter(current_[0].get(), GL_TIMESTAMP);
-  open_ = true;
+namespace {
+// Draws whose results never come (a GPU that stopped answering) are dropped past this many.
+constexpr std::size_t kMaxPendingDraws = 32;
+}  // namespace
+
+const char* pass_name(Pass p) {
+  static constexpr std::array<const char*, kPassCount> names = {"planes",  "halos",   "opaque",    "lines",   "outlines", "volume",
+                                                               "moments", "resolve", "composite", "blended", "peeling"};
+  return names[std::size_t(p)];
 }
 
-void PassTimer::mark(int boundary) {
-  if (!open_ || boundary < 1 || boundary > 3) return;
-  glQueryCounter(current_[std::size_t(boundary)].get(), GL_TIMESTAMP);
-  if (boundary == 3) {
-    pending_.push_back(std::move(current_));
-    open_ = false;
-    if (pending_.size() > 32) pending_.pop_front();  // a GPU that never answers keeps a bounded queue
+std::vector<std::pair<std::string, double>> ran_passes(const PassTimes& t, bool per_draw) {
+  std::vector<std::pair<std::string, double>> out;
+  const double scale = per_draw && t.draws ? 1.0 / t.draws : 1.0;
+  for (std::size_t i = 0; i < kPassCount; ++i)
+    if (t.runs[i]) out.emplace_back(pass_name(Pass(i)), t.ms[i] * scale);
+  return out;
+}
+
+void PassTimer::begin_draw() {
+  if (drawing_) end_draw();
+  drawing_ = true;
+}
+
+void PassTimer::begin(Pass p) {
+  if (!drawing_) return;
+  end();
+  GlQuery q;
+  if (!free_.empty()) {
+    q = std::move(free_.back());
+    free_.pop_back();
+  } else {
+    q = GlQuery::create_query(GL_TIME_ELAPSED);
+  }
+  glBeginQuery(GL_TIME_ELAPSED, q.get());
+  current_.queries.emplace_back(p, std::move(q));
+  timing_ = true;
+}
+
+void PassTimer::end() {
+  if (!timing_) return;
+  glEndQuery(GL_TIME_ELAPSED);
+  timing_ = false;
+}
+
+void PassTimer::end_draw() {
+  if (!drawing_) return;
+  end();
+  drawing_ = false;
+  pending_.push_back(std::move(current_));
+  current_ = Draw{};
+  if (pending_.size() > kMaxPendingDraws) {
+    for (auto& [pass, q] : pending_.front().queries) free_.push_back(std::move(q));
+    pending_.pop_front();
   }
 }
 
 PassTimes PassTimer::take() {
   while (!pending_.empty()) {
-    Stamps& s = pending_.front();
-    GLint ready = 0;
-    glGetQueryObjectiv(s[3].get(), GL_QUERY_RESULT_AVAILABLE, &ready);
+    Draw& d = pending_.front();
+    bool ready = true;
+    for (const auto& [pass, q] : d.queries) {
+      GLint available = 0;
+      glGetQueryObjectiv(q.get(), GL_QUERY_RESULT_AVAILABLE, &available);
+      if (!available) ready = false;
+    }
     if (!ready) break;
-    GLuint64 t[4];
-    for (std::size_t k = 0; k < 4; ++k) glGetQueryObjectui64v(s[k].get(), GL_QUERY_RESULT, &t[k]);
-    done_.opaque_ms += double(t[1] - t[0]) * 1e-6;
-    done_.outlines_ms += double(t[2] - t[1]) * 1e-6;
-    done_.transparent_ms += double(t[3] - t[2]) * 1e-6;
-    done_.total_ms += double(t[3] - t[0]) * 1e-6;
+    for (auto& [pass, q] : d.queries) {
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(q.get(), GL_QUERY_RESULT, &ns);
+      done_.ms[std::size_t(pass)] += double(ns) * 1e-6;
+      ++done_.runs[std::size_t(pass)];
+      done_.total_ms += double(ns) * 1e-6;
+      free_.push_back(std::move(q));
+    }
     ++done_.draws;
-    free_.push_back(std::move(s));
     pending_.pop_front();
   }
   return std::exchange(done_, PassTimes{});

@@ -13,6 +13,7 @@
 #include "renderer/frame_targets.h"
 #include "renderer/gl/program.h"
 #include "renderer/line_buffers.h"
+#include "renderer/pass_timer.h"
 #include "renderer/surface_buffers.h"
 #include "renderer/view.h"
 #include "renderer/volume_buffers.h"
@@ -59,6 +60,7 @@ struct PassInputs {
   float scene_radius;  // halo depth is a share of it
   GLuint fullscreen_vao;  // empty: full-screen passes make their triangle in the shader
   const VolumeBuffers* volume = nullptr;  // an implicit flow volume to draw (drawable())
+  PassTimer* timer = nullptr;  // times each pass (TimedPass); null: untimed
 };
 
 void set_frame_uniforms(GLuint program, const FrameUniforms& frame);

@@ -238,7 +238,9 @@ void Renderer::draw(const View& v) {
     opaque_lines.push_back(&*s.wand);
   }
 
+  s.timer.begin_draw();
   if (v.exact) {  // the triangles' planes fragments decide from (renderer/view.h)
+    const TimedPass timed(&s.timer, Pass::Planes);
     const GLuint planes = s.programs.get({"triangle_planes.comp"}, frame.features);
     set_frame_uniforms(planes, frame);
     for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
@@ -252,14 +254,11 @@ void Renderer::draw(const View& v) {
   // The normal target directly: the framebuffer's draw buffers may name the colour alone.
   glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
-  const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume};
+  const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume, &s.timer};
   const bool opaque_depth = writes_opaque_depth(in);
-  s.timer.begin();
   if (opaque_depth) draw_opaque_pass(in);
-  s.timer.mark(1);
   if (opaque_depth && v.outlines) draw_outline_pass(in);
   if (volume && !volume_in_transparency(in)) draw_volume_pass(in);
-  s.timer.mark(2);
   if (has_transparent(in)) {
     switch (v.transparency) {
       case View::Transparency::Blended: draw_blended_pass(in); break;
@@ -267,7 +266,7 @@ void Renderer::draw(const View& v) {
       default: draw_mboit_passes(in); break;
     }
   }
-  s.timer.mark(3);
+  s.timer.end_draw();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
 }

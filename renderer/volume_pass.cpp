@@ -62,6 +62,7 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
 
 void draw_volume_pass(const PassInputs& in) {
   const PassStateGuard guard;
+  const TimedPass timed(in.timer, Pass::Volume);
   FrameTargets& t = in.targets;
   const GLuint prog = use_volume_program(in, "volume.frag");
   glUniform1i(glGetUniformLocation(prog, "u_segment"), 0);

@@ -45,6 +45,7 @@ add_executable(flowcave_tests
   renderer/test_moment_passes.cpp
   renderer/test_tiles.cpp
   renderer/test_gui_pass.cpp
+  renderer/test_pass_timer.cpp
 )
 target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer fc_console GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE
@@ -206,6 +207,10 @@ set(run_scene --field tornado --dims 24 --seeds 40 --max-steps 80 --scale 0.0625
 add_test(NAME cli.run_cave_headless COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${run_scene}
          --window no --frames 2 --channels --out ${scratch}/cli_run_cave --swap-log ${scratch}/cli_run_cave/swaps.jsonl)
 set_tests_properties(cli.run_cave_headless PROPERTIES PASS_REGULAR_EXPRESSION "4 windows, 8 eye views, 2 frames headless")
+# --swap-log-passes: every window's line carries its GPU time per pass (the CAVE's surfaces are opaque).
+add_test(NAME cli.run_swap_log_passes COMMAND sh -c "\"$0\" run --display \"$1\" --field tornado --dims 24 --seeds 40 --max-steps 80 --scale 0.0625 --window no --frames 3 --out \"$2\" --swap-log \"$2/swaps.jsonl\" --swap-log-passes > /dev/null && grep -c '\"gpu_ms\":{\"draws\":2,\"opaque\":' \"$2/swaps.jsonl\" | sed 's/^/lines with gpu_ms: /'"
+         ${fc} ${PROJECT_SOURCE_DIR}/config/displays/cave4.json ${scratch}/cli_swap_passes)
+set_tests_properties(cli.run_swap_log_passes PROPERTIES PASS_REGULAR_EXPRESSION "lines with gpu_ms: 12")
 add_test(NAME cli.run_node_filter COMMAND ${fc} run --display ${PROJECT_SOURCE_DIR}/config/displays/wall3x2.json ${run_scene}
          --window no --node 2 --out ${scratch}/cli_run_node)
 set_tests_properties(cli.run_node_filter PROPERTIES PASS_REGULAR_EXPRESSION "2 windows, 2 eye views, 1 frame headless")

@@ -1,5 +1,9 @@
 // View and session: the frame time, the rebuild in flight, resetting the view, saving the
 // scene file, recording the session and capturing every channel.
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include <imgui.h>
 
 #include "console/panel_context.h"
@@ -13,14 +17,27 @@ void view_panel(PanelContext& c) {
     ImGui::PlotLines("frame ms", c.memory.frame_ms.data(), int(c.memory.frame_ms.size()), 0, nullptr, 0.f, FLT_MAX, ImVec2(ImGui::CalcItemWidth(), 50.f));
   ImGui::Text("%zu triangles, scene version %llu, style version %llu", s.triangles, static_cast<unsigned long long>(s.scene_version),
               static_cast<unsigned long long>(s.style_version));
-  if (!s.timings.empty() && ImGui::BeginTable("pass times", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
-    for (const char* h : {"GPU ms", "opaque", "outlines", "transparent", "total"}) ImGui::TableSetupColumn(h);
+  // One column per pass any window ran, in the order the first window names them.
+  std::vector<std::string> passes;
+  for (const WindowTiming& t : s.timings)
+    for (const auto& [name, ms] : t.passes)
+      if (std::find(passes.begin(), passes.end(), name) == passes.end()) passes.push_back(name);
+  if (!s.timings.empty() && ImGui::BeginTable("pass times", int(passes.size()) + 2, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
+    ImGui::TableSetupColumn("GPU ms");
+    for (const std::string& p : passes) ImGui::TableSetupColumn(p.c_str());
+    ImGui::TableSetupColumn("total");
     ImGui::TableHeadersRow();
     for (const WindowTiming& t : s.timings) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::Text("%s (%d)", t.window.c_str(), t.draws);
-      for (double ms : {t.opaque_ms, t.outlines_ms, t.transparent_ms, t.total_ms}) ImGui::TableNextColumn(), ImGui::Text("%.2f", ms);
+      for (const std::string& p : passes) {
+        ImGui::TableNextColumn();
+        const auto it = std::find_if(t.passes.begin(), t.passes.end(), [&](const auto& e) { return e.first == p; });
+        if (it != t.passes.end()) ImGui::Text("%.2f", it->second);
+      }
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", t.total_ms);
     }
     ImGui::EndTable();
   }

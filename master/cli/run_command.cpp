@@ -47,6 +47,7 @@ struct RunCommand {
   double timestep = 0.0;  // 0: real time in windows, 1/60 s headless
   double period = 10.0;  // seconds per animation cycle and per turn of the default navigation
   std::string swap_log;
+  bool swap_log_passes = false;
   float scale = 1.f;
   bool simulate = false;
   std::string simulator_size = "1280x720";
@@ -269,6 +270,8 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_flag("--simulate", cmd->simulate, "one window that shows the display from outside: every channel on its screen, the head as a marker");
   sub->add_option("--simulator-size", cmd->simulator_size, "size of the simulator window or image, WxH")->capture_default_str();
   sub->add_option("--swap-log", cmd->swap_log, "write one JSON line per window per swap (frame, phase, scene and style version, uploads so far); under MPI one file per rank, FILE.rankN");
+  sub->add_flag("--swap-log-passes", cmd->swap_log_passes,
+                "with --swap-log: each line also has gpu_ms, the window's newest GPU time per pass and draw (GL timer queries; they lag a frame or two)");
   add_edit_options(*sub, cmd->edit);
   sub->add_flag("--compress", cmd->compress, "MPI: LZ4-compress the scene broadcast");
   sub->add_option("--record", cmd->input.record, "record every input event and tracker sample (JSON lines) to play back later");
@@ -361,8 +364,7 @@ CommandRun add_run_command(CLI::App& app) {
         const std::vector<PassTimes> times = threads.pass_times();
         for (std::size_t k = 0; k < times.size() && k < windows.size(); ++k) {
           const Window& w = display.windows[std::size_t(windows[k])];
-          timings.push_back({w.name.empty() ? "window " + std::to_string(windows[k]) : w.name, times[k].draws, times[k].opaque_ms, times[k].outlines_ms,
-                             times[k].transparent_ms, times[k].total_ms});
+          timings.push_back({w.name.empty() ? "window " + std::to_string(windows[k]) : w.name, times[k].draws, ran_passes(times[k], false), times[k].total_ms});
         }
         console->set_timings(std::move(timings));
       }
@@ -376,9 +378,14 @@ CommandRun add_run_command(CLI::App& app) {
         const std::vector<SwapRecord> swaps = threads.swaps();
         for (; logged < swaps.size(); ++logged) {
           const SwapRecord& s = swaps[logged];
-          log << nlohmann::json{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version},
-                              {"uploads", s.uploads}}.dump()
-              << "\n";
+          nlohmann::json line{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version},
+                              {"uploads", s.uploads}};
+          if (c.swap_log_passes && s.gpu.draws) {
+            nlohmann::json gpu{{"draws", s.gpu.draws}, {"total", s.gpu.total_ms / s.gpu.draws}};
+            for (const auto& [pass, ms] : ran_passes(s.gpu, true)) gpu[pass] = ms;
+            line["gpu_ms"] = std::move(gpu);
+          }
+          log << line.dump() << "\n";
         }
         log.flush();
       }

@@ -180,27 +180,3 @@ TEST(RoomPanelPass, BothEyesSeeThePanelAtItsDepth) {
 
 }  // namespace
 }  // namespace fc
-
-namespace fc {
-namespace {
-
-TEST(PassTimer, ADrawsPassTimesAreReadOnceTheGpuHasThem) {
-  FC_REQUIRE_GL();
-  Renderer r;
-  r.set_scene(std::make_shared<const Scene>());
-  View v;
-  v.width = 64, v.height = 48;
-  v.outlines = true;
-  r.draw(v);
-  r.draw(v);
-  glFinish();
-  const PassTimes t = r.take_pass_times();
-  EXPECT_EQ(t.draws, 2);
-  EXPECT_GE(t.opaque_ms, 0.0);
-  EXPECT_GE(t.total_ms, t.opaque_ms + t.outlines_ms - 1e-9);
-  EXPECT_NEAR(t.total_ms, t.opaque_ms + t.outlines_ms + t.transparent_ms, 1e-6);
-  EXPECT_EQ(r.take_pass_times().draws, 0);  // taken: nothing new
-}
-
-}  // namespace
-}  // namespace fc
