@@ -1,6 +1,8 @@
 // flowcave bench channels: frame time of a display as its eye views grow: 1 (one wall, mono),
-// 2 (one wall, stereo), 4 (two walls) and 8 (the 4-sided CAVE in stereo), headless, one
-// thread per window. Per-channel cost staying flat means the cost grows linearly in N.
+// 2 (one wall, stereo), 4 (two walls) and 8 (the 4-sided CAVE in stereo), then every window in
+// the display's own stereo mode (a mono wall's tiles), headless, one thread per window.
+// Per-channel cost staying flat means the cost grows linearly in N. Each row also says how many
+// of the scene's surface triangles a channel drew on average after culling its chunks.
 #include <cstdio>
 #include <memory>
 
@@ -43,7 +45,7 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
     o.quiet = true;
     LocalTransport transport;
     Session session(std::move(o), display, transport);
-    const StereoMode stereo = display.stereo.mode == StereoMode::Mono ? StereoMode::QuadBuffer : display.stereo.mode;
+    const StereoMode own = display.stereo.mode, stereo = own == StereoMode::Mono ? StereoMode::QuadBuffer : own;
     struct Case {
       std::vector<int> windows;
       StereoMode stereo;
@@ -51,7 +53,9 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
     std::vector<int> all;
     for (std::size_t i = 0; i < display.windows.size(); ++i) all.push_back(int(i));
     double first_per_channel = 0.0;
-    for (const Case& k : {Case{{0}, StereoMode::Mono}, Case{{0}, stereo}, Case{{0, 1}, stereo}, Case{all, stereo}}) {
+    std::vector<Case> cases{Case{{0}, StereoMode::Mono}, Case{{0}, stereo}, Case{{0, 1}, stereo}, Case{all, stereo}};
+    if (own != stereo) cases.push_back(Case{all, own});
+    for (const Case& k : cases) {
       display.stereo.mode = k.stereo;
       DisplayThreads threads(display, k.windows, session.style()->view);
       int channels = 0;
@@ -63,10 +67,17 @@ CommandRun add_bench_channels_command(CLI::App& bench) {
                             }).first * 1e3;
       const double per_channel = median / channels;
       if (first_per_channel == 0.0) first_per_channel = per_channel;
+      // The last frame's swaps: one per window.
+      const std::vector<SwapRecord> swaps = threads.swaps();
+      std::uint64_t drawn = 0;
+      for (std::size_t i = swaps.size() - k.windows.size(); i < swaps.size(); ++i) drawn += swaps[i].triangles;
+      const std::size_t triangles = triangle_count(*session.scene());
+      const double drawn_per_channel = double(drawn) / channels;
       std::printf("%s\n", nlohmann::json{{"bench", "channels"}, {"display", c.display}, {"channels", channels}, {"windows", k.windows.size()},
                                          {"window_size", {display.windows[0].size.x, display.windows[0].size.y}},
-                                         {"triangles", triangle_count(*session.scene())}, {"median_frame_ms", median}, {"per_channel_ms", per_channel},
-                                         {"per_channel_over_one", per_channel / first_per_channel}}
+                                         {"stereo", name_of(k.stereo)}, {"triangles", triangles}, {"triangles_per_channel", drawn_per_channel},
+                                         {"share_of_triangles_per_channel", triangles ? drawn_per_channel / double(triangles) : 0.0},
+                                         {"median_frame_ms", median}, {"per_channel_ms", per_channel}, {"per_channel_over_one", per_channel / first_per_channel}}
                               .dump()
                               .c_str());
     }

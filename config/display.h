@@ -43,6 +43,11 @@ inline constexpr std::pair<StereoMode, const char*> kStereoModeNames[] = {{Stere
                                                                           {StereoMode::SideBySide, "side_by_side"},
                                                                           {StereoMode::TopBottom, "top_bottom"},
                                                                           {StereoMode::Anaglyph, "anaglyph"}};
+inline const char* name_of(StereoMode mode) {
+  for (const auto& [m, n] : kStereoModeNames)
+    if (m == mode) return n;
+  return "mono";
+}
 
 struct Channel {
   int screen = 0;          // index into Display::screens

@@ -11,6 +11,18 @@
 
 namespace fc {
 
+// A run of a mesh's triangles, in index order, and the box their vertices span: a channel draws
+// only the chunks its frustum meets (renderer/surface_buffers.h). In a closed mesh, also the box
+// of the closed pieces (lines) its triangles belong to: where that box lies wholly beyond the
+// near plane (and a depth cut-off), no back face of the chunk can show, and a pass may cull
+// them; nearer, the clipped pieces are open and their insides show.
+struct MeshChunk {
+  std::uint32_t first_index = 0, index_count = 0;
+  glm::vec3 lo{0.f}, hi{0.f};
+  glm::vec3 pieces_lo{0.f}, pieces_hi{0.f};
+  bool operator==(const MeshChunk&) const = default;
+};
+
 struct Mesh {
   // Per mesh vertex.
   std::vector<glm::vec3> positions;
@@ -33,6 +45,12 @@ struct Mesh {
   // the lines carry it (ao_px ... ao_nz); empty otherwise.
   std::vector<std::array<float, 6>> ring_occlusion;
   std::vector<float> ring_arc_length;     // Euclidean arc length along the line (pulses); empty: none
+  // Every triangle's back is hidden behind the mesh's own front faces (extruded glyphs: closed
+  // polygons, with caps closing every segment), so a pass may cull back faces.
+  bool closed = false;
+  // The triangles cut into runs that cover the index buffer in order (gpu/mesh/mesh_chunks.h);
+  // empty: the whole mesh is one, never culled.
+  std::vector<MeshChunk> chunks;
 
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }
@@ -41,7 +59,8 @@ struct Mesh {
 };
 
 // Throws std::invalid_argument naming the first inconsistency: per-vertex or per-ring arrays of
-// different lengths, indices or ring references out of range, a non-finite position.
+// different lengths, indices or ring references out of range, a non-finite position, chunks
+// that do not cover the triangles in order or whose box leaves out one of their vertices.
 void validate(const Mesh& mesh);
 
 }  // namespace fc

@@ -159,6 +159,8 @@ void write_mesh(ByteWriter& w, const Mesh& m) {
   w.array(m.ring_ao);
   w.array(m.ring_occlusion);
   w.array(m.ring_arc_length);
+  w.u32(m.closed ? 1u : 0u);
+  w.array(m.chunks);
 }
 
 Mesh read_mesh(ByteReader& r) {
@@ -179,6 +181,8 @@ Mesh read_mesh(ByteReader& r) {
   m.ring_ao = r.array<float>("ring_ao");
   m.ring_occlusion = r.array<std::array<float, 6>>("ring_occlusion");
   m.ring_arc_length = r.array<float>("ring_arc_length");
+  m.closed = r.u32("closed") != 0;
+  m.chunks = r.array<MeshChunk>("chunks");
   return m;
 }
 

@@ -13,6 +13,7 @@ add_library(fc_gpu STATIC
   distance/traveled_distance.cpp
   extrude/extrude.cpp
   extrude/frames.cpp
+  mesh/mesh_chunks.cpp
   ao/line_ao.cpp
   lines/line_geometry.cpp
   implicit/implicit_flow.cpp

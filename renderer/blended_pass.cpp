@@ -13,7 +13,7 @@ void draw_blended_pass(const PassInputs& in) {
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"}, in.frame.features);
   set_frame_uniforms(prog, in.frame);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(prog, in.frame.exact);
+  for (const SurfaceBuffers* s : in.transparent) s->draw(prog, in.frame.exact, BackFaces::Culled);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 3));
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);

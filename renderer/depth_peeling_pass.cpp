@@ -41,7 +41,7 @@ void draw_depth_peeling(const PassInputs& in) {
     glUniform1i(glGetUniformLocation(peel, "u_previous_depth"), unit::kPreviousDepth);
     glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), unit::kOpaqueDepth);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
-    for (const SurfaceBuffers* s : in.transparent) s->draw(peel, in.frame.exact);
+    for (const SurfaceBuffers* s : in.transparent) s->draw(peel, in.frame.exact, BackFaces::Culled);
     if (!in.transparent_lines.empty()) {
       const GLuint lines = use_line_program(in, 4);
       glUniform1i(glGetUniformLocation(lines, "u_previous_depth"), unit::kPreviousDepth);

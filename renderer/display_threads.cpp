@@ -157,6 +157,7 @@ void DisplayThreads::start_thread(std::size_t i) {
     for (;;) {
       s.go.arrive_and_wait();
       if (s.stop) break;
+      const std::uint64_t triangles_before = renderer ? renderer->triangles_drawn() : 0;
       if (!failed) {
         try {
           if (s.scene && (renderer->uploads() == 0 || s.scene->version != renderer->scene_version())) {
@@ -222,7 +223,8 @@ void DisplayThreads::start_thread(std::size_t i) {
       {
         std::lock_guard lock(s.mutex);
         s.swaps.push_back({index, s.state.frame, s.state.phase, s.scene ? s.scene->version : 0, s.scene_style ? s.scene_style->version : 0,
-                           renderer ? renderer->uploads() : 0, s.pass_times[i]});
+                           renderer ? renderer->uploads() : 0, s.pass_times[i],
+                           renderer ? renderer->triangles_drawn() - triangles_before : 0});
       }
       s.done.arrive_and_wait();
     }

@@ -34,6 +34,7 @@ struct SwapRecord {
   std::uint64_t style_version = 0;  // 0: the scene's own look
   int uploads = 0;                  // scene versions this window's renderer has uploaded so far
   PassTimes gpu;                    // the window's newest GPU pass times at this swap (draws 0: none yet)
+  std::uint64_t triangles = 0;      // surface triangles its eye views drew this frame, after culling
 };
 
 class DisplayThreads {

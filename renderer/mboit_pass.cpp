@@ -38,7 +38,7 @@ void draw_mboit_passes(const PassInputs& in) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.moment_fbo.get());
   for (int i = 0; i < (extra ? 3 : 2); ++i) glClearNamedFramebufferfv(t.moment_fbo.get(), GL_COLOR, i, zero);
   set_frame_uniforms(moments, in.frame);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(moments, in.frame.exact);
+  for (const SurfaceBuffers* s : in.transparent) s->draw(moments, in.frame.exact, BackFaces::Culled);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 1, moment_defines(in.view)));
   if (in.volume) {  // its samples add their moments as fragments do
     glNamedFramebufferDrawBuffers(t.moment_color_fbo.get(), extra ? 3 : 2, targets);
@@ -62,7 +62,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glUniform1i(glGetUniformLocation(prog, "u_b_extra"), unit::kMomentsExtra);
   };
   moment_samplers(resolve);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(resolve, in.frame.exact);
+  for (const SurfaceBuffers* s : in.transparent) s->draw(resolve, in.frame.exact, BackFaces::Culled);
   if (!in.transparent_lines.empty()) {
     const GLuint lines = use_line_program(in, 2, moment_defines(in.view));
     moment_samplers(lines);

@@ -79,8 +79,9 @@ bool has_transparent(const PassInputs& in);
 // The console's panel in the room (View::panel_texture), into the colour and depth targets.
 void draw_room_panel(const PassInputs& in);
 // State for drawing transparent surfaces: depth-tested against the opaque depth (when there is
-// anything opaque), no depth writes, back faces culled (each view ray meets a tube's front
-// surface once, and that fragment carries the whole chord), blending on.
+// anything opaque), no depth writes, back faces culled, blending on. Surfaces cull the back faces
+// of closed meshes only (each view ray meets a tube's front surface once, and that fragment
+// carries the whole chord); open ones (ribbon strips, stream surfaces) show both sides.
 void begin_transparent_geometry(const PassInputs& in);
 
 // Illuminated lines (shaders/line.frag) in a pass: `pass` is its LINE_PASS, `defines` the

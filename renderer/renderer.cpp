@@ -42,6 +42,7 @@ struct Renderer::State {
   FrameTargets* current = nullptr;
   GlVertexArray fullscreen_vao;
   PassTimer timer;
+  std::uint64_t triangles_drawn = 0;  // over every draw, after culling
   View last;  // the last view drawn, for capture
   glm::ivec2 last_origin{0};  // where its image's pixel (0, 0) lies in the target
   glm::mat4 last_projection{1.f};
@@ -239,6 +240,16 @@ void Renderer::draw(const View& v) {
   }
 
   s.timer.begin_draw();
+  // Each surface keeps the chunks this target's part of the frustum meets: pixels 0..tw, 0..th.
+  const glm::vec4 target_ndc(s.pixel_to_ndc.z, s.pixel_to_ndc.z + float(tw) * s.pixel_to_ndc.x, s.pixel_to_ndc.w,
+                             s.pixel_to_ndc.w + float(th) * s.pixel_to_ndc.y);
+  // The depth cut-off removes what is nearer than it along the view direction (shading.glsl cut_off).
+  const glm::vec4 cut_plane = v.depth_cutoff > 0.f ? glm::vec4(frame.view_dir, -glm::dot(frame.view_dir, v.eye) - v.depth_cutoff) : glm::vec4(0.f);
+  for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
+    for (const SurfaceBuffers* b : *list) {
+      b->cull_to(frame.view_projection, target_ndc, cut_plane);
+      s.triangles_drawn += b->visible_triangles();
+    }
   if (v.exact) {  // the triangles' planes fragments decide from (renderer/view.h)
     const TimedPass timed(&s.timer, Pass::Planes);
     const GLuint planes = s.programs.get({"triangle_planes.comp"}, frame.features);
@@ -272,6 +283,7 @@ void Renderer::draw(const View& v) {
 }
 
 PassTimes Renderer::take_pass_times() { return state_->timer.take(); }
+std::uint64_t Renderer::triangles_drawn() const { return state_->triangles_drawn; }
 
 Image Renderer::render(const View& v, bool with_depth) {
   draw(v);

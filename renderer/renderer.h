@@ -51,6 +51,9 @@ class Renderer {
   Image render(const View& view, bool with_depth = false);
   // The GPU time of the passes of the draws finished since the last call (never waits).
   PassTimes take_pass_times();
+  // The surface triangles the draws' frusta kept (their chunks), summed over every draw so far,
+  // each surface counted once per draw however many passes drew it.
+  std::uint64_t triangles_drawn() const;
   // The last draw (without guard band) copied into `texture`, an RGBA32F 2D texture of its size.
   void copy_color_to(unsigned texture) const;
 

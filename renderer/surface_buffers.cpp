@@ -1,6 +1,7 @@
 #include "renderer/surface_buffers.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -87,6 +88,9 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   }
   glVertexArrayElementBuffer(vao, s.indices.get());
   s.index_count = mesh.indices.size();
+  s.closed = mesh.closed;
+  s.chunks = mesh.chunks;
+  if (s.index_count) s.open_backs.add(0, std::uint32_t(s.index_count));
   s.textures = MaterialTextures::upload(s.material);
   if (surface.distance_table.size) upload_distance_table(surface.distance_table, s);
   return s;
@@ -100,7 +104,56 @@ void SurfaceBuffers::set_material(const Material& m) {
   textures = std::move(textures_now);
 }
 
-void SurfaceBuffers::draw(GLuint prog, bool exact) const {
+void DrawRuns::clear() {
+  counts.clear();
+  offsets.clear();
+  triangles = 0;
+}
+
+void DrawRuns::add(std::uint32_t first, std::uint32_t count) {
+  const auto* at = reinterpret_cast<const void*>(std::uintptr_t(first) * 4u);
+  if (!offsets.empty() && static_cast<const char*>(offsets.back()) + std::size_t(counts.back()) * 4u == at) counts.back() += GLsizei(count);
+  else counts.push_back(GLsizei(count)), offsets.push_back(at);
+  triangles += count / 3;
+}
+
+namespace {
+// Whether the box is wholly on the positive side of the plane (a . x + w > 0): its corner
+// furthest against the normal is.
+bool beyond(const glm::vec4& p, const glm::vec3& lo, const glm::vec3& hi) {
+  const glm::vec3 c(p.x >= 0.f ? lo.x : hi.x, p.y >= 0.f ? lo.y : hi.y, p.z >= 0.f ? lo.z : hi.z);
+  return p.x * c.x + p.y * c.y + p.z * c.z + p.w > 0.f;
+}
+// Whether some of the box is on the plane's positive side: its corner furthest along the normal.
+bool reaches(const glm::vec4& p, const glm::vec3& lo, const glm::vec3& hi) {
+  const glm::vec3 c(p.x >= 0.f ? hi.x : lo.x, p.y >= 0.f ? hi.y : lo.y, p.z >= 0.f ? hi.z : lo.z);
+  return p.x * c.x + p.y * c.y + p.z * c.z + p.w >= 0.f;
+}
+}  // namespace
+
+void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec4& cut_plane) const {
+  hidden_backs.clear();
+  open_backs.clear();
+  if (chunks.empty()) {
+    if (index_count) open_backs.add(0, std::uint32_t(index_count));
+    return;
+  }
+  // Gribb and Hartmann's planes in clip space, each >= 0 inside: a box is out when it is wholly
+  // outside one of them (a plane is linear over the box).
+  const glm::mat4 m = glm::transpose(vp);  // rows of vp
+  const glm::vec4 planes[6] = {m[0] - ndc.x * m[3], ndc.y * m[3] - m[0], m[1] - ndc.z * m[3], ndc.w * m[3] - m[1], m[2] + m[3], m[3] - m[2]};
+  const glm::vec4& near = planes[4];
+  const bool cut = cut_plane != glm::vec4(0.f);
+  for (const MeshChunk& c : chunks) {
+    bool in = true;
+    for (const glm::vec4& p : planes) in = in && reaches(p, c.lo, c.hi);
+    if (!in) continue;
+    const bool hidden = closed && beyond(near, c.pieces_lo, c.pieces_hi) && (!cut || beyond(cut_plane, c.pieces_lo, c.pieces_hi));
+    (hidden ? hidden_backs : open_backs).add(c.first_index, c.index_count);
+  }
+}
+
+void SurfaceBuffers::draw(GLuint prog, bool exact, BackFaces backs) const {
   glUniform1f(glGetUniformLocation(prog, "u_roughness"), material.roughness);
   glUniform1f(glGetUniformLocation(prog, "u_sigma"), material.sigma);
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
@@ -117,21 +170,33 @@ void SurfaceBuffers::draw(GLuint prog, bool exact) const {
   glUniform1i(glGetUniformLocation(prog, "u_distance"), unit::kDistance);
   glUniform1i(glGetUniformLocation(prog, "u_layer_of_value"), unit::kLayerOfValue);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, ring_data.get());
-  // Exact mode: the rasterizer's winding test rounds like its interpolation, so the shader
-  // culls, by the triangle's plane.
-  const bool cull = exact && glIsEnabled(GL_CULL_FACE);
   if (exact) {
-    glUniform1i(glGetUniformLocation(prog, "u_cull_back"), cull);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, indices.get());  // the MBOIT moments read corners
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, positions.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, rings.get());
   }
-  if (cull) glDisable(GL_CULL_FACE);
   glBindVertexArray(vao.get());
-  glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);
+  const GLint cull_back = glGetUniformLocation(prog, "u_cull_back"), first_triangle = glGetUniformLocation(prog, "u_first_triangle");
+  for (const DrawRuns* runs : {&hidden_backs, &open_backs}) {
+    if (runs->counts.empty()) continue;
+    const bool cull = closed && (backs == BackFaces::Culled || (backs == BackFaces::CulledWhereHidden && runs == &hidden_backs));
+    if (exact) {
+      // The rasterizer's winding test rounds like its interpolation, so the shader culls, by
+      // the triangle's plane. gl_PrimitiveID starts at 0 in every draw: each run says where it starts.
+      glDisable(GL_CULL_FACE);
+      glUniform1i(cull_back, cull);
+      for (std::size_t r = 0; r < runs->counts.size(); ++r) {
+        glUniform1ui(first_triangle, GLuint(reinterpret_cast<std::uintptr_t>(runs->offsets[r]) / 12u));
+        glDrawElements(GL_TRIANGLES, runs->counts[r], GL_UNSIGNED_INT, runs->offsets[r]);
+      }
+    } else {
+      if (cull) glEnable(GL_CULL_FACE), glCullFace(GL_BACK);
+      else glDisable(GL_CULL_FACE);
+      glMultiDrawElements(GL_TRIANGLES, runs->counts.data(), GL_UNSIGNED_INT, runs->offsets.data(), GLsizei(runs->counts.size()));
+    }
+  }
   glBindVertexArray(0);
-  if (cull) glEnable(GL_CULL_FACE);
 }
 
 void SurfaceBuffers::update_planes(GLuint prog, bool moving) const {

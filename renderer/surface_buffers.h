@@ -2,12 +2,32 @@
 // One Surface of a Scene on the GPU: its mesh buffers, the ring data the shaders read, its
 // distance table as a 3D texture, and its transfer functions. Made once per scene version.
 #include <cstddef>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
 
 #include "core/scene.h"
 #include "renderer/gl/gl_object.h"
 #include "renderer/material_textures.h"
 
 namespace fc {
+
+// Runs of a mesh's triangles as glMultiDrawElements takes them.
+struct DrawRuns {
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;  // byte offsets into the index buffer
+  std::size_t triangles = 0;
+  void clear();
+  void add(std::uint32_t first_index, std::uint32_t index_count);  // merged with the last run where they touch
+};
+
+// What a pass does with a surface's back faces.
+enum class BackFaces {
+  Drawn,              // both sides (open meshes; closed ones seen from inside)
+  CulledWhereHidden,  // culled in the chunks whose closed pieces lie wholly beyond the near plane and cut-off
+  Culled,             // culled everywhere (transparent tubes: the front face carries the whole chord)
+};
 
 struct SurfaceBuffers {
   GlVertexArray vao;
@@ -22,15 +42,26 @@ struct SurfaceBuffers {
   std::size_t index_count = 0;
   Material material;
   Bounds bounds;
+  bool closed = false;             // Mesh::closed: back faces may be culled
+  std::vector<MeshChunk> chunks;   // Mesh::chunks, for culling per view
+  // The runs of triangles the current view sees (cull_to): whose back faces cannot show, and
+  // the rest (nearer than the near plane or the cut-off, or of an open mesh); the whole mesh
+  // until culled.
+  mutable DrawRuns hidden_backs, open_backs;
+  std::size_t visible_triangles() const { return hidden_backs.triangles + open_backs.triangles; }
 
   static SurfaceBuffers upload(const Surface& surface);
   // Another material for the same geometry (a style edit): only its transfer-function
   // textures are made again. Throws for a volumetric material without a distance table.
   void set_material(const Material& material);
+  // Keeps the chunks whose box meets the part of clip space `view_projection` maps to
+  // `ndc` = (x0, x1, y0, y1) (a target's pixels, guard band included), near to far.
+  // `cut_plane`: the depth cut-off's plane in world space (a . x + w >= 0 is kept), or 0.
+  void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec4& cut_plane) const;
   // Binds the surface's buffers and textures and sets its material uniforms on `program`
-  // (current), then draws it; `exact`: for a program built with FC_EXACT, with the triangles'
-  // planes, back faces culled by the shader where culling is on.
-  void draw(GLuint program, bool exact) const;
+  // (current), then draws the runs the view sees; `exact`: for a program built with FC_EXACT,
+  // with the triangles' planes, back faces culled by the shader.
+  void draw(GLuint program, bool exact, BackFaces backs) const;
   // Exact mode: the planes, made with `planes_program` (triangle_planes.comp, its frame
   // uniforms set) unless they are current; `moving`: width pulses move the vertices.
   void update_planes(GLuint planes_program, bool moving) const;

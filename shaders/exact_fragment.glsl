@@ -1,5 +1,5 @@
 // Exact mode (renderer/view.h View::exact): a fragment's point, depth and facing from its
-// triangle's plane (triangle_planes.comp, by gl_PrimitiveID) and the pixel's place in the
+// triangle's plane (triangle_planes.comp, by triangle: triangle_id()) and the pixel's place in the
 // whole image alone, never from values the rasterizer interpolated (those round relative to
 // the target's origin, which a wall's tile and the whole wall place differently), so both
 // decide every fragment alike: the depth test, the outline pass, peeling. Needs u_eye,
@@ -13,11 +13,15 @@ uniform mat4 u_view_projection;
 uniform mat4 u_inverse_view_projection;
 uniform vec2 u_viewport_size;  // of the whole image, its guard band and clip margin included
 uniform vec2 u_pixel_origin;   // where this target's pixel (0, 0) lies in it (whole pixels)
-uniform bool u_cull_back;      // transparent passes: back faces give no fragments
+uniform bool u_cull_back;      // back faces give no fragments
+uniform uint u_first_triangle; // the draw's first triangle: a view draws its chunks one by one
+
+// The fragment's triangle in the mesh.
+uint triangle_id() { return u_first_triangle + uint(gl_PrimitiveID); }
 
 // The triangle's plane, its normal turned towards the eye; `front`: it was wound so.
 vec4 exact_plane(out bool front) {
-  vec4 p = triangle_plane[gl_PrimitiveID];
+  vec4 p = triangle_plane[triangle_id()];
   front = u_orthographic ? dot(p.xyz, u_view_dir) <= 0.0 : dot(p.xyz, u_eye) >= p.w;
   return front ? p : -p;
 }

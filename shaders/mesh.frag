@@ -29,6 +29,7 @@ void main() {
 #if FC_EXACT
   bool front;
   vec4 plane = exact_plane(front);
+  if (u_cull_back && !front) discard;
   vec3 exact = exact_point(plane);
   gl_FragDepth = exact_depth(exact);
   if (cut_off(exact, u_eye, u_view_dir)) discard;

@@ -88,7 +88,7 @@ TubeInputs corner_inputs(uint v) {
 
 // Fills exact_inputs for this fragment; call first.
 void load_exact_inputs() {
-  uint k = 3u * uint(gl_PrimitiveID);
+  uint k = 3u * triangle_id();
   TubeInputs c0 = corner_inputs(mesh_index[k]), c1 = corner_inputs(mesh_index[k + 1u]), c2 = corner_inputs(mesh_index[k + 2u]);
   bool front;
   vec3 x = exact_point(exact_plane(front));

@@ -21,6 +21,7 @@ add_executable(flowcave_tests
   gpu/test_backend.cpp
   gpu/test_curve_attributes.cpp
   gpu/test_extrude.cpp
+  gpu/test_mesh_chunks.cpp
   gpu/test_line_ao.cpp
   gpu/test_feature_selection.cpp
   gpu/test_filter_lines.cpp
@@ -46,6 +47,7 @@ add_executable(flowcave_tests
   renderer/test_tiles.cpp
   renderer/test_gui_pass.cpp
   renderer/test_pass_timer.cpp
+  renderer/test_culling.cpp
 )
 target_link_libraries(flowcave_tests PRIVATE fc_master fc_renderer fc_console GTest::gtest GTest::gtest_main)
 target_compile_definitions(flowcave_tests PRIVATE

@@ -8,6 +8,7 @@
 
 #include "gpu/ao/line_ao.h"
 #include "gpu/extrude/extrude_kernels.h"
+#include "gpu/mesh/mesh_chunks.h"
 #if FLOWCAVE_HAS_CUDA
 #include "gpu/cuda/extrude_cuda.h"
 #endif
@@ -192,15 +193,8 @@ std::optional<LineSet> merge_short_segments(const LineSet& lines, float min_leng
   return keep_vertices(lines, keep);
 }
 
-}  // namespace
-
-Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
-  Mesh mesh;
-  extrude_lines(lines, p, backend, mesh);
-  return mesh;
-}
-
-void extrude_lines(const LineSet& original, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
+// The count, scan and emit, on CUDA where the backend has it.
+void extrude_tubes(const LineSet& original, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
   validate(original);
   const std::optional<LineSet> merged = merge_short_segments(original, kMinSegmentShareOfRadius * p.radius);
   const LineSet& lines = merged ? *merged : original;
@@ -264,6 +258,20 @@ void extrude_lines(const LineSet& original, const ExtrudeParams& p, const Backen
   parallel_for(backend, std::int64_t(nv), 1024, [&](std::int64_t v) { emit_line_vertex(g, inputs, offsets, out, v); });
 }
 
+}  // namespace
+
+Mesh extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
+  Mesh mesh;
+  extrude_lines(lines, p, backend, mesh);
+  return mesh;
+}
+
+void extrude_lines(const LineSet& lines, const ExtrudeParams& p, const Backend& backend, Mesh& mesh) {
+  extrude_tubes(lines, p, backend, mesh);
+  mesh.closed = true;  // closed glyphs, capped segments
+  chunk_mesh(mesh, backend);
+}
+
 Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend& backend) {
   validate(lines);
   const VertexInputs in = vertex_inputs(lines, p, backend);
@@ -305,6 +313,7 @@ Mesh extrude_ribbons(const LineSet& lines, const ExtrudeParams& p, const Backend
       t[0] = a0, t[1] = b0, t[2] = b1, t[3] = a0, t[4] = b1, t[5] = a1;
     }
   });
+  chunk_mesh(mesh, backend);  // open strips, seen from both sides: not closed
   return mesh;
 }
 

@@ -255,9 +255,7 @@ float Session::eye_separation() const { return eye_separation_ > 0.f ? eye_separ
 
 std::string Session::stereo_mode_name() const {
   const StereoMode mode = stereo_mode_ >= 0 ? StereoMode(stereo_mode_) : (display_ ? display_->stereo.mode : StereoMode::Mono);
-  for (const auto& [m, n] : kStereoModeNames)
-    if (m == mode) return n;
-  return "mono";
+  return name_of(mode);
 }
 
 void Session::apply_due_edits(std::uint64_t frame) {

@@ -132,6 +132,21 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   } catch (const SerializationError& e) {
     EXPECT_NE(std::string(e.what()).find("surface 0"), std::string::npos) << e.what();
   }
+  // Closed meshes and their chunks travel; a chunk whose box leaves out a vertex is refused.
+  ASSERT_TRUE(s.surfaces[0].mesh.closed);
+  ASSERT_FALSE(s.surfaces[0].mesh.chunks.empty());
+  Scene open = s;
+  open.surfaces[0].mesh.closed = false;
+  EXPECT_EQ(deserialize_scene(serialize(open)).surfaces[0].mesh.closed, false);
+  Scene bad_box = s;
+  bad_box.surfaces[1].mesh.chunks[0].hi.x -= 0.01f;
+  try {
+    deserialize_scene(serialize(bad_box));
+    FAIL();
+  } catch (const SerializationError& e) {
+    EXPECT_NE(std::string(e.what()).find("surface 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("chunk 0's box leaves out vertex"), std::string::npos) << e.what();
+  }
   Scene flow = s;  // the last surface an implicit flow's
   flow.flow_surfaces = 1;
   EXPECT_EQ(deserialize_scene(serialize(flow)).flow_surfaces, 1u);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/distance/traveled_distance.h"
+#include "gpu/mesh/mesh_chunks.h"
 #include "tests/renderer/gl_test_context.h"
 #include "tests/renderer/render_fixtures.h"
 
@@ -15,8 +16,9 @@ namespace fc {
 namespace {
 using namespace fc::test;
 
-// Crossing tubes: the first half opaque (with outlines), the rest transparent (volumetric).
-std::shared_ptr<const Scene> crossing_tubes() {
+// Crossing tubes: the first half opaque (with outlines), the rest transparent (volumetric);
+// `triangles_per_chunk` > 0: cut into chunks that small, so that tiles cull most of them.
+std::shared_ptr<const Scene> crossing_tubes(std::uint32_t triangles_per_chunk = 0) {
   const Backend backend = Backend::cpu(1);
   Scene scene;
   scene.version = 1;
@@ -28,6 +30,7 @@ std::shared_ptr<const Scene> crossing_tubes() {
       append_line(lines, pts, 3);
     }
     Surface s{tubes(std::move(lines), make_circle(16), 0.09f), {}, {}};
+    if (triangles_per_chunk) chunk_mesh(s.mesh, backend, triangles_per_chunk);
     if (part == 1) {
       s.material = transparent(1.f, 5.f);
       s.distance_table = build_distance_table(make_circle(16), 128, backend);
@@ -44,9 +47,10 @@ struct Comparison {
 
 // Renders `whole` in cols x rows tiles with `guard` pixels of guard band and compares the
 // stitched image with the single render.
-Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows, int guard) {
+Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows, int guard, std::uint64_t* tile_triangles = nullptr) {
   const Image reference = r.render(whole);
   Comparison c;
+  const std::uint64_t before = r.triangles_drawn();
   const int tw = whole.width / cols, th = whole.height / rows;
   for (int ty = 0; ty < rows; ++ty)
     for (int tx = 0; tx < cols; ++tx) {
@@ -66,6 +70,7 @@ Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows,
           c.mismatched += m > 1.f / 255.f;
         }
     }
+  if (tile_triangles) *tile_triangles = r.triangles_drawn() - before;
   return c;
 }
 
@@ -90,6 +95,35 @@ TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
   whole.transparency = View::Transparency::Opaque;
   const Comparison bare = split_and_compare(r, whole, 3, 2, 0);
   EXPECT_GT(bare.mismatched, 0) << "the scene does not test the guard band";
+}
+
+// Tiles that cull most of the chunks (and the back faces of the opaque tubes) still stitch
+// into the whole image, rasterized and in exact mode, whose fragments find their triangle's
+// plane through the run's first triangle.
+TEST(Tiles, TilesThatCullTheirChunksStitchIntoTheWholeFrustum) {
+  FC_REQUIRE_GL();
+  Renderer r;
+  r.set_scene(crossing_tubes(16));
+  View whole;
+  whole.width = 96;
+  whole.height = 64;
+  whole.eye = {0.3f, -2.6f, 1.4f};
+  whole.view = glm::lookAt(whole.eye, glm::vec3(0), glm::vec3(0, 0, 1));
+  whole.projection = glm::perspective(glm::radians(45.f), 1.5f, 0.5f, 10.f);
+  whole.outlines = true;
+  whole.outline_width = 2.f;
+  const std::uint64_t before = r.triangles_drawn();
+  r.draw(whole);
+  const std::uint64_t all = r.triangles_drawn() - before;
+  for (const bool exact : {false, true})
+    for (View::Transparency t : {View::Transparency::Opaque, View::Transparency::Mboit, View::Transparency::Exact}) {
+      whole.exact = exact;
+      whole.transparency = t;
+      std::uint64_t tiles = 0;
+      const Comparison c = split_and_compare(r, whole, 3, 2, 2, &tiles);
+      EXPECT_LE(c.max_abs_diff, 1.f / 255.f) << "technique " << int(t) << (exact ? ", exact mode, " : ", ") << c.mismatched << " pixels differ";
+      EXPECT_LT(tiles, 4 * all) << "unculled, the six tiles would draw six times what the whole draws";
+    }
 }
 
 // A tile's own sub-frustum (sub_projection) shows the same region as its window of the whole
