@@ -262,8 +262,9 @@ void Renderer::draw(const View& v) {
   const float no_normal[4] = {0, 0, 0, 0};
   const float far_depth = 1.f;
   glClearNamedFramebufferfv(t.fbo.get(), GL_COLOR, 0, &v.background.x);
-  // The normal target directly: the framebuffer's draw buffers may name the colour alone.
-  glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
+  // The normal target directly: the framebuffer's draw buffers may name the colour alone. Only
+  // the outline pass reads it (a 1080p RGBA32F clear costs llvmpipe 10-20 ms).
+  if (v.outlines) glClearTexImage(t.normal.get(), 0, GL_RGBA, GL_FLOAT, no_normal);
   glClearNamedFramebufferfv(t.fbo.get(), GL_DEPTH, 0, &far_depth);
   const PassInputs in{t, s.programs, frame, v, opaque, transparent, opaque_lines, transparent_lines, scene_radius, s.fullscreen_vao.get(), volume, &s.timer};
   const bool opaque_depth = writes_opaque_depth(in);

@@ -22,10 +22,10 @@ struct DrawRuns {
   void add(std::uint32_t first_index, std::uint32_t index_count);  // merged with the last run where they touch
 };
 
-// What a pass does with a surface's back faces.
+// What a pass does with the back faces of a closed mesh (an open one shows both sides always).
 enum class BackFaces {
-  Drawn,              // both sides (open meshes; closed ones seen from inside)
-  CulledWhereHidden,  // culled in the chunks whose closed pieces lie wholly beyond the near plane and cut-off
+  CulledWhereHidden,  // culled in the chunks whose closed pieces lie wholly beyond the near plane and
+                      // cut-off; drawn elsewhere (seen from inside, or opened by either plane)
   Culled,             // culled everywhere (transparent tubes: the front face carries the whole chord)
 };
 

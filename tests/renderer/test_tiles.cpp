@@ -74,10 +74,8 @@ Comparison split_and_compare(Renderer& r, const View& whole, int cols, int rows,
   return c;
 }
 
-TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
-  FC_REQUIRE_GL();
-  Renderer r;
-  r.set_scene(crossing_tubes());
+// The crossing tubes from above, with outlines two pixels wide.
+View view_of_crossing_tubes() {
   View whole;
   whole.width = 96;
   whole.height = 64;
@@ -86,6 +84,14 @@ TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
   whole.projection = glm::perspective(glm::radians(45.f), 1.5f, 0.5f, 10.f);
   whole.outlines = true;
   whole.outline_width = 2.f;
+  return whole;
+}
+
+TEST(Tiles, StitchedTilesEqualTheWholeFrustum) {
+  FC_REQUIRE_GL();
+  Renderer r;
+  r.set_scene(crossing_tubes());
+  View whole = view_of_crossing_tubes();
   for (View::Transparency t : {View::Transparency::Opaque, View::Transparency::Mboit, View::Transparency::Exact}) {
     whole.transparency = t;
     const Comparison c = split_and_compare(r, whole, 3, 2, 2);
@@ -104,14 +110,7 @@ TEST(Tiles, TilesThatCullTheirChunksStitchIntoTheWholeFrustum) {
   FC_REQUIRE_GL();
   Renderer r;
   r.set_scene(crossing_tubes(16));
-  View whole;
-  whole.width = 96;
-  whole.height = 64;
-  whole.eye = {0.3f, -2.6f, 1.4f};
-  whole.view = glm::lookAt(whole.eye, glm::vec3(0), glm::vec3(0, 0, 1));
-  whole.projection = glm::perspective(glm::radians(45.f), 1.5f, 0.5f, 10.f);
-  whole.outlines = true;
-  whole.outline_width = 2.f;
+  View whole = view_of_crossing_tubes();
   const std::uint64_t before = r.triangles_drawn();
   r.draw(whole);
   const std::uint64_t all = r.triangles_drawn() - before;
