@@ -7,6 +7,12 @@
 #include "volumetric.glsl"
 #include "moment_oit.glsl"
 
+// Depth writes are off in this pass: testing the opaque depth before shading changes nothing
+// but the work (a fragment it discards writes nothing either way). Exact mode writes its depth.
+#if !FC_EXACT
+layout(early_fragment_tests) in;
+#endif
+
 layout(location = 0) out float out_b0;
 layout(location = 1) out vec4 out_b;
 layout(location = 2) out vec4 out_b_extra;  // moments 5-8; unused with four

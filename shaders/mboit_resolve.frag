@@ -7,6 +7,12 @@
 #include "volumetric.glsl"
 #include "moment_oit.glsl"
 
+// Depth writes are off in this pass: testing the opaque depth before shading changes nothing
+// but the work (a fragment it discards writes nothing either way). Exact mode writes its depth.
+#if !FC_EXACT
+layout(early_fragment_tests) in;
+#endif
+
 uniform sampler2D u_b0;
 uniform sampler2D u_b;
 uniform sampler2D u_b_extra;

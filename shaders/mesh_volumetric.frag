@@ -6,6 +6,12 @@
 #include "pulse.glsl"
 #include "volumetric.glsl"
 
+// Depth writes are off in this pass: testing the opaque depth before shading changes nothing
+// but the work (a fragment it discards writes nothing either way). Exact mode writes its depth.
+#if !FC_EXACT
+layout(early_fragment_tests) in;
+#endif
+
 layout(location = 0) out vec4 out_color;
 
 void main() {
