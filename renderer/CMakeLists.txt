@@ -31,6 +31,7 @@ add_library(fc_renderer STATIC
   room_panel_pass.cpp
   simulator_view.cpp
   surface_buffers.cpp
+  draw_runs.cpp
   view.cpp
 )
 target_link_libraries(fc_renderer PUBLIC fc_core fc_config fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)

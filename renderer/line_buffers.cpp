@@ -1,9 +1,11 @@
 #include "renderer/line_buffers.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/vec4.hpp>
 
@@ -34,6 +36,15 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
     for (std::uint32_t i = g.offsets[l]; i + 1 < g.offsets[l + 1]; ++i)  // see line.vert
       starts.push_back(i | (i == g.offsets[l] ? 0x80000000u : 0u) | (i + 2 == g.offsets[l + 1] ? 0x40000000u : 0u));
   b.segment_count = starts.size();
+  for (std::size_t first = 0; first < starts.size(); first += kSegmentsPerChunk) {
+    SegmentChunk c;
+    c.first = std::uint32_t(first);
+    c.count = std::uint32_t(std::min<std::size_t>(kSegmentsPerChunk, starts.size() - first));
+    c.lo = c.hi = g.positions[starts[first] & 0x3fffffffu];
+    for (std::size_t k = first; k < first + c.count; ++k)
+      for (std::uint32_t i = starts[k] & 0x3fffffffu, e = i + 1; i <= e; ++i) c.lo = glm::min(c.lo, g.positions[i]), c.hi = glm::max(c.hi, g.positions[i]);
+    b.chunks.push_back(c);
+  }
   b.vertices = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
   b.segments = upload_buffer(starts.data(), starts.size() * sizeof(std::uint32_t));
   std::vector<std::uint32_t> corners(6 * starts.size());  // two triangles of four corners each
@@ -42,7 +53,34 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   b.corners = upload_buffer(corners.data(), corners.size() * sizeof(std::uint32_t));
   glVertexArrayElementBuffer(b.vao.get(), b.corners.get());
   b.set_look(surface.material, surface.style);
+  b.cull_to(glm::mat4(1.f), glm::vec4(-1e30f, 1e30f, -1e30f, 1e30f), glm::vec2(0.f));  // everything
   return b;
+}
+
+void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel) const {
+  line_runs.clear();
+  halo_runs.clear();
+  halo_strip_runs.clear();
+  for (const bool halo : {false, true}) {
+    if (halo && !has_halo()) continue;
+    const float reach = 1.5f * style.width * (halo ? style.halo_ratio : 1.f);  // three half widths
+    const float pixels = style.world_width ? 0.f : reach, world = style.world_width ? reach : 0.f;
+    const glm::vec4 wider(ndc.x - pixels * ndc_per_pixel.x, ndc.y + pixels * ndc_per_pixel.x, ndc.z - pixels * ndc_per_pixel.y,
+                          ndc.w + pixels * ndc_per_pixel.y);
+    const std::array<glm::vec4, 6> planes = frustum_planes(vp, wider);
+    for (const SegmentChunk& c : chunks) {
+      const glm::vec3 lo = c.lo - world, hi = c.hi + world;
+      // The side planes only: a halo is pushed back along the view ray, past the near plane
+      // perhaps, and the strip shader clips segment ends at the eye itself.
+      if (!(reaches(planes[0], lo, hi) && reaches(planes[1], lo, hi) && reaches(planes[2], lo, hi) && reaches(planes[3], lo, hi))) continue;
+      if (!halo) {
+        line_runs.add(6ull * c.first, 6ull * c.count);
+      } else {
+        halo_runs.add(6ull * c.first, 6ull * c.count);
+        halo_strip_runs.add(12ull * c.first, 12ull * c.count);
+      }
+    }
+  }
 }
 
 void LineBuffers::set_look(const Material& m, const LineStyle& y) {
@@ -90,8 +128,10 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1i(glGetUniformLocation(prog, "u_shading"), unit::kLineShading);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, vertices.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, segments.get());
+  const DrawRuns& runs = strips ? halo_strip_runs : halo ? halo_runs : line_runs;
+  if (runs.counts.empty()) return;
   glBindVertexArray(strips ? halo_vao.get() : vao.get());
-  glDrawElements(GL_TRIANGLES, GLsizei((strips ? 12 : 6) * segment_count), GL_UNSIGNED_INT, nullptr);
+  glMultiDrawElements(GL_TRIANGLES, runs.counts.data(), GL_UNSIGNED_INT, runs.offsets.data(), GLsizei(runs.counts.size()));
   glBindVertexArray(0);
 }
 

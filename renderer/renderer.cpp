@@ -42,7 +42,7 @@ struct Renderer::State {
   FrameTargets* current = nullptr;
   GlVertexArray fullscreen_vao;
   PassTimer timer;
-  std::uint64_t triangles_drawn = 0;  // over every draw, after culling
+  std::uint64_t triangles_drawn = 0, segments_drawn = 0;  // over every draw, after culling
   View last;  // the last view drawn, for capture
   glm::ivec2 last_origin{0};  // where its image's pixel (0, 0) lies in the target
   glm::mat4 last_projection{1.f};
@@ -250,6 +250,11 @@ void Renderer::draw(const View& v) {
       b->cull_to(frame.view_projection, target_ndc, cut_plane);
       s.triangles_drawn += b->visible_triangles();
     }
+  for (const std::vector<const LineBuffers*>* list : {&opaque_lines, &transparent_lines})
+    for (const LineBuffers* b : *list) {
+      b->cull_to(frame.view_projection, target_ndc, glm::vec2(s.pixel_to_ndc.x, s.pixel_to_ndc.y));
+      s.segments_drawn += b->visible_segments();
+    }
   if (v.exact) {  // the triangles' planes fragments decide from (renderer/view.h)
     const TimedPass timed(&s.timer, Pass::Planes);
     const GLuint planes = s.programs.get({"triangle_planes.comp"}, frame.features);
@@ -285,6 +290,7 @@ void Renderer::draw(const View& v) {
 
 PassTimes Renderer::take_pass_times() { return state_->timer.take(); }
 std::uint64_t Renderer::triangles_drawn() const { return state_->triangles_drawn; }
+std::uint64_t Renderer::segments_drawn() const { return state_->segments_drawn; }
 
 Image Renderer::render(const View& v, bool with_depth) {
   draw(v);

@@ -54,6 +54,8 @@ class Renderer {
   // The surface triangles the draws' frusta kept (their chunks), summed over every draw so far,
   // each surface counted once per draw however many passes drew it.
   std::uint64_t triangles_drawn() const;
+  // The same for the segments of illuminated lines (their halos not counted).
+  std::uint64_t segments_drawn() const;
   // The last draw (without guard band) copied into `texture`, an RGBA32F 2D texture of its size.
   void copy_color_to(unsigned texture) const;
 

@@ -104,33 +104,6 @@ void SurfaceBuffers::set_material(const Material& m) {
   textures = std::move(textures_now);
 }
 
-void DrawRuns::clear() {
-  counts.clear();
-  offsets.clear();
-  triangles = 0;
-}
-
-void DrawRuns::add(std::uint32_t first, std::uint32_t count) {
-  const auto* at = reinterpret_cast<const void*>(std::uintptr_t(first) * 4u);
-  if (!offsets.empty() && static_cast<const char*>(offsets.back()) + std::size_t(counts.back()) * 4u == at) counts.back() += GLsizei(count);
-  else counts.push_back(GLsizei(count)), offsets.push_back(at);
-  triangles += count / 3;
-}
-
-namespace {
-// Whether the box is wholly on the positive side of the plane (a . x + w > 0): its corner
-// furthest against the normal is.
-bool beyond(const glm::vec4& p, const glm::vec3& lo, const glm::vec3& hi) {
-  const glm::vec3 c(p.x >= 0.f ? lo.x : hi.x, p.y >= 0.f ? lo.y : hi.y, p.z >= 0.f ? lo.z : hi.z);
-  return p.x * c.x + p.y * c.y + p.z * c.z + p.w > 0.f;
-}
-// Whether some of the box is on the plane's positive side: its corner furthest along the normal.
-bool reaches(const glm::vec4& p, const glm::vec3& lo, const glm::vec3& hi) {
-  const glm::vec3 c(p.x >= 0.f ? hi.x : lo.x, p.y >= 0.f ? hi.y : lo.y, p.z >= 0.f ? hi.z : lo.z);
-  return p.x * c.x + p.y * c.y + p.z * c.z + p.w >= 0.f;
-}
-}  // namespace
-
 void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec4& cut_plane) const {
   hidden_backs.clear();
   open_backs.clear();
@@ -138,10 +111,8 @@ void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const gl
     if (index_count) open_backs.add(0, std::uint32_t(index_count));
     return;
   }
-  // Gribb and Hartmann's planes in clip space, each >= 0 inside: a box is out when it is wholly
-  // outside one of them (a plane is linear over the box).
-  const glm::mat4 m = glm::transpose(vp);  // rows of vp
-  const glm::vec4 planes[6] = {m[0] - ndc.x * m[3], ndc.y * m[3] - m[0], m[1] - ndc.z * m[3], ndc.w * m[3] - m[1], m[2] + m[3], m[3] - m[2]};
+  // A box is out when it is wholly outside one plane (a plane is linear over the box).
+  const std::array<glm::vec4, 6> planes = frustum_planes(vp, ndc);
   const glm::vec4& near = planes[4];
   const bool cut = cut_plane != glm::vec4(0.f);
   for (const MeshChunk& c : chunks) {

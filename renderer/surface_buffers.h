@@ -8,19 +8,11 @@
 #include <glm/vec4.hpp>
 
 #include "core/scene.h"
+#include "renderer/draw_runs.h"
 #include "renderer/gl/gl_object.h"
 #include "renderer/material_textures.h"
 
 namespace fc {
-
-// Runs of a mesh's triangles as glMultiDrawElements takes them.
-struct DrawRuns {
-  std::vector<GLsizei> counts;
-  std::vector<const void*> offsets;  // byte offsets into the index buffer
-  std::size_t triangles = 0;
-  void clear();
-  void add(std::uint32_t first_index, std::uint32_t index_count);  // merged with the last run where they touch
-};
 
 // What a pass does with the back faces of a closed mesh (an open one shows both sides always).
 enum class BackFaces {
@@ -48,7 +40,7 @@ struct SurfaceBuffers {
   // the rest (nearer than the near plane or the cut-off, or of an open mesh); the whole mesh
   // until culled.
   mutable DrawRuns hidden_backs, open_backs;
-  std::size_t visible_triangles() const { return hidden_backs.triangles + open_backs.triangles; }
+  std::size_t visible_triangles() const { return (hidden_backs.indices + open_backs.indices) / 3; }
 
   static SurfaceBuffers upload(const Surface& surface);
   // Another material for the same geometry (a style edit): only its transfer-function

@@ -9,6 +9,7 @@
 
 #include "gpu/distance/traveled_distance.h"
 #include "gpu/mesh/mesh_chunks.h"
+#include "renderer/line_buffers.h"
 #include "tests/renderer/gl_test_context.h"
 #include "tests/renderer/render_fixtures.h"
 
@@ -123,6 +124,54 @@ TEST(Tiles, TilesThatCullTheirChunksStitchIntoTheWholeFrustum) {
       EXPECT_LE(c.max_abs_diff, 1.f / 255.f) << "technique " << int(t) << (exact ? ", exact mode, " : ", ") << c.mismatched << " pixels differ";
       EXPECT_LT(tiles, 4 * all) << "unculled, the six tiles would draw six times what the whole draws";
     }
+}
+
+// Illuminated lines cut into chunks of kSegmentsPerChunk segments: three chunks of 64 vertical
+// lines, one per column of a 3 x 2 split, each chunk's last line 3 pixels short of its column's
+// right border, so that its halo (5 pixels wide each side) reaches into the next column. A tile
+// keeps a chunk whose strips can reach it, not only one whose lines lie in it: the stitched
+// tiles equal the whole image, and each tile draws fewer segments than the whole.
+TEST(Tiles, TilesKeepTheLineChunksWhoseHalosReachThem) {
+  FC_REQUIRE_GL();
+  LineSurface lines;
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 64; ++k) {
+      const float px = 32.f * float(c) + 4.f + 25.f * float(k) / 63.f;  // 4 .. 29 pixels into the column
+      for (int i = 0; i <= 8; ++i) lines.lines.positions.push_back({px / 48.f - 1.f, -0.8f + 0.2f * float(i), 0.f});
+      lines.lines.offsets.push_back(std::uint32_t(lines.lines.positions.size()));
+    }
+  ASSERT_EQ(lines.lines.segment_count(), 3 * kSegmentsPerChunk);
+  const std::size_t n = lines.lines.positions.size();
+  lines.lines.color_value.assign(n, 0.7f);
+  lines.lines.opacity_value.assign(n, 1.f);
+  for (std::size_t i = 0; i < n; ++i) lines.lines.arc_length.push_back(float(i % 9) * 0.2f);
+  lines.material = grey();
+  lines.style.width = 4.f;
+  lines.style.halo = HaloMode::Colored;
+  lines.style.halo_ratio = 2.5f;
+  lines.style.halo_color = {1.f, 0.f, 0.f};
+  Scene scene;
+  scene.version = 1;
+  scene.lines.push_back(lines);
+  Renderer r;
+  r.set_scene(std::make_shared<const Scene>(std::move(scene)));
+  View whole = orthographic(96, 64);
+  whole.transparency = View::Transparency::Opaque;
+  for (const bool exact : {false, true}) {
+    whole.exact = exact;
+    const std::uint64_t before = r.segments_drawn();
+    r.draw(whole);
+    const std::uint64_t all = r.segments_drawn() - before;
+    EXPECT_EQ(all, 3 * kSegmentsPerChunk);
+    const std::uint64_t tiles_before = r.segments_drawn();
+    const Comparison c = split_and_compare(r, whole, 3, 2, 2);
+    const std::uint64_t tiles = r.segments_drawn() - tiles_before - all;  // split_and_compare draws the whole once more
+    EXPECT_LE(c.max_abs_diff, 1.f / 255.f) << c.mismatched << " pixels differ" << (exact ? " (exact mode)" : "");
+    // A strip may reach three of its half widths from its line (a mitre of two, a cap of one):
+    // 6 pixels for these lines, whose count this is. Each column's tiles keep their own chunk
+    // and their neighbours' (5 pixels away), none of the chunk beyond.
+    EXPECT_EQ(tiles, 2 * (2 + 3 + 2) * kSegmentsPerChunk);
+  }
 }
 
 // A tile's own sub-frustum (sub_projection) shows the same region as its window of the whole
