@@ -318,6 +318,8 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
       due_now |= played[next_rebuilt_].source == InputSource::Rebuilt && played[next_rebuilt_].frame == frame;
     if (!due_now) return;
     builder_->wait_idle();
+  } else if (options_.wait_for_rebuilds) {
+    builder_->wait_idle();
   } else if (options_.rebuild_wait > 0.0 && waited_for_ != requests_ && builder_->busy()) {
     // Once per request: a rebuild that is not done by then is a long one, and the frames
     // drawn while it runs do not wait for it.

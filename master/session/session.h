@@ -56,6 +56,9 @@ struct SessionOptions {
   // most 100 ms) for its rebuild, so a quick rebuild is drawn in that frame, not a frame later;
   // the frames drawn while a longer one runs do not wait.
   double rebuild_wait = 0.25;
+  // Every frame waits for the rebuild in flight, so a geometry edit is drawn on the frame it
+  // is applied, however long it builds: scripted captures and tests, not interactive use.
+  bool wait_for_rebuilds = false;
 };
 
 // What the window layer saw this frame (read on the main thread).

@@ -178,6 +178,24 @@ TEST(Session, AnEditBackToTheBuiltGeometryCancelsTheRebuild) {
   EXPECT_FALSE(s.rebuilding());
 }
 
+// With wait_for_rebuilds a geometry edit is drawn on the frame it is applied, however long its
+// rebuild takes (here a reseed that traces again); without, the rebuild may land frames later.
+TEST(Session, WaitingForRebuildsDrawsAnEditOnItsOwnFrame) {
+  const Display display = load_display(kDesktop);
+  LocalTransport transport;
+  SessionOptions o = small_tornado();
+  o.wait_for_rebuilds = true;
+  Session s(std::move(o), display, transport);
+  const std::uint64_t version = s.next_frame().scene->version;
+  for (int edit = 1; edit <= 3; ++edit) {
+    EXPECT_TRUE(s.edit(nlohmann::json{{"seeding", {{"count", 60 + 20 * edit}}}}).rebuild);
+    const SessionFrame f = s.next_frame();
+    EXPECT_EQ(f.scene->version, version + std::uint64_t(edit)) << "edit " << edit;
+    EXPECT_EQ(f.state.scene_version, f.scene->version);
+    EXPECT_FALSE(s.rebuilding());
+  }
+}
+
 TEST(Session, TheWandWorksTheConsolePanelInsteadOfNavigatingWhenItIsOnIt) {
   const Display display = load_display(kDesktop);
   LocalTransport transport;

@@ -17,8 +17,10 @@ cat > "$out/edits.jsonl" <<'EDITS'
 EDITS
 scene=(--dims 24 --seeds 60 --max-steps 80 --direction both --outlines)
 view=(--display "$display" --scale 0.05 --cache none --window no --frames 24)
-"$fc" run "${view[@]}" "${scene[@]}" --edits "$out/edits.jsonl" --out "$out/threads" --swap-log "$out/threads.jsonl" > /dev/null
-timeout 120 mpirun --oversubscribe -np 3 "$fc" run "${view[@]}" "${scene[@]}" --edits "$out/edits.jsonl" --out "$out/mpi" \
+# Each frame waits for the rebuild in flight: the scenes switch on the edits' own frames, however
+# slow the machine (a sanitizer build beside other tests took more than three frames to rebuild).
+"$fc" run "${view[@]}" "${scene[@]}" --edits "$out/edits.jsonl" --wait-for-rebuilds --out "$out/threads" --swap-log "$out/threads.jsonl" > /dev/null
+timeout 120 mpirun --oversubscribe -np 3 "$fc" run "${view[@]}" "${scene[@]}" --edits "$out/edits.jsonl" --wait-for-rebuilds --out "$out/mpi" \
   --swap-log "$out/mpi.jsonl" > /dev/null
 "$fc" scene --print "${scene[@]}" --edits "$out/edits.jsonl" -o "$out/patched.json" 2> /dev/null
 "$fc" run "${view[@]}" --scene "$out/patched.json" --out "$out/fresh" > /dev/null
@@ -45,7 +47,7 @@ for f in range(24):
 assert by_frame[4][0]["style_version"] == 1 and by_frame[5][0]["style_version"] == 2, "the render-only edit is not drawn at frame 5"
 assert by_frame[9][0]["scene_version"] == 1, "a scene changed before the filter edit"
 assert sorted(first_scene) == [1, 2, 3], f"scene versions {sorted(first_scene)}"
-assert 10 <= first_scene[2] < 20 and 20 <= first_scene[3] <= 23, f"scenes first drawn at {first_scene}"
+assert first_scene[2] == 10 and first_scene[3] == 20, f"scenes first drawn at {first_scene}, not at the edits' frames"
 PY
 }
 check_log "$out/threads.jsonl" > "$out/threads.versions"
