@@ -71,7 +71,7 @@ std::pair<std::pair<double, double>, nlohmann::json> time_frames(Renderer& rende
   glFinish();
   const PassTimes t = renderer.take_pass_times();
   nlohmann::json gpu = nlohmann::json::object();
-  gpu["total"] = t.draws ? t.total_ms / t.draws : 0.0;
+  gpu["total"] = t.draws ? t.total_ms() / t.draws : 0.0;
   for (const auto& [pass, ms] : ran_passes(t, true)) gpu[pass] = ms;
   return {wall, gpu};
 }

@@ -74,7 +74,6 @@ PassTimes PassTimer::take() {
       glGetQueryObjectui64v(q.get(), GL_QUERY_RESULT, &ns);
       done_.ms[std::size_t(pass)] += double(ns) * 1e-6;
       ++done_.runs[std::size_t(pass)];
-      done_.total_ms += double(ns) * 1e-6;
       free_.push_back(std::move(q));
     }
     ++done_.draws;

@@ -27,15 +27,19 @@ enum class Pass : int {
   Blended,    // blended transparency
   Peeling,    // exact transparency: every peeled layer and the final composite
 };
-inline constexpr std::size_t kPassCount = 11;
+inline constexpr std::size_t kPassCount = std::size_t(Pass::Peeling) + 1;
 const char* pass_name(Pass p);  // "planes", "halos", ..., as the reports name them
 
 struct PassTimes {
   std::array<double, kPassCount> ms{};  // summed over `draws`
   std::array<int, kPassCount> runs{};   // how often each pass ran in them
-  double total_ms = 0;                  // the passes' sum
   int draws = 0;                        // how many draws these times add up
   double operator[](Pass p) const { return ms[std::size_t(p)]; }
+  double total_ms() const {  // the passes' sum
+    double sum = 0;
+    for (double m : ms) sum += m;
+    return sum;
+  }
 };
 // (name, ms) of the passes that ran, in frame order; `per_draw`: divided by the draws.
 std::vector<std::pair<std::string, double>> ran_passes(const PassTimes& t, bool per_draw);

@@ -364,7 +364,7 @@ CommandRun add_run_command(CLI::App& app) {
         const std::vector<PassTimes> times = threads.pass_times();
         for (std::size_t k = 0; k < times.size() && k < windows.size(); ++k) {
           const Window& w = display.windows[std::size_t(windows[k])];
-          timings.push_back({w.name.empty() ? "window " + std::to_string(windows[k]) : w.name, times[k].draws, ran_passes(times[k], false), times[k].total_ms});
+          timings.push_back({w.name.empty() ? "window " + std::to_string(windows[k]) : w.name, times[k].draws, ran_passes(times[k], false), times[k].total_ms()});
         }
         console->set_timings(std::move(timings));
       }
@@ -381,7 +381,7 @@ CommandRun add_run_command(CLI::App& app) {
           nlohmann::json line{{"window", s.window}, {"frame", s.frame}, {"phase", s.phase}, {"scene_version", s.scene_version}, {"style_version", s.style_version},
                               {"uploads", s.uploads}};
           if (c.swap_log_passes && s.gpu.draws) {
-            nlohmann::json gpu{{"draws", s.gpu.draws}, {"total", s.gpu.total_ms / s.gpu.draws}};
+            nlohmann::json gpu{{"draws", s.gpu.draws}, {"total", s.gpu.total_ms() / s.gpu.draws}};
             for (const auto& [pass, ms] : ran_passes(s.gpu, true)) gpu[pass] = ms;
             line["gpu_ms"] = std::move(gpu);
           }

@@ -40,13 +40,13 @@ TEST(PassTimer, EachDrawTimesThePassesItsViewRuns) {
   const PassTimes t = r->take_pass_times();
   EXPECT_EQ(t.draws, 2);
   EXPECT_EQ(names(t), (std::vector<std::string>{"opaque", "outlines", "moments", "resolve", "composite"}));
-  double sum = 0;
   for (std::size_t i = 0; i < kPassCount; ++i) {
     EXPECT_EQ(t.runs[i], t.runs[i] ? 2 : 0) << pass_name(Pass(i));
-    EXPECT_GE(t.ms[i], 0.0) << pass_name(Pass(i));
-    sum += t.ms[i];
+    if (!t.runs[i]) {
+      EXPECT_EQ(t.ms[i], 0.0) << pass_name(Pass(i)) << " did not run";
+    }
   }
-  EXPECT_NEAR(t.total_ms, sum, 1e-9);
+  EXPECT_GT(t.total_ms(), 0.0) << "two draws of two squares take some GPU time";
   EXPECT_EQ(r->take_pass_times().draws, 0) << "taken: nothing new";
 
   v.outlines = false;
