@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "config/enum_names.h"
 #include "config/json_fields.h"
 
 namespace fc {
@@ -204,9 +205,36 @@ std::optional<WallPlane> wall_plane(const WallLayout& w) {
   return plane;
 }
 
+void parse_legend(const nlohmann::json& j, const std::string& path, Display& d) {
+  if (!j.is_object()) throw ConfigError(path, "an object {\"screen\": name, \"corner\": \"bottom_right\"}");
+  allow_keys(j, path, {"screen", "corner"});
+  if (j.contains("screen")) {
+    const std::string name = text(j["screen"], path + "/screen");
+    if (name == "wall") {
+      if (!d.wall) throw ConfigError(path + "/screen", "\"wall\" needs a \"wall\" in the display");
+      d.legend.screen = kLegendOnWall;
+    } else {
+      std::string known = d.wall ? "wall" : "";
+      int found = -1;
+      for (std::size_t s = 0; s < d.screens.size(); ++s) {
+        if (d.screens[s].name == name) found = int(s);
+        known += (known.empty() ? "" : ", ") + d.screens[s].name;
+      }
+      if (found < 0) throw ConfigError(path + "/screen", "no screen '" + name + "' (have: " + known + ")");
+      d.legend.screen = found;
+    }
+  }
+  if (j.contains("corner")) {
+    const std::string name = text(j["corner"], path + "/corner");
+    const std::optional<RenderStyle::Corner> c = value_of(kCornerNames, name);
+    if (!c) throw ConfigError(path + "/corner", "'" + name + "' is not " + names_of(kCornerNames));
+    d.legend.corner = *c;
+  }
+}
+
 Display parse_display(const nlohmann::json& j) {
   if (!j.is_object()) throw ConfigError("", "a display file is a JSON object");
-  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head", "input", "frame_timeout", "scene_timeout"});
+  allow_keys(j, "", {"comment", "screens", "wall", "windows", "stereo", "head", "input", "frame_timeout", "scene_timeout", "legend"});
   Display d;
   if (j.contains("frame_timeout")) d.frame_timeout = number_in(j["frame_timeout"], "/frame_timeout", 0.1f, 3600.f);
   if (j.contains("scene_timeout")) d.scene_timeout = number_in(j["scene_timeout"], "/scene_timeout", 1.f, 86400.f);
@@ -223,6 +251,8 @@ Display parse_display(const nlohmann::json& j) {
     d.wall = w;
   }
   if (d.screens.empty()) throw ConfigError("/screens", "no screens: give \"screens\" or a \"wall\"");
+  if (d.wall && d.wall->first_screen == 0) d.legend.screen = kLegendOnWall;
+  if (j.contains("legend")) parse_legend(j["legend"], "/legend", d);
   if (j.contains("windows")) {
     if (!j["windows"].is_array() || j["windows"].empty()) throw ConfigError("/windows", "a list of at least one window");
     for (std::size_t i = 0; i < j["windows"].size(); ++i)

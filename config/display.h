@@ -19,6 +19,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "config/input_config.h"
+#include "core/render_style.h"
 #include "core/scene.h"
 
 namespace fc {
@@ -91,6 +92,14 @@ struct WallLayout {
   int first_screen = 0;              // screens[first_screen + row * columns + column]
 };
 
+// Where a scene's colour legend goes (RenderStyle::legend): a corner of one screen, or of a
+// wall as a whole (kLegendOnWall), which every tile draws its part of.
+inline constexpr int kLegendOnWall = -1;
+struct LegendPlacement {
+  int screen = 0;  // index into Display::screens, or kLegendOnWall
+  RenderStyle::Corner corner = RenderStyle::Corner::BottomRight;
+};
+
 struct Display {
   std::vector<Screen> screens;
   std::vector<Window> windows;
@@ -98,6 +107,9 @@ struct Display {
   HeadPose head;  // the default head; a tracked pose replaces it per frame
   std::optional<WallLayout> wall;
   InputConfig input;  // devices, tracking, navigation
+  // "legend": {"screen": a screen's name or "wall", "corner": "bottom_right" | "bottom_left" |
+  // "top_right" | "top_left"}; default: the wall when the display is one, else its first screen.
+  LegendPlacement legend;
   // The watchdog of a wall over MPI ranks: a rank that has not reached a frame's barrier
   // within frame_timeout seconds ends the job, named (the first frame and frames that bring
   // a new scene wait first_frame_timeout()); renderers wait scene_timeout for the master to

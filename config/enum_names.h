@@ -36,6 +36,10 @@ inline constexpr NameTable<RenderStyle::Transparency, 4> kTransparencyNames{{{Re
                                                                              {RenderStyle::Transparency::Mboit, "mboit"},
                                                                              {RenderStyle::Transparency::Exact, "exact"}}};
 inline constexpr NameTable<HaloMode, 4> kHaloModeNames{{{HaloMode::None, "none"}, {HaloMode::Invisible, "invisible"}, {HaloMode::Opaque, "opaque"}, {HaloMode::Colored, "colored"}}};
+inline constexpr NameTable<RenderStyle::Corner, 4> kCornerNames{{{RenderStyle::Corner::BottomRight, "bottom_right"},
+                                                                 {RenderStyle::Corner::BottomLeft, "bottom_left"},
+                                                                 {RenderStyle::Corner::TopRight, "top_right"},
+                                                                 {RenderStyle::Corner::TopLeft, "top_left"}}};
 inline constexpr NameTable<ColormapSpace, 3> kColormapSpaceNames{
     {{ColormapSpace::Rgb, "rgb"}, {ColormapSpace::Lab, "lab"}, {ColormapSpace::Diverging, "diverging"}}};
 inline constexpr NameTable<PulseMode, 4> kPulseModeNames{

@@ -369,7 +369,8 @@ void parse_pulse(const json& q, const std::string& at, RenderSpec& r) {
 RenderSpec parse_render(const json& j, const std::string& path) {
   object_at(j, path, "{\"transparency\", \"colormap\", ...}");
   allow_keys(j, path, {"transparency", "moments", "trigonometric", "sigma", "alpha", "colormap", "colormap_points", "colormap_space", "color", "roughness", "background", "outlines",
-                       "guard_band", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "color_by_depth", "lines"});
+                       "guard_band", "opacity", "focus", "headlight", "lights", "ao", "pulse", "depth_cutoff", "depth_opacity", "color_by_depth", "lines",
+                       "range", "opacity_range", "legend"});
   RenderSpec r;
   Material& m = r.material;
   optional_key(j, "transparency", path, [&](const json& v, const std::string& at) { r.transparency = enum_at(v, at, kTransparencyNames); });
@@ -419,6 +420,14 @@ RenderSpec parse_render(const json& j, const std::string& path) {
   });
   optional_key(j, "color_by_depth", path, [&](const json& v, const std::string& at) { r.color_by_depth = boolean(v, at); });
   optional_key(j, "lines", path, [&](const json& v, const std::string& at) { parse_lines(v, at, r); });
+  for (auto [key, range] : {std::pair{"range", &r.range}, std::pair{"opacity_range", &r.opacity_range}}) {
+    optional_key(j, key, path, [&, range = range](const json& v, const std::string& at) {
+      const std::array<float, 2> lh = finite_numbers<2>(v, at);
+      if (!(lh[0] < lh[1])) throw ConfigError(at, "must be [lo, hi] with lo < hi");
+      *range = glm::vec2(lh[0], lh[1]);
+    });
+  }
+  optional_key(j, "legend", path, [&](const json& v, const std::string& at) { r.legend = boolean(v, at); });
   return r;
 }
 
@@ -438,8 +447,11 @@ json render_json(const RenderSpec& r) {
          {"headlight", r.lighting.headlight},
          {"lights", json::array()},
          {"depth_cutoff", float_json(r.depth_cutoff)},
-         {"color_by_depth", r.color_by_depth}};
+         {"color_by_depth", r.color_by_depth},
+         {"legend", r.legend}};
   if (m.color) j["color"] = vec3_json(*m.color);
+  if (r.range) j["range"] = floats_json(std::array<float, 2>{r.range->x, r.range->y});
+  if (r.opacity_range) j["opacity_range"] = floats_json(std::array<float, 2>{r.opacity_range->x, r.opacity_range->y});
   if (!m.colormap_points.empty()) j["colormap_points"] = floats_json(m.colormap_points);
   if (r.guard_band >= 0) j["guard_band"] = r.guard_band;
   if (!m.opacity_map.empty()) j["opacity"] = floats_json(m.opacity_map);
@@ -586,6 +598,7 @@ RenderStyle render_style(const RenderSpec& r) {
   y.pulse_width = r.pulse_width;
   y.pulse_per_segment = r.pulse_per_segment;
   y.color_by_depth = r.color_by_depth;
+  y.legend = r.legend;
   y.depth_cutoff = r.depth_cutoff;
   y.depth_opacity_enabled = !r.depth_opacity.empty();
   if (const std::vector<float>& o = r.depth_opacity; !o.empty()) {  // resampled to the 4 the shader takes

@@ -36,6 +36,10 @@
 //               "pulse": {"mode": "up" | "down" | "triangle" | "dash", "length": 0.1, "spacing": 0.1,
 //                         "modulate": "opacity" | "width"},
 //               "depth_cutoff": 0, "depth_opacity": [1, 0.2] (2 to 4 values, near to far), "color_by_depth": false,
+//               "range": [lo, hi]  (what the colour map and the opacity over the value span, in the attribute's
+//                         units; default: the 1st to 99th percentile of the scene's values, core/value_range.h),
+//               "opacity_range": [lo, hi]  (the same for the illuminated lines' opacity attribute),
+//               "legend": false  (a colour bar with the attribute's name and range; where: the display's "legend"),
 //               "lines": {"width": 2, "world_width": false, "halo": "none" | "invisible" | "opaque" | "colored",
 //                         "halo_ratio": 2.5, "halo_color": [r, g, b], "halo_depth": 0.02,
 //                         "shading": {"ambient", "diffuse", "diffuse_exponent", "specular", "shininess", "texture_size"},
@@ -50,6 +54,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <glm/ext/vector_int2.hpp>
@@ -114,6 +119,8 @@ struct RenderSpec {
   bool color_by_depth = false;
   std::optional<LineDrawing> lines;  // illuminated lines instead of tubes
   bool pulse_per_segment = false;    // illuminated lines: one pulse value per segment
+  std::optional<glm::vec2> range, opacity_range;  // fixed transfer-function ranges; none: the data's
+  bool legend = false;
   bool operator==(const RenderSpec&) const = default;
 };
 

@@ -47,6 +47,7 @@ struct ConsoleState {
   std::uint64_t frame = 0, scene_version = 0, style_version = 0;
   double frame_ms = 0.0;  // the last frame's time
   std::size_t triangles = 0;
+  ValueRange color_range;  // the scene's colour attribute and the ranges its values span
   std::string navigation;  // the navigation mode, as the session says it
   std::string recording;              // the file the session records into; empty: none
   std::uint64_t recording_from = 0;   // its first frame

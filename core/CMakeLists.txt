@@ -15,6 +15,7 @@ add_library(fc_core STATIC
   inflow_texture.cpp
   volume_look.cpp
   line_set.cpp
+  value_range.cpp
   mesh.cpp
   serialize.cpp
   vector_field.cpp

@@ -37,6 +37,11 @@ struct RenderStyle {
   // Lines coloured by depth (the distance from the eye over the scene's range, near to far)
   // instead of their colour attribute.
   bool color_by_depth = false;
+  // A colour legend (the colour map's bar, its attribute's name and range) in a corner of the
+  // image; on a CAVE or wall, of the screen the display names (config/display.h).
+  bool legend = false;
+  enum class Corner { BottomRight, BottomLeft, TopRight, TopLeft };
+  Corner legend_corner = Corner::BottomRight;
   // The dense-lines paper's depth cut-off: fragments nearer than this distance to the camera
   // plane (world units along the view direction) are removed, opening a view into a region of
   // interest; 0 keeps everything.

@@ -64,12 +64,15 @@ namespace {
 // The colormap is one the renderer knows; maps and colour hold finite values.
 void validate_material_maps(const Material& m, const std::string& at) {
   const auto& names = colormap_names();
-  if (std::find(names.begin(), names.end(), m.colormap) == names.end()) throw std::invalid_argument(at + "unknown colormap '" + m.colormap + "'");
+  // With control points of its own the name is only the map's label.
+  if (m.colormap_points.empty() && std::find(names.begin(), names.end(), m.colormap) == names.end()) throw std::invalid_argument(at + "unknown colormap '" + m.colormap + "'");
   for (const std::vector<float>* map : {&m.opacity_map, &m.ao_opacity_map})
     for (float v : *map)
       if (!(v >= 0.f && v <= 1.f)) throw std::invalid_argument(at + "an opacity map entry is outside [0, 1]");
   if (m.color && !(std::isfinite(m.color->x) && std::isfinite(m.color->y) && std::isfinite(m.color->z))) throw std::invalid_argument(at + "colour is not finite");
   if (!std::isfinite(m.ao_strength)) throw std::invalid_argument(at + "AO strength is not finite");
+  for (const glm::vec2* w : {&m.value_window, &m.opacity_window})
+    if (!(std::isfinite(w->x) && std::isfinite(w->y) && w->x < w->y)) throw std::invalid_argument(at + "a value window must be finite and rising");
 }
 }  // namespace
 
@@ -130,6 +133,10 @@ void validate(const Scene& scene) {
     validate_line_look(s.material, s.style, at);
   }
   if (scene.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("scene: more than " + std::to_string(kMaxPointLights) + " lights");
+  for (const ValueRange* v : {&scene.color_range, &scene.opacity_range})
+    if (!(std::isfinite(v->min) && std::isfinite(v->max) && std::isfinite(v->robust_lo) && std::isfinite(v->robust_hi) && v->min <= v->max &&
+          v->robust_lo <= v->robust_hi))
+      throw std::invalid_argument("scene: the value range of '" + v->attribute + "' is not finite and ordered");
 }
 
 std::size_t triangle_count(const Scene& scene) {

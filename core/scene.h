@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/colormap.h"
@@ -16,6 +17,7 @@
 #include "core/implicit_volume.h"
 #include "core/inflow_texture.h"
 #include "core/mesh.h"
+#include "core/value_range.h"
 #include "core/volume_look.h"
 
 namespace fc {
@@ -53,6 +55,11 @@ struct Material {
   // 0: none. `stripe_width`: a stripe's share of its period.
   int stripes = 0, time_stripes = 0;
   float stripe_width = 0.15f;
+  // The window of the normalized colour value (0 and 1 at its attribute's min and max) that
+  // the colour map and the opacity over the value span (core/value_range.h): {0, 1} maps the
+  // whole range. Illuminated lines read their opacity attribute through opacity_window.
+  glm::vec2 value_window{0.f, 1.f};
+  glm::vec2 opacity_window{0.f, 1.f};
   bool operator==(const Material&) const = default;
 };
 
@@ -115,6 +122,10 @@ struct Scene {
   // The look it was built with, as its surfaces' materials are (a style replaces them).
   std::vector<SurfaceInflow> inflow;
   VolumeLook volume_look;
+  // The attributes the lines' geometry (surfaces or line surfaces before the flow surfaces)
+  // is coloured by, and for illuminated lines made transparent by, with the ranges their
+  // values span in this scene: what a style's value windows and the colour legend are made of.
+  ValueRange color_range, opacity_range;
   bool operator==(const Scene&) const = default;
 };
 

@@ -202,6 +202,8 @@ void write_material(ByteWriter& w, const Material& m) {
   w.u32(std::uint32_t(m.stripes));
   w.u32(std::uint32_t(m.time_stripes));
   w.f32(m.stripe_width);
+  w.pod(m.value_window);
+  w.pod(m.opacity_window);
 }
 
 Material read_material(ByteReader& r) {
@@ -224,6 +226,8 @@ Material read_material(ByteReader& r) {
   m.stripes = int(std::min<std::uint32_t>(r.u32("stripes"), 1u << 20));
   m.time_stripes = int(std::min<std::uint32_t>(r.u32("time stripes"), 1u << 20));
   m.stripe_width = r.f32("stripe width");
+  m.value_window = r.pod<glm::vec2>("value window");
+  m.opacity_window = r.pod<glm::vec2>("opacity window");
   return m;
 }
 
@@ -377,6 +381,10 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.array(v.max_speed);
   }
   write_inflow(w, scene.inflow, scene.volume_look);
+  for (const ValueRange* v : {&scene.color_range, &scene.opacity_range}) {
+    w.string(v->attribute);
+    w.f32(v->min), w.f32(v->max), w.f32(v->robust_lo), w.f32(v->robust_hi);
+  }
   return frame(kSceneMagic, std::move(w.buffer()));
 }
 
@@ -439,6 +447,10 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     scene.implicit = std::move(v);
   }
   read_inflow(r, scene.inflow, scene.volume_look, "scene");
+  for (ValueRange* v : {&scene.color_range, &scene.opacity_range}) {
+    v->attribute = r.string("value range attribute");
+    v->min = r.f32("value range"), v->max = r.f32("value range"), v->robust_lo = r.f32("value range"), v->robust_hi = r.f32("value range");
+  }
   if (scene.flow_surfaces > scene.surfaces.size())
     throw SerializationError("scene: " + std::to_string(scene.flow_surfaces) + " flow surfaces of " + std::to_string(scene.surfaces.size()));
   expect_end(r, "scene");

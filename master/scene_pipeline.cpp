@@ -69,6 +69,13 @@ auto split_by_focus(const LineSet& lines, const std::string& focus, const Backen
   return rest_and_focus;
 }
 
+// The range of a vertex (or else line) attribute over `lines`; none for a name they lack.
+ValueRange value_range_of(const LineSet& lines, const std::string& name) {
+  if (const Attribute* a = lines.find_vertex_attribute(name)) return value_range(*a);
+  if (const Attribute* a = lines.find_line_attribute(name)) return value_range(*a);
+  return {};
+}
+
 // The progress of one long stage, to the terminal and to the hooks.
 ProgressFn stage_progress(const BuildHooks& hooks, const char* stage, ProgressBar& bar) {
   return [&hooks, stage, &bar](std::int64_t done, std::int64_t total) {
@@ -111,6 +118,18 @@ StageKeys stage_keys(const SceneSpec& s) {
     }
   }
   return k;
+}
+
+std::pair<std::string, std::string> mapped_attributes(const SceneSpec& s, const LineSet& lines) {
+  if (s.render.lines) {
+    const LineDrawing d = resolved_line_drawing(s);
+    return {d.color_attribute, d.opacity_attribute};
+  }
+  const ExtrudeParams& e = s.extrusion.params;
+  // As the meshes stage extrudes them: lines from a file that lack the glyph attribute morph along t.
+  const std::string glyph = !s.data.lines.empty() && !lines.find_vertex_attribute(e.glyph_attribute) ? "t" : e.glyph_attribute;
+  const std::string color = e.color_attribute.empty() ? glyph : e.color_attribute;
+  return {color, color};
 }
 
 LineDrawing resolved_line_drawing(const SceneSpec& s) {
@@ -289,6 +308,10 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   scene.flow_surfaces = std::uint32_t(flow_meshes_.size());
   if (implicit_) scene.implicit = *implicit_;
   geometry_in_scene_ = true;
+  if (lines_->vertex_count() > 0) {
+    scene.color_range = value_range_of(*lines_, mapped_attributes(s, *lines_).first);
+    if (s.render.lines) scene.opacity_range = value_range_of(*lines_, mapped_attributes(s, *lines_).second);
+  }
   // The scene carries the look it was built with; style edits change it without a rebuild.
   const SceneStyle look = scene_style(s, scene, 0);
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) scene.surfaces[i].material = look.surfaces[i];
@@ -309,13 +332,22 @@ SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t 
   y.version = version;
   y.view = render_style(spec.render);
   y.lighting = spec.render.lighting;
-  const Material context = surface_material(spec.render);
+  Material context = surface_material(spec.render);
+  // The lines' transfer functions span the fixed ranges, or the data's (core/value_range.h).
+  auto window = [](const ValueRange& r, const std::optional<glm::vec2>& fixed) {
+    if (r.attribute.empty()) return glm::vec2(0.f, 1.f);
+    const glm::vec2 range = mapped_range(r, fixed);
+    return normalized_window(r, range.x, range.y);
+  };
+  context.value_window = window(scene.color_range, spec.render.range);
+  context.opacity_window = window(scene.opacity_range, spec.render.opacity_range);
   Material focus = context;
   focus.transparent = false;
   // Stream and time surfaces: the render settings' colour map (over the advection time, in
   // their ring colour), transparency and alpha; no glyph, so no volumetric opacity.
   Material flow = context;
   flow.sigma = 0.f;
+  flow.value_window = flow.opacity_window = {0.f, 1.f};  // their colour is the advection time, over its whole range
   std::size_t stream_surfaces = scene.flow_surfaces;  // the first ones; then the time surfaces
   if (spec.implicit && spec.implicit->interval) {
     const IntervalSpec& iv = *spec.implicit->interval;

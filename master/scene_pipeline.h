@@ -91,6 +91,9 @@ class ScenePipeline {
 // constant alpha until the new scene arrives.
 SceneStyle scene_style(const SceneSpec& spec, const Scene& scene, std::uint64_t version);
 
+// The attributes the lines' colour and opacity transfer functions read (the same one for tubes).
+std::pair<std::string, std::string> mapped_attributes(const SceneSpec& spec, const LineSet& lines);
+
 // The line-drawing spec with its attributes resolved: the extrusion's glyph (or colour)
 // attribute, or "t" for lines read from a file.
 LineDrawing resolved_line_drawing(const SceneSpec& spec);

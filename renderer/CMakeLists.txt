@@ -4,6 +4,7 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
+find_package(Freetype REQUIRED)
 add_library(fc_renderer STATIC
   gl/headless_context.cpp
   gl/program.cpp
@@ -14,8 +15,11 @@ add_library(fc_renderer STATIC
   display_frame.cpp
   display_threads.cpp
   frame_targets.cpp
+  font_atlas.cpp
   frustum_split.cpp
   gui_pass.cpp
+  legend_layout.cpp
+  legend_pass.cpp
   pass_state.cpp
   pass_timer.cpp
   image.cpp
@@ -34,4 +38,4 @@ add_library(fc_renderer STATIC
   draw_runs.cpp
   view.cpp
 )
-target_link_libraries(fc_renderer PUBLIC fc_core fc_config fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw)
+target_link_libraries(fc_renderer PUBLIC fc_core fc_config fc_shaders PkgConfig::EPOXY OpenEXR::OpenEXR PNG::PNG glfw Freetype::Freetype)

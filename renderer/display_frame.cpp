@@ -81,10 +81,17 @@ View eye_view(const Display& d, const Window& w, const EyeView& v, const HeadPos
       tile.full_size = plane->full_size;
       tile.image_offset = plane->tile_offsets[std::size_t(screen - d.wall->first_screen)];
       tile.exact = d.wall->exact_tiles;  // bit for bit its part of the whole wall (renderer/view.h)
+      // The legend in the wall's corner, each tile drawing its part; or in the corner of the tile named.
+      tile.legend = style.legend && (d.legend.screen == kLegendOnWall || d.legend.screen == screen);
+      if (d.legend.screen == screen) tile.legend_area = glm::ivec4(tile.image_offset, v.viewport[2], v.viewport[3]);
+      tile.legend_corner = d.legend.corner;
       return tile;
     }
   }
-  return channel_view(eye_view_frustum(d, w, v, head, room_from_world, world_bounds), room_from_world, v.viewport[2], v.viewport[3], style);
+  View one = channel_view(eye_view_frustum(d, w, v, head, room_from_world, world_bounds), room_from_world, v.viewport[2], v.viewport[3], style);
+  one.legend = style.legend && d.legend.screen == screen;
+  one.legend_corner = d.legend.corner;
+  return one;
 }
 
 namespace {

@@ -28,6 +28,10 @@ SplitComparison compare_wall_split(Renderer& renderer, Display display, const He
   Display whole = display;
   whole.wall.reset();
   whole.screens.push_back(plane->screen);
+  // The legend in the wall's corner, which every tile draws its part of (a legend on one tile
+  // is moved there for the check).
+  display.legend.screen = kLegendOnWall;
+  whole.legend.screen = int(whole.screens.size()) - 1;
   Window one;
   one.size = plane->full_size;
   one.channels.push_back(Channel{int(whole.screens.size()) - 1, glm::ivec4(0, 0, out.width, out.height), Eye::Mono});

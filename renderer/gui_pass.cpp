@@ -9,6 +9,7 @@
 
 #include "core/colormap.h"
 #include "renderer/gl/program.h"
+#include "renderer/gl/upload.h"
 #include "renderer/texture_units.h"
 
 namespace fc {
@@ -16,16 +17,6 @@ namespace fc {
 namespace {
 float to_linear(float s) { return srgb_to_linear(s); }
 float to_srgb(float l) { return linear_to_srgb(std::clamp(l, 0.f, 1.f)); }
-
-// Grows `buffer` to at least `bytes` (doubling), then writes `data`.
-void fill(GlBuffer& buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
-  if (bytes > capacity) {
-    capacity = std::max(bytes, 2 * capacity);
-    buffer = GlBuffer::create();
-    glNamedBufferData(buffer.get(), GLsizeiptr(capacity), nullptr, GL_STREAM_DRAW);
-  }
-  if (bytes) glNamedBufferSubData(buffer.get(), 0, GLsizeiptr(bytes), data);
-}
 }  // namespace
 
 GuiPass::GuiPass() : program_(link_program({"gui.vert", "gui.frag"})), vao_(GlVertexArray::create()) {
@@ -56,8 +47,8 @@ void GuiPass::draw(const GuiDrawList& list, GLuint framebuffer, const glm::ivec4
   for (std::uint32_t i : list.indices)
     if (i >= list.vertices.size()) throw std::invalid_argument("GUI draw list: an index past its vertices");
   upload_font(*list.font);
-  fill(vertices_, vertex_bytes_, list.vertices.data(), list.vertices.size() * sizeof(GuiVertex));
-  fill(indices_, index_bytes_, list.indices.data(), list.indices.size() * sizeof(std::uint32_t));
+  fill_stream_buffer(vertices_, vertex_bytes_, list.vertices.data(), list.vertices.size() * sizeof(GuiVertex));
+  fill_stream_buffer(indices_, index_bytes_, list.indices.data(), list.indices.size() * sizeof(std::uint32_t));
   glVertexArrayVertexBuffer(vao_.get(), 0, vertices_.get(), 0, sizeof(GuiVertex));
   glVertexArrayElementBuffer(vao_.get(), indices_.get());
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);

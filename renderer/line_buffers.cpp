@@ -123,6 +123,8 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1f(glGetUniformLocation(prog, "u_ambient"), style.shading.ambient);
   glUniform1f(glGetUniformLocation(prog, "u_alpha"), material.alpha);
   glUniform1f(glGetUniformLocation(prog, "u_ao_strength"), material.ao_strength);
+  glUniform2fv(glGetUniformLocation(prog, "u_value_window"), 1, glm::value_ptr(material.value_window));
+  glUniform2fv(glGetUniformLocation(prog, "u_opacity_window"), 1, glm::value_ptr(material.opacity_window));
   textures.bind(prog);
   glBindTextureUnit(unit::kLineShading, shading.get());
   glUniform1i(glGetUniformLocation(prog, "u_shading"), unit::kLineShading);

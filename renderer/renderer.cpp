@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "renderer/legend_pass.h"
 #include "renderer/passes.h"
 #include "renderer/texture_units.h"
 
@@ -42,6 +43,7 @@ struct Renderer::State {
   FrameTargets* current = nullptr;
   GlVertexArray fullscreen_vao;
   PassTimer timer;
+  LegendPass legend;
   std::uint64_t triangles_drawn = 0, segments_drawn = 0;  // over every draw, after culling
   View last;  // the last view drawn, for capture
   glm::ivec2 last_origin{0};  // where its image's pixel (0, 0) lies in the target
@@ -281,6 +283,18 @@ void Renderer::draw(const View& v) {
       case View::Transparency::Blended: draw_blended_pass(in); break;
       case View::Transparency::Exact: draw_depth_peeling(in); break;
       default: draw_mboit_passes(in); break;
+    }
+  }
+  if (v.legend && !v.color_by_depth && s.scene && !s.scene->color_range.attribute.empty()) {
+    // The lines' colour map (their first surface, the context), over the range its window spans.
+    const std::size_t line_surfaces = s.surfaces.size() - std::min<std::size_t>(s.scene->flow_surfaces, s.surfaces.size());
+    const Material* m = !s.lines.empty() ? &s.lines[0].material : line_surfaces > 0 ? &s.surfaces[0].material : nullptr;
+    const MaterialTextures* colors = !s.lines.empty() ? &s.lines[0].textures : line_surfaces > 0 ? &s.surfaces[0].textures : nullptr;
+    if (m && colors && !m->color) {
+      const ValueRange& r = s.scene->color_range;
+      const ColorLegend legend{r.attribute, r.min + m->value_window.x * (r.max - r.min), r.min + m->value_window.y * (r.max - r.min)};
+      const glm::ivec4 area = v.legend_area.z > 0 ? v.legend_area : glm::ivec4(0, 0, full.x, full.y);
+      s.legend.draw(legend, *colors, v.legend_corner, area, v.image_offset - glm::ivec2(g) - pad, t, s.programs, s.fullscreen_vao.get());
     }
   }
   s.timer.end_draw();

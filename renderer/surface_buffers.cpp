@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <glm/vec4.hpp>
 
 #include "renderer/gl/upload.h"
@@ -133,6 +135,7 @@ void SurfaceBuffers::draw(GLuint prog, bool exact, BackFaces backs) const {
   glUniform1i(glGetUniformLocation(prog, "u_stripes"), textures.stripes ? material.stripes : 0);
   glUniform1i(glGetUniformLocation(prog, "u_time_stripes"), material.time_stripes);
   glUniform1f(glGetUniformLocation(prog, "u_stripe_width"), material.stripe_width);
+  glUniform2fv(glGetUniformLocation(prog, "u_value_window"), 1, glm::value_ptr(material.value_window));
   textures.bind(prog);
   if (distance) {
     glBindTextureUnit(unit::kDistance, distance.get());

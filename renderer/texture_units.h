@@ -31,6 +31,7 @@ inline constexpr GLuint kVolumeTables = 13;  // the opacity tables over t
 inline constexpr GLuint kVolumeDetail = 14;  // the dual (detail) texture
 inline constexpr GLuint kLayerDepth = 15;    // depth peeling: the layer just peeled
 inline constexpr GLuint kGuiFont = 0;        // the console's font (its own program)
+inline constexpr GLuint kLegendFont = 1;     // the colour legend's glyphs (its own program, beside kTransfer)
 inline constexpr GLuint kGuiPanel = 0;       // the console's panel in the room (its own program)
 inline constexpr GLuint kChannelImage = 0;   // the simulator's channel images (its own program)
 

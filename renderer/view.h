@@ -24,6 +24,9 @@ struct View : RenderStyle {
   // full_size image drawn with `projection` (zero: the view is the whole image). Tiles drawn so
   // share the whole image's viewport transform, so they rasterize exactly as it does.
   glm::ivec2 image_offset{0}, full_size{0};
+  // The colour legend (RenderStyle::legend) sits in its corner of this rectangle of the full
+  // image (x, y, width, height from the bottom left); zero: the whole image.
+  glm::ivec4 legend_area{0};
   // Exact mode: every fragment of a surface decided from its triangle's plane and its pixel's
   // place in the whole image (depth, facing, the outline pass's inputs), never from values the
   // rasterizer interpolated, which round relative to each target's origin. A tile then renders

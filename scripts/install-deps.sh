@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libopenexr-dev libglfw3-dev
   libopenmpi-dev openmpi-bin liblz4-dev libhidapi-dev libimgui-dev
+  libfreetype-dev fonts-dejavu-core
   xvfb xauth procps python3 netcat-openbsd
 )
 if [[ "${1:-}" == "--peers" ]]; then

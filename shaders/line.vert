@@ -30,6 +30,8 @@ uniform float u_width_scale;      // 1 for a line, the halo ratio for its halo
 uniform bool u_halo_strips;       // a halo of eight corners per segment: the two strips beside the line
 uniform float u_depth_push;       // world units along the view ray (halos sit behind their line)
 uniform bool u_pulse_per_segment; // the paper's unit: one value per segment (else per vertex)
+uniform vec2 u_value_window;       // the normalized values the colour and opacity maps span
+uniform vec2 u_opacity_window;     // (core/value_range.h)
 
 out vec3 v_world;
 out vec3 v_tangent;
@@ -62,8 +64,8 @@ void main() {
   uint i = i0 + end;
   vec4 d = vertex_data[3u * i + 1u], e = vertex_data[3u * i + 2u];
   v_tangent = b.xyz - a.xyz;
-  v_color_value = d.x;
-  v_opacity_value = d.y;
+  v_color_value = (d.x - u_value_window.x) / (u_value_window.y - u_value_window.x);
+  v_opacity_value = (d.y - u_opacity_window.x) / (u_opacity_window.y - u_opacity_window.x);
   vec3 to_eye = u_orthographic ? -u_view_dir : normalize(u_eye - (end == 0u ? a.xyz : b.xyz));
   vec3 w2 = to_eye * to_eye;  // the hemispheres facing the viewer (§6.3.2)
   v_occlusion = w2.x * (to_eye.x >= 0.0 ? e.x : e.y) + w2.y * (to_eye.y >= 0.0 ? e.z : e.w) + w2.z * (to_eye.z >= 0.0 ? d.z : d.w);

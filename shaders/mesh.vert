@@ -21,6 +21,7 @@ uniform vec3 u_eye;
 uniform vec3 u_view_dir;
 uniform bool u_orthographic;
 uniform vec2 u_viewport_size;  // of the whole image (guard band included) this draw is part of
+uniform vec2 u_value_window;   // the normalized colour values the transfer functions span (core/value_range.h)
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -67,7 +68,7 @@ void main() {
   v_radius = a.w * width;
   v_frame_normal = b.xyz;
   v_glyph_value = b.w;
-  v_value = d.x;
+  v_value = (d.x - u_value_window.x) / (u_value_window.y - u_value_window.x);
   v_frame_binormal = c.xyz;
   v_opacity = c.w;
   // Vertices snap to 1/64 pixel of the whole image, in the whole image's window coordinates:

@@ -7,12 +7,15 @@ add_executable(flowcave_tests
   console/test_console.cpp
   renderer/test_channel_frustum.cpp
   renderer/test_stereo.cpp
+  renderer/test_legend.cpp
+  renderer/test_shipped_scenes.cpp
   renderer/test_display_threads.cpp
   core/test_glyph.cpp
   core/test_inflow_texture.cpp
   core/test_volume_look.cpp
   core/test_illuminated_lines.cpp
   core/test_line_set.cpp
+  core/test_value_range.cpp
   core/test_moment_oit.cpp
   core/test_pulse.cpp
   core/test_serialize.cpp
@@ -158,6 +161,18 @@ add_test(NAME cli.check_frustum_mboit COMMAND ${fc} check-frustum ${check_scene}
 add_test(NAME cli.check_frustum_exact COMMAND ${fc} check-frustum ${check_scene} --outlines --sigma 60 --focus "length>=0.3" --transparency exact)
 set_tests_properties(cli.check_frustum_outlines cli.check_frustum_mboit cli.check_frustum_exact PROPERTIES
                      PASS_REGULAR_EXPRESSION "\"passes\":true")
+# The legend in the wall's corner crosses a tile border (90-pixel rows): every tile draws its part.
+add_test(NAME cli.check_frustum_legend COMMAND ${fc} check-frustum ${check_scene} --outlines --legend --range 0.05 0.25)
+set_tests_properties(cli.check_frustum_legend PROPERTIES PASS_REGULAR_EXPRESSION "\"passes\":true")
+add_test(NAME cli.render_reports_the_colour_range COMMAND ${fc} render --window no --field tornado --dims 16 --seeds 20 --max-steps 40
+         --width 96 --height 72 --legend --out ${scratch}/cli_legend)
+set_tests_properties(cli.render_reports_the_colour_range PROPERTIES PASS_REGULAR_EXPRESSION
+                     "colour: velocity_magnitude over [0-9.e-]+ \\.\\. [0-9.e-]+ \\(1st to 99th percentile of")
+add_test(NAME cli.render_fixed_range COMMAND ${fc} render --window no --field tornado --dims 16 --seeds 20 --max-steps 40
+         --width 96 --height 72 --range 0 1 --out ${scratch}/cli_range)
+set_tests_properties(cli.render_fixed_range PROPERTIES PASS_REGULAR_EXPRESSION "colour: velocity_magnitude over 0 \\.\\. 1 \\(the scene's range")
+add_test(NAME cli.render_bad_range COMMAND ${fc} render --window no --range 1 0)
+set_tests_properties(cli.render_bad_range PROPERTIES PASS_REGULAR_EXPRESSION "--range: must be LO HI with LO < HI")
 add_test(NAME cli.check_frustum_without_guard_band_fails COMMAND ${fc} check-frustum ${check_scene} --outlines --no-guard-band)
 set_tests_properties(cli.check_frustum_without_guard_band_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.check_frustum_without_guard_band_says_so COMMAND ${fc} check-frustum ${check_scene} --outlines --no-guard-band)

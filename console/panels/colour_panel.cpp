@@ -67,6 +67,25 @@ void colour_panel(PanelContext& c) {
   }
   std::string& attribute = c.spec.extrusion.params.color_attribute;
   text_field(c, "colour attribute (empty: the glyph's)", attribute);
+  // The range the map spans: the data's (1st to 99th percentile) unless fixed here.
+  const ValueRange& data = c.state.color_range;
+  const glm::vec2 robust = mapped_range(data, std::nullopt);
+  bool fixed = r.range.has_value();
+  if (ImGui::Checkbox("fixed range", &fixed)) {
+    if (fixed) r.range = robust.y > robust.x ? robust : glm::vec2(robust.x, robust.x + 1.f);
+    else r.range.reset();
+  }
+  track(c, "fixed range");
+  if (r.range) {
+    glm::vec2 lh = *r.range;
+    const float step = std::max(1e-6f, (data.max - data.min) / 500.f);
+    if (ImGui::DragFloat2("range", &lh.x, step, 0.f, 0.f, "%.4g") && lh.x < lh.y) r.range = lh;
+    track(c, "range");
+  } else if (!data.attribute.empty()) {
+    ImGui::Text("range %.4g .. %.4g of %s (1st to 99th percentile; it spans %.4g .. %.4g)", robust.x, robust.y, data.attribute.c_str(), data.min, data.max);
+  }
+  ImGui::Checkbox("legend", &r.legend);
+  track(c, "legend");
 
   ImGui::Separator();
   bool mapped = m.opacity_map.size() >= 2;

@@ -120,6 +120,7 @@ void ConsoleDriver::update(Session& session, SessionInput& in, GuiInput gui, glm
   s.scene_version = session.scene() ? session.scene()->version : 0;
   s.style_version = session.style() ? session.style()->version : 0;
   s.triangles = session.scene() ? triangle_count(*session.scene()) : 0;
+  s.color_range = session.scene() ? session.scene()->color_range : ValueRange{};
   if (session.scene()) {
     const Bounds domain = framing_bounds(*session.scene());
     if (!domain.empty) s.domain_lo = domain.lo, s.domain_hi = domain.hi;

@@ -102,6 +102,7 @@ CommandRun add_render_command(CLI::App& app) {
     const View framed = framing_view(bounds, c.width, c.height);
     const glm::vec3 center = bounds.empty ? glm::vec3(0.5f) : bounds.center();
     const std::size_t triangles = triangle_count(*session.scene());
+    report_color_range(*session.scene(), session.spec());
     Renderer renderer;
     std::filesystem::create_directories(c.out);
     const auto t0 = std::chrono::steady_clock::now();

@@ -321,6 +321,7 @@ CommandRun add_run_command(CLI::App& app) {
     o.input = c.input;
     apply_edit_options(c.edit, o);
     Session session(std::move(o), display, *transport);
+    if (session.is_master() && session.scene()) report_color_range(*session.scene(), session.spec());
     if (c.simulate) return simulate(c, display, session, glfw.get(), console_as);
     DisplayThreads threads(display, windows, session.style()->view, glfw.get(), transport->before_swap());
     // The console, on the master: asked for, or over a desktop window where F1 opens it.

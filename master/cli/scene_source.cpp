@@ -1,5 +1,9 @@
 #include "master/cli/scene_source.h"
 
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
 namespace fc {
 
 void add_scene_source_options(CLI::App& app, SceneSource& s) {
@@ -19,6 +23,9 @@ void add_scene_source_options(CLI::App& app, SceneSource& s) {
       ->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   app.add_option("--guard-band", s.guard_band, "pixels rendered beyond each edge for screen-space passes (default: the outline width)")
       ->check(CLI::Range(0, 256));
+  app.add_flag("--legend", s.legend, "a colour legend: the colour map's bar with its attribute's name and range (also the scene's \"render\": {\"legend\": true})");
+  app.add_option("--range", s.range, "LO HI: the attribute values the colour map spans (default: the scene's, else the 1st to 99th percentile of the lines')")
+      ->expected(2);
   app.add_option("--cache", s.cache, "geometry cache folder (default: $XDG_CACHE_HOME/flowcave or ~/.cache/flowcave; none: off)");
 }
 
@@ -37,6 +44,11 @@ SceneSpec scene_spec_of(SceneSource& s) {
   if ((s.illuminated || !s.halo.empty()) && !r.lines) r.lines = LineDrawing{};
   if (!s.halo.empty()) r.lines->style.halo = *value_of(kHaloModeNames, s.halo);
   if (s.guard_band >= 0) r.guard_band = s.guard_band;
+  if (s.legend) r.legend = true;
+  if (s.range.size() == 2) {
+    if (!(std::isfinite(s.range[0]) && std::isfinite(s.range[1]) && s.range[0] < s.range[1])) throw std::invalid_argument("--range: must be LO HI with LO < HI");
+    r.range = glm::vec2(s.range[0], s.range[1]);
+  }
   return scene_spec_from_json(to_json(spec));
 }
 
@@ -46,6 +58,17 @@ SessionOptions session_options_of(SceneSource& s) {
   o.cache = s.cache;
   o.backend = s.mesh.trace.backend;
   return o;
+}
+
+void report_color_range(const Scene& scene, const SceneSpec& spec) {
+  const ValueRange& r = scene.color_range;
+  if (r.attribute.empty() || spec.render.material.color || spec.render.color_by_depth) return;
+  const glm::vec2 mapped = mapped_range(r, spec.render.range);
+  if (spec.render.range) {
+    std::fprintf(stderr, "flowcave: colour: %s over %.4g .. %.4g (the scene's range; the lines span %.4g .. %.4g)\n", r.attribute.c_str(), mapped.x, mapped.y, r.min, r.max);
+  } else {
+    std::fprintf(stderr, "flowcave: colour: %s over %.4g .. %.4g (1st to 99th percentile of %.4g .. %.4g)\n", r.attribute.c_str(), mapped.x, mapped.y, r.min, r.max);
+  }
 }
 
 BuiltScene build_scene(SceneSource& s, const Backend& backend) { return build_scene(scene_spec_of(s), s.cache, backend); }

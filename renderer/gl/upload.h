@@ -14,6 +14,17 @@ inline GlBuffer upload_buffer(const void* data, std::size_t bytes) {
   return b;
 }
 
+// A buffer rewritten often (a front end's draw lists, a legend's quads): grows `buffer` to at
+// least `bytes` (doubling `capacity`), then writes `data`.
+inline void fill_stream_buffer(GlBuffer& buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
+  if (bytes > capacity || !buffer) {
+    capacity = std::max({bytes, 2 * capacity, std::size_t(64)});
+    buffer = GlBuffer::create();
+    glNamedBufferData(buffer.get(), GLsizeiptr(capacity), nullptr, GL_STREAM_DRAW);
+  }
+  if (bytes) glNamedBufferSubData(buffer.get(), 0, GLsizeiptr(bytes), data);
+}
+
 inline GlTexture linear_1d(GLenum format, GLenum layout, GLsizei n, const void* data) {
   GlTexture t = GlTexture::create_texture(GL_TEXTURE_1D);
   glTextureStorage1D(t.get(), 1, format, n);

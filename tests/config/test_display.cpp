@@ -71,6 +71,21 @@ void expect_error(const std::string& text, const std::string& path, const std::s
   }
 }
 
+// The legend goes to the corner of the screen the display names; a wall's by default.
+TEST(DisplayFiles, TheLegendIsOnTheScreenTheDisplayNames) {
+  const Display cave = load_display((kDisplays / "cave4.json").string());
+  EXPECT_EQ(cave.legend.screen, 0);
+  EXPECT_EQ(cave.legend.corner, RenderStyle::Corner::BottomRight);
+  const Display wall = load_display((kDisplays / "wall3x2.json").string());
+  EXPECT_EQ(wall.legend.screen, kLegendOnWall);
+  nlohmann::json j = nlohmann::json::parse(R"({"screens": {"front": {"bottom_left": [0, 0, 0], "bottom_right": [1, 0, 0], "top_left": [0, 1, 0]},
+      "floor": {"bottom_left": [0, 0, 1], "bottom_right": [1, 0, 1], "top_left": [0, 0, 0]}},
+      "windows": [{"channels": [{"screen": "front"}, {"screen": "floor"}]}], "legend": {"screen": "floor", "corner": "top_left"}})");
+  const Display d = parse_display(j);
+  EXPECT_EQ(d.screens[std::size_t(d.legend.screen)].name, "floor");
+  EXPECT_EQ(d.legend.corner, RenderStyle::Corner::TopLeft);
+}
+
 TEST(DisplayFiles, EveryInvalidConfigNamesItsJsonPath) {
   const std::string screen = R"("s": {"bottom_left": [0, 0, 0], "bottom_right": [1, 0, 0], "top_left": [0, 1, 0]})";
   const std::string window = R"("windows": [{"channels": [{"screen": "s"}]}])";
@@ -96,6 +111,10 @@ TEST(DisplayFiles, EveryInvalidConfigNamesItsJsonPath) {
   expect_error(R"({"wall": {"right": [1, 0, 0], "up": [1, 1, 0]}})", "/wall/up", "orthogonal");
   expect_error(R"({"wall": {"bezel": [0.01, 0.01]}})", "/wall/bezel");
   expect_error(R"({})", "/screens", "no screens");
+  expect_error("{\"screens\": {" + screen + "}, " + window + R"(, "legend": {"screen": "front"}})", "/legend/screen", "have: s");
+  expect_error("{\"screens\": {" + screen + "}, " + window + R"(, "legend": {"screen": "wall"}})", "/legend/screen", "needs a \"wall\"");
+  expect_error("{\"screens\": {" + screen + "}, " + window + R"(, "legend": {"corner": "middle"}})", "/legend/corner", "\"bottom_right\"");
+  expect_error("{\"screens\": {" + screen + "}, " + window + R"(, "legend": {"where": 1}})", "/legend/where", "unknown key");
   // The file name comes first when loading from a file.
   const auto path = test::scratch_dir() / "bad_display.json";
   std::filesystem::remove(path);

@@ -69,7 +69,8 @@ TEST(SceneSpec, EveryPartReadsBack) {
                "ao": {"voxels": 64, "strength": 0.5, "opacity": [1, 0.2]},
                "lines": {"width": 0.01, "world_width": true, "halo": "colored", "halo_ratio": 3, "halo_color": [0, 0, 1],
                          "shading": {"shininess": 12, "texture_size": 128}, "color_attribute": "curvature",
-                         "opacity_attribute": "ao_pz", "pulse_per_segment": true}, "color_by_depth": true}})");
+                         "opacity_attribute": "ao_pz", "pulse_per_segment": true}, "color_by_depth": true,
+               "range": [0.5, 2], "opacity_range": [-1, 1], "legend": true}})");
   EXPECT_EQ(s.data.dims, glm::ivec3(16, 24, 32));
   EXPECT_TRUE(s.data.nan_as_zero);
   EXPECT_EQ(s.seeding.placement, SeedPlacement::LineRake);
@@ -104,6 +105,11 @@ TEST(SceneSpec, EveryPartReadsBack) {
   EXPECT_EQ(y.pulse.mode, PulseMode::Dash);
   EXPECT_TRUE(y.pulse_per_segment);
   EXPECT_TRUE(y.color_by_depth);
+  EXPECT_EQ(r.range, glm::vec2(0.5f, 2.f));
+  EXPECT_EQ(r.opacity_range, glm::vec2(-1.f, 1.f));
+  EXPECT_TRUE(y.legend);
+  EXPECT_FALSE(render_style(spec_of("{}").render).legend);
+  EXPECT_FALSE(spec_of("{}").render.range);
   EXPECT_TRUE(y.depth_opacity_enabled);
   EXPECT_FLOAT_EQ(y.depth_opacity[0], 1.f);
   EXPECT_FLOAT_EQ(y.depth_opacity[3], 0.25f);
@@ -151,6 +157,10 @@ TEST(SceneSpec, ErrorsNameTheJsonPath) {
            {R"({"render": {"lines": {"shading": {"shininess": 0}}}})", "/render/lines/shading/shininess"},
            {R"({"render": {"lines": {"shading": {"gloss": 1}}}})", "/render/lines/shading/gloss"},
            {R"({"render": {"color_by_depth": "yes"}})", "/render/color_by_depth"},
+           {R"({"render": {"range": [2, 1]}})", "/render/range"},
+           {R"({"render": {"range": [0, 1, 2]}})", "/render/range"},
+           {R"({"render": {"opacity_range": [0, "x"]}})", "/render/opacity_range/1"},
+           {R"({"render": {"legend": "on"}})", "/render/legend"},
            {R"({"render": {"guard_band": 300}})", "/render/guard_band"},
            {R"({"render": {"lines": [2]}})", "/render/lines"},
            {R"({"data": {"dims": [1, 2, 3]}})", "/data/dims/0"},

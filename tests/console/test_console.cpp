@@ -108,6 +108,25 @@ TEST(Console, ChoosingMagmaFromTheColourMapsGivesExactlyThatEdit) {
   EXPECT_EQ(d.state.spec.render.material.colormap, "magma");
 }
 
+// The colour range: fixed from the data's robust range as it stands, then back to the data's;
+// the legend a checkbox. Each is a render-only edit of the spec.
+TEST(Console, FixingTheColourRangeStartsFromTheDatasAndTheLegendIsACheckbox) {
+  Driver d;
+  d.state = state_of(SceneSpec{});
+  d.state.color_range = {"velocity_magnitude", 0.f, 1.f, 0.125f, 0.75f};
+  d.console.select(ConsolePanel::Colour);
+  d.step({});
+  d.click(centre(d.rect("fixed range")));
+  d.click(centre(d.rect("legend")));
+  d.click(centre(d.rect("fixed range")));
+  ASSERT_EQ(d.edits.size(), 3u);
+  EXPECT_EQ(d.edits[0], nlohmann::json::parse(R"({"render": {"range": [0.125, 0.75]}})"));
+  EXPECT_EQ(d.edits[1], nlohmann::json::parse(R"({"render": {"legend": true}})"));
+  EXPECT_EQ(d.edits[2], nlohmann::json::parse(R"({"render": {"range": null}})"));
+  EXPECT_TRUE(d.state.spec.render.legend);
+  EXPECT_FALSE(d.state.spec.render.range);
+}
+
 TEST(Console, TheTransparencyComboAndACheckboxGiveTheirEdits) {
   Driver d;
   d.state = state_of(SceneSpec{});

@@ -94,6 +94,8 @@ Scene sample_scene() {
   context.opacity_map = {0.2f, 1.f};
   context.ao_opacity_map = {1.f, 0.3f, 0.1f};
   context.colormap = "magma";
+  context.value_window = {0.1f, 0.8f};
+  context.opacity_window = {-0.5f, 0.5f};
   s.surfaces.push_back(Surface{extrude_lines(lines, p, backend), build_distance_table(make_circle(16), 32, backend), context});
   LineSurface drawn;
   drawn.lines.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
@@ -111,6 +113,8 @@ Scene sample_scene() {
   s.lines.push_back(drawn);
   s.lighting.headlight = false;
   s.lighting.lights.push_back(PointLight{{1, 2, 3}, {1, 0.9f, 0.8f}, 5.f});
+  s.color_range = {"curvature", 0.f, 12.f, 0.5f, 7.f};
+  s.opacity_range = {"t", 0.f, 1.f, 0.01f, 0.99f};
   return s;
 }
 
@@ -147,6 +151,15 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
     EXPECT_NE(std::string(e.what()).find("surface 1"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("chunk 0's box leaves out vertex"), std::string::npos) << e.what();
   }
+  // The value ranges travel; a window that does not rise, or a range out of order, is refused.
+  EXPECT_EQ(deserialize_scene(bytes).color_range.robust_hi, 7.f);
+  EXPECT_EQ(deserialize_scene(bytes).surfaces[1].material.value_window, glm::vec2(0.1f, 0.8f));
+  Scene flat = s;
+  flat.surfaces[1].material.value_window = {0.5f, 0.5f};
+  EXPECT_THROW(deserialize_scene(serialize(flat)), SerializationError);
+  Scene upside_down = s;
+  upside_down.color_range.robust_lo = 9.f;
+  EXPECT_THROW(deserialize_scene(serialize(upside_down)), SerializationError);
   Scene flow = s;  // the last surface an implicit flow's
   flow.flow_surfaces = 1;
   EXPECT_EQ(deserialize_scene(serialize(flow)).flow_surfaces, 1u);

@@ -152,6 +152,55 @@ TEST(ScenePipeline, DrawsLinesInsteadOfExtrudingThem) {
   }
 }
 
+// One line of 101 vertices with speeds 0, 1, ..., 99 and one outlier of 1000.
+SceneSpec line_with_an_outlier() {
+  std::string points, speeds;
+  for (int i = 0; i <= 100; ++i) {
+    points += std::to_string(0.01 * i) + " 0 0\n";
+    speeds += (i == 100 ? std::string("1000") : std::to_string(i)) + "\n";
+  }
+  std::string line = "101";
+  for (int i = 0; i <= 100; ++i) line += " " + std::to_string(i);
+  const std::filesystem::path file = test::scratch_file("outlier_line.vtk", "# vtk DataFile Version 3.0\noutlier\nASCII\nDATASET POLYDATA\nPOINTS 101 float\n" + points +
+                                                                                "LINES 1 102\n" + line + "\nPOINT_DATA 101\nSCALARS speed float 1\nLOOKUP_TABLE default\n" + speeds);
+  SceneSpec s;
+  s.data.lines = file.string();
+  s.extrusion.params.glyph_attribute = "speed";
+  s.extrusion.params.radius = 0.01f;
+  return s;
+}
+
+// The colour map spans the 1st to 99th percentile of the lines' values by default, so one
+// outlier does not squeeze every other value into one colour; a range the scene fixes is a
+// style edit: the same scene, another window.
+TEST(ScenePipeline, ColourRangesFollowTheDataUnlessTheSceneFixesThem) {
+  const Backend backend = Backend::cpu(1);
+  SceneSpec s = line_with_an_outlier();
+  ScenePipeline p;
+  const auto scene = p.build(s, backend);
+  const ValueRange& r = scene->color_range;
+  EXPECT_EQ(r.attribute, "speed");
+  EXPECT_EQ(r.min, 0.f);
+  EXPECT_EQ(r.max, 1000.f);
+  EXPECT_EQ(r.robust_lo, 1.f);  // of 101 values, the 2nd and the 100th
+  EXPECT_EQ(r.robust_hi, 99.f);
+  const glm::vec2 robust = scene->surfaces[0].material.value_window;
+  EXPECT_FLOAT_EQ(robust.x, 0.001f);
+  EXPECT_FLOAT_EQ(robust.y, 0.099f);
+  s = patched(s, R"({"render": {"range": [10, 60]}})");
+  EXPECT_EQ(p.build(s, backend), scene);
+  const glm::vec2 fixed = scene_style(s, *scene, 2).surfaces[0].value_window;
+  EXPECT_FLOAT_EQ(fixed.x, 0.01f);
+  EXPECT_FLOAT_EQ(fixed.y, 0.06f);
+  // Drawn lines: the opacity attribute gets a range and a window of its own.
+  s = patched(s, R"({"render": {"range": null, "opacity_range": [0, 500], "lines": {"color_attribute": "speed", "opacity_attribute": "t"}}})");
+  const auto drawn = p.build(s, backend);
+  EXPECT_EQ(drawn->opacity_range.attribute, "t");
+  EXPECT_FLOAT_EQ(drawn->lines[0].material.value_window.y, 0.099f);
+  // t spans 0 .. 1: [0, 500] of it is the window [0, 500].
+  EXPECT_FLOAT_EQ(drawn->lines[0].material.opacity_window.y, 500.f);
+}
+
 }  // namespace
 }  // namespace fc
 
