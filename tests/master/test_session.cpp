@@ -76,6 +76,22 @@ TEST(Session, ARenderOnlyEditIsANewStyleInTheNextFrameWithoutARebuild) {
   EXPECT_EQ(same.status, EditOutcome::Status::Applied);
   EXPECT_FALSE(same.changed);
   EXPECT_FALSE(s.next_frame().new_style);
+  // The colour range and the legend are the look too: a fixed range is a window over the
+  // scene's normalized values, from the range the scene carries; a bad one is refused, named.
+  const ValueRange& speeds = first.scene->color_range;
+  ASSERT_EQ(speeds.attribute, "velocity_magnitude");
+  const float lo = speeds.min + 0.25f * (speeds.max - speeds.min), hi = speeds.min + 0.75f * (speeds.max - speeds.min);
+  const EditOutcome fixed = s.edit(nlohmann::json{{"render", {{"range", {lo, hi}}, {"legend", true}}}});
+  EXPECT_FALSE(fixed.rebuild);
+  const SessionFrame windowed = s.next_frame();
+  EXPECT_TRUE(windowed.new_style);
+  EXPECT_EQ(windowed.scene, first.scene);
+  EXPECT_NEAR(windowed.style->surfaces[0].value_window.x, 0.25f, 1e-5f);
+  EXPECT_NEAR(windowed.style->surfaces[0].value_window.y, 0.75f, 1e-5f);
+  EXPECT_TRUE(windowed.style->view.legend);
+  const EditOutcome bad = s.edit(nlohmann::json::parse(R"({"render": {"range": [1, 0]}})"));
+  EXPECT_EQ(bad.status, EditOutcome::Status::Refused);
+  EXPECT_EQ(bad.path, "/render/range") << bad.error;
 }
 
 TEST(Session, RefusedEditsNameTheirPathAndChangeNothing) {
