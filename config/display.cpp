@@ -251,6 +251,10 @@ Display parse_display(const nlohmann::json& j) {
     d.wall = w;
   }
   if (d.screens.empty()) throw ConfigError("/screens", "no screens: give \"screens\" or a \"wall\"");
+  // The legend's default: the wall, else the screen called "front", else the first (screens are
+  // read in the order of their names).
+  for (std::size_t s = 0; s < d.screens.size(); ++s)
+    if (d.screens[s].name == "front") d.legend.screen = int(s);
   if (d.wall && d.wall->first_screen == 0) d.legend.screen = kLegendOnWall;
   if (j.contains("legend")) parse_legend(j["legend"], "/legend", d);
   if (j.contains("windows")) {

@@ -108,7 +108,8 @@ struct Display {
   std::optional<WallLayout> wall;
   InputConfig input;  // devices, tracking, navigation
   // "legend": {"screen": a screen's name or "wall", "corner": "bottom_right" | "bottom_left" |
-  // "top_right" | "top_left"}; default: the wall when the display is one, else its first screen.
+  // "top_right" | "top_left"}; default: the wall when the display is one, else the screen named
+  // "front", else the first screen.
   LegendPlacement legend;
   // The watchdog of a wall over MPI ranks: a rank that has not reached a frame's barrier
   // within frame_timeout seconds ends the job, named (the first frame and frames that bring

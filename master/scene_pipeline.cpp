@@ -308,9 +308,10 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   scene.flow_surfaces = std::uint32_t(flow_meshes_.size());
   if (implicit_) scene.implicit = *implicit_;
   geometry_in_scene_ = true;
-  if (lines_->vertex_count() > 0) {
-    scene.color_range = value_range_of(*lines_, mapped_attributes(s, *lines_).first);
-    if (s.render.lines) scene.opacity_range = value_range_of(*lines_, mapped_attributes(s, *lines_).second);
+  if (lines_->vertex_count() > 0) {  // the ranges the look's transfer functions span
+    const auto [color, opacity] = mapped_attributes(s, *lines_);
+    scene.color_range = value_range_of(*lines_, color);
+    if (s.render.lines) scene.opacity_range = value_range_of(*lines_, opacity);
   }
   // The scene carries the look it was built with; style edits change it without a rebuild.
   const SceneStyle look = scene_style(s, scene, 0);

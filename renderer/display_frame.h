@@ -33,14 +33,16 @@ inline std::vector<EyeView> eye_views_of(const Display& d, int window) { return 
 ChannelFrustum eye_view_frustum(const Display& display, const Window& window, const EyeView& view, const HeadPose& head,
                                 const glm::mat4& room_from_world, const Bounds& world_bounds);
 
-// The renderer's View of one eye view. A tile of a wall whose tiles sit whole pixels apart
-// (config/display.h wall_plane) is drawn as its window of the whole wall's image, through the
-// wall's frustum, so that tiles rasterize exactly as the whole wall does; any other channel
-// through its own screen's frustum.
 // The per-frame parts of a channel's style from the master's frame state: the animation
 // phase, and the wand's ray in world coordinates (`ray_length` in the room, metres).
 View frame_style(View style, const FrameState& frame, float ray_length = 3.f);
 
+// The renderer's View of one eye view. A tile of a wall whose tiles sit whole pixels apart
+// (config/display.h wall_plane) is drawn as its window of the whole wall's image, through the
+// wall's frustum, so that tiles rasterize exactly as the whole wall does; any other channel
+// through its own screen's frustum. The colour legend (RenderStyle::legend) is drawn where the
+// display places it (Display::legend): in the corner of the whole wall, which each tile draws
+// its part of, or of one screen (a tile: its own corner).
 View eye_view(const Display& display, const Window& window, const EyeView& view, const HeadPose& head, const glm::mat4& room_from_world,
               const Bounds& world_bounds, const View& style);
 

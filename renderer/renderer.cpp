@@ -288,9 +288,11 @@ void Renderer::draw(const View& v) {
   if (v.legend && !v.color_by_depth && s.scene && !s.scene->color_range.attribute.empty()) {
     // The lines' colour map (their first surface, the context), over the range its window spans.
     const std::size_t line_surfaces = s.surfaces.size() - std::min<std::size_t>(s.scene->flow_surfaces, s.surfaces.size());
-    const Material* m = !s.lines.empty() ? &s.lines[0].material : line_surfaces > 0 ? &s.surfaces[0].material : nullptr;
-    const MaterialTextures* colors = !s.lines.empty() ? &s.lines[0].textures : line_surfaces > 0 ? &s.surfaces[0].textures : nullptr;
-    if (m && colors && !m->color) {
+    const Material* m = nullptr;
+    const MaterialTextures* colors = nullptr;
+    if (!s.lines.empty()) m = &s.lines[0].material, colors = &s.lines[0].textures;
+    else if (line_surfaces > 0) m = &s.surfaces[0].material, colors = &s.surfaces[0].textures;
+    if (m && !m->color) {
       const ValueRange& r = s.scene->color_range;
       const ColorLegend legend{r.attribute, r.min + m->value_window.x * (r.max - r.min), r.min + m->value_window.y * (r.max - r.min)};
       const glm::ivec4 area = v.legend_area.z > 0 ? v.legend_area : glm::ivec4(0, 0, full.x, full.y);

@@ -74,7 +74,7 @@ void expect_error(const std::string& text, const std::string& path, const std::s
 // The legend goes to the corner of the screen the display names; a wall's by default.
 TEST(DisplayFiles, TheLegendIsOnTheScreenTheDisplayNames) {
   const Display cave = load_display((kDisplays / "cave4.json").string());
-  EXPECT_EQ(cave.legend.screen, 0);
+  EXPECT_EQ(cave.screens[std::size_t(cave.legend.screen)].name, "front");
   EXPECT_EQ(cave.legend.corner, RenderStyle::Corner::BottomRight);
   const Display wall = load_display((kDisplays / "wall3x2.json").string());
   EXPECT_EQ(wall.legend.screen, kLegendOnWall);

@@ -1,19 +1,24 @@
 // Colour ranges and the colour legend in the renderer: a line shows the colour of the map at
 // its value's place in the range the material's window spans; the legend's bar runs through
 // the map from the bottom up, its text is drawn, and tiles of a larger image draw exactly
-// their part of the legend the whole image draws.
+// their part of the legend the whole image draws; only the channels of the display's legend
+// screen draw it.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 
 #include <gtest/gtest.h>
 
+#include "config/display.h"
 #include "core/colormap.h"
+#include "renderer/display_frame.h"
 #include "renderer/font_atlas.h"
 #include "renderer/legend_layout.h"
 #include "tests/renderer/gl_test_context.h"
 #include "tests/renderer/render_fixtures.h"
+#include "tests/test_paths.h"
 
 namespace fc {
 namespace {
@@ -191,6 +196,35 @@ TEST(Legend, TilesDrawExactlyTheirPartOfTheWholeImagesLegend) {
         }
     }
   EXPECT_EQ(mismatched, 0);
+}
+
+// On a CAVE only the channels of the screen the display names draw the legend (both eyes, in
+// its corner of the screen: on the screen's plane, so without parallax); on a wall every tile
+// does, each in the wall's image.
+TEST(Legend, OnlyTheChannelsOfTheLegendsScreenDrawIt) {
+  const std::filesystem::path displays = test::data_file("..") / ".." / "config" / "displays";
+  const Display cave = load_display((displays / "cave4.json").string());
+  View style;
+  style.legend = true;
+  int drawn = 0, front = 0;
+  for (std::size_t w = 0; w < cave.windows.size(); ++w)
+    for (const EyeView& e : eye_views_of(cave, int(w))) {
+      const int screen = cave.windows[w].channels[std::size_t(e.channel)].screen;
+      const View v = eye_view(cave, cave.windows[w], e, cave.head, glm::mat4(1.f), Bounds{}, style);
+      EXPECT_EQ(v.legend, cave.screens[std::size_t(screen)].name == "front");
+      drawn += v.legend, front += cave.screens[std::size_t(screen)].name == "front";
+    }
+  EXPECT_EQ(drawn, 2);  // the front's two eyes
+  EXPECT_EQ(front, 2);
+  const Display wall = load_display((displays / "wall3x2.json").string());
+  for (std::size_t w = 0; w < wall.windows.size(); ++w) {
+    const View v = eye_view(wall, wall.windows[w], eye_views_of(wall, int(w))[0], wall.head, glm::mat4(1.f), Bounds{}, style);
+    EXPECT_TRUE(v.legend);
+    EXPECT_EQ(v.legend_area, glm::ivec4(0));  // the whole wall's corner
+    EXPECT_GT(v.full_size.x, v.width);
+  }
+  style.legend = false;
+  EXPECT_FALSE(eye_view(cave, cave.windows[0], eye_views_of(cave, 0)[0], cave.head, glm::mat4(1.f), Bounds{}, style).legend);
 }
 
 }  // namespace
