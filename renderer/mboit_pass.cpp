@@ -44,7 +44,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glNamedFramebufferDrawBuffers(t.moment_color_fbo.get(), extra ? 3 : 2, targets);
     glBindFramebuffer(GL_FRAMEBUFFER, t.moment_color_fbo.get());
     use_volume_program(in, "volume_moments.frag", defines);
-    draw_fullscreen_triangle(in.fullscreen_vao);
+    draw_volume_rays(in);
     begin_transparent_geometry(in);
     glBlendFunc(GL_ONE, GL_ONE);
   }
@@ -73,7 +73,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glBindFramebuffer(GL_FRAMEBUFFER, t.accum_color_fbo.get());
     const GLuint volume = use_volume_program(in, "volume_resolve.frag", defines);
     moment_samplers(volume);
-    draw_fullscreen_triangle(in.fullscreen_vao);
+    draw_volume_rays(in);
   }
 
   time(Pass::Composite);

@@ -107,6 +107,8 @@ void draw_depth_peeling(const PassInputs& in);
 void draw_volume_pass(const PassInputs& in);
 // Whether the transparency technique composites the volume itself (MBOIT, exact).
 bool volume_in_transparency(const PassInputs& in);
+// The volume's rays: the program in use drawn over the target pixels whose rays can meet its box.
+void draw_volume_rays(const PassInputs& in);
 // The volume program `fragment` current, its textures and uniforms set, depth test off.
 GLuint use_volume_program(const PassInputs& in, const char* fragment, const std::string& defines = {});
 // Into the bound framebuffer, premultiplied, with the blending the caller set: the stretch of

@@ -1,6 +1,7 @@
 // The implicit flow volume's passes (shaders/volume*.frag): alone over the opaque image, inside
 // the MBOIT moment and resolve passes, and between the peeled layers of exact transparency.
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -17,6 +18,37 @@ void sampler(GLuint prog, const char* name, GLuint unit, GLuint texture) {
 }
 
 }  // namespace
+
+void draw_volume_rays(const PassInputs& in) {
+  // Only the target pixels whose rays can meet the box are shaded: those inside the rectangle
+  // around its corners' projections, widened by two pixels against rounding (rays outside it
+  // miss the box and leave nothing, so every tile still draws exactly its part). A corner at or
+  // behind the eye plane gives no such rectangle: then every pixel.
+  const VolumeBuffers& v = *in.volume;
+  const glm::vec3 lo = v.origin, hi = v.origin + v.spacing * glm::vec3(v.dims - 1);
+  const glm::vec4& p2n = in.frame.pixel_to_ndc;  // ndc = (pixel + 0.5) * xy + zw
+  glm::vec2 first(1e30f), last(-1e30f);
+  bool bounded = true;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec4 clip = in.frame.view_projection * glm::vec4(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z, 1.f);
+    if (!(clip.w > 1e-6f)) {
+      bounded = false;
+      break;
+    }
+    const glm::vec2 pixel = (glm::vec2(clip) / clip.w - glm::vec2(p2n.z, p2n.w)) / glm::vec2(p2n.x, p2n.y) - 0.5f;
+    first = glm::min(first, pixel), last = glm::max(last, pixel);
+  }
+  const int w = in.targets.width, h = in.targets.height;
+  if (bounded) {
+    const int x0 = std::clamp(int(std::floor(first.x)) - 2, 0, w), y0 = std::clamp(int(std::floor(first.y)) - 2, 0, h);
+    const int x1 = std::clamp(int(std::ceil(last.x)) + 3, 0, w), y1 = std::clamp(int(std::ceil(last.y)) + 3, 0, h);
+    if (x1 <= x0 || y1 <= y0) return;  // the box is beside this target
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+  }
+  draw_fullscreen_triangle(in.fullscreen_vao);
+  glDisable(GL_SCISSOR_TEST);
+}
 
 GLuint use_volume_program(const PassInputs& in, const char* fragment, const std::string& defines) {
   const VolumeBuffers& v = *in.volume;
@@ -69,7 +101,7 @@ void draw_volume_pass(const PassInputs& in) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.color_fbo.get());
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied over the opaque image
-  draw_fullscreen_triangle(in.fullscreen_vao);
+  draw_volume_rays(in);
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
 }
 
@@ -78,7 +110,7 @@ void draw_volume_segment(const PassInputs& in, GLuint previous_depth, GLuint lay
   glUniform1i(glGetUniformLocation(prog, "u_segment"), 1);
   sampler(prog, "u_previous_depth", unit::kPreviousDepth, previous_depth);
   sampler(prog, "u_layer_depth", unit::kLayerDepth, layer_depth);
-  draw_fullscreen_triangle(in.fullscreen_vao);
+  draw_volume_rays(in);
   glDepthMask(GL_TRUE);  // depth peeling goes on with its next layer
   glEnable(GL_DEPTH_TEST);
 }
