@@ -57,7 +57,7 @@ LineBuffers LineBuffers::upload(const LineSurface& surface) {
   return b;
 }
 
-void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel) const {
+void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel, bool front_to_back) const {
   line_runs.clear();
   halo_runs.clear();
   halo_strip_runs.clear();
@@ -68,11 +68,19 @@ void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::
     const glm::vec4 wider(ndc.x - pixels * ndc_per_pixel.x, ndc.y + pixels * ndc_per_pixel.x, ndc.z - pixels * ndc_per_pixel.y,
                           ndc.w + pixels * ndc_per_pixel.y);
     const std::array<glm::vec4, 6> planes = frustum_planes(vp, wider);
-    for (const SegmentChunk& c : chunks) {
+    kept_.clear();
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      const SegmentChunk& c = chunks[i];
       const glm::vec3 lo = c.lo - world, hi = c.hi + world;
       // The side planes only: a halo is pushed back along the view ray, past the near plane
       // perhaps, and the strip shader clips segment ends at the eye itself.
       if (!(reaches(planes[0], lo, hi) && reaches(planes[1], lo, hi) && reaches(planes[2], lo, hi) && reaches(planes[3], lo, hi))) continue;
+      kept_.push_back({front_to_back ? glm::dot(planes[4], glm::vec4(0.5f * (c.lo + c.hi), 1.f)) : 0.f, std::uint32_t(i)});
+    }
+    // Nearest first: the depth test then rejects hidden fragments before they are shaded.
+    if (front_to_back) std::stable_sort(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [depth, i] : kept_) {
+      const SegmentChunk& c = chunks[i];
       if (!halo) {
         line_runs.add(6ull * c.first, 6ull * c.count);
       } else {

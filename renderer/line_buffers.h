@@ -39,6 +39,7 @@ struct LineBuffers {
   // The runs of corner indices the current view draws (cull_to): the lines', and their halos'
   // (wider, so kept where a line's are not); every segment until culled.
   mutable DrawRuns line_runs, halo_runs, halo_strip_runs;
+  mutable std::vector<std::pair<float, std::uint32_t>> kept_;  // cull_to's chunks, by distance
   std::size_t visible_segments() const { return line_runs.indices / 6; }
 
   static LineBuffers upload(const LineSurface& lines);
@@ -57,7 +58,8 @@ struct LineBuffers {
   // `ndc` = (x0, x1, y0, y1): their boxes against its side planes, widened by how far a strip
   // reaches from its line (three half widths: a mitre of two, a cap of one), in pixels
   // (`ndc_per_pixel`) or, for world widths, in world units.
-  void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel) const;
+  // `front_to_back`: the runs ordered by their chunks' distance, nearest first (opaque lines).
+  void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel, bool front_to_back = false) const;
 };
 
 }  // namespace fc

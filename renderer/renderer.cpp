@@ -249,12 +249,12 @@ void Renderer::draw(const View& v) {
   const glm::vec4 cut_plane = v.depth_cutoff > 0.f ? glm::vec4(frame.view_dir, -glm::dot(frame.view_dir, v.eye) - v.depth_cutoff) : glm::vec4(0.f);
   for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
     for (const SurfaceBuffers* b : *list) {
-      b->cull_to(frame.view_projection, target_ndc, cut_plane);
+      b->cull_to(frame.view_projection, target_ndc, cut_plane, list == &opaque);
       s.triangles_drawn += b->visible_triangles();
     }
   for (const std::vector<const LineBuffers*>* list : {&opaque_lines, &transparent_lines})
     for (const LineBuffers* b : *list) {
-      b->cull_to(frame.view_projection, target_ndc, glm::vec2(s.pixel_to_ndc.x, s.pixel_to_ndc.y));
+      b->cull_to(frame.view_projection, target_ndc, glm::vec2(s.pixel_to_ndc.x, s.pixel_to_ndc.y), list == &opaque_lines);
       s.segments_drawn += b->visible_segments();
     }
   if (v.exact) {  // the triangles' planes fragments decide from (renderer/view.h)

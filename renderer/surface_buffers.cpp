@@ -106,7 +106,7 @@ void SurfaceBuffers::set_material(const Material& m) {
   textures = std::move(textures_now);
 }
 
-void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec4& cut_plane) const {
+void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec4& cut_plane, bool front_to_back) const {
   hidden_backs.clear();
   open_backs.clear();
   if (chunks.empty()) {
@@ -117,10 +117,17 @@ void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const gl
   const std::array<glm::vec4, 6> planes = frustum_planes(vp, ndc);
   const glm::vec4& near = planes[4];
   const bool cut = cut_plane != glm::vec4(0.f);
-  for (const MeshChunk& c : chunks) {
+  kept_.clear();
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const MeshChunk& c = chunks[i];
     bool in = true;
     for (const glm::vec4& p : planes) in = in && reaches(p, c.lo, c.hi);
-    if (!in) continue;
+    if (in) kept_.push_back({front_to_back ? glm::dot(near, glm::vec4(0.5f * (c.lo + c.hi), 1.f)) : 0.f, std::uint32_t(i)});
+  }
+  // Nearest first: the depth test then rejects hidden fragments before they are shaded.
+  if (front_to_back) std::stable_sort(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [depth, i] : kept_) {
+    const MeshChunk& c = chunks[i];
     const bool hidden = closed && beyond(near, c.pieces_lo, c.pieces_hi) && (!cut || beyond(cut_plane, c.pieces_lo, c.pieces_hi));
     (hidden ? hidden_backs : open_backs).add(c.first_index, c.index_count);
   }

@@ -40,6 +40,7 @@ struct SurfaceBuffers {
   // the rest (nearer than the near plane or the cut-off, or of an open mesh); the whole mesh
   // until culled.
   mutable DrawRuns hidden_backs, open_backs;
+  mutable std::vector<std::pair<float, std::uint32_t>> kept_;  // cull_to's chunks, by distance
   std::size_t visible_triangles() const { return (hidden_backs.indices + open_backs.indices) / 3; }
 
   static SurfaceBuffers upload(const Surface& surface);
@@ -49,7 +50,8 @@ struct SurfaceBuffers {
   // Keeps the chunks whose box meets the part of clip space `view_projection` maps to
   // `ndc` = (x0, x1, y0, y1) (a target's pixels, guard band included), near to far.
   // `cut_plane`: the depth cut-off's plane in world space (a . x + w >= 0 is kept), or 0.
-  void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec4& cut_plane) const;
+  // `front_to_back`: the runs ordered by their chunks' distance, nearest first (opaque passes).
+  void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec4& cut_plane, bool front_to_back = false) const;
   // Binds the surface's buffers and textures and sets its material uniforms on `program`
   // (current), then draws the runs the view sees; `exact`: for a program built with FC_EXACT,
   // with the triangles' planes, back faces culled by the shader.

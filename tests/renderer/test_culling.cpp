@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/mesh/mesh_chunks.h"
+#include "renderer/surface_buffers.h"
 #include "tests/renderer/gl_test_context.h"
 #include "tests/renderer/render_fixtures.h"
 
@@ -156,6 +157,42 @@ TEST(Culling, AChannelDrawsOnlyTheChunksItsFrustumMeets) {
   EXPECT_EQ(d, 0.f);
   EXPECT_GT(half, left.triangle_count() / 4);
   EXPECT_LT(half, left.triangle_count() * 3 / 4);
+}
+
+}  // namespace
+}  // namespace fc
+
+namespace fc {
+namespace {
+
+// Opaque passes draw the chunks they keep nearest first, so that the depth test rejects hidden
+// fragments before they are shaded; transparent ones keep the index order. Four chunks on the
+// view axis: chunks 2, 0, 1, 3 from the eye.
+TEST(Culling, OpaqueChunksAreDrawnNearestFirst) {
+  SurfaceBuffers b;  // no GL needed: culling is the CPU's
+  b.closed = true;
+  b.index_count = 4 * 3;
+  const float z[] = {1.f, -1.f, 2.f, -2.f};  // the eye at z = 5 looks down -z
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    MeshChunk c;
+    c.first_index = 3 * i, c.index_count = 3;
+    c.lo = c.pieces_lo = {-0.1f, -0.1f, z[i] - 0.1f};
+    c.hi = c.pieces_hi = {0.1f, 0.1f, z[i] + 0.1f};
+    b.chunks.push_back(c);
+  }
+  const View v = test::orthographic(64, 64);
+  const glm::mat4 vp = v.projection * v.view;
+  const glm::vec4 everything(-1.f, 1.f, -1.f, 1.f);
+  auto order = [&](const DrawRuns& r) {
+    std::vector<std::uintptr_t> firsts;
+    for (std::size_t k = 0; k < r.offsets.size(); ++k)
+      for (GLsizei n = 0; n < r.counts[k]; n += 3) firsts.push_back(reinterpret_cast<std::uintptr_t>(r.offsets[k]) / 12u + std::uintptr_t(n) / 3u);
+    return firsts;
+  };
+  b.cull_to(vp, everything, glm::vec4(0.f), true);
+  EXPECT_EQ(order(b.hidden_backs), (std::vector<std::uintptr_t>{2, 0, 1, 3}));
+  b.cull_to(vp, everything, glm::vec4(0.f), false);
+  EXPECT_EQ(order(b.hidden_backs), (std::vector<std::uintptr_t>{0, 1, 2, 3}));
 }
 
 }  // namespace
