@@ -68,6 +68,7 @@ void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::
     const glm::vec4 wider(ndc.x - pixels * ndc_per_pixel.x, ndc.y + pixels * ndc_per_pixel.x, ndc.z - pixels * ndc_per_pixel.y,
                           ndc.w + pixels * ndc_per_pixel.y);
     const std::array<glm::vec4, 6> planes = frustum_planes(vp, wider);
+    const bool sorted = front_to_back || halo;
     kept_.clear();
     for (std::size_t i = 0; i < chunks.size(); ++i) {
       const SegmentChunk& c = chunks[i];
@@ -75,10 +76,12 @@ void LineBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::
       // The side planes only: a halo is pushed back along the view ray, past the near plane
       // perhaps, and the strip shader clips segment ends at the eye itself.
       if (!(reaches(planes[0], lo, hi) && reaches(planes[1], lo, hi) && reaches(planes[2], lo, hi) && reaches(planes[3], lo, hi))) continue;
-      kept_.push_back({front_to_back ? glm::dot(planes[4], glm::vec4(0.5f * (c.lo + c.hi), 1.f)) : 0.f, std::uint32_t(i)});
+      kept_.push_back({sorted ? glm::dot(planes[4], glm::vec4(0.5f * (c.lo + c.hi), 1.f)) : 0.f, std::uint32_t(i)});
     }
-    // Nearest first: the depth test then rejects hidden fragments before they are shaded.
-    if (front_to_back) std::stable_sort(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Nearest first: the depth test then rejects hidden fragments before they are shaded. Halos
+    // write depth (and opaque ones a colour) under the depth test whatever the lines' technique,
+    // so theirs are sorted for transparent lines too.
+    if (sorted) std::stable_sort(kept_.begin(), kept_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [depth, i] : kept_) {
       const SegmentChunk& c = chunks[i];
       if (!halo) {

@@ -58,7 +58,8 @@ struct LineBuffers {
   // `ndc` = (x0, x1, y0, y1): their boxes against its side planes, widened by how far a strip
   // reaches from its line (three half widths: a mitre of two, a cap of one), in pixels
   // (`ndc_per_pixel`) or, for world widths, in world units.
-  // `front_to_back`: the runs ordered by their chunks' distance, nearest first (opaque lines).
+  // `front_to_back`: the runs ordered by their chunks' distance, nearest first (opaque lines;
+  // the halos' always).
   void cull_to(const glm::mat4& view_projection, const glm::vec4& ndc, const glm::vec2& ndc_per_pixel, bool front_to_back = false) const;
 };
 
