@@ -13,6 +13,7 @@
 
 #include "config/display.h"
 #include "core/colormap.h"
+#include "master/scene_pipeline.h"
 #include "renderer/display_frame.h"
 #include "renderer/font_atlas.h"
 #include "renderer/legend_layout.h"
@@ -57,34 +58,44 @@ glm::vec3 lit(glm::vec3 base) {
   return (shading.ambient + shading.diffuse) * base + glm::vec3(shading.specular);
 }
 
-TEST(ColourRange, ALineShowsTheMapAtItsValuesPlaceInTheWindow) {
+TEST(ColourRange, ALineShowsTheMapAtItsValuesPlaceInTheRange) {
   FC_REQUIRE_GL();
   const std::vector<glm::vec3> map = colormap_table("viridis");
-  Material m;
-  // Value 3 of 0 .. 10 (normalized 0.3) in the window of 2 .. 4: the middle of the map.
-  m.value_window = {0.2f, 0.4f};
+  // Value 3 of 0 .. 10 (normalized 0.3); the scene's values span 2 .. 4 robustly.
+  const auto scene = line_scene(0.3f, Material{});
+  SceneSpec spec;
+  spec.render.lines = LineDrawing{};
+  spec.render.lines->style.width = 6.f;
   Renderer r;
-  r.set_scene(line_scene(0.3f, m));
+  r.set_scene(scene);
   View v = orthographic(64, 64);
   v.background = {0, 0, 0, 0};
-  const glm::vec3 middle = lit(sampled(map, 0.5f));
-  glm::vec4 p = r.render(v).at(32, 31);
-  EXPECT_NEAR(p.r, middle.r, 0.01f);
-  EXPECT_NEAR(p.g, middle.g, 0.01f);
-  EXPECT_NEAR(p.b, middle.b, 0.01f);
-  // A range fixed at 3 .. 13 puts value 3 at the low end; below the window it clamps there.
-  m.value_window = {0.3f, 1.3f};
-  r.set_scene(line_scene(0.3f, m));
-  const glm::vec3 low = lit(sampled(map, 0.f));
-  p = r.render(v).at(32, 31);
-  EXPECT_NEAR(p.g, low.g, 0.01f);
-  EXPECT_NEAR(p.b, low.b, 0.01f);
-  r.set_scene(line_scene(0.1f, m));
-  EXPECT_NEAR(r.render(v).at(32, 31).g, low.g, 0.01f);
-  // The whole range (the default window) reads the map at 0.3.
-  m.value_window = {0.f, 1.f};
-  r.set_scene(line_scene(0.3f, m));
-  EXPECT_NEAR(r.render(v).at(32, 31).g, lit(sampled(map, 0.3f)).g, 0.01f);
+  auto probe = [&](std::uint64_t version) {
+    r.set_style(scene_style(spec, *scene, version));
+    return glm::vec3(r.render(v).at(32, 31));
+  };
+  // The data's range: 3 is the middle of the map.
+  glm::vec3 p = probe(2), e = lit(sampled(map, 0.5f));
+  EXPECT_NEAR(p.r, e.r, 0.01f);
+  EXPECT_NEAR(p.g, e.g, 0.01f);
+  EXPECT_NEAR(p.b, e.b, 0.01f);
+  // A range fixed at 3 .. 13 puts it at the low end, one at -7 .. 3 at the high end.
+  spec.render.range = glm::vec2(3.f, 13.f);
+  p = probe(3), e = lit(sampled(map, 0.f));
+  EXPECT_NEAR(p.g, e.g, 0.01f);
+  EXPECT_NEAR(p.b, e.b, 0.01f);
+  spec.render.range = glm::vec2(-7.f, 3.f);
+  p = probe(4), e = lit(sampled(map, 1.f));
+  EXPECT_NEAR(p.r, e.r, 0.01f);
+  EXPECT_NEAR(p.g, e.g, 0.01f);
+  // 0 .. 10, the whole range: the map at 0.3.
+  spec.render.range = glm::vec2(0.f, 10.f);
+  EXPECT_NEAR(probe(5).g, lit(sampled(map, 0.3f)).g, 0.01f);
+  // Below the window the value clamps to the low end.
+  Material below;
+  below.value_window = {0.5f, 1.f};
+  r.set_scene(line_scene(0.3f, below));
+  EXPECT_NEAR(glm::vec3(r.render(v).at(32, 31)).g, lit(sampled(map, 0.f)).g, 0.01f);
 }
 
 // The legend's layout for a view, as the renderer makes it.
