@@ -104,16 +104,26 @@ std::vector<LegendQuad> legend_of(const View& v, const ColorLegend& legend) {
   return layout_legend(legend, area, v.legend_corner, rasterize_font(kLegendFontPath, legend_font_size({area.z, area.w})));
 }
 
+// A renderer of the line scene with the window 2 .. 4 of 0 .. 10 (the legend's range), and a
+// view of it with the legend.
+std::unique_ptr<Renderer> legend_renderer() {
+  Material m;
+  m.value_window = {0.2f, 0.4f};
+  auto r = std::make_unique<Renderer>();
+  r->set_scene(line_scene(0.3f, m));
+  return r;
+}
+View legend_view(int width, int height) {
+  View v = orthographic(width, height);
+  v.legend = true;
+  return v;
+}
+
 TEST(Legend, ItsBarRunsThroughTheColourMapFromTheBottomUp) {
   FC_REQUIRE_GL();
-  Material m;
-  m.colormap = "viridis";
-  m.value_window = {0.2f, 0.4f};
-  Renderer r;
-  r.set_scene(line_scene(0.3f, m));
-  View v = orthographic(640, 360);
-  v.legend = true;
-  const Image img = r.render(v);
+  const auto r = legend_renderer();
+  View v = legend_view(640, 360);
+  const Image img = r->render(v);
   const std::vector<LegendQuad> quads = legend_of(v, {"speed", 2.f, 4.f});
   const LegendQuad* bar = legend_bar(quads);
   ASSERT_NE(bar, nullptr);
@@ -146,7 +156,7 @@ TEST(Legend, ItsBarRunsThroughTheColourMapFromTheBottomUp) {
   EXPECT_GT(white, 30);
   // Off, nothing is drawn there.
   v.legend = false;
-  EXPECT_LT(r.render(v).at(x, img.height - 1 - bar->rect.y).g, 0.1f);
+  EXPECT_LT(r->render(v).at(x, img.height - 1 - bar->rect.y).g, 0.1f);
 }
 
 TEST(Legend, TheTicksLabelTheWindowsRange) {
@@ -179,17 +189,11 @@ TEST(Legend, EachCornerKeepsItInsideTheArea) {
 // and the stitched tiles are the whole image, pixel for pixel.
 TEST(Legend, TilesDrawExactlyTheirPartOfTheWholeImagesLegend) {
   FC_REQUIRE_GL();
-  Material m;
-  m.value_window = {0.2f, 0.4f};
-  Renderer r;
-  r.set_scene(line_scene(0.3f, m));
-  View whole = orthographic(90, 96);
-  whole.legend = true;
-  const Image reference = r.render(whole);
-  const LegendQuad* bar = nullptr;
+  const auto r = legend_renderer();
+  const View whole = legend_view(90, 96);
+  const Image reference = r->render(whole);
   const std::vector<LegendQuad> quads = legend_of(whole, {"speed", 2.f, 4.f});
-  bar = legend_bar(quads);
-  ASSERT_NE(bar, nullptr);
+  ASSERT_NE(legend_bar(quads), nullptr);
   ASSERT_LT(quads[0].rect.x, 45);  // the panel crosses the vertical border
   ASSERT_GT(quads[0].rect.w, 48);  // and the horizontal one
   int mismatched = 0;
@@ -199,7 +203,7 @@ TEST(Legend, TilesDrawExactlyTheirPartOfTheWholeImagesLegend) {
       tile.width = 45, tile.height = 48;
       tile.full_size = {90, 96};
       tile.image_offset = {tx * 45, 96 - (ty + 1) * 48};
-      const Image img = r.render(tile);
+      const Image img = r->render(tile);
       for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 45; ++x) {
           const glm::vec4 d = glm::abs(img.at(x, y) - reference.at(tx * 45 + x, ty * 48 + y));
