@@ -26,6 +26,7 @@ void validate(const SceneStyle& s) {
   if (v.moments != 4 && v.moments != 6 && v.moments != 8) throw std::invalid_argument("style: MBOIT moments must be 4, 6 or 8, not " + std::to_string(v.moments));
   if (v.guard_band < 0 || v.guard_band > 256) throw std::invalid_argument("style: guard band " + std::to_string(v.guard_band) + " is not in 0..256");
   if (unsigned(v.pulse.mode) > unsigned(PulseMode::Dash)) throw std::invalid_argument("style: unknown pulse mode");
+  if (unsigned(v.legend_corner) > unsigned(RenderStyle::Corner::TopLeft)) throw std::invalid_argument("style: unknown legend corner");
   if (s.lines.size() != s.line_styles.size()) throw std::invalid_argument("style: " + std::to_string(s.lines.size()) + " line materials but " +
                                                                          std::to_string(s.line_styles.size()) + " line styles");
   if (s.lighting.lights.size() > std::size_t(kMaxPointLights)) throw std::invalid_argument("style: more than " + std::to_string(kMaxPointLights) + " lights");

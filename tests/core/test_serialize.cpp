@@ -201,3 +201,26 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+// A style carries the legend, its corner and the materials' value windows; a corner no build
+// knows (a garbled packet) is refused.
+TEST(Serialize, AStyleCarriesTheLegendAndTheValueWindows) {
+  SceneStyle s;
+  s.version = 3;
+  s.view.legend = true;
+  s.view.legend_corner = RenderStyle::Corner::TopLeft;
+  Material m;
+  m.value_window = {0.25f, 0.5f};
+  s.surfaces.push_back(m);
+  const SceneStyle back = deserialize_scene_style(serialize(s));
+  EXPECT_EQ(back, s);
+  SceneStyle bad = s;
+  bad.view.legend_corner = RenderStyle::Corner(7);
+  EXPECT_THROW(deserialize_scene_style(serialize(bad)), SerializationError);
+}
+
+}  // namespace
+}  // namespace fc
