@@ -1,6 +1,7 @@
 #include "renderer/legend_pass.h"
 
 #include <cstdint>
+#include <functional>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
@@ -21,15 +22,20 @@ struct GpuQuad {
 }  // namespace
 
 const FontAtlas& LegendPass::font_for(int pixel_size) {
-  if (font_failed_ || font_.pixel_size == pixel_size) return font_;
+  if (font_.pixel_size == pixel_size) return font_;
+  // Without a font the layout keeps a text's metrics at every size, and draws no glyph.
+  auto without_text = [&] {
+    font_ = FontAtlas{};
+    font_.pixel_size = pixel_size, font_.ascender = pixel_size * 3 / 4, font_.descender = -pixel_size / 4;
+    return std::cref(font_);
+  };
+  if (font_failed_) return without_text();
   try {
     font_ = rasterize_font(kLegendFontPath, pixel_size);
   } catch (const std::runtime_error& e) {
     std::cerr << "flowcave: the colour legend is drawn without text: " << e.what() << " (install fonts-dejavu-core)\n";
     font_failed_ = true;
-    font_ = FontAtlas{};
-    font_.pixel_size = pixel_size, font_.ascender = pixel_size * 3 / 4, font_.descender = -pixel_size / 4;
-    return font_;
+    return without_text();
   }
   atlas_ = GlTexture::create_texture(GL_TEXTURE_2D);
   glTextureStorage2D(atlas_.get(), 1, GL_R8, font_.width, font_.height);
