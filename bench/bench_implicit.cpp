@@ -152,6 +152,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
                                          {"seconds", median},
                                          {"samples_per_s", double(samples) / median},
                                          {"threads", backend.threads()}, {"backend", backend.name()}, {"device", backend.device()},
+                                         {"simd", backend.avx2() ? "avx2" : "off"},
                                          {"runs", c.runs},
                                          {"tolerance", c.tolerance},
                                          {"terminated", double(terminated) / double(samples)}}

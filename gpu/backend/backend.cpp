@@ -9,14 +9,25 @@
 
 namespace fc {
 
-Backend Backend::cpu(unsigned threads) {
+namespace {
+bool cpu_has_avx2() {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+}  // namespace
+
+Backend Backend::cpu(unsigned threads, bool simd) {
   Backend b(BackendKind::Cpu, std::make_unique<ThreadPool>(threads));
-  b.note_ = "cpu: " + std::to_string(b.threads()) + " threads";
+  b.avx2_ = simd && cpu_has_avx2();
+  b.note_ = "cpu: " + std::to_string(b.threads()) + " threads" + (b.avx2_ ? ", avx2" : "");
   return b;
 }
 
-Backend Backend::on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required) {
-  Backend b = cpu(threads);
+Backend Backend::on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required, bool simd) {
+  Backend b = cpu(threads, simd);
   b.kind_ = BackendKind::Cuda;
   b.cuda_ = std::move(context);
   b.cuda_required_ = required;
@@ -25,14 +36,14 @@ Backend Backend::on_cuda(std::shared_ptr<CudaContext> context, unsigned threads,
 }
 
 Backend Backend::create(const BackendOptions& options) {
-  if (options.choice == BackendChoice::Cpu) return cpu(options.threads);
+  if (options.choice == BackendChoice::Cpu) return cpu(options.threads, options.simd);
 #if FLOWCAVE_HAS_CUDA
   std::string why;
   if (std::optional<CudaDeviceInfo> device = find_cuda_device(why)) {
     const std::string name = device->name, described = describe(*device);
-    Backend b = on_cuda(std::make_shared<CudaContext>(std::move(*device)), options.threads, options.choice == BackendChoice::Cuda);
+    Backend b = on_cuda(std::make_shared<CudaContext>(std::move(*device)), options.threads, options.choice == BackendChoice::Cuda, options.simd);
     b.device_ = name;
-    b.note_ = "cuda: " + described + ", with cpu: " + std::to_string(b.threads()) + " threads";
+    b.note_ = "cuda: " + described + ", with cpu: " + std::to_string(b.threads()) + " threads" + (b.avx2_ ? ", avx2" : "");
     return b;
   }
   why = "no CUDA device: " + why;
@@ -40,7 +51,7 @@ Backend Backend::create(const BackendOptions& options) {
   const std::string why = "this flowcave was built without CUDA (CMake found no nvcc, or FLOWCAVE_CUDA was off)";
 #endif
   if (options.choice == BackendChoice::Cuda) throw CudaError("--backend cuda: " + why);
-  Backend b = cpu(options.threads);
+  Backend b = cpu(options.threads, options.simd);
   b.note_ += " (" + why + ")";
   return b;
 }

@@ -20,6 +20,7 @@ enum class BackendChoice { Cpu, Cuda, Auto };
 struct BackendOptions {
   BackendChoice choice = BackendChoice::Auto;
   unsigned threads = 0;  // CPU worker threads (0: all cores)
+  bool simd = true;      // the CPU stages' AVX2 forms where the CPU has AVX2 (`--simd off`: the portable ones)
 };
 
 // A CUDA call or kernel that failed (no device, out of memory, a launch error): the message
@@ -33,17 +34,20 @@ class CudaContext;  // gpu/cuda/cuda_context.h: the device and its reusable buff
 
 class Backend {
  public:
-  static Backend cpu(unsigned threads = 0);  // 0: all hardware threads
+  static Backend cpu(unsigned threads = 0, bool simd = true);  // 0: all hardware threads
   // Cpu: the thread pool. Cuda: the first CUDA device, or CudaError saying why there is none.
   // Auto: CUDA where a device is present, else the CPU; `note()` says which and why.
   static Backend create(const BackendOptions& options);
   // The CUDA backend on `context` (Backend::create makes one for the first device; tests make
   // their own to limit its memory).
-  static Backend on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required);
+  static Backend on_cuda(std::shared_ptr<CudaContext> context, unsigned threads, bool required, bool simd = true);
 
   BackendKind kind() const { return kind_; }
   unsigned threads() const { return pool_->threads(); }
   ThreadPool& pool() const { return *pool_; }
+  // True when the CPU stages that have an AVX2 form use it: asked for (BackendOptions::simd),
+  // built for (x86-64 with GCC) and present on this CPU.
+  bool avx2() const { return avx2_; }
   CudaContext* cuda() const { return cuda_.get(); }  // null on the CPU backend
   // True when CUDA was asked for by name: a failing CUDA stage is an error, not a fallback.
   bool cuda_required() const { return cuda_required_; }
@@ -59,6 +63,7 @@ class Backend {
   std::unique_ptr<ThreadPool> pool_;
   std::shared_ptr<CudaContext> cuda_;
   bool cuda_required_ = false;
+  bool avx2_ = false;
   std::string note_, device_;
 };
 

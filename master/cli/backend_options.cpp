@@ -19,6 +19,11 @@ void add_backend_options(CLI::App& app, BackendOptions& o) {
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->option_text("cpu|cuda|auto [auto]");
   app.add_option("--threads", o.threads, "CPU worker threads (0: all cores)")->capture_default_str();
+  app.add_option_function<std::string>(
+         "--simd", [&o](const std::string& v) { o.simd = v == "auto"; },
+         "auto: the CPU stages' AVX2 forms where the CPU has AVX2 (the same results); off: their portable forms")
+      ->check(CLI::IsMember({"auto", "off"}))
+      ->option_text("auto|off [auto]");
 }
 
 Backend open_backend(const BackendOptions& o) {

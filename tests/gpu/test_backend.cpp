@@ -47,7 +47,7 @@ TEST(Backend, AutoRunsOnTheDeviceWhereThereIsOneElseOnTheCpuAndSaysWhy) {
   if (!why.empty()) {
     EXPECT_EQ(b.kind(), BackendKind::Cpu);
     EXPECT_EQ(b.cuda(), nullptr);
-    EXPECT_EQ(b.note(), "cpu: 3 threads (" + why + ")");
+    EXPECT_EQ(b.note(), "cpu: 3 threads" + std::string(b.avx2() ? ", avx2" : "") + " (" + why + ")");
     return;
   }
   EXPECT_EQ(b.kind(), BackendKind::Cuda);
@@ -58,7 +58,10 @@ TEST(Backend, AutoRunsOnTheDeviceWhereThereIsOneElseOnTheCpuAndSaysWhy) {
 TEST(Backend, TheCpuAskedForByNameIsTheCpuWithItsThreads) {
   const Backend b = Backend::create({BackendChoice::Cpu, 2});
   EXPECT_EQ(b.kind(), BackendKind::Cpu);
-  EXPECT_EQ(b.note(), "cpu: 2 threads");
+  EXPECT_EQ(b.note(), "cpu: 2 threads" + std::string(b.avx2() ? ", avx2" : ""));
+  // `--simd off` keeps the CPU stages' portable forms.
+  EXPECT_FALSE(Backend::create({BackendChoice::Cpu, 2, /*simd=*/false}).avx2());
+  EXPECT_EQ(Backend::create({BackendChoice::Cpu, 2, /*simd=*/false}).note(), "cpu: 2 threads");
   // A stage's CPU form runs; its CUDA form is never tried.
   int ran = run_stage(b, "a stage", [](CudaContext&) { return 1; }, [] { return 2; });
   EXPECT_EQ(ran, 2);

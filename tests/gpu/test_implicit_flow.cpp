@@ -255,9 +255,10 @@ TEST(ImplicitFlow, ASuperimposedGridBeyondTheFieldFlagsItsOutsideSamples) {
   }
 }
 
-// The CPU backend's lockstep lanes give, sample for sample, what the plain per-sample form (a
-// GPU thread's) gives: the same arithmetic in another order of samples (on a grid that
-// is not a cube, so that the sample index's axes are told apart).
+// The CPU backend's lockstep lanes, portable and AVX2 alike, give, sample for sample, what the
+// plain per-sample form (a GPU thread's) gives, to the bit: the same arithmetic in another order
+// of samples (on a grid that is not a cube, so that the sample index's axes are told apart; its
+// upper corner cells take the AVX2 form's short corner loads).
 TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   const VectorField field = tornado_field({20, 13, 11});
   ImplicitParams p;
@@ -269,21 +270,28 @@ TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   sphere.radius = 0.1f;
   p.surfaces.push_back(sphere);
   p.max_speed = true;
-  const ImplicitVolume vol = compute_implicit_flow(field, p, cpu());
   const ImplicitConfig config = resolve_implicit(field, p);
   const FieldView f = view(field);
-  std::size_t on_sphere = 0;
-  for (std::size_t i = 0; i < vol.samples(); ++i) {
-    const ImplicitSample s = advect_sample(f, config, p.surfaces.data(), int(p.surfaces.size()), vol.position(i));
-    ASSERT_EQ(vol.flag[i], std::uint8_t(s.flag)) << i;
-    EXPECT_EQ(vol.surface[i], s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface);
-    EXPECT_EQ(vol.u[i], unorm16(s.u));
-    EXPECT_EQ(vol.v[i], unorm16(s.v));
-    EXPECT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f);
-    EXPECT_EQ(vol.max_speed[i], s.max_speed);
-    on_sphere += vol.surface[i] == 9;
+  for (const bool simd : {false, true}) {
+    SCOPED_TRACE(simd ? "simd auto" : "simd off");
+    const Backend backend = Backend::cpu(2, simd);
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+    EXPECT_EQ(backend.avx2(), simd && __builtin_cpu_supports("avx2"));
+#endif
+    const ImplicitVolume vol = compute_implicit_flow(field, p, backend);
+    std::size_t on_sphere = 0;
+    for (std::size_t i = 0; i < vol.samples(); ++i) {
+      const ImplicitSample s = advect_sample(f, config, p.surfaces.data(), int(p.surfaces.size()), vol.position(i));
+      ASSERT_EQ(vol.flag[i], std::uint8_t(s.flag)) << i;
+      ASSERT_EQ(vol.surface[i], s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface) << i;
+      ASSERT_EQ(vol.u[i], unorm16(s.u)) << i;
+      ASSERT_EQ(vol.v[i], unorm16(s.v)) << i;
+      ASSERT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f) << i;
+      ASSERT_EQ(vol.max_speed[i], s.max_speed) << i;
+      on_sphere += vol.surface[i] == 9;
+    }
+    EXPECT_GT(on_sphere, 0u);
   }
-  EXPECT_GT(on_sphere, 0u);
 }
 
 TEST(ImplicitFlow, BadParametersAreRefusedByName) {
