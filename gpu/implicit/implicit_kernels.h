@@ -183,11 +183,17 @@ FC_HOST_DEVICE inline float fifth_root(float x) {
   return y;
 }
 
+// The step controller's safety factor. Measured on the tornado at 128^3 and 1e-3 cells, against
+// a 1e-6 reference: 0.9 (the textbook value) took 141 attempts a sample with a 90th-percentile
+// (u, v) error of 0.23 cells; 0.8 takes 137 with 0.13 (fewer rejected attempts, a little
+// shorter steps); 0.7 takes 155.
+inline constexpr float kStepSafety = 0.8f;
+
 // The next step over this one for an error err against the tolerance (the classic controller of
-// a 5th-order pair: 0.9 (tolerance / err)^(1/5), between 0.2 and 5).
+// a 5th-order pair: kStepSafety (tolerance / err)^(1/5), between 0.2 and 5).
 FC_HOST_DEVICE inline float step_factor(float tolerance, float err) {
   if (!(err > 0.f)) return 5.f;
-  return glm::clamp(0.9f * fifth_root(glm::clamp(tolerance / err, 5e-4f, 6e3f)), 0.2f, 5.f);
+  return glm::clamp(kStepSafety * fifth_root(glm::clamp(tolerance / err, 5e-4f, 6e3f)), 0.2f, 5.f);
 }
 
 // One sample's backward path in flight: what a launcher keeps between attempts, so that it can

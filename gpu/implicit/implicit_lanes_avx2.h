@@ -1,11 +1,13 @@
 #pragma once
-// The CPU backend's eight paths in flight (advance_lanes<8>, implicit_kernels.h), with the
-// Dormand-Prince attempt in AVX2 registers: x, y and z each across the eight lanes, so one
-// instruction does a stage's arithmetic or a trilinear lerp for all of them. The operations and
-// their order are those of dopri5_lanes<8, true> and interpolate_at, element by element (no
-// FMA contraction), so the results are the same bits (a test compares them); the launcher
-// picks this form where the CPU has AVX2 (Backend::avx2). The begin and finish of each attempt
-// stay the shared per-lane functions.
+// The CPU backend's eight paths in flight (advance_lanes<8>, implicit_kernels.h) in AVX2
+// registers: x, y and z each across the eight lanes, so one instruction does a stage's
+// arithmetic, a trilinear lerp or a step-size update for all of them. The operations and their
+// order are those of begin_attempt, dopri5_lanes<8, true>, interpolate_at and finish_attempt,
+// element by element (no FMA contraction), so the results are the same bits (a test compares
+// them on each way an attempt ends); the launcher picks this form where the CPU has AVX2
+// (Backend::avx2). The rare outcomes (a path that ends, leaves the box or meets another
+// surface) stay with the shared per-lane functions: a change there needs no change here, and a
+// change to the common outcomes must be made in both (the test fails until it is).
 //
 // Corners are loaded 16 bytes at a time (x, y, z and the next sample's x, dropped) for two
 // lanes into one register and transposed with shuffles: on the machines measured, AVX2 gathers
@@ -83,12 +85,15 @@ FC_LANES Lanes3 corner(const float* const* c, std::int64_t o) {
 // values are live at once (eight corners of three components would not fit the 16 registers).
 FC_LANES Lanes3 lerp(const Lanes3& a, const Lanes3& b, F8 t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)}; }
 
+// The cell edge along x from corner o (lambdas would not inherit always_inline).
+template <bool Wide>
+FC_LANES Lanes3 x_edge(const float* const* c, std::int64_t o, F8 tx) { return lerp(corner<Wide>(c, o), corner<Wide>(c, o + 3), tx); }
+
 template <bool Wide>
 FC_LANES Lanes3 interpolate(const FieldView& f, const float* const* c, F8 tx, F8 ty, F8 tz) {
-  const std::int64_t sx = 3, sy = f.stride_y, sz = f.stride_z;
-  auto x_edge = [&](std::int64_t o) { return lerp(corner<Wide>(c, o), corner<Wide>(c, o + sx), tx); };
-  const Lanes3 c0 = lerp(x_edge(0), x_edge(sy), ty);
-  const Lanes3 c1 = lerp(x_edge(sz), x_edge(sz + sy), ty);
+  const std::int64_t sy = f.stride_y, sz = f.stride_z;
+  const Lanes3 c0 = lerp(x_edge<Wide>(c, 0, tx), x_edge<Wide>(c, sy, tx), ty);
+  const Lanes3 c1 = lerp(x_edge<Wide>(c, sz, tx), x_edge<Wide>(c, sz + sy, tx), ty);
   return lerp(c0, c1, tz);
 }
 
@@ -96,10 +101,9 @@ FC_LANES Lanes3 interpolate(const FieldView& f, const float* const* c, F8 tx, F8
 // (the last one on the upper face) and the offset in it.
 FC_LANES void grid_axis(const FieldView& f, F8 q, int a, F8& t, I8& cell) {
   F8 g = (q - f.origin4[a]) * f.inv_spacing4[a];
-  const F8 zero{}, top = zero + f.grid_max4[a], last = zero + f.cell_max4[a];
-  g = g > zero ? g : zero;  // max4 (NaN takes the lower bound)
-  g = g < top ? g : top;    // min4
-  cell = __builtin_convertvector(g < last ? g : last, I8);
+  // MAXPS and MINPS select as max4 and min4 do (a > b ? a : b, a < b ? a : b; a NaN g takes 0).
+  g = F8(_mm256_min_ps(_mm256_max_ps(__m256(g), _mm256_setzero_ps()), _mm256_set1_ps(f.grid_max4[a])));
+  cell = __builtin_convertvector(F8(_mm256_min_ps(__m256(g), _mm256_set1_ps(f.cell_max4[a]))), I8);
   t = g - __builtin_convertvector(cell, F8);
 }
 
@@ -112,11 +116,8 @@ FC_LANES Lanes3 sample_nearest_inside(const FieldView& f, const Lanes3& p) {
   grid_axis(f, p.z, 2, tz, iz);
   const I8 index = ix + f.nx * iy + f.nxy * iz;
   const float* c[8];
-  bool wide = true;
-  for (int j = 0; j < 8; ++j) {
-    c[j] = f.data + 3 * std::int64_t(index[j]);
-    wide &= index[j] < f.wide_limit;
-  }
+  for (int j = 0; j < 8; ++j) c[j] = f.data + 3 * std::int64_t(index[j]);
+  const bool wide = _mm256_movemask_ps(__m256(index < f.wide_limit)) == 0xFF;
   return wide ? interpolate<true>(f, c, tx, ty, tz) : interpolate<false>(f, c, tx, ty, tz);
 }
 
@@ -136,27 +137,105 @@ FC_LANES void dopri5(const FieldView& f, const Lanes3& p, const Lanes3& k1, F8 d
                          (22.f / 525.f) * k6 - (1.f / 40.f) * k7);
   err = F8(_mm256_sqrt_ps(__m256(e.x * e.x + e.y * e.y + e.z * e.z)));  // length3: (x + y) + z
 }
+
+FC_LANES F8 splat8(float x) { return F8{} + x; }
+FC_LANES F8 select(I8 m, F8 a, F8 b) { return m ? a : b; }
+// glm's max and min (x < y ? y : x, y < x ? y : x), as the per-lane code uses them.
+FC_LANES F8 max_glm(F8 x, F8 y) { return x < y ? y : x; }
+FC_LANES F8 min_glm(F8 x, F8 y) { return y < x ? y : x; }
+FC_LANES F8 clamp_glm(F8 x, float lo, float hi) { return min_glm(max_glm(x, splat8(lo)), splat8(hi)); }
+FC_LANES F8 length3(const Lanes3& a) { return F8(_mm256_sqrt_ps(__m256(a.x * a.x + a.y * a.y + a.z * a.z))); }
+FC_LANES I8 inside(const FieldView& f, const Lanes3& q) {
+  return (q.x >= f.origin.x) & (q.y >= f.origin.y) & (q.z >= f.origin.z) & (q.x <= f.upper.x) & (q.y <= f.upper.y) & (q.z <= f.upper.z);
+}
+FC_LANES I8 finite3(const Lanes3& a) { return ((a.x - a.x) == 0.f) & ((a.y - a.y) == 0.f) & ((a.z - a.z) == 0.f); }
+
+// fifth_root, lane by lane: the bits' fifth (unsigned, by the multiply-high of 0xCCCCCCCD, exact
+// for every 32-bit value), then the same three Newton steps.
+FC_LANES F8 fifth_root(F8 x) {
+  const __m256i bits = __m256i(x), m = _mm256_set1_epi32(int(0xCCCCCCCDu));
+  const __m256i even = _mm256_srli_epi64(_mm256_mul_epu32(bits, m), 34);
+  const __m256i odd = _mm256_srli_epi64(_mm256_mul_epu32(_mm256_srli_epi64(bits, 32), m), 34);
+  const __m256i fifth = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
+  F8 y = F8(_mm256_add_epi32(fifth, _mm256_set1_epi32(0x32CCCCCD)));
+  for (int k = 0; k < 3; ++k) {
+    const F8 y2 = y * y;
+    y = 0.2f * (4.f * y + x / (y2 * y2));
+  }
+  return y;
+}
+
+FC_LANES F8 step_factor(float tolerance, F8 err) {
+  const F8 factor = clamp_glm(kStepSafety * fifth_root(clamp_glm(tolerance / err, 5e-4f, 6e3f)), 0.2f, 5.f);
+  return select(err > 0.f, factor, splat8(5.f));
+}
 #undef FC_LANES
 
-// advance_lanes<8> with the attempt above.
+template <class T, class Get>
+inline T gather_lanes(Get get) {
+  return T{get(0), get(1), get(2), get(3), get(4), get(5), get(6), get(7)};
+}
+
+// advance_lanes<8>, each lane's outcome the same bits: begin_attempt, the attempt and
+// finish_attempt's common outcomes (a rejected step; an accepted one whose path stays in the box,
+// with no surface but faces, within the time limit and not stalled) across the lanes; a lane
+// with any other outcome goes through the per-lane begin_attempt or finish_attempt, which end
+// it or cut its step, from the state it had.
 inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
-  F4 p[8], v[8], pn[8], vn[8];
-  float speed[8], dt[8];
-  bool live[8];
+  F4 p4[8], v4[8];
+  for (int j = 0; j < 8; ++j) p4[j] = lanes[j].p, v4[j] = lanes[j].v;
+  const Lanes3 p = to_lanes(p4), v = to_lanes(v4);
+  const F8 h = gather_lanes<F8>([&](int j) { return lanes[j].h; });
+  const F8 t = gather_lanes<F8>([&](int j) { return lanes[j].t; });
+  const F8 max_speed = gather_lanes<F8>([&](int j) { return lanes[j].max_speed; });
+  const I8 step = gather_lanes<I8>([&](int j) { return lanes[j].step; });
+  const I8 done = gather_lanes<I8>([&](int j) { return lanes[j].done ? -1 : 0; });
+
+  // begin_attempt: the lanes it would end go through it.
+  const F8 speed = length3(v);
+  const I8 ends = ~done & ((step >= c.max_steps) | ~(speed <= 3.40282347e38f) | ~(speed > c.min_speed));
+  const I8 live = ~done & ~ends;
+  const F8 new_max_speed = speed > max_speed ? speed : max_speed;
+  float speeds[8];
   for (int j = 0; j < 8; ++j) {
-    live[j] = !lanes[j].done && begin_attempt(c, lanes[j], speed[j]);
-    p[j] = lanes[j].p, v[j] = lanes[j].v;
-    dt[j] = live[j] ? -lanes[j].h / speed[j] : 0.f;
+    speeds[j] = speed[j];
+    if (ends[j]) begin_attempt(c, lanes[j], speeds[j]);
+    else if (live[j]) lanes[j].max_speed = new_max_speed[j];
   }
-  Lanes3 out, k7;
+  const F8 dt = select(live, -h / speed, F8{});
+
+  Lanes3 pn, vn;
   F8 err;
-  dopri5(f, to_lanes(p), to_lanes(v), F8(_mm256_setr_ps(dt[0], dt[1], dt[2], dt[3], dt[4], dt[5], dt[6], dt[7])), out, k7, err);
-  from_lanes(out, pn);
-  from_lanes(k7, vn);
-  alignas(32) float errs[8];
-  _mm256_store_ps(errs, __m256(err));
-  for (int j = 0; j < 8; ++j)
-    if (live[j]) finish_attempt(f, c, surfaces, n, lanes[j], speed[j], pn[j], vn[j], errs[j]);
+  dopri5(f, p, v, dt, pn, vn, err);
+
+  // finish_attempt's common outcomes.
+  const F8 factor = step_factor(c.tolerance, err);
+  const I8 rejected = (err > c.tolerance) & (h > c.h_min);
+  const Lanes3 ta = dt * v, tb = dt * vn;
+  const I8 stays = inside(f, p + (1.f / 3.f) * ta) & inside(f, pn - (1.f / 3.f) * tb) & inside(f, pn);
+  const F8 t_next = t - dt;
+  const I8 stalled = length3(pn - p) < 0.1f * h;
+  const I8 moves = ~rejected & stays & (c.other_surfaces ? I8{} : ~I8{}) & ~(t_next > c.max_time) & ~stalled;
+  const I8 simple = live & (err <= 3.40282347e38f) & finite3(pn) & (rejected | moves);
+  const F8 h_next = select(rejected, max_glm(h * factor, splat8(c.h_min)), clamp_glm(h * factor, c.h_min, c.h_max));
+
+  F4 pn4[8], vn4[8];
+  from_lanes(pn, pn4);
+  from_lanes(vn, vn4);
+  for (int j = 0; j < 8; ++j) {
+    if (!live[j]) continue;
+    ImplicitLane& s = lanes[j];
+    if (!simple[j]) {
+      finish_attempt(f, c, surfaces, n, s, speeds[j], pn4[j], vn4[j], err[j]);
+      continue;
+    }
+    s.h = h_next[j];
+    if (rejected[j]) continue;
+    ++s.step;
+    s.t = t_next[j];
+    s.p = pn4[j];
+    s.v = vn4[j];
+  }
 }
 
 }  // namespace fc::avx2

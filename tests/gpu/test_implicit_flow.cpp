@@ -1,5 +1,7 @@
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -148,7 +150,8 @@ TEST(ImplicitFlow, ACurvedPathLeavesThroughTheFaceWhereItsCircleMeetsIt) {
 TEST(ImplicitFlow, TheStepFactorsFifthRootIsThePowersOne) {
   for (float x = 5e-4f; x <= 6e3f; x *= 1.01f) EXPECT_NEAR(fifth_root(x), std::pow(x, 0.2f), 2e-7f * std::pow(x, 0.2f)) << x;
   EXPECT_FLOAT_EQ(step_factor(1e-3f, 0.f), 5.f);
-  EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e-3f), 0.9f);
+  EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e-3f), kStepSafety);
+  EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e-3f / 32.f), 2.f * kStepSafety);  // (1 / 32)^(-1/5) = 2
   EXPECT_FLOAT_EQ(step_factor(1e-3f, 1e3f), 0.2f);  // a huge error: the smallest factor
 }
 
@@ -258,39 +261,48 @@ TEST(ImplicitFlow, ASuperimposedGridBeyondTheFieldFlagsItsOutsideSamples) {
 // The CPU backend's lockstep lanes, portable and AVX2 alike, give, sample for sample, what the
 // plain per-sample form (a GPU thread's) gives, to the bit: the same arithmetic in another order
 // of samples (on a grid that is not a cube, so that the sample index's axes are told apart; its
-// upper corner cells take the AVX2 form's short corner loads).
+// upper corner cells take the AVX2 form's short corner loads). Three setups reach each way an
+// attempt ends: the whole box (steps taken across the lanes), a short time limit (lanes cut off
+// there), and a sphere besides (every accepted step tested against it, lane by lane).
 TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   const VectorField field = tornado_field({20, 13, 11});
-  ImplicitParams p;
-  for (std::uint8_t f = 0; f < 6; ++f) p.surfaces.push_back(face(f, f));
-  TerminationSurface sphere;
-  sphere.kind = SurfaceKind::Sphere;
-  sphere.id = 9;
-  sphere.centre = {0.5f, 0.5f, 0.3f};
-  sphere.radius = 0.1f;
-  p.surfaces.push_back(sphere);
-  p.max_speed = true;
-  const ImplicitConfig config = resolve_implicit(field, p);
+  ImplicitParams box;
+  for (std::uint8_t f = 0; f < 6; ++f) box.surfaces.push_back(face(f, f));
+  box.max_speed = true;
+  ImplicitParams short_time = box;
+  short_time.max_time = 0.5f;
+  ImplicitParams sphere = box;
+  TerminationSurface ball;
+  ball.kind = SurfaceKind::Sphere;
+  ball.id = 9;
+  ball.centre = {0.5f, 0.5f, 0.3f};
+  ball.radius = 0.1f;
+  sphere.surfaces.push_back(ball);
   const FieldView f = view(field);
-  for (const bool simd : {false, true}) {
-    SCOPED_TRACE(simd ? "simd auto" : "simd off");
-    const Backend backend = Backend::cpu(2, simd);
+  for (const auto& [name, p] : {std::pair{"box", box}, std::pair{"short time", short_time}, std::pair{"sphere", sphere}}) {
+    const ImplicitConfig config = resolve_implicit(field, p);
+    for (const bool simd : {false, true}) {
+      SCOPED_TRACE(std::string(name) + (simd ? ", simd auto" : ", simd off"));
+      const Backend backend = Backend::cpu(2, simd);
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-    EXPECT_EQ(backend.avx2(), simd && __builtin_cpu_supports("avx2"));
+      EXPECT_EQ(backend.avx2(), simd && __builtin_cpu_supports("avx2"));
 #endif
-    const ImplicitVolume vol = compute_implicit_flow(field, p, backend);
-    std::size_t on_sphere = 0;
-    for (std::size_t i = 0; i < vol.samples(); ++i) {
-      const ImplicitSample s = advect_sample(f, config, p.surfaces.data(), int(p.surfaces.size()), vol.position(i));
-      ASSERT_EQ(vol.flag[i], std::uint8_t(s.flag)) << i;
-      ASSERT_EQ(vol.surface[i], s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface) << i;
-      ASSERT_EQ(vol.u[i], unorm16(s.u)) << i;
-      ASSERT_EQ(vol.v[i], unorm16(s.v)) << i;
-      ASSERT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f) << i;
-      ASSERT_EQ(vol.max_speed[i], s.max_speed) << i;
-      on_sphere += vol.surface[i] == 9;
+      const ImplicitVolume vol = compute_implicit_flow(field, p, backend);
+      std::size_t on_sphere = 0, timed_out = 0;
+      for (std::size_t i = 0; i < vol.samples(); ++i) {
+        const ImplicitSample s = advect_sample(f, config, p.surfaces.data(), int(p.surfaces.size()), vol.position(i));
+        ASSERT_EQ(vol.flag[i], std::uint8_t(s.flag)) << i;
+        ASSERT_EQ(vol.surface[i], s.flag == ImplicitFlag::Terminated ? s.surface : kNoSurface) << i;
+        ASSERT_EQ(vol.u[i], unorm16(s.u)) << i;
+        ASSERT_EQ(vol.v[i], unorm16(s.v)) << i;
+        ASSERT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f) << i;
+        ASSERT_EQ(vol.max_speed[i], s.max_speed) << i;
+        on_sphere += vol.surface[i] == 9;
+        timed_out += s.flag == ImplicitFlag::TimeLimit;
+      }
+      EXPECT_EQ(on_sphere > 0, p.surfaces.size() == 7);
+      EXPECT_EQ(timed_out > 0, p.max_time > 0.f);
     }
-    EXPECT_GT(on_sphere, 0u);
   }
 }
 
