@@ -301,7 +301,7 @@ json interval_json(const IntervalSpec& s) {
 
 ImplicitParams parse_implicit(const json& j, const std::string& path) {
   if (!j.is_object()) throw ConfigError(path, "must be an object: grid, surfaces, max_time, ...");
-  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "inflow", "interval", "density", "animation", "age", "detail"});
+  allow_keys(j, path, {"grid", "surfaces", "max_time", "max_steps", "step", "min_step", "max_step", "tolerance", "min_speed", "max_speed", "mean", "inflow", "interval", "density", "animation", "age", "detail"});
   ImplicitParams p;
   if (j.contains("grid")) {
     const std::string at = path + "/grid";
@@ -364,6 +364,13 @@ ImplicitParams parse_implicit(const json& j, const std::string& path) {
     if (p.min_speed < 0.f) throw ConfigError(path + "/min_speed", "must not be negative");
   }
   if (j.contains("max_speed")) p.max_speed = boolean(j["max_speed"], path + "/max_speed");
+  if (j.contains("mean") && !j["mean"].is_null()) {
+    const std::string at = path + "/mean";
+    if (!j["mean"].is_string()) throw ConfigError(at, "must be a scalar's name: velocity_magnitude, vorticity_magnitude or normalized_helicity");
+    p.mean = j["mean"].get<std::string>();
+    if (std::find_if(std::begin(kPathMeanScalars), std::end(kPathMeanScalars), [&](const char* n) { return p.mean == n; }) == std::end(kPathMeanScalars))
+      throw ConfigError(at, "unknown scalar \"" + p.mean + "\": velocity_magnitude, vorticity_magnitude or normalized_helicity");
+  }
   if (j.contains("density")) p.density = number_in(j["density"], path + "/density", 0.f, 1e6f);
   if (j.contains("inflow")) {
     const json& list = j["inflow"];
@@ -415,6 +422,7 @@ json implicit_json(const ImplicitParams& p) {
          {"min_speed", float_json(p.min_speed)},
          {"max_speed", p.max_speed},
          {"density", float_json(p.density)}};
+  if (!p.mean.empty()) j["mean"] = p.mean;
   if (!p.inflow.empty()) {
     json list = json::array();
     for (const InflowSpec& t : p.inflow) {

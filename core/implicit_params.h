@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/ext/vector_int3.hpp>
@@ -91,6 +92,10 @@ struct DetailSpec {
   bool operator==(const DetailSpec&) const = default;
 };
 
+// The scalars whose time-weighted mean along each path a volume can hold (ImplicitParams::mean),
+// named as the line attributes computed from the field are.
+inline constexpr const char* kPathMeanScalars[3] = {"velocity_magnitude", "vorticity_magnitude", "normalized_helicity"};
+
 struct ImplicitParams {
   glm::ivec3 dims{0};            // the sample grid; 0: the field's own grid
   std::optional<std::array<float, 6>> box;  // a superimposed grid's box (lower, upper); default: the field's
@@ -101,6 +106,10 @@ struct ImplicitParams {
   float max_time = 0.f;   // flow time; 0: 4 times the box diagonal over the field's mean speed
   float min_speed = 1e-6f;
   bool max_speed = false;  // also store the maximum speed along each path
+  // Also store the time-weighted mean of a scalar of the field along each path: one of the
+  // field's point quantities (line attributes' names: velocity_magnitude, vorticity_magnitude,
+  // normalized_helicity) on its grid, interpolated trilinearly; "" for none.
+  std::string mean;
   // The inflow textures, at most one per surface (not read by the advection: painting one
   // never recomputes the volume).
   std::vector<InflowSpec> inflow;

@@ -6,6 +6,7 @@
 // 32-bit float (advection times span orders of magnitude near critical points), f and the flag
 // as bytes: 10 bytes a sample (a 128^3 volume is 21 MB, not the 32 MB of four floats).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/ext/vector_int3.hpp>
@@ -37,6 +38,8 @@ struct ImplicitVolume {
   std::vector<std::uint16_t> u, v;     // on the surface, 0..65535 for 0..1
   std::vector<float> time;             // advection time (0 where not terminated)
   std::vector<float> max_speed;        // along the path; empty unless asked for
+  std::string mean_of;                 // the scalar whose time-weighted mean along the path is `mean`
+  std::vector<float> mean;             // empty unless asked for
   bool operator==(const ImplicitVolume&) const = default;
 
   std::size_t samples() const { return std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z); }

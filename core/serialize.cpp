@@ -379,6 +379,8 @@ std::vector<std::byte> serialize(const Scene& scene) {
     w.array(v.v);
     w.array(v.time);
     w.array(v.max_speed);
+    w.string(v.mean_of);
+    w.array(v.mean);
   }
   write_inflow(w, scene.inflow, scene.volume_look);
   for (const ValueRange* v : {&scene.color_range, &scene.opacity_range}) {
@@ -438,11 +440,14 @@ Scene deserialize_scene(std::span<const std::byte> bytes) {
     v.v = r.array<std::uint16_t>("implicit v");
     v.time = r.array<float>("implicit times");
     v.max_speed = r.array<float>("implicit max speeds");
+    v.mean_of = r.string("implicit mean's scalar");
+    v.mean = r.array<float>("implicit means");
     // Checked before the sample count is formed from them (it must not overflow).
     if (v.dims.x < 2 || v.dims.y < 2 || v.dims.z < 2 || v.dims.x > 4096 || v.dims.y > 4096 || v.dims.z > 4096)
       throw SerializationError("scene: an implicit volume's dims must be 2..4096 an axis");
     const std::size_t n = v.samples();
-    if (v.surface.size() != n || v.flag.size() != n || v.u.size() != n || v.v.size() != n || v.time.size() != n || (!v.max_speed.empty() && v.max_speed.size() != n))
+    if (v.surface.size() != n || v.flag.size() != n || v.u.size() != n || v.v.size() != n || v.time.size() != n || (!v.max_speed.empty() && v.max_speed.size() != n) ||
+        (!v.mean.empty() && v.mean.size() != n) || v.mean.empty() != v.mean_of.empty())
       throw SerializationError("scene: the implicit volume's arrays do not hold one value per sample");
     scene.implicit = std::move(v);
   }

@@ -14,7 +14,7 @@
 
 namespace fc {
 
-inline constexpr std::uint32_t kSerializationVersion = 11;  // 2: directional line AO; 3: arc length; 4: AO opacity; 5: illuminated lines; 6: domain; 7: colormap points; 8: flow surfaces, stripes, the implicit volume and inflow textures; 9: the volume look (animation table, release age, dual texture); 10: closed meshes and their chunks; 11: value ranges and windows (colour legends)
+inline constexpr std::uint32_t kSerializationVersion = 12;  // 12: the implicit volume's mean along paths; 2: directional line AO; 3: arc length; 4: AO opacity; 5: illuminated lines; 6: domain; 7: colormap points; 8: flow surfaces, stripes, the implicit volume and inflow textures; 9: the volume look (animation table, release age, dual texture); 10: closed meshes and their chunks; 11: value ranges and windows (colour legends)
 
 std::vector<std::byte> serialize(const VectorField& f);
 std::vector<std::byte> serialize(const LineSet& s);

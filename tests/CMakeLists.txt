@@ -322,6 +322,11 @@ set_tests_properties(cli.trace_ao PROPERTIES PASS_REGULAR_EXPRESSION "ambient oc
 # everywhere; the shipped whole-box scene; a bad face is refused; the .vti has the five arrays.
 add_test(NAME cli.implicit_uniform COMMAND bash -c "'$<TARGET_FILE:flowcave>' implicit --field uniform --field-dims 9 --inflow x- -q -o '${scratch}/implicit_uniform.vti' && grep -c '<DataArray type=\"\\(UInt8\\|Float32\\)\" Name=\"\\(f\\|u\\|v\\|t\\|flag\\)\"' '${scratch}/implicit_uniform.vti'")
 set_tests_properties(cli.implicit_uniform PROPERTIES PASS_REGULAR_EXPRESSION "implicit flow of 729 samples .*: terminated 100.0 %; wrote .*implicit_uniform.vti\n5\n")
+# With --mean, the time-weighted mean of a scalar along each path is one more array.
+add_test(NAME cli.implicit_mean COMMAND bash -c "'$<TARGET_FILE:flowcave>' implicit --field rotation --field-dims 9 --mean vorticity_magnitude -q -o '${scratch}/implicit_mean.vti' && grep -c 'Name=\"mean_vorticity_magnitude\"' '${scratch}/implicit_mean.vti'")
+set_tests_properties(cli.implicit_mean PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*implicit_mean.vti\n1\n")
+add_test(NAME cli.implicit_bad_mean COMMAND ${fc} implicit --field rotation --field-dims 5 --mean density -o ${scratch}/implicit_bad_mean.vti)
+set_tests_properties(cli.implicit_bad_mean PROPERTIES PASS_REGULAR_EXPRESSION "--mean: density not in .velocity_magnitude")
 add_test(NAME cli.implicit_scene COMMAND ${fc} implicit --scene ${PROJECT_SOURCE_DIR}/config/scenes/tornado_implicit_box.json --field-dims 16 --dims 12 -q -o ${scratch}/implicit_scene.vti)
 set_tests_properties(cli.implicit_scene PROPERTIES PASS_REGULAR_EXPRESSION "implicit flow of 1728 samples .*terminated [0-9.]+ %")
 add_test(NAME cli.implicit_bad_face COMMAND ${fc} implicit --field uniform --field-dims 5 --inflow x-,w+ -o ${scratch}/implicit_bad.vti)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gpu/attributes/curve_attributes.h"
 #include "gpu/implicit/implicit_lanes_avx2.h"
 
 #if FLOWCAVE_HAS_CUDA
@@ -42,6 +43,26 @@ void check_surface(const TerminationSurface& m, std::size_t k) {
   }
 }
 }  // namespace
+
+std::vector<float> path_mean_scalar(const VectorField& field, const std::string& name, const Backend& backend) {
+  const bool speed = name == kPathMeanScalars[0], vorticity = name == kPathMeanScalars[1], helicity = name == kPathMeanScalars[2];
+  require(speed || vorticity || helicity,
+          "mean: unknown scalar \"" + name + "\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
+  std::vector<float> s(field.samples.size());
+  VectorField curl;
+  if (!speed) curl = curl_field(field, backend);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const glm::vec3 v = field.samples[i];
+    if (speed) {
+      s[i] = glm::length(v);
+      continue;
+    }
+    const glm::vec3 w = curl.samples[i];
+    const float lw = glm::length(w), lv = glm::length(v);
+    s[i] = vorticity ? lw : lv > 0.f && lw > 0.f ? glm::dot(v, w) / (lv * lw) : 0.f;  // as the line attributes
+  }
+  return s;
+}
 
 SampleGrid implicit_grid(const VectorField& f, const ImplicitParams& p) {
   if (p.dims == glm::ivec3(0)) {
@@ -91,7 +112,7 @@ ImplicitConfig resolve_implicit(const VectorField& f, const ImplicitParams& p) {
 
 ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitParams& params, const Backend& backend, const ProgressFn& progress) {
   validate(field, /*allow_non_finite=*/true);
-  const ImplicitConfig config = resolve_implicit(field, params);
+  ImplicitConfig config = resolve_implicit(field, params);
   const SampleGrid grid = implicit_grid(field, params);
   ImplicitVolume out;
   out.dims = grid.dims;
@@ -105,6 +126,13 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
   out.v.resize(n);
   out.time.resize(n);
   if (params.max_speed) out.max_speed.resize(n);
+  std::vector<float> mean_of;  // the scalar on the field's grid
+  if (!params.mean.empty()) {
+    mean_of = path_mean_scalar(field, params.mean, backend);
+    config.mean_of = mean_of.data();
+    out.mean_of = params.mean;
+    out.mean.resize(n);
+  }
   const FieldView f = view(field);
   std::vector<TerminationSurface> unit = params.surfaces;  // the kernels take a disc's normal as a unit vector
   for (TerminationSurface& m : unit)
@@ -112,9 +140,10 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
   const TerminationSurface* surfaces = unit.data();
   const int count = int(params.surfaces.size());
   const ImplicitArrays arrays{out.surface.data(), out.flag.data(), out.u.data(), out.v.data(), out.time.data(),
-                              params.max_speed ? out.max_speed.data() : nullptr};
+                              params.max_speed ? out.max_speed.data() : nullptr, mean_of.empty() ? nullptr : out.mean.data()};
 #if FLOWCAVE_HAS_CUDA
-  if (run_stage(
+  // The mean along paths is computed by the CPU backend only (its scalar is not on the device).
+  if (mean_of.empty() && run_stage(
           backend, "the implicit flow's advection",
           [&](CudaContext& cuda) {
             if (progress) progress(0, std::int64_t(n));
@@ -163,7 +192,7 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
         progress);
   };
 #if FLOWCAVE_HAS_AVX2_LANES
-  if (backend.avx2()) {
+  if (backend.avx2() && !config.mean_of) {  // the AVX2 lanes do not integrate the mean
     advect([=](ImplicitLane* lanes) { avx2::advance_lanes(f, config, surfaces, count, lanes); });
     return out;
   }

@@ -3,6 +3,9 @@
 // field's own, or a superimposed one), the backward advection to the first termination surface,
 // stored as (f, u, v, t) and a flag. One element function (gpu/implicit/implicit_kernels.h) run
 // by the backend over the samples.
+#include <string>
+#include <vector>
+
 #include "core/implicit_params.h"
 #include "core/implicit_volume.h"
 #include "core/vector_field.h"
@@ -19,6 +22,9 @@ ImplicitConfig resolve_implicit(const VectorField& field, const ImplicitParams& 
 
 // The grid the samples are on: the field's own, or the superimposed one the parameters name.
 SampleGrid implicit_grid(const VectorField& field, const ImplicitParams& params);
+
+// A scalar of kPathMeanScalars on the field's grid (std::invalid_argument for another name).
+std::vector<float> path_mean_scalar(const VectorField& field, const std::string& name, const Backend& backend);
 
 // At most this many samples (each takes 10 bytes, 14 with the maximum speed).
 inline constexpr std::size_t kMaxImplicitSamples = std::size_t(1) << 28;

@@ -25,12 +25,16 @@ struct ImplicitConfig {
   float max_time = 0.f, min_speed = 0.f;
   int max_steps = 0;
   bool other_surfaces = false;  // a surface that is not a box face: steps are tested against it
+  // A scalar on the field's grid (x fastest) whose time-weighted mean along each path is stored;
+  // null for none (a host pointer: the CPU backend computes the mean).
+  const float* mean_of = nullptr;
 };
 
 struct ImplicitSample {
   std::uint8_t surface = kNoSurface;
   ImplicitFlag flag = ImplicitFlag::Terminated;
   float u = 0.f, v = 0.f, time = 0.f, max_speed = 0.f;
+  float mean = 0.f;  // of ImplicitConfig::mean_of along the path
 };
 
 // The grid the samples are on (x fastest, then y, then z), and sample i's place on it.
@@ -48,6 +52,7 @@ struct ImplicitArrays {
   std::uint8_t *surface = nullptr, *flag = nullptr;
   std::uint16_t *u = nullptr, *v = nullptr;
   float *time = nullptr, *max_speed = nullptr;  // max_speed null: not asked for
+  float* mean = nullptr;                         // null: not asked for
 };
 
 FC_HOST_DEVICE inline void store_sample(const ImplicitArrays& a, std::int64_t i, const ImplicitSample& s) {
@@ -58,6 +63,21 @@ FC_HOST_DEVICE inline void store_sample(const ImplicitArrays& a, std::int64_t i,
   a.v[i] = unorm16(s.v);
   a.time[i] = terminated ? s.time : 0.f;
   if (a.max_speed) a.max_speed[i] = s.max_speed;
+  if (a.mean) a.mean[i] = s.mean;
+}
+
+FC_HOST_DEVICE inline float lerp1(float a, float b, float w) { return a + w * (b - a); }
+
+// The scalar `s` on the field's grid at p, trilinear (p clamped into the box).
+FC_HOST_DEVICE inline float scalar_at(const FieldView& f, const float* s, F4 p) {
+  const F4 g = min4(max4((p - f.origin4) * f.inv_spacing4, F4{}), f.grid_max4);
+  const I4 i = truncate_to_int(min4(g, f.cell_max4));
+  const F4 t = g - to_float(i);
+  const std::int64_t nx = f.nx, nxy = f.nxy;
+  const float* c = s + (i[0] + nx * i[1] + nxy * i[2]);
+  const float c00 = lerp1(c[0], c[1], t[0]), c10 = lerp1(c[nx], c[nx + 1], t[0]);
+  const float c01 = lerp1(c[nxy], c[nxy + 1], t[0]), c11 = lerp1(c[nxy + nx], c[nxy + nx + 1], t[0]);
+  return lerp1(lerp1(c00, c10, t[1]), lerp1(c01, c11, t[1]), t[2]);
 }
 
 // A path that reached the box's boundary at q (t: its time there): terminated when the face it
@@ -202,14 +222,31 @@ FC_HOST_DEVICE inline float step_factor(float tolerance, float err) {
 struct ImplicitLane {
   F4 p{}, v{};
   float t = 0.f, h = 0.f, max_speed = 0.f;
+  float scalar = 0.f, scalar_integral = 0.f;  // the mean's scalar at p, and its integral over the path's time so far
   int step = 0;
   bool done = false;
   ImplicitSample result;
 };
 
+// The path's end: its result, with the mean of the scalar over its time (scalar_integral covers
+// it: up to the surface for a terminated path, else up to t; a path of no time: the scalar where
+// it starts).
 FC_HOST_DEVICE inline void finish_lane(ImplicitLane& s, const ImplicitSample& result) {
   s.result = result;
+  const float time = result.flag == ImplicitFlag::Terminated ? result.time : s.t;
+  s.result.mean = time > 0.f ? s.scalar_integral / time : s.scalar;
   s.done = true;
+}
+
+// Adds the scalar's integral over the first `share` of an accepted step (taking step_time of flow
+// time) to the lane's, by Simpson's rule along the step's Hermite path, and moves its scalar to
+// that point.
+FC_HOST_DEVICE inline void integrate_scalar(const FieldView& f, const float* scalar, ImplicitLane& s, F4 ta, F4 pn, F4 tb, float step_time,
+                                            float share) {
+  const float mid = scalar_at(f, scalar, hermite_at(s.p, ta, pn, tb, 0.5f * share));
+  const float end = scalar_at(f, scalar, share >= 1.f ? pn : hermite_at(s.p, ta, pn, tb, share));
+  s.scalar_integral += (s.scalar + 4.f * mid + end) * (1.f / 6.f) * share * step_time;
+  s.scalar = end;
 }
 
 // One sample: backward along the flow from p0 until a termination surface (§3). Samples on a
@@ -223,6 +260,7 @@ FC_HOST_DEVICE inline ImplicitLane start_sample(const FieldView& f, const Implic
     return s;
   }
   s.max_speed = length3(s.v);
+  if (c.mean_of) s.scalar = scalar_at(f, c.mean_of, s.p);
   for (int k = 0; k < n; ++k) {
     if (surfaces[k].kind != SurfaceKind::Face) continue;
     const int axis = surfaces[k].face / 2;
@@ -279,9 +317,13 @@ FC_HOST_DEVICE inline void finish_attempt(const FieldView& f, const ImplicitConf
   s.h = glm::clamp(s.h * step_factor(c.tolerance, err), c.h_min, c.h_max);
   ++s.step;
   ImplicitSample out;
-  if (ends_on_step(f, c, surfaces, n, s.p, ta, pn, tb, exit, dt, s.t, s.max_speed, out))
-    return finish_lane(s, out.flag == ImplicitFlag::Terminated && out.time > c.max_time ? not_terminated(ImplicitFlag::TimeLimit, s.max_speed) : out);
+  if (ends_on_step(f, c, surfaces, n, s.p, ta, pn, tb, exit, dt, s.t, s.max_speed, out)) {
+    if (out.flag == ImplicitFlag::Terminated && out.time > c.max_time) return finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
+    if (c.mean_of && out.flag == ImplicitFlag::Terminated) integrate_scalar(f, c.mean_of, s, ta, pn, tb, -dt, glm::clamp((out.time - s.t) / -dt, 0.f, 1.f));
+    return finish_lane(s, out);
+  }
   s.t -= dt;
+  if (c.mean_of) integrate_scalar(f, c.mean_of, s, ta, pn, tb, -dt, 1.f);
   if (s.t > c.max_time) return finish_lane(s, not_terminated(ImplicitFlag::TimeLimit, s.max_speed));
   // A step that moves far less than asked has met a critical point (as tracing says).
   if (length3(pn - s.p) < 0.1f * moved) return finish_lane(s, not_terminated(ImplicitFlag::CriticalPoint, s.max_speed));

@@ -24,7 +24,7 @@ namespace fc {
 
 namespace {
 struct ImplicitCommand {
-  std::string scene, field = "tornado", field_dims = "64", dims, array, inflow, out = "implicit.vti", write_inflow, surfaces_out;
+  std::string scene, field = "tornado", field_dims = "64", dims, array, inflow, out = "implicit.vti", write_inflow, surfaces_out, mean;
   float time = 0.f, max_time = -1.f;
   std::vector<float> box;
   bool max_speed = false, quiet = false;
@@ -64,6 +64,8 @@ CommandRun add_implicit_command(CLI::App& app) {
   sub->add_option("--inflow", c.inflow, "termination faces: box (all six, ids 0-5) or a list such as x-,z+ (default: the scene's surfaces, else box)");
   sub->add_option("--max-time", c.max_time, "advection time limit (0: four box diagonals at the field's mean speed)");
   sub->add_flag("--max-speed", c.max_speed, "also store the maximum speed along each path (array max_speed)");
+  sub->add_option("--mean", c.mean, "also store the time-weighted mean of a scalar of the field along each path (array mean_NAME)")
+      ->check(CLI::IsMember({kPathMeanScalars[0], kPathMeanScalars[1], kPathMeanScalars[2]}));
   add_backend_options(*sub, c.backend);
   sub->add_option("-o,--out", c.out, "output file (.vti)")->capture_default_str();
   sub->add_option("--write-inflow", c.write_inflow, "also write each surface's inflow texture, painted, as DIR/inflow_ID.png (v up)");
@@ -92,6 +94,7 @@ CommandRun add_implicit_command(CLI::App& app) {
       params.max_time = c.max_time;
     }
     params.max_speed = params.max_speed || c.max_speed;
+    if (!c.mean.empty()) params.mean = c.mean;
 
     if (!c.write_inflow.empty()) {
       std::filesystem::create_directories(c.write_inflow);

@@ -16,6 +16,7 @@ void write_implicit_vti(const std::filesystem::path& path, const ImplicitVolume&
                                {"t", VtiType::Float32, 1, vol.time.data(), n * sizeof(float)},
                                {"flag", VtiType::UInt8, 1, vol.flag.data(), n}};
   if (!vol.max_speed.empty()) arrays.push_back({"max_speed", VtiType::Float32, 1, vol.max_speed.data(), n * sizeof(float)});
+  if (!vol.mean.empty()) arrays.push_back({"mean_" + vol.mean_of, VtiType::Float32, 1, vol.mean.data(), n * sizeof(float)});
   write_vti_arrays(path, VtiGrid{vol.dims, vol.origin, vol.spacing}, arrays);
 }
 

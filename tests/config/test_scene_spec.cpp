@@ -212,7 +212,7 @@ TEST(ImplicitSpec, EverySurfaceKindReadsBackAndTheBoxIsSixFaces) {
                    {"id": 7, "disc": {"centre": [0.5, 0.5, 0.5], "normal": [0, 0, 2], "radius": 0.1}},
                    {"id": 8, "sphere": {"centre": [0.2, 0.3, 0.4], "radius": 0.05}},
                    {"id": 9, "cylinder": {"base": [0.5, 0.5, 0], "axis": [0, 0, 1], "radius": 0.2}}],
-      "max_time": 12.5, "tolerance": 0.002, "max_speed": true}})");
+      "max_time": 12.5, "tolerance": 0.002, "max_speed": true, "mean": "normalized_helicity"}})");
   const SceneSpec s = scene_spec_from_json(j);
   ASSERT_TRUE(s.implicit);
   const ImplicitParams& p = *s.implicit;
@@ -228,6 +228,7 @@ TEST(ImplicitSpec, EverySurfaceKindReadsBackAndTheBoxIsSixFaces) {
   EXPECT_EQ(p.surfaces[9].axis, glm::vec3(0, 0, 1));
   EXPECT_FLOAT_EQ(p.max_time, 12.5f);
   EXPECT_TRUE(p.max_speed);
+  EXPECT_EQ(p.mean, "normalized_helicity");
   const nlohmann::json written = to_json(s);
   EXPECT_EQ(written["implicit"]["surfaces"][1]["face"], "x+");
   EXPECT_TRUE(scene_spec_from_json(written) == s);
@@ -320,7 +321,9 @@ TEST(ImplicitSpec, ErrorsNameTheJsonPath) {
            {R"({"implicit": {"min_step": 2, "max_step": 1}})", "/implicit/min_step", "must not exceed max_step"},
            {R"({"implicit": {"max_time": -1}})", "/implicit/max_time", "must not be negative (0: the default)"},
            {R"({"implicit": {"sufaces": []}})", "/implicit/sufaces",
-            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, inflow, interval, density, animation, age, detail)"},
+            "unknown key (known: grid, surfaces, max_time, max_steps, step, min_step, max_step, tolerance, min_speed, max_speed, mean, inflow, interval, density, animation, age, detail)"},
+           {R"({"implicit": {"mean": "density"}})", "/implicit/mean", "unknown scalar \"density\": velocity_magnitude, vorticity_magnitude or normalized_helicity"},
+           {R"({"implicit": {"mean": true}})", "/implicit/mean", "must be a scalar's name: velocity_magnitude, vorticity_magnitude or normalized_helicity"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "w"}}}})", "/implicit/interval/phi/kind", "'w' is not u, v, t, disc, stripes or texture"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"surface": 8}}}})", "/implicit/interval/phi/surface", "8 is not the id of a termination surface"},
            {R"({"implicit": {"surfaces": [{"box": true}], "interval": {"phi": {"kind": "texture", "surface": 2}}}})", "/implicit/interval/phi/surface",

@@ -174,6 +174,8 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   iv.u.assign(12, 100);
   iv.v.assign(12, 65535);
   iv.time.assign(12, 0.5f);
+  iv.mean_of = "vorticity_magnitude";
+  iv.mean.assign(12, 2.f);
   volume.implicit = iv;
   volume.inflow.push_back({1, inflow_pattern("checker", 4, 2, glm::vec4(1.f), 2)});
   volume.volume_look.density = 3.f;
@@ -187,6 +189,12 @@ TEST(Serialize, SceneRoundTripsAndRejectsDamage) {
   Scene bad_age = volume;  // a release that starts but never ends
   bad_age.volume_look.age_to = -1.f;
   EXPECT_THROW(deserialize_scene(serialize(bad_age)), SerializationError);
+  Scene unnamed_mean = volume;  // a mean must say of what
+  unnamed_mean.implicit->mean_of.clear();
+  EXPECT_THROW(deserialize_scene(serialize(unnamed_mean)), SerializationError);
+  volume.implicit->mean.pop_back();
+  EXPECT_THROW(deserialize_scene(serialize(volume)), SerializationError);
+  volume.implicit->mean.push_back(2.f);
   volume.implicit->time.pop_back();
   EXPECT_THROW(deserialize_scene(serialize(volume)), SerializationError);
   Scene short_lines = s;

@@ -306,6 +306,56 @@ TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   }
 }
 
+// The mean of a scalar along each path is its time average. Along v = (2 + x, 0, 0) from the
+// inflow face x = -1, where the speed is 1, a path reaches x after T = ln(2 + x), at a speed of
+// e^t on the way: its mean speed is (e^T - 1) / T = (1 + x) / ln(2 + x) (1 on the face itself).
+// In a rigid rotation the vorticity is 2 everywhere: every path's mean, ended or not.
+TEST(ImplicitFlow, TheMeanOfAScalarIsItsTimeAverageAlongThePath) {
+  VectorField linear = uniform_field({17, 5, 5});
+  for (std::size_t i = 0; i < linear.samples.size(); ++i) {
+    const float x = linear.origin.x + linear.spacing.x * float(i % 17);
+    linear.samples[i] = {2.f + x, 0.f, 0.f};
+  }
+  ImplicitParams p;
+  p.surfaces.push_back(face(0, 0));
+  p.mean = "velocity_magnitude";
+  const ImplicitVolume vol = compute_implicit_flow(linear, p, cpu());
+  EXPECT_EQ(vol.mean_of, "velocity_magnitude");
+  ASSERT_EQ(vol.mean.size(), vol.samples());
+  for (std::size_t i = 0; i < vol.samples(); ++i) {
+    const float x = vol.position(i).x;
+    ASSERT_EQ(vol.flag[i], std::uint8_t(ImplicitFlag::Terminated)) << i;
+    EXPECT_NEAR(vol.time[i], std::log(2.f + x), 1e-3f) << x;
+    const float expected = x == -1.f ? 1.f : (1.f + x) / std::log(2.f + x);
+    EXPECT_NEAR(vol.mean[i], expected, 1e-4f * expected) << x;
+  }
+
+  ImplicitParams box;
+  for (std::uint8_t f = 0; f < 6; ++f) box.surfaces.push_back(face(f, f));
+  box.mean = "vorticity_magnitude";
+  const ImplicitVolume spun = compute_implicit_flow(rotation_field({9, 9, 5}), box, cpu());
+  std::size_t ended = 0, not_ended = 0;
+  for (std::size_t i = 0; i < spun.samples(); ++i) {
+    EXPECT_NEAR(spun.mean[i], 2.f, 1e-4f) << i << " flag " << int(spun.flag[i]);
+    (spun.flag[i] == std::uint8_t(ImplicitFlag::Terminated) ? ended : not_ended) += 1;
+  }
+  EXPECT_GT(ended, 0u);
+  EXPECT_GT(not_ended, 0u);  // circles inside the box run to the time limit
+
+  // Without a mean, none is stored; an unknown scalar is refused by name.
+  ImplicitParams no_mean = p;
+  no_mean.mean.clear();
+  EXPECT_TRUE(compute_implicit_flow(linear, no_mean, cpu()).mean.empty());
+  ImplicitParams density = p;
+  density.mean = "density";
+  try {
+    compute_implicit_flow(linear, density, cpu());
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "implicit flow: mean: unknown scalar \"density\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
+  }
+}
+
 TEST(ImplicitFlow, BadParametersAreRefusedByName) {
   const VectorField field = uniform_field({5, 5, 5});
   auto error_of = [&](const ImplicitParams& p) {
