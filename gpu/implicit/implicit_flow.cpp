@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gpu/attributes/curve_attributes.h"
+#include "gpu/attributes/curve_attributes_kernels.h"
 #include "gpu/implicit/implicit_lanes_avx2.h"
 
 #if FLOWCAVE_HAS_CUDA
@@ -45,21 +46,17 @@ void check_surface(const TerminationSurface& m, std::size_t k) {
 }  // namespace
 
 std::vector<float> path_mean_scalar(const VectorField& field, const std::string& name, const Backend& backend) {
-  const bool speed = name == kPathMeanScalars[0], vorticity = name == kPathMeanScalars[1], helicity = name == kPathMeanScalars[2];
-  require(speed || vorticity || helicity,
-          "mean: unknown scalar \"" + name + "\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
+  const int which = int(std::find(std::begin(kPathMeanScalars), std::end(kPathMeanScalars), name) - std::begin(kPathMeanScalars));
+  require(which < 3, "mean: unknown scalar \"" + name + "\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
+  const VectorField curl = curl_field(field, backend);
+  const FieldView f = view(field), w = view(curl);
+  const std::size_t nx = std::size_t(field.dims.x), ny = std::size_t(field.dims.y);
   std::vector<float> s(field.samples.size());
-  VectorField curl;
-  if (!speed) curl = curl_field(field, backend);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const glm::vec3 v = field.samples[i];
-    if (speed) {
-      s[i] = glm::length(v);
-      continue;
-    }
-    const glm::vec3 w = curl.samples[i];
-    const float lw = glm::length(w), lv = glm::length(v);
-    s[i] = vorticity ? lw : lv > 0.f && lw > 0.f ? glm::dot(v, w) / (lv * lw) : 0.f;  // as the line attributes
+    const glm::vec3 at = field.origin + field.spacing * glm::vec3(float(i % nx), float(i / nx % ny), float(i / (nx * ny)));
+    float q[3];  // speed, vorticity, helicity at the grid point, as the line attributes compute them
+    field_attributes_at(f, w, at, q[0], q[1], q[2]);
+    s[i] = q[which];
   }
   return s;
 }

@@ -66,14 +66,14 @@ FC_LANES void from_lanes(const Lanes3& a, F4* v) {
   }
 }
 
-// The corner `o` floats past each lane's cell start, 16 bytes per lane (Wide: the sample after
-// it exists) or its three floats.
+// One corner: 16 bytes (Wide: the sample after it exists) or its three floats.
 template <bool Wide>
 FC_LANES __m128 corner_of(const float* c) {
   if constexpr (Wide) return _mm_loadu_ps(c);
   else return _mm_setr_ps(c[0], c[1], c[2], 0.f);
 }
 
+// The corner `o` floats past each lane's cell start, across the lanes.
 template <bool Wide>
 FC_LANES Lanes3 corner(const float* const* c, std::int64_t o) {
   return transpose_in(two(corner_of<Wide>(c[0] + o), corner_of<Wide>(c[4] + o)), two(corner_of<Wide>(c[1] + o), corner_of<Wide>(c[5] + o)),
