@@ -151,50 +151,40 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
           [] { return false; }))
     return out;
 #endif
-  // Each task keeps kLanes paths in flight, refilling a lane from its range as its path ends.
-  constexpr int kLanes = 8;
-  auto advect = [&](auto advance) {
-    backend.pool().run(
-        std::int64_t(n), 512,
-        [=](std::int64_t begin, std::int64_t end) {
-          ImplicitLane lanes[kLanes];
-          std::int64_t index[kLanes];
-          std::int64_t next = begin;
-          auto refill = [&](int j) {
-            for (;;) {
-              if (next >= end) {
-                index[j] = -1;
-                lanes[j].done = true;
-                return;
-              }
-              index[j] = next++;
-              lanes[j] = start_sample(f, config, surfaces, count, grid.position(index[j]));
-              if (!lanes[j].done) return;
-              store_sample(arrays, index[j], lanes[j].result);  // ended where it starts
-            }
-          };
-          for (int j = 0; j < kLanes; ++j) refill(j);
-          for (;;) {
-            bool any = false;
-            for (int j = 0; j < kLanes; ++j) any |= index[j] >= 0;
-            if (!any) return;
-            advance(lanes);
-            for (int j = 0; j < kLanes; ++j)
-              if (index[j] >= 0 && lanes[j].done) {
-                store_sample(arrays, index[j], lanes[j].result);
-                refill(j);
-              }
-          }
-        },
-        progress);
-  };
 #if FLOWCAVE_HAS_AVX2_LANES
   if (backend.avx2() && !config.mean_of) {  // the AVX2 lanes do not integrate the mean
-    advect([=](ImplicitLane* lanes) { avx2::advance_lanes(f, config, surfaces, count, lanes); });
+    backend.pool().run(
+        std::int64_t(n), 512, [=](std::int64_t begin, std::int64_t end) { avx2::advect_range(f, config, surfaces, count, grid, arrays, begin, end); },
+        progress);
     return out;
   }
 #endif
-  advect([=](ImplicitLane* lanes) { advance_lanes<kLanes>(f, config, surfaces, count, lanes); });
+  // Each task keeps kLanes paths in flight, refilling a lane from its range as its path ends.
+  constexpr int kLanes = 8;
+  backend.pool().run(
+      std::int64_t(n), 512,
+      [=](std::int64_t begin, std::int64_t end) {
+        ImplicitLane lanes[kLanes];
+        std::int64_t index[kLanes];
+        std::int64_t next = begin;
+        auto refill = [&](int j) {
+          index[j] = next_path(f, config, surfaces, count, grid, arrays, next, end, lanes[j]);
+          lanes[j].done = index[j] < 0;
+        };
+        for (int j = 0; j < kLanes; ++j) refill(j);
+        for (;;) {
+          bool any = false;
+          for (int j = 0; j < kLanes; ++j) any |= index[j] >= 0;
+          if (!any) return;
+          advance_lanes<kLanes>(f, config, surfaces, count, lanes);
+          for (int j = 0; j < kLanes; ++j)
+            if (index[j] >= 0 && lanes[j].done) {
+              store_sample(arrays, index[j], lanes[j].result);
+              refill(j);
+            }
+        }
+      },
+      progress);
   return out;
 }
 

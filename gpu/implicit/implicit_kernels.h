@@ -280,6 +280,20 @@ FC_HOST_DEVICE inline ImplicitLane start_sample(const FieldView& f, const Implic
   return s;
 }
 
+// A launcher's next path from samples [next, end) of `grid`: the first whose path does not end
+// where it starts (those that do are stored as they come), its index and its lane; -1 when the
+// range is done.
+FC_HOST_DEVICE inline std::int64_t next_path(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, const SampleGrid& grid,
+                                             const ImplicitArrays& out, std::int64_t& next, std::int64_t end, ImplicitLane& lane) {
+  while (next < end) {
+    const std::int64_t i = next++;
+    lane = start_sample(f, c, surfaces, n, grid.position(i));
+    if (!lane.done) return i;
+    store_sample(out, i, lane.result);
+  }
+  return -1;
+}
+
 // Before an attempt: false (and the lane done) at the step limit, a stall or a NaN.
 FC_HOST_DEVICE inline bool begin_attempt(const ImplicitConfig& c, ImplicitLane& s, float& speed) {
   if (s.step >= c.max_steps) {

@@ -1,19 +1,22 @@
 #pragma once
-// The CPU backend's eight paths in flight (advance_lanes<8>, implicit_kernels.h) in AVX2
-// registers: x, y and z each across the eight lanes, so one instruction does a stage's
-// arithmetic, a trilinear lerp or a step-size update for all of them. The operations and their
-// order are those of begin_attempt, dopri5_lanes<8, true>, interpolate_at and finish_attempt,
-// element by element (no FMA contraction), so the results are the same bits (a test compares
-// them on each way an attempt ends); the launcher picks this form where the CPU has AVX2
-// (Backend::avx2). The rare outcomes (a path that ends, leaves the box or meets another
-// surface) stay with the shared per-lane functions: a change there needs no change here, and a
-// change to the common outcomes must be made in both (the test fails until it is).
+// The CPU backend's paths in flight in AVX2 registers: x, y and z each across eight lanes, so
+// one instruction does a stage's arithmetic, a trilinear lerp or a step-size update for all of
+// them, and kGroups such groups of eight interleaved, so that each group's chain of dependent
+// field samples runs while the others wait on theirs. The operations and their order are those
+// of begin_attempt, dopri5_lanes<8, true>, interpolate_at and finish_attempt, element by element
+// (no FMA contraction), so the results are the same bits (a test compares them on each way an
+// attempt ends); the launcher picks this form where the CPU has AVX2 (Backend::avx2). The rare
+// outcomes (a path that ends, leaves the box or meets another surface) stay with the shared
+// per-lane functions: a change there needs no change here, and a change to the common outcomes
+// must be made in both (the test fails until it is).
 //
-// Corners are loaded 16 bytes at a time (x, y, z and the next sample's x, dropped) for two
-// lanes into one register and transposed with shuffles: on the machines measured, AVX2 gathers
-// were slower than the plain per-lane form. Lanes enter and leave the registers by shuffles as
-// well: a vector load over eight scalar stores cannot be store-forwarded, and that stall cost
-// more than the whole gain.
+// A path's state stays across the lanes between attempts (LaneBlock); it goes to and from an
+// ImplicitLane only where a path starts, or where the per-lane functions take an attempt's
+// outcome. Corners are loaded 16 bytes at a time (x, y, z and the next sample's x, dropped) for
+// two lanes into one register and transposed with shuffles: on the machines measured, AVX2
+// gathers were slower than the plain per-lane form. Lanes enter and leave the registers by
+// shuffles as well: a vector load over eight scalar stores cannot be store-forwarded, and that
+// stall, on every attempt, cost more than the whole gain.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
 #define FLOWCAVE_HAS_AVX2_LANES 1
 
@@ -51,21 +54,6 @@ FC_LANES Lanes3 transpose_in(__m256 r0, __m256 r1, __m256 r2, __m256 r3) {
 
 FC_LANES __m256 two(__m128 low, __m128 high) { return _mm256_insertf128_ps(_mm256_castps128_ps256(low), high, 1); }
 
-FC_LANES Lanes3 to_lanes(const F4* v) {
-  return transpose_in(two(__m128(v[0]), __m128(v[4])), two(__m128(v[1]), __m128(v[5])), two(__m128(v[2]), __m128(v[6])), two(__m128(v[3]), __m128(v[7])));
-}
-
-FC_LANES void from_lanes(const Lanes3& a, F4* v) {
-  const __m256 w = _mm256_setzero_ps();
-  const __m256 t0 = _mm256_unpacklo_ps(__m256(a.x), __m256(a.y)), t1 = _mm256_unpackhi_ps(__m256(a.x), __m256(a.y));
-  const __m256 t2 = _mm256_unpacklo_ps(__m256(a.z), w), t3 = _mm256_unpackhi_ps(__m256(a.z), w);
-  const __m256 r[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xEE), _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xEE)};
-  for (int j = 0; j < 4; ++j) {
-    v[j] = F4(_mm256_castps256_ps128(r[j]));
-    v[j + 4] = F4(_mm256_extractf128_ps(r[j], 1));
-  }
-}
-
 // One corner: 16 bytes (Wide: the sample after it exists) or its three floats.
 template <bool Wide>
 FC_LANES __m128 corner_of(const float* c) {
@@ -89,12 +77,15 @@ FC_LANES Lanes3 lerp(const Lanes3& a, const Lanes3& b, F8 t) { return {a.x + t *
 template <bool Wide>
 FC_LANES Lanes3 x_edge(const float* const* c, std::int64_t o, F8 tx) { return lerp(corner<Wide>(c, o), corner<Wide>(c, o + 3), tx); }
 
-template <bool Wide>
-FC_LANES Lanes3 interpolate(const FieldView& f, const float* const* c, F8 tx, F8 ty, F8 tz) {
+// Each group's cells (c[g]: a lane's first corner) at its offsets in them.
+template <bool Wide, int G>
+FC_LANES void interpolate(const FieldView& f, const float* const (*c)[8], const F8* tx, const F8* ty, const F8* tz, Lanes3* out) {
   const std::int64_t sy = f.stride_y, sz = f.stride_z;
-  const Lanes3 c0 = lerp(x_edge<Wide>(c, 0, tx), x_edge<Wide>(c, sy, tx), ty);
-  const Lanes3 c1 = lerp(x_edge<Wide>(c, sz, tx), x_edge<Wide>(c, sz + sy, tx), ty);
-  return lerp(c0, c1, tz);
+  for (int g = 0; g < G; ++g) {
+    const Lanes3 c0 = lerp(x_edge<Wide>(c[g], 0, tx[g]), x_edge<Wide>(c[g], sy, tx[g]), ty[g]);
+    const Lanes3 c1 = lerp(x_edge<Wide>(c[g], sz, tx[g]), x_edge<Wide>(c[g], sz + sy, tx[g]), ty[g]);
+    out[g] = lerp(c0, c1, tz[g]);
+  }
 }
 
 // One axis of sample_nearest_inside's grid position: clamped into [0, dims - 1], then the cell
@@ -107,35 +98,52 @@ FC_LANES void grid_axis(const FieldView& f, F8 q, int a, F8& t, I8& cell) {
   t = g - __builtin_convertvector(cell, F8);
 }
 
-// sample_nearest_inside for the eight lanes.
-FC_LANES Lanes3 sample_nearest_inside(const FieldView& f, const Lanes3& p) {
-  F8 tx, ty, tz;
-  I8 ix, iy, iz;
-  grid_axis(f, p.x, 0, tx, ix);
-  grid_axis(f, p.y, 1, ty, iy);
-  grid_axis(f, p.z, 2, tz, iz);
-  const I8 index = ix + f.nx * iy + f.nxy * iz;
-  const float* c[8];
-  for (int j = 0; j < 8; ++j) c[j] = f.data + 3 * std::int64_t(index[j]);
-  const bool wide = _mm256_movemask_ps(__m256(index < f.wide_limit)) == 0xFF;
-  return wide ? interpolate<true>(f, c, tx, ty, tz) : interpolate<false>(f, c, tx, ty, tz);
+// sample_nearest_inside for G groups of eight lanes.
+template <int G>
+FC_LANES void sample_nearest_inside(const FieldView& f, const Lanes3* p, Lanes3* out) {
+  F8 tx[G], ty[G], tz[G];
+  const float* c[G][8];
+  bool wide = true;
+  for (int g = 0; g < G; ++g) {
+    I8 ix, iy, iz;
+    grid_axis(f, p[g].x, 0, tx[g], ix);
+    grid_axis(f, p[g].y, 1, ty[g], iy);
+    grid_axis(f, p[g].z, 2, tz[g], iz);
+    const I8 index = ix + f.nx * iy + f.nxy * iz;
+    for (int j = 0; j < 8; ++j) c[g][j] = f.data + 3 * std::int64_t(index[j]);
+    wide &= _mm256_movemask_ps(__m256(index < f.wide_limit)) == 0xFF;
+  }
+  if (wide) return interpolate<true, G>(f, c, tx, ty, tz, out);
+  for (int g = 0; g < G; ++g) interpolate<false, 1>(f, &c[g], &tx[g], &ty[g], &tz[g], &out[g]);
 }
 
-// dopri5_lanes<8, /*Extend=*/true> in registers: every stage samples the field continued
-// outward, so every attempt completes. Lanes with dt = 0 compute nothing that is used.
-FC_LANES void dopri5(const FieldView& f, const Lanes3& p, const Lanes3& k1, F8 dt, Lanes3& out, Lanes3& k7, F8& err) {
-  const Lanes3 k2 = sample_nearest_inside(f, p + dt * (0.2f * k1));
-  const Lanes3 k3 = sample_nearest_inside(f, p + dt * ((3.f / 40.f) * k1 + (9.f / 40.f) * k2));
-  const Lanes3 k4 = sample_nearest_inside(f, p + dt * ((44.f / 45.f) * k1 - (56.f / 15.f) * k2 + (32.f / 9.f) * k3));
-  const Lanes3 k5 = sample_nearest_inside(
-      f, p + dt * ((19372.f / 6561.f) * k1 - (25360.f / 2187.f) * k2 + (64448.f / 6561.f) * k3 - (212.f / 729.f) * k4));
-  const Lanes3 k6 = sample_nearest_inside(
-      f, p + dt * ((9017.f / 3168.f) * k1 - (355.f / 33.f) * k2 + (46732.f / 5247.f) * k3 + (49.f / 176.f) * k4 - (5103.f / 18656.f) * k5));
-  out = p + dt * ((35.f / 384.f) * k1 + (500.f / 1113.f) * k3 + (125.f / 192.f) * k4 - (2187.f / 6784.f) * k5 + (11.f / 84.f) * k6);
-  k7 = sample_nearest_inside(f, out);
-  const Lanes3 e = dt * ((71.f / 57600.f) * k1 - (71.f / 16695.f) * k3 + (71.f / 1920.f) * k4 - (17253.f / 339200.f) * k5 +
-                         (22.f / 525.f) * k6 - (1.f / 40.f) * k7);
-  err = F8(_mm256_sqrt_ps(__m256(e.x * e.x + e.y * e.y + e.z * e.z)));  // length3: (x + y) + z
+// dopri5_lanes<8, /*Extend=*/true> in registers for G groups: every stage samples the field
+// continued outward, so every attempt completes. Lanes with dt = 0 compute nothing that is used.
+template <int G>
+FC_LANES void dopri5(const FieldView& f, const Lanes3* p, const Lanes3* k1, const F8* dt, Lanes3* out, Lanes3* k7, F8* err) {
+  Lanes3 q[G], k2[G], k3[G], k4[G], k5[G], k6[G];
+  for (int g = 0; g < G; ++g) q[g] = p[g] + dt[g] * (0.2f * k1[g]);
+  sample_nearest_inside<G>(f, q, k2);
+  for (int g = 0; g < G; ++g) q[g] = p[g] + dt[g] * ((3.f / 40.f) * k1[g] + (9.f / 40.f) * k2[g]);
+  sample_nearest_inside<G>(f, q, k3);
+  for (int g = 0; g < G; ++g) q[g] = p[g] + dt[g] * ((44.f / 45.f) * k1[g] - (56.f / 15.f) * k2[g] + (32.f / 9.f) * k3[g]);
+  sample_nearest_inside<G>(f, q, k4);
+  for (int g = 0; g < G; ++g)
+    q[g] = p[g] + dt[g] * ((19372.f / 6561.f) * k1[g] - (25360.f / 2187.f) * k2[g] + (64448.f / 6561.f) * k3[g] - (212.f / 729.f) * k4[g]);
+  sample_nearest_inside<G>(f, q, k5);
+  for (int g = 0; g < G; ++g)
+    q[g] = p[g] + dt[g] * ((9017.f / 3168.f) * k1[g] - (355.f / 33.f) * k2[g] + (46732.f / 5247.f) * k3[g] + (49.f / 176.f) * k4[g] -
+                           (5103.f / 18656.f) * k5[g]);
+  sample_nearest_inside<G>(f, q, k6);
+  for (int g = 0; g < G; ++g)
+    out[g] = p[g] + dt[g] * ((35.f / 384.f) * k1[g] + (500.f / 1113.f) * k3[g] + (125.f / 192.f) * k4[g] - (2187.f / 6784.f) * k5[g] +
+                             (11.f / 84.f) * k6[g]);
+  sample_nearest_inside<G>(f, out, k7);
+  for (int g = 0; g < G; ++g) {
+    const Lanes3 e = dt[g] * ((71.f / 57600.f) * k1[g] - (71.f / 16695.f) * k3[g] + (71.f / 1920.f) * k4[g] - (17253.f / 339200.f) * k5[g] +
+                              (22.f / 525.f) * k6[g] - (1.f / 40.f) * k7[g]);
+    err[g] = F8(_mm256_sqrt_ps(__m256(e.x * e.x + e.y * e.y + e.z * e.z)));  // length3: (x + y) + z
+  }
 }
 
 FC_LANES F8 splat8(float x) { return F8{} + x; }
@@ -171,70 +179,127 @@ FC_LANES F8 step_factor(float tolerance, F8 err) {
 }
 #undef FC_LANES
 
-template <class T, class Get>
-inline T gather_lanes(Get get) {
-  return T{get(0), get(1), get(2), get(3), get(4), get(5), get(6), get(7)};
+// Eight paths' state across the lanes, kept there between attempts (the ImplicitLane fields the
+// common outcomes change; a lane of no path has busy 0).
+struct LaneBlock {
+  Lanes3 p, v;
+  F8 t, h, max_speed;
+  I8 step, busy;
+};
+
+inline ImplicitLane lane_of(const LaneBlock& b, int j) {
+  ImplicitLane s;
+  s.p = F4{b.p.x[j], b.p.y[j], b.p.z[j], 0.f};
+  s.v = F4{b.v.x[j], b.v.y[j], b.v.z[j], 0.f};
+  s.t = b.t[j], s.h = b.h[j], s.max_speed = b.max_speed[j];
+  s.step = b.step[j];
+  return s;
 }
 
-// advance_lanes<8>, each lane's outcome the same bits: begin_attempt, the attempt and
-// finish_attempt's common outcomes (a rejected step; an accepted one whose path stays in the box,
-// with no surface but faces, within the time limit and not stalled) across the lanes; a lane
-// with any other outcome goes through the per-lane begin_attempt or finish_attempt, which end
-// it or cut its step, from the state it had.
-inline void advance_lanes(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, ImplicitLane* lanes) {
-  F4 p4[8], v4[8];
-  for (int j = 0; j < 8; ++j) p4[j] = lanes[j].p, v4[j] = lanes[j].v;
-  const Lanes3 p = to_lanes(p4), v = to_lanes(v4);
-  const F8 h = gather_lanes<F8>([&](int j) { return lanes[j].h; });
-  const F8 t = gather_lanes<F8>([&](int j) { return lanes[j].t; });
-  const F8 max_speed = gather_lanes<F8>([&](int j) { return lanes[j].max_speed; });
-  const I8 step = gather_lanes<I8>([&](int j) { return lanes[j].step; });
-  const I8 done = gather_lanes<I8>([&](int j) { return lanes[j].done ? -1 : 0; });
+inline void set_lane(LaneBlock& b, int j, const ImplicitLane& s) {
+  b.p.x[j] = s.p[0], b.p.y[j] = s.p[1], b.p.z[j] = s.p[2];
+  b.v.x[j] = s.v[0], b.v.y[j] = s.v[1], b.v.z[j] = s.v[2];
+  b.t[j] = s.t, b.h[j] = s.h, b.max_speed[j] = s.max_speed;
+  b.step[j] = s.step;
+  b.busy[j] = -1;
+}
 
-  // begin_attempt: the lanes it would end go through it.
-  const F8 speed = length3(v);
-  const I8 ends = ~done & ((step >= c.max_steps) | ~(speed <= 3.40282347e38f) | ~(speed > c.min_speed));
-  const I8 live = ~done & ~ends;
-  const F8 new_max_speed = speed > max_speed ? speed : max_speed;
-  float speeds[8];
-  for (int j = 0; j < 8; ++j) {
-    speeds[j] = speed[j];
-    if (ends[j]) begin_attempt(c, lanes[j], speeds[j]);
-    else if (live[j]) lanes[j].max_speed = new_max_speed[j];
-  }
-  const F8 dt = select(live, -h / speed, F8{});
-
+// One attempt's outcome for the lanes the per-lane functions take: those begin_attempt ends
+// (mask `ends`), and those whose outcome is not a common one (`rare`), with what finish_attempt
+// needs of them.
+struct RareLanes {
+  int ends = 0, rare = 0;
   Lanes3 pn, vn;
-  F8 err;
-  dopri5(f, p, v, dt, pn, vn, err);
+  F8 speed, err;
+};
 
-  // finish_attempt's common outcomes.
-  const F8 factor = step_factor(c.tolerance, err);
-  const I8 rejected = (err > c.tolerance) & (h > c.h_min);
-  const Lanes3 ta = dt * v, tb = dt * vn;
-  const I8 stays = inside(f, p + (1.f / 3.f) * ta) & inside(f, pn - (1.f / 3.f) * tb) & inside(f, pn);
-  const F8 t_next = t - dt;
-  const I8 stalled = length3(pn - p) < 0.1f * h;
-  const I8 moves = ~rejected & stays & (c.other_surfaces ? I8{} : ~I8{}) & ~(t_next > c.max_time) & ~stalled;
-  const I8 simple = live & (err <= 3.40282347e38f) & finite3(pn) & (rejected | moves);
-  const F8 h_next = select(rejected, max_glm(h * factor, splat8(c.h_min)), clamp_glm(h * factor, c.h_min, c.h_max));
+// One attempt for each busy lane of G blocks: begin_attempt, the attempt and finish_attempt's
+// common outcomes (a rejected step; an accepted one whose path stays in the box, with no surface
+// but faces, within the time limit and not stalled) across the lanes. The lanes of any other
+// outcome keep the state they had (with their new maximum speed) for the per-lane functions.
+template <int G>
+inline void attempt(const FieldView& f, const ImplicitConfig& c, LaneBlock* b, RareLanes* rare) {
+  Lanes3 p[G], v[G], pn[G], vn[G];
+  F8 dt[G], err[G], speed[G];
+  I8 live[G];
+  for (int g = 0; g < G; ++g) {
+    p[g] = b[g].p, v[g] = b[g].v;
+    speed[g] = length3(v[g]);
+    // begin_attempt: the lanes it would end go through it.
+    const I8 ends = b[g].busy & ((b[g].step >= c.max_steps) | ~(speed[g] <= 3.40282347e38f) | ~(speed[g] > c.min_speed));
+    live[g] = b[g].busy & ~ends;
+    b[g].max_speed = select(live[g] & (speed[g] > b[g].max_speed), speed[g], b[g].max_speed);
+    dt[g] = select(live[g], -b[g].h / speed[g], F8{});
+    rare[g].ends = _mm256_movemask_ps(__m256(ends));
+  }
+  dopri5<G>(f, p, v, dt, pn, vn, err);
+  for (int g = 0; g < G; ++g) {
+    LaneBlock& s = b[g];
+    const F8 factor = step_factor(c.tolerance, err[g]);
+    const I8 rejected = (err[g] > c.tolerance) & (s.h > c.h_min);
+    const Lanes3 ta = dt[g] * v[g], tb = dt[g] * vn[g];
+    const I8 stays = inside(f, p[g] + (1.f / 3.f) * ta) & inside(f, pn[g] - (1.f / 3.f) * tb) & inside(f, pn[g]);
+    const F8 t_next = s.t - dt[g];
+    const I8 stalled = length3(pn[g] - p[g]) < 0.1f * s.h;
+    const I8 moves = ~rejected & stays & (c.other_surfaces ? I8{} : ~I8{}) & ~(t_next > c.max_time) & ~stalled;
+    const I8 common = live[g] & (err[g] <= 3.40282347e38f) & finite3(pn[g]) & (rejected | moves);
+    rare[g].rare = _mm256_movemask_ps(__m256(live[g] & ~common));
+    if (rare[g].rare) rare[g].pn = pn[g], rare[g].vn = vn[g], rare[g].speed = speed[g], rare[g].err = err[g];
+    const F8 h_next = select(rejected, max_glm(s.h * factor, splat8(c.h_min)), clamp_glm(s.h * factor, c.h_min, c.h_max));
+    const I8 moved = common & ~rejected;
+    s.h = select(common, h_next, s.h);
+    s.step -= moved;  // a mask is -1
+    s.t = select(moved, t_next, s.t);
+    s.p = {select(moved, pn[g].x, s.p.x), select(moved, pn[g].y, s.p.y), select(moved, pn[g].z, s.p.z)};
+    s.v = {select(moved, vn[g].x, s.v.x), select(moved, vn[g].y, s.v.y), select(moved, vn[g].z, s.v.z)};
+  }
+}
 
-  F4 pn4[8], vn4[8];
-  from_lanes(pn, pn4);
-  from_lanes(vn, vn4);
-  for (int j = 0; j < 8; ++j) {
-    if (!live[j]) continue;
-    ImplicitLane& s = lanes[j];
-    if (!simple[j]) {
-      finish_attempt(f, c, surfaces, n, s, speeds[j], pn4[j], vn4[j], err[j]);
-      continue;
-    }
-    s.h = h_next[j];
-    if (rejected[j]) continue;
-    ++s.step;
-    s.t = t_next[j];
-    s.p = pn4[j];
-    s.v = vn4[j];
+inline constexpr int kGroups = 2;  // two groups of eight hid most of one group's latency; three gained little more
+
+// The CPU backend's advection of samples [begin, end) of `grid`: kGroups * 8 paths in flight,
+// each lane refilled from the range as its path ends.
+inline void advect_range(const FieldView& f, const ImplicitConfig& c, const TerminationSurface* surfaces, int n, const SampleGrid& grid,
+                         const ImplicitArrays& out, std::int64_t begin, std::int64_t end) {
+  LaneBlock b[kGroups];
+  std::int64_t index[kGroups][8];
+  std::int64_t next = begin;
+  auto refill = [&](int g, int j) {
+    ImplicitLane s;
+    index[g][j] = next_path(f, c, surfaces, n, grid, out, next, end, s);
+    if (index[g][j] >= 0) set_lane(b[g], j, s);
+    else b[g].busy[j] = 0;
+  };
+  for (int g = 0; g < kGroups; ++g) {
+    b[g] = LaneBlock{};
+    for (int j = 0; j < 8; ++j) refill(g, j);
+  }
+  for (;;) {
+    int busy = 0;
+    for (int g = 0; g < kGroups; ++g) busy |= _mm256_movemask_ps(__m256(b[g].busy));
+    if (!busy) return;
+    RareLanes rare[kGroups];
+    attempt<kGroups>(f, c, b, rare);
+    for (int g = 0; g < kGroups; ++g)
+      for (int m = rare[g].ends | rare[g].rare; m; m &= m - 1) {
+        const int j = __builtin_ctz(m);
+        ImplicitLane s = lane_of(b[g], j);
+        if (rare[g].ends >> j & 1) {
+          float speed;
+          begin_attempt(c, s, speed);
+        } else {
+          const Lanes3& pn = rare[g].pn;
+          const Lanes3& vn = rare[g].vn;
+          finish_attempt(f, c, surfaces, n, s, rare[g].speed[j], F4{pn.x[j], pn.y[j], pn.z[j], 0.f}, F4{vn.x[j], vn.y[j], vn.z[j], 0.f},
+                         rare[g].err[j]);
+        }
+        if (!s.done) {
+          set_lane(b[g], j, s);
+          continue;
+        }
+        store_sample(out, index[g][j], s.result);
+        refill(g, j);
+      }
   }
 }
 
