@@ -56,6 +56,7 @@ class ScenePipeline {
   const StageTimes& last_times() const { return times_; }
   // The next scene it builds is numbered after `version` (a scene from the cache came first).
   void start_versions_after(std::uint64_t version) { version_ = std::max(version_, version); }
+  std::uint64_t last_version() const { return version_; }  // of the last scene it numbered
   // The lines the meshes were made from (filtered, with AO), shared with readers such as line
   // picking, which keep them while the pipeline builds the next version.
   std::shared_ptr<const LineSet> lines() const { return lines_; }

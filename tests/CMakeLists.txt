@@ -38,6 +38,7 @@ add_executable(flowcave_tests
   master/test_frame_clock.cpp
   master/test_input.cpp
   master/test_scene_pipeline.cpp
+  master/test_scene_builder.cpp
   master/test_session.cpp
   master/test_field_readers.cpp
   master/test_line_files.cpp

@@ -9,9 +9,10 @@
 
 namespace fc {
 
-SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet)
-    : pipeline_(std::move(pipeline)), backend_(backend), quiet_(quiet) {
+SceneBuilder::SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet, bool ordered)
+    : pipeline_(std::move(pipeline)), backend_(backend), quiet_(quiet), ordered_(ordered) {
   runs_ = pipeline_->runs();
+  first_version_ = pipeline_->last_version();
   thread_ = std::thread([this] { run(); });
 }
 
@@ -28,7 +29,8 @@ SceneBuilder::~SceneBuilder() {
 std::uint64_t SceneBuilder::request(const SceneSpec& spec) {
   std::uint64_t n = 0;
   {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    if (ordered_) idle_.wait(lock, [&] { return !running_ && !pending_; });
     n = ++requests_;
     pending_.emplace(n, spec);
     if (running_) cancel_ = true;  // superseded: stop at the next stage boundary
@@ -75,6 +77,10 @@ void SceneBuilder::run() {
     Result r;
     r.request = request;
     r.spec = std::move(job.second);
+    // Request r's scene is numbered first_version_ + r, whether or not the superseded requests
+    // before it got as far as numbering theirs (that depends on how fast they ran): a session
+    // played back swaps the scene versions it recorded.
+    pipeline_->start_versions_after(first_version_ + request - 1);
     try {
       r.scene = pipeline_->build(r.spec, backend, hooks);
       r.lines = pipeline_->lines();
@@ -88,7 +94,10 @@ void SceneBuilder::run() {
       runs_ = pipeline_->runs();
       times_ = pipeline_->last_times();
       // A cancelled build gives nothing; the newer request is pending.
-      if ((r.scene || !r.error.empty()) && r.request > cancelled_through_) done_ = std::move(r);
+      if ((r.scene || !r.error.empty()) && r.request > cancelled_through_) {
+        if (ordered_) finished_.insert_or_assign(r.request, std::move(r));
+        else done_ = std::move(r);
+      }
     }
     idle_.notify_all();
   }
@@ -100,15 +109,32 @@ void SceneBuilder::cancel() {
   if (running_) cancel_ = true;
   cancelled_through_ = requests_;
   done_.reset();
+  finished_.clear();
 }
 
 std::optional<SceneBuilder::Result> SceneBuilder::take() {
   std::lock_guard lock(mutex_);
+  if (ordered_) {
+    if (finished_.empty()) return std::nullopt;
+    Result r = std::move(std::prev(finished_.end())->second);
+    finished_.clear();
+    return r;
+  }
   std::optional<Result> r = std::move(done_);
   done_.reset();
   if (r && r->request <= cancelled_through_) return std::nullopt;
   // A result older than a pending request is superseded: dropped.
   if (r && pending_ && r->request < pending_->first) return std::nullopt;
+  return r;
+}
+
+std::optional<SceneBuilder::Result> SceneBuilder::take(std::uint64_t request) {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return finished_.count(request) || (!running_ && !pending_); });
+  const auto it = finished_.find(request);
+  if (it == finished_.end()) return std::nullopt;
+  Result r = std::move(it->second);
+  finished_.erase(finished_.begin(), std::next(it));
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -34,7 +35,12 @@ class SceneBuilder {
   // Takes the pipeline over (it must not be used elsewhere while the builder lives). Its
   // backend's CPU threads run at a lower priority than the renderers (nice 10), so the frames drawn while
   // it works keep most of the machine.
-  SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet);
+  //
+  // Ordered (a session played back): every request is built, none is cancelled by a newer one
+  // (a request waits for the build in flight), and each result is kept until it is taken by its
+  // number, so that the frames a recording says drew which build draw the same builds, however
+  // long they take now.
+  SceneBuilder(std::shared_ptr<ScenePipeline> pipeline, BackendOptions backend, bool quiet, bool ordered = false);
   ~SceneBuilder();  // cancels the build in flight and joins the thread
   SceneBuilder(const SceneBuilder&) = delete;
   SceneBuilder& operator=(const SceneBuilder&) = delete;
@@ -55,6 +61,9 @@ class SceneBuilder {
   void cancel();
   // The newest finished build not taken yet (older ones were superseded), if any.
   std::optional<Result> take();
+  // Ordered: request `request`'s build, once it is done (those before it are dropped); none when
+  // no such request is made or built by the time the builder is idle.
+  std::optional<Result> take(std::uint64_t request);
   // Waits until no build is pending or running (playback: a rebuilt scene drawn on its frame).
   void wait_idle();
   // The same, for at most `seconds`; whether it is idle.
@@ -68,14 +77,16 @@ class SceneBuilder {
   void run();
   std::shared_ptr<ScenePipeline> pipeline_;
   BackendOptions backend_;
-  bool quiet_;
+  bool quiet_, ordered_;
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::optional<std::pair<std::uint64_t, SceneSpec>> pending_;
   bool running_ = false, stop_ = false;
   std::atomic<bool> cancel_{false};
   std::uint64_t requests_ = 0, cancelled_through_ = 0;
+  std::uint64_t first_version_ = 0;  // the pipeline's last version when the builder took it over
   std::optional<Result> done_;
+  std::map<std::uint64_t, Result> finished_;  // ordered: by request
   std::vector<BuildProgress> progress_;
   ScenePipeline::Runs runs_;
   ScenePipeline::StageTimes times_;

@@ -1,5 +1,6 @@
 #include "master/session/session.h"
 
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -87,7 +88,8 @@ Session::Session(SessionOptions options, const Display* display, FrameTransport&
   // Rebuilds share the machine with the renderers: by default they take half its cores, so
   // the frames drawn meanwhile stay near their usual time.
   const unsigned build_threads = options_.build_threads ? options_.build_threads : std::max(1u, std::thread::hardware_concurrency() / 2);
-  builder_ = std::make_unique<SceneBuilder>(built.pipeline, BackendOptions{options_.backend.choice, build_threads}, options_.quiet);
+  const bool playback = navigation_ && !navigation_->played_session_events().empty();
+  builder_ = std::make_unique<SceneBuilder>(built.pipeline, BackendOptions{options_.backend.choice, build_threads}, options_.quiet, playback);
 }
 
 Session::~Session() {
@@ -227,6 +229,9 @@ void Session::begin_recording(std::uint64_t frame, double time, float phase) {
     return;
   }
   recording_from_ = frame;
+  // Rebuilds are recorded by their request's number from here: played back, the recording's
+  // first request is number 1 (a rebuild in flight now is requested again by the edit below).
+  recorded_requests_from_ = requests_ - (requested_keys_ != built_keys_ ? 1 : 0);
   if (spec_ != built_spec_) navigation_->record(InputEvent{frame, time, InputSource::Edit, spec_patch(built_spec_, spec_).dump()});
   navigation_->record(InputEvent{frame, time, InputSource::View, view_settings().dump()});
   say("recording to " + path + " from frame " + std::to_string(frame));
@@ -311,13 +316,19 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
   if (!builder_) return;
   // Played back, a rebuilt scene is drawn on the frame it was drawn when recorded, however
   // long the build takes now; live, as soon as it is ready.
+  std::optional<SceneBuilder::Result> r;
   if (navigation_ && !navigation_->played_session_events().empty()) {
     const std::vector<InputEvent>& played = navigation_->played_session_events();
-    bool due_now = false;
+    std::optional<std::uint64_t> due;  // the recorded request (0: one made before the recording)
     for (; next_rebuilt_ < played.size() && played[next_rebuilt_].frame <= frame; ++next_rebuilt_)
-      due_now |= played[next_rebuilt_].source == InputSource::Rebuilt && played[next_rebuilt_].frame == frame;
-    if (!due_now) return;
-    builder_->wait_idle();
+      if (played[next_rebuilt_].source == InputSource::Rebuilt && played[next_rebuilt_].frame == frame)
+        due = std::strtoull(played[next_rebuilt_].data.c_str(), nullptr, 10);
+    if (!due) return;
+    if (*due > 0) r = builder_->take(*due);
+    if (!r) {  // not a request of this playback: the newest build
+      builder_->wait_idle();
+      r = builder_->take();
+    }
   } else if (options_.wait_for_rebuilds) {
     builder_->wait_idle();
   } else if (options_.rebuild_wait > 0.0 && waited_for_ != requests_ && builder_->busy()) {
@@ -326,7 +337,7 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
     waited_for_ = requests_;
     builder_->wait_idle_for(std::min(0.1, options_.rebuild_wait * last_frame_seconds_));
   }
-  std::optional<SceneBuilder::Result> r = builder_->take();
+  if (!r) r = builder_->take();
   if (!r) return;
   if (!r->scene) {
     say("the edited scene could not be built (" + r->error + "); it stays as it was");
@@ -339,7 +350,8 @@ void Session::take_rebuild(std::uint64_t frame, double time) {
   }
   if (r->line_attributes) line_attributes_ = r->line_attributes;
   publish(r->scene, r->lines, r->spec);
-  if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame, time, InputSource::Rebuilt, std::to_string(r->request)});
+  if (navigation_ && navigation_->recording()) navigation_->record(InputEvent{frame, time, InputSource::Rebuilt,
+                                                                        std::to_string(r->request > recorded_requests_from_ ? r->request - recorded_requests_from_ : 0)});
   if (control_) control_->broadcast(nlohmann::json{{"event", "scene"}, {"scene_version", scene_->version}, {"frame", frame}}.dump());
 }
 

@@ -209,6 +209,7 @@ class Session {
   std::int32_t stereo_mode_ = -1;  // -1: the display's
   std::string pending_recording_;   // starts at the top of the next frame
   std::uint64_t recording_from_ = 0;
+  std::uint64_t recorded_requests_from_ = 0;  // the requests made before the recording began
 };
 
 }  // namespace fc
