@@ -366,10 +366,9 @@ ImplicitParams parse_implicit(const json& j, const std::string& path) {
   if (j.contains("max_speed")) p.max_speed = boolean(j["max_speed"], path + "/max_speed");
   if (j.contains("mean") && !j["mean"].is_null()) {
     const std::string at = path + "/mean";
-    if (!j["mean"].is_string()) throw ConfigError(at, "must be a scalar's name: velocity_magnitude, vorticity_magnitude or normalized_helicity");
-    p.mean = j["mean"].get<std::string>();
-    if (std::find_if(std::begin(kPathMeanScalars), std::end(kPathMeanScalars), [&](const char* n) { return p.mean == n; }) == std::end(kPathMeanScalars))
-      throw ConfigError(at, "unknown scalar \"" + p.mean + "\": velocity_magnitude, vorticity_magnitude or normalized_helicity");
+    const char* names = "a scalar's name: velocity_magnitude, vorticity_magnitude, normalized_helicity or a point array of the field file";
+    if (!j["mean"].is_string() || j["mean"].get<std::string>().empty()) throw ConfigError(at, std::string("must be ") + names);
+    p.mean = j["mean"].get<std::string>();  // a file's array is looked for when the field is read
   }
   if (j.contains("density")) p.density = number_in(j["density"], path + "/density", 0.f, 1e6f);
   if (j.contains("inflow")) {

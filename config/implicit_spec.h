@@ -12,8 +12,9 @@
 //              "max_time": 0 (flow time; 0: 4 box diagonals at the field's mean speed), "max_steps": 4000,
 //              "step": 0.5, "min_step": 0.01, "max_step": 8, "tolerance": 0.001  (cells, RK45),
 //              "min_speed": 1e-6, "max_speed": false  (also store the maximum speed along each path),
-//              "mean": "velocity_magnitude" | "vorticity_magnitude" | "normalized_helicity" | null
-//                (also store the time-weighted mean of that scalar of the field along each path),
+//              "mean": "velocity_magnitude" | "vorticity_magnitude" | "normalized_helicity" | ARRAY | null
+//                (also store the time-weighted mean of that scalar along each path: one of the
+//                field's own, or a one-component point array ARRAY of the field file),
 //              "density": 8  (drawing the volume: opacity per unit length of opaque paint; 0: not drawn),
 //              "animation": {"table": "puffs" | "bands" | "saw" | [opacities], "period": 1, "cycles": 1},
 //                (§5.2: opacity over the advection time, moving `cycles` periods downstream per phase cycle)

@@ -92,9 +92,15 @@ struct DetailSpec {
   bool operator==(const DetailSpec&) const = default;
 };
 
-// The scalars whose time-weighted mean along each path a volume can hold (ImplicitParams::mean),
-// named as the line attributes computed from the field are.
+// The scalars of the field itself whose time-weighted mean along each path a volume can hold
+// (ImplicitParams::mean), named as the line attributes computed from the field are; any other
+// name is a point array of the field's file.
 inline constexpr const char* kPathMeanScalars[3] = {"velocity_magnitude", "vorticity_magnitude", "normalized_helicity"};
+inline bool is_field_quantity(const std::string& name) {
+  for (const char* n : kPathMeanScalars)
+    if (name == n) return true;
+  return false;
+}
 
 struct ImplicitParams {
   glm::ivec3 dims{0};            // the sample grid; 0: the field's own grid
@@ -106,9 +112,10 @@ struct ImplicitParams {
   float max_time = 0.f;   // flow time; 0: 4 times the box diagonal over the field's mean speed
   float min_speed = 1e-6f;
   bool max_speed = false;  // also store the maximum speed along each path
-  // Also store the time-weighted mean of a scalar of the field along each path: one of the
-  // field's point quantities (line attributes' names: velocity_magnitude, vorticity_magnitude,
-  // normalized_helicity) on its grid, interpolated trilinearly; "" for none.
+  // Also store the time-weighted mean of a scalar along each path: one of the field's point
+  // quantities (line attributes' names: velocity_magnitude, vorticity_magnitude,
+  // normalized_helicity), or a one-component point array of the field's file (a density); on
+  // the field's grid, interpolated trilinearly; "" for none.
   std::string mean;
   // The inflow textures, at most one per surface (not read by the advection: painting one
   // never recomputes the volume).

@@ -1,5 +1,7 @@
 #include "master/scene_pipeline.h"
 
+#include "config/config_error.h"
+
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -260,8 +262,15 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     implicit_.reset();
     if (s.implicit) {
       const VectorField field = load_field(field_source(s.data));
+      std::vector<float> mean_of;  // a field file's array
+      try {
+        mean_of = load_mean_scalar(field_source(s.data), s.implicit->mean);
+      } catch (const std::exception& e) {
+        throw ConfigError("/implicit/mean", e.what());
+      }
       ProgressBar bar("implicit flow", !hooks.quiet);
-      implicit_ = std::make_shared<const ImplicitVolume>(compute_implicit_flow(field, *s.implicit, backend, stage_progress(hooks, "implicit", bar)));
+      implicit_ = std::make_shared<const ImplicitVolume>(
+          compute_implicit_flow(field, *s.implicit, backend, stage_progress(hooks, "implicit", bar), mean_of));
       ++runs_.implicit;
     }
     keys_.implicit = k.implicit;

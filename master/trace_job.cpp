@@ -63,6 +63,15 @@ VectorField load_field(const FieldSource& s) {
   return f;
 }
 
+std::vector<float> load_mean_scalar(const FieldSource& s, const std::string& name) {
+  if (name.empty() || is_field_quantity(name)) return {};
+  for (const std::string& n : analytic_field_names())
+    if (s.name_or_path == n)
+      throw std::invalid_argument("mean: \"" + name + "\" is not velocity_magnitude, vorticity_magnitude or normalized_helicity, and the built-in " + n +
+                                  " field has no point arrays (a field file's one-component array can be averaged)");
+  return read_field_scalar(s.name_or_path, name);
+}
+
 std::vector<glm::vec3> place_seeds(const SeedSpec& s, const VectorField& field) {
   switch (s.placement) {
     case SeedPlacement::Random: return seed_stratified(s.box.value_or(bounds(field)), s.count, s.random_seed);

@@ -44,6 +44,10 @@ FieldSource field_source(const DataSpec& data);
 SeedSpec seed_spec(const SeedingSpec& seeding);
 
 VectorField load_field(const FieldSource& source);
+// The field file's point array `name` for the implicit flow's mean along paths (std::invalid_argument
+// naming "mean" for a built-in field, InputError naming the file for a missing array); empty for
+// the field's own quantities (is_field_quantity), which the stage computes.
+std::vector<float> load_mean_scalar(const FieldSource& source, const std::string& name);
 std::vector<glm::vec3> place_seeds(const SeedSpec& spec, const VectorField& field);
 
 struct TracedLines {

@@ -107,7 +107,8 @@ ImplicitConfig resolve_implicit(const VectorField& f, const ImplicitParams& p) {
   return c;
 }
 
-ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitParams& params, const Backend& backend, const ProgressFn& progress) {
+ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitParams& params, const Backend& backend, const ProgressFn& progress,
+                                     const std::vector<float>& file_scalar) {
   validate(field, /*allow_non_finite=*/true);
   ImplicitConfig config = resolve_implicit(field, params);
   const SampleGrid grid = implicit_grid(field, params);
@@ -125,7 +126,14 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
   if (params.max_speed) out.max_speed.resize(n);
   std::vector<float> mean_of;  // the scalar on the field's grid
   if (!params.mean.empty()) {
-    mean_of = path_mean_scalar(field, params.mean, backend);
+    if (is_field_quantity(params.mean)) {
+      mean_of = path_mean_scalar(field, params.mean, backend);
+    } else {
+      require(!file_scalar.empty(), "mean: \"" + params.mean + "\" is not velocity_magnitude, vorticity_magnitude or normalized_helicity, and no array of that name came with the field");
+      require(file_scalar.size() == field.samples.size(), "mean: the array \"" + params.mean + "\" has " + std::to_string(file_scalar.size()) +
+                                                              " values for " + std::to_string(field.samples.size()) + " field samples");
+      mean_of = file_scalar;
+    }
     config.mean_of = mean_of.data();
     out.mean_of = params.mean;
     out.mean.resize(n);

@@ -14,8 +14,11 @@
 
 namespace fc {
 
-// Throws std::invalid_argument for bad parameters (naming them) or an invalid field.
-ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitParams& params, const Backend& backend, const ProgressFn& progress = {});
+// Throws std::invalid_argument for bad parameters (naming them) or an invalid field. `mean_of`:
+// the values of the field file's array that params.mean names, one a field sample (the caller
+// reads them: master/io read_field_scalar); unused for the field's own quantities.
+ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitParams& params, const Backend& backend, const ProgressFn& progress = {},
+                                     const std::vector<float>& mean_of = {});
 
 // The parameters in world units, the time limit's default resolved (tests, benchmarks).
 ImplicitConfig resolve_implicit(const VectorField& field, const ImplicitParams& params);

@@ -64,8 +64,9 @@ CommandRun add_implicit_command(CLI::App& app) {
   sub->add_option("--inflow", c.inflow, "termination faces: box (all six, ids 0-5) or a list such as x-,z+ (default: the scene's surfaces, else box)");
   sub->add_option("--max-time", c.max_time, "advection time limit (0: four box diagonals at the field's mean speed)");
   sub->add_flag("--max-speed", c.max_speed, "also store the maximum speed along each path (array max_speed)");
-  sub->add_option("--mean", c.mean, "also store the time-weighted mean of a scalar of the field along each path (array mean_NAME)")
-      ->check(CLI::IsMember({kPathMeanScalars[0], kPathMeanScalars[1], kPathMeanScalars[2]}));
+  sub->add_option("--mean", c.mean,
+                  "also store the time-weighted mean along each path (array mean_NAME) of velocity_magnitude, vorticity_magnitude, "
+                  "normalized_helicity or a one-component point array of the field file");
   add_backend_options(*sub, c.backend);
   sub->add_option("-o,--out", c.out, "output file (.vti)")->capture_default_str();
   sub->add_option("--write-inflow", c.write_inflow, "also write each surface's inflow texture, painted, as DIR/inflow_ID.png (v up)");
@@ -111,11 +112,18 @@ CommandRun add_implicit_command(CLI::App& app) {
       }
     }
     const VectorField f = load_field(field);
+    const std::vector<float> mean_of = [&] {
+      try {
+        return load_mean_scalar(field, params.mean);
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError("--mean", e.what());
+      }
+    }();
     const Backend backend = open_backend(c.backend);
     const SampleGrid grid = implicit_grid(f, params);
     ProgressBar bar("implicit flow of " + std::to_string(grid.dims.x) + "x" + std::to_string(grid.dims.y) + "x" + std::to_string(grid.dims.z) + " samples", !c.quiet);
     const auto t0 = std::chrono::steady_clock::now();
-    const ImplicitVolume vol = compute_implicit_flow(f, params, backend, [&](std::int64_t d, std::int64_t t) { bar.update(d, t); });
+    const ImplicitVolume vol = compute_implicit_flow(f, params, backend, [&](std::int64_t d, std::int64_t t) { bar.update(d, t); }, mean_of);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
     write_implicit_vti(c.out, vol);

@@ -23,6 +23,14 @@ VectorField read_field_file(const std::filesystem::path& path, const FieldReadOp
   throw InputError(path, "unknown vector-field format '" + e + "' (use .vtk, .vti or a .json raw header)");
 }
 
+std::vector<float> read_field_scalar(const std::filesystem::path& path, const std::string& name) {
+  const std::string e = lower_extension(path);
+  if (e == ".vtk") return read_vtk_point_scalar(path, name);
+  if (e == ".vti") return read_vti_point_scalar(path, name);
+  if (e == ".json") throw InputError(path, "a raw field holds one vector array: no point array named '" + name + "' (use a .vti or .vtk file for scalars)");
+  throw InputError(path, "unknown vector-field format '" + e + "' (use .vtk, .vti or a .json raw header)");
+}
+
 void write_field_file(const std::filesystem::path& path, const VectorField& field) {
   const std::string e = lower_extension(path);
   if (e == ".vtk") return write_vtk_structured_points(path, field, VtkEncoding::Binary);

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -233,9 +234,23 @@ ArrayData read_array(const Context& c, const pugi::xml_node& n, std::size_t tupl
 
 }  // namespace
 
-VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
-  const std::string text = read_file(path);
+namespace {
+
+// A file's header, grid and piece, parsed; its arrays are read when asked for. Held where it
+// was made (Context views its text).
+struct VtiDocument {
+  std::string text;
   Context c;
+  pugi::xml_document doc;
+  pugi::xml_node piece;
+  VectorField grid;  // dims, origin and spacing; no samples
+};
+
+std::unique_ptr<VtiDocument> open_vti(const std::filesystem::path& path) {
+  auto out = std::make_unique<VtiDocument>();
+  out->text = read_file(path);
+  const std::string& text = out->text;
+  Context& c = out->c;
   c.path = path;
   c.text = text;
   // Appended raw data is not XML: parse only what precedes it.
@@ -258,7 +273,7 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   } else {
     xml = text;
   }
-  pugi::xml_document doc;
+  pugi::xml_document& doc = out->doc;
   const pugi::xml_parse_result r = doc.load_buffer(xml.data(), xml.size());
   if (!r) throw InputError(path, c.line_of(r.offset), std::string("XML error: ") + r.description());
   const pugi::xml_node file = doc.child("VTKFile");
@@ -280,7 +295,7 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   if (!image) c.fail(file, "no <ImageData> element");
   int whole[6];
   if (!parse_list(image.attribute("WholeExtent").value(), whole, 6)) c.fail(image, "WholeExtent must be six integers");
-  VectorField f;
+  VectorField& f = out->grid;
   float origin[3] = {0, 0, 0}, spacing[3] = {1, 1, 1};
   if (image.attribute("Origin") && !parse_list(image.attribute("Origin").value(), origin, 3)) c.fail(image, "Origin must be three numbers");
   if (image.attribute("Spacing") && !parse_list(image.attribute("Spacing").value(), spacing, 3)) c.fail(image, "Spacing must be three numbers");
@@ -314,7 +329,7 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   const auto pieces = image.children("Piece");
   const std::size_t piece_count = std::size_t(std::distance(pieces.begin(), pieces.end()));
   if (piece_count != 1) c.fail(image, "has " + std::to_string(piece_count) + " pieces; flowcave reads single-piece files");
-  const pugi::xml_node piece = image.child("Piece");
+  const pugi::xml_node piece = out->piece = image.child("Piece");
   int ext[6];
   if (!parse_list(piece.attribute("Extent").value(), ext, 6)) c.fail(piece, "Extent must be six integers");
   for (int k = 0; k < 6; ++k)
@@ -325,7 +340,16 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
     if (parse_list(x.node().attribute("offset").value(), &off, 1)) c.appended_offsets.push_back(off);
   }
   std::sort(c.appended_offsets.begin(), c.appended_offsets.end());
+  return out;
+}
 
+}  // namespace
+
+VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
+  const std::unique_ptr<VtiDocument> d = open_vti(path);
+  const Context& c = d->c;
+  const pugi::xml_node piece = d->piece;
+  VectorField f = d->grid;
   // The named array, else the active vectors, else the first with 3 components; in the
   // point data, else (averaged to the points) in the cell data.
   auto choose = [&](const pugi::xml_node& data, const char* active_attribute, std::string& found) {
@@ -373,6 +397,28 @@ VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& 
   }
   check_samples(path, line, a.name, f, options);
   return f;
+}
+
+std::vector<float> read_vti_point_scalar(const std::filesystem::path& path, const std::string& name) {
+  const std::unique_ptr<VtiDocument> d = open_vti(path);
+  const pugi::xml_node pd = d->piece.child("PointData");
+  pugi::xml_node pick;
+  std::string found;
+  for (pugi::xml_node a : pd.children("DataArray")) {
+    const std::string n = a.attribute("Name").as_string();
+    found += (found.empty() ? "" : ", ") + n + "(" + std::to_string(a.attribute("NumberOfComponents").as_int(1)) + ")";
+    if (n == name && !pick) pick = a;
+  }
+  if (!pick) d->c.fail(pd ? pd : d->piece, "no point array named '" + name + "' (found: " + (found.empty() ? "no point arrays" : found) + ")");
+  if (const int k = pick.attribute("NumberOfComponents").as_int(1); k != 1)
+    d->c.fail(pick, "array '" + name + "' has " + std::to_string(k) + " components; a scalar has 1");
+  const ArrayData a = read_array(d->c, pick, sample_count(d->grid.dims));
+  std::vector<float> out(a.values.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = float(a.values[i]);
+    if (std::isinf(out[i])) d->c.fail(pick, "array '" + name + "' has an infinite value at tuple " + std::to_string(i));
+  }
+  return out;
 }
 
 namespace {

@@ -13,6 +13,9 @@ namespace fc {
 // Throws InputError naming the file (and the XML line where there is one). A file with only
 // cell data has it averaged to the points, and says so in `notes`.
 VectorField read_vti(const std::filesystem::path& path, const FieldReadOptions& options = {}, std::vector<std::string>* notes = nullptr);
+// The one-component point array `name`, one value a sample (x fastest), as floats; NaN is kept
+// (no data there), an infinite value is an error.
+std::vector<float> read_vti_point_scalar(const std::filesystem::path& path, const std::string& name);
 
 enum class VtiFormat { Ascii, Binary, Appended };
 struct VtiWriteOptions {

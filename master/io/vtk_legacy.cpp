@@ -309,14 +309,23 @@ std::uint32_t point_index(TextCursor& c, double v, const std::string& what) {
 
 }  // namespace
 
-VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
+namespace {
+
+// A STRUCTURED_POINTS file's grid (no samples) and every array of its point and cell data.
+struct StructuredPoints {
+  VectorField grid;
+  std::vector<LegacyArray> points, cells;
+};
+
+StructuredPoints parse_structured_points(const std::filesystem::path& path) {
   const std::string text = read_file(path);
   TextCursor c(text, path);
   const Header h = read_header(c);
   if (h.dataset != "STRUCTURED_POINTS") {
     c.fail("dataset is " + h.dataset + "; a vector field must be STRUCTURED_POINTS");
   }
-  VectorField f;
+  StructuredPoints out;
+  VectorField& f = out.grid;
   bool have_dims = false, have_origin = false, have_spacing = false;
   std::size_t point_count = 0;
   std::string next;
@@ -352,7 +361,8 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
   if (!have_dims) c.fail("no DIMENSIONS before the data");
   if (!have_origin) f.origin = glm::vec3(0.f);
   if (!have_spacing) f.spacing = glm::vec3(1.f);
-  std::vector<LegacyArray> point_arrays, cell_arrays;
+  std::vector<LegacyArray>& point_arrays = out.points;
+  std::vector<LegacyArray>& cell_arrays = out.cells;
   const std::size_t cells = sample_count(f.dims - 1);
   bool have_cell_data = false;
   while (!next.empty()) {
@@ -371,6 +381,17 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
     }
   }
   if (point_count == 0 && !have_cell_data) c.fail("no POINT_DATA section");
+  return out;
+}
+
+}  // namespace
+
+VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options, std::vector<std::string>* notes) {
+  const StructuredPoints parsed = parse_structured_points(path);
+  const std::vector<LegacyArray>& point_arrays = parsed.points;
+  const std::vector<LegacyArray>& cell_arrays = parsed.cells;
+  VectorField f = parsed.grid;
+  const std::size_t cells = sample_count(f.dims - 1);
   // The named array, else the VECTORS, else the first with 3 components.
   auto choose = [&](const std::vector<LegacyArray>& arrays) -> const LegacyArray* {
     for (const auto& a : arrays)
@@ -404,6 +425,19 @@ VectorField read_vtk_structured_points(const std::filesystem::path& path, const 
   }
   check_samples(path, a.line, a.name, f, options);
   return f;
+}
+
+std::vector<float> read_vtk_point_scalar(const std::filesystem::path& path, const std::string& name) {
+  const StructuredPoints parsed = parse_structured_points(path);
+  for (const LegacyArray& a : parsed.points) {
+    if (a.name != name) continue;
+    if (a.components != 1) throw InputError(path, a.line, "array '" + name + "' has " + std::to_string(a.components) + " components; a scalar has 1");
+    for (std::size_t i = 0; i < a.values.size(); ++i)
+      if (std::isinf(a.values[i])) throw InputError(path, a.line, "array '" + name + "' has an infinite value at tuple " + std::to_string(i));
+    return a.values;
+  }
+  const std::string cell_list = parsed.cells.empty() ? "" : "; cell arrays: " + describe(parsed.cells);
+  throw InputError(path, "no point array named '" + name + "' (found: " + describe(parsed.points) + cell_list + ")");
 }
 
 LineSet read_vtk_polydata(const std::filesystem::path& path) {

@@ -24,6 +24,10 @@ struct FieldReadOptions {
 VectorField read_vtk_structured_points(const std::filesystem::path& path, const FieldReadOptions& options = {},
                                        std::vector<std::string>* notes = nullptr);
 
+// The one-component point array `name` of a STRUCTURED_POINTS file, one value a sample (x
+// fastest); NaN is kept (no data there), an infinite value is an error.
+std::vector<float> read_vtk_point_scalar(const std::filesystem::path& path, const std::string& name);
+
 // Point data arrays become vertex attributes (3-component ones named normals/ribbon_normal
 // become LineSet::normals, others one attribute per component: name_x, name_y, name_z); cell
 // data on LINES becomes line attributes.

@@ -342,18 +342,34 @@ TEST(ImplicitFlow, TheMeanOfAScalarIsItsTimeAverageAlongThePath) {
   EXPECT_GT(ended, 0u);
   EXPECT_GT(not_ended, 0u);  // circles inside the box run to the time limit
 
-  // Without a mean, none is stored; an unknown scalar is refused by name.
+  // A field file's array: a density rho = x along the same paths, x = e^t - 2, has the mean
+  // (e^T - 1 - 2 T) / T = (1 + x) / ln(2 + x) - 2 (-1 on the face itself).
+  ImplicitParams density = p;
+  density.mean = "density";
+  std::vector<float> rho(linear.samples.size());
+  for (std::size_t i = 0; i < rho.size(); ++i) rho[i] = linear.origin.x + linear.spacing.x * float(i % 17);
+  const ImplicitVolume dense = compute_implicit_flow(linear, density, cpu(), {}, rho);
+  EXPECT_EQ(dense.mean_of, "density");
+  for (std::size_t i = 0; i < dense.samples(); ++i) {
+    const float x = dense.position(i).x;
+    EXPECT_NEAR(dense.mean[i], x == -1.f ? -1.f : (1.f + x) / std::log(2.f + x) - 2.f, 4e-4f) << x;
+  }
+
+  // Without a mean, none is stored; an array that did not come, or not one a sample, is refused.
   ImplicitParams no_mean = p;
   no_mean.mean.clear();
   EXPECT_TRUE(compute_implicit_flow(linear, no_mean, cpu()).mean.empty());
-  ImplicitParams density = p;
-  density.mean = "density";
-  try {
-    compute_implicit_flow(linear, density, cpu());
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "implicit flow: mean: unknown scalar \"density\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
-  }
+  auto error_of = [&](const std::vector<float>& values) {
+    try {
+      compute_implicit_flow(linear, density, cpu(), {}, values);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of({}),
+            "implicit flow: mean: \"density\" is not velocity_magnitude, vorticity_magnitude or normalized_helicity, and no array of that name came with the field");
+  EXPECT_EQ(error_of(std::vector<float>(5, 1.f)), "implicit flow: mean: the array \"density\" has 5 values for 425 field samples");
 }
 
 TEST(ImplicitFlow, BadParametersAreRefusedByName) {

@@ -87,5 +87,47 @@ TEST(VtkFixtures, ArrayCanBeChosenByName) {
   expect_fixture_field(read_field_file(test::data_file("field_legacy_binary.vtk"), o));
 }
 
+// A field file's one-component point array, for the implicit flow's mean along paths: VTK's
+// fixtures hold "pressure" = 7 beside the velocity; every encoding of .vti gives the values
+// written; a wrong name lists the arrays, a vector array and a raw field are refused.
+TEST(FieldScalars, APointArrayIsReadByName) {
+  for (const char* name : {"field_legacy_ascii.vtk", "field_legacy_binary.vtk", "field_ascii.vti", "field_binary.vti",
+                           "field_binary_zlib.vti", "field_appended_zlib64.vti", "field_appended_raw.vti"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(read_field_scalar(test::data_file(name), "pressure"), std::vector<float>(24, 7.f));
+    auto error_of = [&](const char* array) {
+      try {
+        read_field_scalar(test::data_file(name), array);
+      } catch (const std::runtime_error& e) {
+        return std::string(e.what());
+      }
+      return std::string("no error");
+    };
+    EXPECT_NE(error_of("density").find("no point array named 'density' (found: "), std::string::npos) << error_of("density");
+    EXPECT_NE(error_of("density").find("pressure"), std::string::npos);
+    EXPECT_NE(error_of("velocity").find("array 'velocity' has 3 components; a scalar has 1"), std::string::npos) << error_of("velocity");
+  }
+  const auto dir = test::scratch_dir();
+  const VectorField f = odd_field();
+  std::vector<float> density(f.samples.size());
+  for (std::size_t i = 0; i < density.size(); ++i) density[i] = 0.1f * float(i) - 1.3f;
+  for (VtiFormat format : {VtiFormat::Ascii, VtiFormat::Binary, VtiFormat::Appended}) {
+    VtiWriteOptions o;
+    o.format = format;
+    write_vti_arrays(dir / "scalar.vti", {f.dims, f.origin, f.spacing},
+                     {{"velocity", VtiType::Float32, 3, f.samples.data(), f.samples.size() * sizeof(glm::vec3)},
+                      {"density", VtiType::Float32, 1, density.data(), density.size() * sizeof(float)}},
+                     o);
+    EXPECT_EQ(read_field_scalar(dir / "scalar.vti", "density"), density);
+  }
+  write_raw_field(dir / "raw.json", f);
+  try {
+    read_field_scalar(dir / "raw.json", "density");
+    FAIL() << "a raw field gave a scalar";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a raw field holds one vector array"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace fc

@@ -308,5 +308,30 @@ TEST(ScenePipeline, TheVolumesLookIsRenderOnlyAndReadsImageFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// The mean along paths of a field file's array is read with the field; a name the field has no
+// array of is refused at /implicit/mean, the file and the arrays it has named.
+TEST(ScenePipeline, TheMeanOfAFieldFilesArrayIsReadWithTheField) {
+  const Backend backend = Backend::cpu(1);
+  const std::string field = test::data_file("field_ascii.vti").string();
+  const SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"data": {"field": ")" + field + R"("}, "seeding": {"count": 0},
+      "implicit": {"surfaces": [{"box": true}], "mean": "pressure"}})"));
+  ScenePipeline p;
+  ASSERT_TRUE(p.build(s, backend));
+  ASSERT_TRUE(p.implicit_volume());
+  EXPECT_EQ(p.implicit_volume()->mean_of, "pressure");
+  ASSERT_EQ(p.implicit_volume()->mean.size(), 24u);
+  for (float m : p.implicit_volume()->mean) EXPECT_NEAR(m, 7.f, 1e-5f);  // pressure is 7 everywhere
+  for (const auto& [data, error] : {std::pair{R"({"field": ")" + field + R"("})", std::string("field_ascii.vti:5: no point array named 'density' (found: pressure(1), velocity(3))")},
+                                    std::pair{std::string(R"({"field": "uniform", "dims": 5})"), std::string("the built-in uniform field has no point arrays")}}) {
+    try {
+      p.build(patched(s, (R"({"implicit": {"mean": "density"}, "data": )" + data + "}").c_str()), backend);
+      FAIL() << "no error for " << data;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path, "/implicit/mean");
+      EXPECT_NE(e.message.find(error), std::string::npos) << e.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fc
