@@ -1,13 +1,12 @@
 #include "master/scene_pipeline.h"
 
-#include "config/config_error.h"
-
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "config/config_error.h"
 #include "core/line_filter.h"
 #include "gpu/ao/line_ao.h"
 #include "gpu/attributes/curve_attributes.h"

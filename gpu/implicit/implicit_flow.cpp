@@ -47,7 +47,7 @@ void check_surface(const TerminationSurface& m, std::size_t k) {
 
 std::vector<float> path_mean_scalar(const VectorField& field, const std::string& name, const Backend& backend) {
   const int which = int(std::find(std::begin(kPathMeanScalars), std::end(kPathMeanScalars), name) - std::begin(kPathMeanScalars));
-  require(which < 3, "mean: unknown scalar \"" + name + "\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
+  require(which < int(std::size(kPathMeanScalars)), "mean: unknown scalar \"" + name + "\" (velocity_magnitude, vorticity_magnitude or normalized_helicity)");
   const VectorField curl = curl_field(field, backend);
   const FieldView f = view(field), w = view(curl);
   const std::size_t nx = std::size_t(field.dims.x), ny = std::size_t(field.dims.y);

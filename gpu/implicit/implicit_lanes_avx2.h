@@ -148,6 +148,7 @@ FC_LANES void dopri5(const FieldView& f, const Lanes3* p, const Lanes3* k1, cons
 
 FC_LANES F8 splat8(float x) { return F8{} + x; }
 FC_LANES F8 select(I8 m, F8 a, F8 b) { return m ? a : b; }
+FC_LANES Lanes3 select(I8 m, const Lanes3& a, const Lanes3& b) { return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)}; }
 // glm's max and min (x < y ? y : x, y < x ? y : x), as the per-lane code uses them.
 FC_LANES F8 max_glm(F8 x, F8 y) { return x < y ? y : x; }
 FC_LANES F8 min_glm(F8 x, F8 y) { return y < x ? y : x; }
@@ -250,8 +251,8 @@ inline void attempt(const FieldView& f, const ImplicitConfig& c, LaneBlock* b, R
     s.h = select(common, h_next, s.h);
     s.step -= moved;  // a mask is -1
     s.t = select(moved, t_next, s.t);
-    s.p = {select(moved, pn[g].x, s.p.x), select(moved, pn[g].y, s.p.y), select(moved, pn[g].z, s.p.z)};
-    s.v = {select(moved, vn[g].x, s.v.x), select(moved, vn[g].y, s.v.y), select(moved, vn[g].z, s.v.z)};
+    s.p = select(moved, pn[g], s.p);
+    s.v = select(moved, vn[g], s.v);
   }
 }
 
