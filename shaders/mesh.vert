@@ -27,9 +27,15 @@ out vec3 v_world;
 out vec3 v_normal;
 out float v_value;        // colour attribute: transfer function colour and opacity
 out float v_glyph_value;  // glyph attribute: the distance table layer
-out vec3 v_glyph_position;  // (position - centre) / radius: interpolated directly, it keeps its precision
-out vec3 v_frame_normal;
-out vec3 v_frame_binormal;
+// Volumetric opacity's inputs in the glyph plane (volumetric.glsl): the vertex's glyph
+// coordinates (position - centre) / radius along the frame normal and binormal, and the view
+// ray (position - eye, not normalized) in the frame (normal, binormal, tangent). Both are
+// linear in the position, so where the frame is the same at a triangle's corners they
+// interpolate to the fragment's own; between rings of different frames they differ from
+// projecting onto an interpolated frame by second-order terms. Projected here, once per
+// vertex, the fragments save the frame's varyings and its orthonormalization.
+out vec2 v_glyph_plane;
+out vec3 v_frame_ray;
 out float v_radius;
 out float v_opacity;
 // +1 where the provoking vertex's normal faces the eye, else -1: which side of a triangle is
@@ -64,12 +70,15 @@ void main() {
   vec3 w = to_eye * to_eye;
   v_occlusion = w.x * (to_eye.x >= 0.0 ? e.x : e.y) + w.y * (to_eye.y >= 0.0 ? e.z : e.w) + w.z * (to_eye.z >= 0.0 ? d.z : d.w);
 #endif
-  v_glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
+  vec3 glyph_position = a.w > 0.0 ? (in_position - a.xyz) / a.w : vec3(0.0);
+  vec3 frame_normal = normalize(b.xyz);
+  vec3 frame_binormal = normalize(c.xyz - dot(c.xyz, frame_normal) * frame_normal);
+  vec3 ray = u_orthographic ? u_view_dir : position - u_eye;
+  v_glyph_plane = vec2(dot(glyph_position, frame_normal), dot(glyph_position, frame_binormal));
+  v_frame_ray = vec3(dot(ray, frame_normal), dot(ray, frame_binormal), dot(ray, cross(frame_normal, frame_binormal)));
   v_radius = a.w * width;
-  v_frame_normal = b.xyz;
   v_glyph_value = b.w;
   v_value = (d.x - u_value_window.x) / (u_value_window.y - u_value_window.x);
-  v_frame_binormal = c.xyz;
   v_opacity = c.w;
   // Vertices snap to 1/64 pixel of the whole image, in the whole image's window coordinates:
   // a tile (its window of that image) then rasterizes exactly as the whole does, whatever

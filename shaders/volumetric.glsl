@@ -1,5 +1,6 @@
 // Per-fragment opacity of a transparent tube: the volumetric traveled distance (§4.2, mirrors
-// core/volumetric_opacity.h) when u_sigma > 0, else the constant u_alpha; times the
+// core/volumetric_opacity.h, with the point and the ray put in the tube's frame at the
+// vertices: glyph_plane_inputs) when u_sigma > 0, else the constant u_alpha; times the
 // longitudinal opacity kernel (§3.4, per ring) and the transfer function's opacity at the
 // fragment's value (focus + context). Needs the mesh.vert outputs, shading.glsl's PI and pulse.glsl.
 in vec3 v_world;
@@ -8,9 +9,8 @@ in float v_value;
 in float v_contour;
 flat in float v_facing;
 in float v_glyph_value;
-in vec3 v_glyph_position;
-in vec3 v_frame_normal;
-in vec3 v_frame_binormal;
+in vec2 v_glyph_plane;  // mesh.vert: the glyph-plane coordinates and the view ray in the frame
+in vec3 v_frame_ray;
 in float v_radius;
 in float v_opacity;
 #if FC_AO
@@ -120,9 +120,6 @@ void load_exact_inputs() {
 #else
 void load_exact_inputs() {}
 #define F_WORLD v_world
-#define F_GLYPH_POSITION v_glyph_position
-#define F_FRAME_NORMAL v_frame_normal
-#define F_FRAME_BINORMAL v_frame_binormal
 #define F_VALUE v_value
 #define F_GLYPH_VALUE v_glyph_value
 #define F_RADIUS v_radius
@@ -204,19 +201,33 @@ float modulated(float alpha) {
   return alpha * F_OPACITY * pulse * by_value;
 }
 
+// The fragment in the glyph plane (o: glyph coordinates along the frame normal and binormal)
+// and the view ray in the tube's frame (normal, binormal, tangent): per fragment from the
+// exact point in exact mode, else as mesh.vert projected them at the corners.
+void glyph_plane_inputs(vec3 ray, out vec2 o, out vec3 frame_ray) {
+#if FC_EXACT && EXACT_INPUTS
+  vec3 nrm = normalize(exact_inputs.frame_normal);
+  vec3 bin = normalize(exact_inputs.frame_binormal - dot(exact_inputs.frame_binormal, nrm) * nrm);
+  vec3 rel = exact_inputs.glyph_position;  // centre and position are close: their difference, not each, is interpolated
+  o = vec2(dot(rel, nrm), dot(rel, bin));
+  frame_ray = vec3(dot(ray, nrm), dot(ray, bin), dot(ray, cross(nrm, bin)));
+#else
+  o = v_glyph_plane;
+  frame_ray = v_frame_ray;
+#endif
+}
+
 float fragment_alpha(vec3 ray) {
   if (cut_off(F_WORLD, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
   if (!(u_sigma > 0.0)) return modulated(u_alpha);
-  vec3 nrm = normalize(F_FRAME_NORMAL);
-  vec3 bin = normalize(F_FRAME_BINORMAL - dot(F_FRAME_BINORMAL, nrm) * nrm);
-  vec3 tangent = cross(nrm, bin);
-  vec3 across = ray - dot(ray, tangent) * tangent;
-  float sin_angle = length(across);
+  vec2 o;
+  vec3 frame_ray;
+  glyph_plane_inputs(ray, o, frame_ray);
+  // The ray less its part along the tangent is (x, y) in the frame (the ray's length cancels).
+  float sin_angle = length(frame_ray.xy) * inversesqrt(dot(frame_ray, frame_ray));
   float inv_sin = sin_angle > 1.0 / MAX_INV_SIN ? 1.0 / sin_angle : MAX_INV_SIN;
   if (!(sin_angle > 0.0)) return -1.0;
-  vec3 rel = F_GLYPH_POSITION;  // centre and position are close: their difference, not each, is interpolated
-  vec2 o = vec2(dot(rel, nrm), dot(rel, bin));
-  vec2 d = normalize(vec2(dot(across, nrm), dot(across, bin)));
+  vec2 d = normalize(frame_ray.xy);
   float b = dot(o, d), c = dot(o, o) - u_table_radius * u_table_radius;
   float disc = b * b - c;
   if (!(disc > 0.0)) return -1.0;

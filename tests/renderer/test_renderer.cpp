@@ -175,6 +175,41 @@ TEST(VolumetricOpacity, ObliqueViewDividesBySine) {
   EXPECT_NEAR(img.at(32, 32).a, 1.f - std::exp(-1.f * 4.f * 0.2f), 5e-3f);
 }
 
+// Close up in perspective, each pixel's ray meets the tube at its own angle, and a segment
+// (a unit long) spans very different distances from the eye: every pixel's alpha is still Beer's
+// law over that ray's own chord through the cylinder (mesh.vert projects position - eye into
+// the frame per vertex, which interpolates to each fragment's ray; a normalized ray would not).
+TEST(VolumetricOpacity, PerspectiveRaysTakeTheirOwnChords) {
+  FC_REQUIRE_GL();
+  const Backend backend = Backend::cpu(1);
+  const float sigma = 2.f, R = 0.2f;
+  const auto r = renderer_for(straight_tube(2.f, make_circle(128), R), transparent(1.f, sigma),
+                              build_distance_table(make_circle(128), 256, backend));
+  const int size = 129;
+  View v = orthographic(size, size);
+  v.background = {0, 0, 0, 0};
+  v.transparency = View::Transparency::Blended;
+  v.eye = {0.f, 0.f, 1.2f};
+  v.view = glm::lookAt(v.eye, glm::vec3(0), glm::vec3(0, 1, 0));
+  v.projection = glm::perspective(glm::radians(90.f), 1.f, 0.1f, 10.f);
+  const Image img = r->render(v);
+  int checked = 0;
+  for (int row = 0; row < size; row += 4)
+    for (int col = 0; col < size; col += 4) {
+      const glm::vec3 ray = glm::normalize(glm::vec3(2.f * (float(col) + 0.5f) / float(size) - 1.f, 1.f - 2.f * (float(row) + 0.5f) / float(size), -1.f));
+      // (e + t ray) meets y^2 + z^2 = R^2: A t^2 + B t + C = 0, the chord is sqrt(B^2 - 4 A C) / A.
+      const float A = ray.y * ray.y + ray.z * ray.z, B = 2.f * v.eye.z * ray.z, C = v.eye.z * v.eye.z - R * R;
+      const float disc = B * B - 4.f * A * C;
+      // The ray's closest approach to the axis within 0.9 R (the 128-gon is not quite the
+      // circle at the silhouette), well inside the tube's ends.
+      const float t_mid = -B / (2.f * A), closest_squared = C + R * R - B * B / (4.f * A);
+      if (!(disc > 0.f) || std::abs(v.eye.x + t_mid * ray.x) > 1.6f || closest_squared > 0.81f * R * R) continue;
+      const float expect = 1.f - std::exp(-sigma * std::sqrt(disc) / A);
+      EXPECT_NEAR(img.at(col, row).a, expect, 0.01f) << "pixel " << col << ", " << row;
+      ++checked;
+    }
+  EXPECT_GT(checked, 50);
+}
 
 TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
   FC_REQUIRE_GL();
