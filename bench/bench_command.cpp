@@ -52,6 +52,7 @@ struct BenchRender {
   int line_seeds = 1000, line_steps = 300;  // the dense-lines rows: traced both ways
   std::string halo = "invisible";
   bool exact_mode = false;  // every frame in exact mode, as wall tiles draw (View::exact)
+  float alpha = 0.f;        // > 0: the tubes' constant opacity (VTK's peer draws 0.5), else volumetric
 };
 
 struct BenchExtrude {
@@ -157,6 +158,8 @@ CommandRun add_bench_command(CLI::App& app) {
   render->add_option("--halo", rb->halo, "dense-lines rows: none, invisible, opaque or colored")
       ->capture_default_str()->check(CLI::IsMember({"none", "invisible", "opaque", "colored"}));
   render->add_option("--write-mesh", rb->write_mesh, "also write the mesh as VTK (for bench/peers/vtk_render.py)");
+  render->add_option("--alpha", rb->alpha, "a constant opacity for the tubes, as VTK's peer draws them (0.5), instead of the volumetric one (sigma 150)")
+      ->check(CLI::Range(0.f, 1.f));
   render->add_flag("--exact-mode", rb->exact_mode, "draw in exact mode, as the tiles of a wall are drawn (bit for bit their part of the whole wall)");
   const CommandRun channels = add_bench_channels_command(*bench), broadcast = add_bench_broadcast_command(*bench),
                    ao = add_bench_ao_command(*bench), input = add_bench_input_command(*bench), edits = add_bench_edits_command(*bench),
@@ -173,6 +176,7 @@ CommandRun add_bench_command(CLI::App& app) {
       const VectorField field = tornado_field(glm::ivec3(64));
       const LineSet lines = traced_lines(field, rb->seeds, rb->max_steps, Direction::Forward, backend);
       Surface tubes = tube_surface(lines, rb->radius, backend);
+      if (rb->alpha > 0.f) tubes.material.sigma = 0.f, tubes.material.alpha = rb->alpha;
       if (!rb->write_mesh.empty()) write_vtk_mesh(rb->write_mesh, tubes.mesh, VtkEncoding::Binary);
       const auto context = HeadlessContext::create();
       View v = framing_view(bounds_of(tubes.mesh), rb->width, rb->height);
@@ -208,6 +212,7 @@ CommandRun add_bench_command(CLI::App& app) {
         });
         nlohmann::json row{{"bench", "render"}, {"mode", m.name}, {"width", rb->width}, {"height", rb->height}, {"triangles", triangles},
                            {"median_ms", wall.first * 1e3}, {"min_ms", wall.second * 1e3}, {"gpu_ms", gpu}, {"exact_mode", v.exact},
+                           {"opacity", rb->alpha > 0.f ? nlohmann::json(rb->alpha) : nlohmann::json("volumetric")},
                            {"renderer", context->info().renderer}};
         if (m.transparency != View::Transparency::Opaque && m.transparency != View::Transparency::Exact) {
           const auto [rmse, worst] = image_error(renderer.render(v), reference);

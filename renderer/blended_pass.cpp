@@ -11,9 +11,7 @@ void draw_blended_pass(const PassInputs& in) {
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  const GLuint prog = in.programs.get({"mesh.vert", "mesh_volumetric.frag"}, in.frame.features);
-  set_frame_uniforms(prog, in.frame);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(prog, in.frame.exact, BackFaces::Culled);
+  draw_transparent_surfaces(in, "mesh_volumetric.frag", in.frame.features);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 3));
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);

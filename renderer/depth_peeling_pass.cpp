@@ -13,7 +13,6 @@ void draw_depth_peeling(const PassInputs& in) {
   const TimedPass timed(in.timer, Pass::Peeling);
   FrameTargets& t = in.targets;
   t.ensure_peeling();
-  const GLuint peel = in.programs.get({"mesh.vert", "peel.frag"}, in.frame.features);
   const GLuint copy = in.programs.get({"fullscreen.vert", "copy_texture.frag"});
   const float zero[4] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
@@ -35,17 +34,17 @@ void draw_depth_peeling(const PassInputs& in) {
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
-    set_frame_uniforms(peel, in.frame);
     glBindTextureUnit(unit::kPreviousDepth, previous.get());
     glBindTextureUnit(unit::kOpaqueDepth, t.depth.get());
-    glUniform1i(glGetUniformLocation(peel, "u_previous_depth"), unit::kPreviousDepth);
-    glUniform1i(glGetUniformLocation(peel, "u_opaque_depth"), unit::kOpaqueDepth);
+    auto depth_samplers = [](GLuint prog) {
+      glUniform1i(glGetUniformLocation(prog, "u_previous_depth"), unit::kPreviousDepth);
+      glUniform1i(glGetUniformLocation(prog, "u_opaque_depth"), unit::kOpaqueDepth);
+    };
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
-    for (const SurfaceBuffers* s : in.transparent) s->draw(peel, in.frame.exact, BackFaces::Culled);
+    draw_transparent_surfaces(in, "peel.frag", in.frame.features, depth_samplers);
     if (!in.transparent_lines.empty()) {
       const GLuint lines = use_line_program(in, 4);
-      glUniform1i(glGetUniformLocation(lines, "u_previous_depth"), unit::kPreviousDepth);
-      glUniform1i(glGetUniformLocation(lines, "u_opaque_depth"), unit::kOpaqueDepth);
+      depth_samplers(lines);
       draw_transparent_lines(in, lines);
     }
     glEndQuery(GL_ANY_SAMPLES_PASSED);

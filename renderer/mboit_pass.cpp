@@ -22,8 +22,6 @@ void draw_mboit_passes(const PassInputs& in) {
   FrameTargets& t = in.targets;
   t.ensure_mboit();
   const std::string defines = moment_defines(in.view) + "\n" + in.frame.features;
-  const GLuint moments = in.programs.get({"mesh.vert", "mboit_moments.frag"}, defines);
-  const GLuint resolve = in.programs.get({"mesh.vert", "mboit_resolve.frag"}, defines);
   const GLuint composite = in.programs.get({"fullscreen.vert", "mboit_composite.frag"});
   const float zero[4] = {0, 0, 0, 0};
   auto time = [&](Pass p) {
@@ -37,8 +35,7 @@ void draw_mboit_passes(const PassInputs& in) {
   glNamedFramebufferDrawBuffers(t.moment_fbo.get(), extra ? 3 : 2, targets);
   glBindFramebuffer(GL_FRAMEBUFFER, t.moment_fbo.get());
   for (int i = 0; i < (extra ? 3 : 2); ++i) glClearNamedFramebufferfv(t.moment_fbo.get(), GL_COLOR, i, zero);
-  set_frame_uniforms(moments, in.frame);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(moments, in.frame.exact, BackFaces::Culled);
+  draw_transparent_surfaces(in, "mboit_moments.frag", defines);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 1, moment_defines(in.view)));
   if (in.volume) {  // its samples add their moments as fragments do
     glNamedFramebufferDrawBuffers(t.moment_color_fbo.get(), extra ? 3 : 2, targets);
@@ -52,7 +49,6 @@ void draw_mboit_passes(const PassInputs& in) {
   time(Pass::Resolve);
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glClearNamedFramebufferfv(t.accum_fbo.get(), GL_COLOR, 0, zero);
-  set_frame_uniforms(resolve, in.frame);
   glBindTextureUnit(unit::kMomentB0, t.b0.get());
   glBindTextureUnit(unit::kMoments, t.b.get());
   glBindTextureUnit(unit::kMomentsExtra, t.b_extra.get());
@@ -61,8 +57,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glUniform1i(glGetUniformLocation(prog, "u_b"), unit::kMoments);
     glUniform1i(glGetUniformLocation(prog, "u_b_extra"), unit::kMomentsExtra);
   };
-  moment_samplers(resolve);
-  for (const SurfaceBuffers* s : in.transparent) s->draw(resolve, in.frame.exact, BackFaces::Culled);
+  draw_transparent_surfaces(in, "mboit_resolve.frag", defines, moment_samplers);
   if (!in.transparent_lines.empty()) {
     const GLuint lines = use_line_program(in, 2, moment_defines(in.view));
     moment_samplers(lines);

@@ -60,6 +60,22 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   }
 }
 
+void draw_transparent_surfaces(const PassInputs& in, std::string_view frag, const std::string& defines,
+                               const std::function<void(GLuint)>& prepare) {
+  GLuint variants[2] = {0, 0};  // constant, volumetric
+  for (const SurfaceBuffers* s : in.transparent) {
+    const bool volumetric = s->material.sigma > 0.f;
+    GLuint& prog = variants[volumetric];
+    if (!prog) {
+      prog = in.programs.get({"mesh.vert", frag}, defines + "\n#define FC_VOLUMETRIC " + (volumetric ? "1" : "0") + "\n");
+      set_frame_uniforms(prog, in.frame);
+      if (prepare) prepare(prog);
+    }
+    glUseProgram(prog);
+    s->draw(prog, in.frame.exact, BackFaces::Culled);
+  }
+}
+
 bool writes_opaque_depth(const PassInputs& in) {
   if (!in.opaque.empty() || !in.opaque_lines.empty() || in.view.panel_texture) return true;
   for (const LineBuffers* l : in.transparent_lines)

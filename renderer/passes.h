@@ -3,6 +3,7 @@
 // normals, depth), their outlines, then the transparent surfaces and lines by the view's
 // technique, composited over the opaque image. Each pass is a function over the frame's targets and the uploaded surfaces.
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,13 @@ void draw_room_panel(const PassInputs& in);
 // of closed meshes only (each view ray meets a tube's front surface once, and that fragment
 // carries the whole chord); open ones (ribbon strips, stream surfaces) show both sides.
 void begin_transparent_geometry(const PassInputs& in);
+
+// The transparent surfaces, in their order, with mesh.vert and `frag` compiled with `defines`:
+// a surface of constant opacity takes the variant without the volumetric one (FC_VOLUMETRIC 0;
+// llvmpipe runs both sides of a branch on a uniform, so the constant opacity paid for both).
+// Each variant is made current with the frame uniforms, then `prepare` sets its own uniforms.
+void draw_transparent_surfaces(const PassInputs& in, std::string_view frag, const std::string& defines,
+                               const std::function<void(GLuint)>& prepare = {});
 
 // Illuminated lines (shaders/line.frag) in a pass: `pass` is its LINE_PASS, `defines` the
 // pass's own (moment count). The program is made current with the frame uniforms set.

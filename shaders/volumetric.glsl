@@ -34,6 +34,10 @@ uniform sampler1D u_opacity_map;     // transfer-function opacity over the value
 #if FC_AO
 uniform sampler1D u_ao_opacity_map;  // opacity over the line AO (density peeling)
 #endif
+// The renderer compiles a variant per opacity model (renderer/passes.h draw_transparent_surfaces).
+#ifndef FC_VOLUMETRIC
+#define FC_VOLUMETRIC 1
+#endif
 #ifndef FC_DEPTH_OPACITY
 #define FC_DEPTH_OPACITY 0
 #endif
@@ -219,6 +223,9 @@ void glyph_plane_inputs(vec3 ray, out vec2 o, out vec3 frame_ray) {
 
 float fragment_alpha(vec3 ray) {
   if (cut_off(F_WORLD, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
+#if !FC_VOLUMETRIC
+  return modulated(u_alpha);
+#else
   if (!(u_sigma > 0.0)) return modulated(u_alpha);
   vec2 o;
   vec3 frame_ray;
@@ -237,6 +244,7 @@ float fragment_alpha(vec3 ray) {
   float layer = texture(u_layer_of_value, clamp(F_GLYPH_VALUE, 0.0, 1.0)).r;
   float in_plane = texture(u_distance, vec3((psi_in + PI) / (2.0 * PI), (psi_out + PI) / (2.0 * PI), layer)).r;
   return modulated(1.0 - exp(-u_sigma * in_plane * F_RADIUS * inv_sin));
+#endif
 }
 
 vec3 fragment_color(vec3 ray) {

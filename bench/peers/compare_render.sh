@@ -6,12 +6,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=${RUNS:-5}
+opacity=()
+if [ -n "${ALPHA:-}" ]; then opacity=(--alpha "$ALPHA"); fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ -n "${ONLY:-}" ]; then
-  ours=$(for mode in opaque mboit4; do build/master/flowcave bench render --runs "$runs" --only "$mode" --write-mesh "$tmp/mesh.vtk"; done)
+  ours=$(for mode in opaque mboit4; do build/master/flowcave bench render --runs "$runs" --only "$mode" "${opacity[@]}" --write-mesh "$tmp/mesh.vtk"; done)
 else
-  ours=$(build/master/flowcave bench render --runs "$runs" --write-mesh "$tmp/mesh.vtk")
+  ours=$(build/master/flowcave bench render --runs "$runs" "${opacity[@]}" --write-mesh "$tmp/mesh.vtk")
 fi
 peer=$(xvfb-run -a -s "-screen 0 1920x1080x24" /usr/bin/python3 bench/peers/vtk_render.py "$tmp/mesh.vtk" --runs "$runs")
 echo "$ours"

@@ -211,6 +211,37 @@ TEST(VolumetricOpacity, PerspectiveRaysTakeTheirOwnChords) {
   EXPECT_GT(checked, 50);
 }
 
+// Surfaces of constant and of volumetric opacity in one frame are drawn by two program variants
+// (FC_VOLUMETRIC): whichever comes first, each keeps its own opacity in every transparency mode.
+TEST(VolumetricOpacity, ConstantAndVolumetricSurfacesShareAFrame) {
+  FC_REQUIRE_GL();
+  const Backend backend = Backend::cpu(1);
+  const float sigma = 2.f, R = 0.2f, alpha = 0.5f;
+  Mesh behind = square();  // y in [-0.5, 0.5], under the tube's middle
+  for (glm::vec3& p : behind.positions) p.z = -0.5f;
+  const Surface tube{straight_tube(2.f, make_circle(128), R), build_distance_table(make_circle(128), 256, backend), transparent(1.f, sigma)};
+  const Surface plane{behind, {}, transparent(alpha)};
+  const float tube_alpha = 1.f - std::exp(-sigma * 2.f * R);  // through the axis: the chord is 2R
+  View v = orthographic(129, 129);  // pixel 64 is the middle
+  v.background = {0, 0, 0, 0};
+  for (bool tube_first : {true, false}) {
+    Scene scene;
+    scene.version = 1;
+    scene.surfaces = tube_first ? std::vector<Surface>{tube, plane} : std::vector<Surface>{plane, tube};
+    Renderer r;
+    r.set_scene(std::make_shared<const Scene>(std::move(scene)));
+    for (View::Transparency t : {View::Transparency::Blended, View::Transparency::Mboit, View::Transparency::Exact}) {
+      v.transparency = t;
+      const Image img = r.render(v);
+      const std::string what = std::string(tube_first ? "tube first" : "plane first") + ", technique " + std::to_string(int(t));
+      EXPECT_NEAR(img.at(64, 64).a, 1.f - (1.f - tube_alpha) * (1.f - alpha), 2e-3f) << what;  // both
+      EXPECT_NEAR(img.at(64, 42).a, alpha, 1e-4f) << what;                                        // y = 0.34: the plane alone
+      EXPECT_NEAR(img.at(100, 64).a, tube_alpha, 2e-3f) << what;                                 // x = 0.56: the tube alone
+      EXPECT_EQ(img.at(64, 10).a, 0.f) << what;                                                  // y = 0.84: neither
+    }
+  }
+}
+
 TEST(Mboit, LayerStackMatchesTheSortedCompositeAndIgnoresOrder) {
   FC_REQUIRE_GL();
   View v = orthographic(32, 32);
