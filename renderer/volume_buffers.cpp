@@ -84,7 +84,8 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
         }
         f[2 * i + 1] = mixed ? 1 : 0;
       }
-  b.surface = texture_3d(GL_RG8UI, GL_RG_INTEGER, GL_UNSIGNED_BYTE, v.dims, f.data(), GL_NEAREST);
+  b.surface_mixed = std::move(f);
+  b.upload_surface_layers();
   const std::vector<std::uint16_t> u = filled(v, v.u), w = filled(v, v.v);
   std::vector<std::uint16_t> uv(2 * n);
   for (std::size_t i = 0; i < n; ++i) uv[2 * i] = u[i], uv[2 * i + 1] = w[i];
@@ -106,6 +107,7 @@ void VolumeBuffers::set_look(const std::vector<SceneStyle::Inflow>& inflow, cons
   for (const SceneStyle::Inflow& f : inflow) w = std::max(w, f.texture.width), h = std::max(h, f.texture.height);
   GlTexture array = GlTexture::create_texture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(array.get(), 1, GL_RGBA8, w, h, GLsizei(inflow.size()));
+  const std::array<std::uint8_t, 256> layers_before = layer_of_surface;
   layer_of_surface.fill(0);
   for (std::size_t k = 0; k < inflow.size(); ++k) {
     const InflowTexture& t = inflow[k].texture;
@@ -114,13 +116,20 @@ void VolumeBuffers::set_look(const std::vector<SceneStyle::Inflow>& inflow, cons
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) texels[std::size_t(j) * std::size_t(w) + std::size_t(i)] = t.at(i * t.width / w, j * t.height / h);
     glTextureSubImage3D(array.get(), 0, 0, 0, GLint(k), w, h, 1, GL_RGBA, GL_FLOAT, texels.data());
-    layer_of_surface[inflow[k].surface] = GLint(k + 1);
+    layer_of_surface[inflow[k].surface] = std::uint8_t(k + 1);
   }
+  if (layer_of_surface != layers_before) upload_surface_layers();
   glTextureParameteri(array.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(array.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(array.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(array.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   inflow_array = std::move(array);
+}
+
+void VolumeBuffers::upload_surface_layers() {
+  std::vector<std::uint8_t> texels = surface_mixed;
+  for (std::size_t i = 0; i < texels.size(); i += 2) texels[i] = layer_of_surface[texels[i]];
+  surface_layer = texture_3d(GL_RG8UI, GL_RG_INTEGER, GL_UNSIGNED_BYTE, dims, texels.data(), GL_NEAREST);
 }
 
 void VolumeBuffers::upload_tables() {

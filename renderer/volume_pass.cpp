@@ -77,13 +77,10 @@ GLuint use_volume_program(const PassInputs& in, const char* fragment, const std:
   glUniform1f(glGetUniformLocation(prog, "u_age"), release_age(look, phase));
   glUniform2fv(glGetUniformLocation(prog, "u_detail_tiles"), 1, glm::value_ptr(look.detail_tiles));
   sampler(prog, "u_opaque_depth", unit::kOpaqueDepth, in.targets.depth.get());
-  sampler(prog, "u_surface", unit::kVolumeSurface, v.surface.get());
+  sampler(prog, "u_surface_layer", unit::kVolumeSurface, v.surface_layer.get());
   sampler(prog, "u_uv", unit::kVolumeUv, v.uv.get());
   sampler(prog, "u_time", unit::kVolumeTime, v.time.get());
   sampler(prog, "u_inflow", unit::kInflow, v.inflow_array.get());
-  // A uniform array, not a texture: one lookup per sample fewer on the march's hot path; four
-  // to a vector, so 256 uniform components however a driver pads arrays of scalars.
-  glUniform4iv(glGetUniformLocation(prog, "u_layer_of_surface"), GLsizei(v.layer_of_surface.size() / 4), v.layer_of_surface.data());
   sampler(prog, "u_tables", unit::kVolumeTables, v.tables.get());
   sampler(prog, "u_detail", unit::kVolumeDetail, detail ? v.detail.get() : 0);
   glDisable(GL_DEPTH_TEST);

@@ -13,11 +13,10 @@ uniform vec3 u_view_dir;
 uniform bool u_orthographic;
 uniform vec2 u_viewport_size;  // of the whole image, its guard band and clip margin included
 uniform vec2 u_pixel_origin;   // where this target's pixel (0, 0) lies in it (whole pixels)
-uniform usampler3D u_surface;  // f (255 where no surface), and whether a neighbour has another f
+uniform usampler3D u_surface_layer;  // the inflow layer + 1 of f (0: none), and whether a neighbour has another f
 uniform sampler3D u_uv;
 uniform sampler3D u_time;
 uniform sampler2DArray u_inflow;
-uniform ivec4 u_layer_of_surface[64];  // per f, four to an entry: 0 none (always for f 255), else layer + 1
 uniform sampler1DArray u_tables;        // opacity over t: layer 0 the paint's, 1 the detail's
 uniform sampler2D u_detail;
 uniform vec3 u_box_lo, u_box_hi;
@@ -86,15 +85,15 @@ vec3 texture_coordinate(vec3 p) { return p * u_tc_scale + u_tc_offset; }
 // world size of the pixel there: the detail texture's level of detail follows it.
 vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
   vec3 tc = texture_coordinate(p);
-  ivec3 nearest = clamp(ivec3(tc * u_dims), ivec3(0), ivec3(u_dims) - 1);  // the sample whose texel holds p
-  uvec2 f = texelFetch(u_surface, nearest, 0).rg;
-  int layer = u_layer_of_surface[f.r >> 2u][f.r & 3u];
+  vec3 nearest = clamp(floor(tc * u_dims), vec3(0.0), u_dims - 1.0);  // the sample whose texel holds p
+  uvec2 f = textureLod(u_surface_layer, tc, 0.0).rg;  // nearest: the texel of `nearest`
+  int layer = int(f.r);
   if (layer == 0) return vec4(0.0);
   // Where the samples about it came from different surfaces, filtering would mix their
   // parameterizations: the nearest sample's (u, v) and t instead, filtered at its texel's
   // centre, so that either way it is one lookup and no branch (a CPU rasterizer runs both
   // sides of one).
-  vec3 at = f.g != 0u ? (vec3(nearest) + 0.5) / u_dims : tc;
+  vec3 at = f.g != 0u ? (nearest + 0.5) / u_dims : tc;
   vec2 uv = textureLod(u_uv, at, 0.0).rg;
   vec4 paint = textureLod(u_inflow, vec3(uv, float(layer - 1)), 0.0);
 #if DETAIL_MODE != 2

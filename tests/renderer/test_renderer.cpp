@@ -759,6 +759,41 @@ TEST(Renderer, AVolumeSeenAlongAUniformFlowIsItsInflowTexture) {
   EXPECT_NEAR(r.render(v).at(16, 48).r, paint.r * (1.f - std::exp(-1.f)), 0.03f);
 }
 
+// The renderer keeps each sample's inflow layer in its volume texture: when a style gives another
+// surface a texture, the layers change (here z-'s goes from 1 to 2) and every sample shows its
+// own surface's paint. The flow (1, 0, 1) seen along -z: at x = 0.5 the samples above z = x
+// came from the face x- (half a unit of them, in front), those below from z- (1.5 units).
+TEST(Renderer, AVolumesSurfacesKeepTheirPaintWhenTheLayersChange) {
+  FC_REQUIRE_GL();
+  const VectorField field = uniform_field({17, 17, 17}, {1.f, 0.f, 1.f});
+  ImplicitParams p;
+  p.surfaces = {TerminationSurface{SurfaceKind::Face, 0, 0}, TerminationSurface{SurfaceKind::Face, 4, 4}};
+  Scene scene = single_surface_scene(Mesh{});
+  scene.implicit = compute_implicit_flow(field, p, Backend::cpu(2));
+  Renderer r;
+  r.set_scene(std::make_shared<const Scene>(scene));
+  SceneStyle style = style_of(scene, RenderStyle{}, 2);
+  style.volume_look.density = 1.f;
+  const SceneStyle::Inflow red{4, inflow_pattern("solid", 8, 8, {1.f, 0.f, 0.f, 1.f})}, green{0, inflow_pattern("solid", 8, 8, {0.f, 1.f, 0.f, 1.f})};
+  View v = orthographic(64, 64);
+  v.background = {0.f, 0.f, 0.f, 1.f};
+  auto pixel = [&](std::vector<SceneStyle::Inflow> inflow) {
+    style.inflow = std::move(inflow);
+    ++style.version;
+    r.set_style(style);
+    return r.render(v).at(48, 32);  // x = 0.52, y = 0
+  };
+  const float below = 1.f - std::exp(-1.5f), above = 1.f - std::exp(-0.5f);
+  for (int round = 0; round < 2; ++round) {
+    SCOPED_TRACE(round);
+    const glm::vec4 red_only = pixel({red});
+    EXPECT_NEAR(red_only.r, below, 0.05f);
+    EXPECT_NEAR(red_only.g, 0.f, 1e-6f);
+    const glm::vec4 both = pixel({green, red});
+    EXPECT_NEAR(both.g, above, 0.05f);
+    EXPECT_NEAR(both.r, (1.f - above) * below, 0.05f);
+  }
+}
 
 // A uniform flow along +z through [-1, 1]^3 with one inflow face, z-, painted by `texture`, and
 // a renderer holding it with `mesh` as the one surface.
