@@ -85,15 +85,16 @@ vec3 texture_coordinate(vec3 p) { return p * u_tc_scale + u_tc_offset; }
 // world size of the pixel there: the detail texture's level of detail follows it.
 vec4 volume_paint(VolumeRay r, vec3 p, float footprint) {
   vec3 tc = texture_coordinate(p);
-  vec3 nearest = clamp(floor(tc * u_dims), vec3(0.0), u_dims - 1.0);  // the sample whose texel holds p
-  uvec2 f = textureLod(u_surface_layer, tc, 0.0).rg;  // nearest: the texel of `nearest`
+  uvec2 f = textureLod(u_surface_layer, tc, 0.0).rg;  // nearest: the sample whose texel holds p
   int layer = int(f.r);
   if (layer == 0) return vec4(0.0);
   // Where the samples about it came from different surfaces, filtering would mix their
   // parameterizations: the nearest sample's (u, v) and t instead, filtered at its texel's
   // centre, so that either way it is one lookup and no branch (a CPU rasterizer runs both
   // sides of one).
-  vec3 at = f.g != 0u ? (nearest + 0.5) / u_dims : tc;
+  // (Inside the box tc x dims is in [0.5, dims - 0.5]: its floor is that sample's index, and
+  // 1 / u_dims is hoisted out of the march, a division per sample is not.)
+  vec3 at = f.g != 0u ? (floor(tc * u_dims) + 0.5) * (1.0 / u_dims) : tc;
   vec2 uv = textureLod(u_uv, at, 0.0).rg;
   vec4 paint = textureLod(u_inflow, vec3(uv, float(layer - 1)), 0.0);
 #if DETAIL_MODE != 2
