@@ -127,7 +127,6 @@ void LineBuffers::draw(GLuint prog, bool halo, float scene_radius, const glm::ve
   glUniform1i(glGetUniformLocation(prog, "u_world_width"), style.world_width);
   glUniform1f(glGetUniformLocation(prog, "u_width_scale"), halo ? style.halo_ratio : 1.f);
   glUniform1f(glGetUniformLocation(prog, "u_depth_push"), halo ? style.halo_depth * scene_radius : 0.f);
-  glUniform1i(glGetUniformLocation(prog, "u_halo"), halo);
   const bool strips = halo && exact;
   glUniform1i(glGetUniformLocation(prog, "u_halo_strips"), strips);
   glUniform4fv(glGetUniformLocation(prog, "u_halo_color"), 1, glm::value_ptr(halo_color));

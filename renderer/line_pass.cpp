@@ -18,13 +18,14 @@ GLuint use_line_program(const PassInputs& in, int pass, const std::string& defin
 }
 
 void draw_line_halos(const PassInputs& in) {
-  GLuint prog = 0;
   std::optional<TimedPass> timed;
   for (const auto* list : {&in.opaque_lines, &in.transparent_lines})
     for (const LineBuffers* l : *list) {
       if (!l->has_halo()) continue;
-      if (!prog) timed.emplace(in.timer, Pass::Halos), prog = use_line_program(in, 0);
+      if (!timed) timed.emplace(in.timer, Pass::Halos);
+      // Its own variant: an invisible halo writes depth alone, a visible one its colour unshaded.
       const bool invisible = l->style.halo == HaloMode::Invisible;
+      const GLuint prog = use_line_program(in, 0, invisible ? "#define LINE_HALO 2" : "#define LINE_HALO 1");
       if (invisible) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       l->draw(prog, true, in.scene_radius, in.view.background, in.frame.exact);
       if (invisible) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

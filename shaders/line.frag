@@ -1,11 +1,17 @@
 #version 450 core
 // Illuminated lines, one program per pass (LINE_PASS): 0 opaque, 1 MBOIT moments, 2 MBOIT
-// resolve, 3 blended, 4 depth peeling; halos are drawn by pass 0 (invisible ones with colour writes off). Shading is looked up in
+// resolve, 3 blended, 4 depth peeling; halos are drawn by pass 0 with LINE_HALO 1 (their colour,
+// unshaded) or 2 (invisible: depth alone, colour writes off). Shading is looked up in
 // the texture-encoded Phong model (core/illuminated_lines.h) by s = L.T and t = V.T; the
 // colour comes from the transfer function over the colour value (or the depth), the opacity
 // from the opacity map over the opacity value.
 #include "shading.glsl"
 #include "pulse.glsl"
+// Compiled in (renderer/line_pass.cpp), so a halo's fragments skip the line's shading: llvmpipe
+// runs both sides of a branch on a uniform.
+#ifndef LINE_HALO
+#define LINE_HALO 0
+#endif
 #if LINE_PASS == 1 || LINE_PASS == 2
 #include "moment_oit.glsl"
 #endif
@@ -27,7 +33,6 @@ uniform float u_ambient;
 uniform sampler1D u_transfer;
 uniform sampler1D u_opacity_map;
 uniform float u_alpha;
-uniform bool u_halo;              // drawing the halo strip: its colour, the line's opacity
 uniform bool u_halo_strips;       // the halo as the two strips beside the line (exact mode)
 uniform vec4 u_halo_color;       // opaque halos: the background, its alpha included
 uniform float u_width_scale;     // the halo ratio while drawing halos
@@ -72,7 +77,9 @@ vec2 line_light(vec3 t, vec3 v, vec3 l) {
 }
 
 vec3 line_color() {
-  if (u_halo) return u_halo_color.rgb;
+#if LINE_HALO
+  return u_halo_color.rgb;
+#endif
   vec3 t = normalize(v_tangent);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   vec3 base = texture(u_transfer, color_input(v_color_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
@@ -108,13 +115,16 @@ float line_alpha() {
 
 void main() {
   // A halo is the ring around its line: inside, the line itself is drawn (or seen through).
-  if (u_halo && !u_halo_strips && abs(v_side) * u_width_scale < 1.0) discard;
+#if LINE_HALO
+  if (!u_halo_strips && abs(v_side) * u_width_scale < 1.0) discard;
+#endif
 #if LINE_PASS == 0
   if (cut_off(v_world, u_eye, u_view_dir)) discard;
   if (!pulse_width() && line_pulse() <= 0.0) discard;  // a dash: opaque lines (and their halos) are there or not
+#if LINE_HALO == 2
+  return;  // an invisible halo: its depth alone (the pass writes no colour)
 #endif
-#if LINE_PASS == 0
-  out_color = vec4(line_color(), u_halo ? u_halo_color.a : 1.0);
+  out_color = vec4(line_color(), LINE_HALO != 0 ? u_halo_color.a : 1.0);
   // The outline pass reads a normal: the one facing the viewer most, across the line.
   vec3 t = normalize(v_tangent);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
