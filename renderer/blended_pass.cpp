@@ -11,7 +11,7 @@ void draw_blended_pass(const PassInputs& in) {
   glNamedFramebufferDrawBuffer(in.targets.fbo.get(), GL_COLOR_ATTACHMENT0);
   begin_transparent_geometry(in);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  draw_transparent_surfaces(in, "mesh_volumetric.frag", in.frame.features);
+  draw_surfaces(in, in.transparent, "mesh_volumetric.frag", in.frame.features, BackFaces::Culled);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 3));
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);

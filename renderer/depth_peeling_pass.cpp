@@ -41,7 +41,7 @@ void draw_depth_peeling(const PassInputs& in) {
       glUniform1i(glGetUniformLocation(prog, "u_opaque_depth"), unit::kOpaqueDepth);
     };
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query);
-    draw_transparent_surfaces(in, "peel.frag", in.frame.features, depth_samplers);
+    draw_surfaces(in, in.transparent, "peel.frag", in.frame.features, BackFaces::Culled, depth_samplers);
     if (!in.transparent_lines.empty()) {
       const GLuint lines = use_line_program(in, 4);
       depth_samplers(lines);

@@ -35,7 +35,7 @@ void draw_mboit_passes(const PassInputs& in) {
   glNamedFramebufferDrawBuffers(t.moment_fbo.get(), extra ? 3 : 2, targets);
   glBindFramebuffer(GL_FRAMEBUFFER, t.moment_fbo.get());
   for (int i = 0; i < (extra ? 3 : 2); ++i) glClearNamedFramebufferfv(t.moment_fbo.get(), GL_COLOR, i, zero);
-  draw_transparent_surfaces(in, "mboit_moments.frag", defines);
+  draw_surfaces(in, in.transparent, "mboit_moments.frag", defines, BackFaces::Culled);
   if (!in.transparent_lines.empty()) draw_transparent_lines(in, use_line_program(in, 1, moment_defines(in.view)));
   if (in.volume) {  // its samples add their moments as fragments do
     glNamedFramebufferDrawBuffers(t.moment_color_fbo.get(), extra ? 3 : 2, targets);
@@ -57,7 +57,7 @@ void draw_mboit_passes(const PassInputs& in) {
     glUniform1i(glGetUniformLocation(prog, "u_b"), unit::kMoments);
     glUniform1i(glGetUniformLocation(prog, "u_b_extra"), unit::kMomentsExtra);
   };
-  draw_transparent_surfaces(in, "mboit_resolve.frag", defines, moment_samplers);
+  draw_surfaces(in, in.transparent, "mboit_resolve.frag", defines, BackFaces::Culled, moment_samplers);
   if (!in.transparent_lines.empty()) {
     const GLuint lines = use_line_program(in, 2, moment_defines(in.view));
     moment_samplers(lines);

@@ -19,9 +19,7 @@ void draw_opaque_pass(const PassInputs& in) {
   draw_line_halos(in);
   if (!in.opaque.empty()) {
     const TimedPass timed(in.timer, Pass::Opaque);
-    const GLuint prog = in.programs.get({"mesh.vert", "mesh.frag"}, in.frame.features);
-    set_frame_uniforms(prog, in.frame);
-    for (const SurfaceBuffers* s : in.opaque) s->draw(prog, in.frame.exact, BackFaces::CulledWhereHidden);
+    draw_surfaces(in, in.opaque, "mesh.frag", in.frame.features, BackFaces::CulledWhereHidden);
     glDisable(GL_CULL_FACE);
   }
   draw_opaque_lines(in);

@@ -60,19 +60,21 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   }
 }
 
-void draw_transparent_surfaces(const PassInputs& in, std::string_view frag, const std::string& defines,
-                               const std::function<void(GLuint)>& prepare) {
-  GLuint variants[2] = {0, 0};  // constant, volumetric
-  for (const SurfaceBuffers* s : in.transparent) {
-    const bool volumetric = s->material.sigma > 0.f;
-    GLuint& prog = variants[volumetric];
+void draw_surfaces(const PassInputs& in, const std::vector<const SurfaceBuffers*>& surfaces, std::string_view frag,
+                   const std::string& defines, BackFaces backs, const std::function<void(GLuint)>& prepare) {
+  GLuint variants[4] = {0, 0, 0, 0};  // by volumetric and striped
+  for (const SurfaceBuffers* s : surfaces) {
+    const Material& m = s->material;
+    const bool volumetric = m.sigma > 0.f, striped = (s->textures.stripes && m.stripes > 0) || m.time_stripes > 0;
+    GLuint& prog = variants[2 * int(volumetric) + int(striped)];
     if (!prog) {
-      prog = in.programs.get({"mesh.vert", frag}, defines + "\n#define FC_VOLUMETRIC " + (volumetric ? "1" : "0") + "\n");
+      prog = in.programs.get({"mesh.vert", frag}, defines + "\n#define FC_VOLUMETRIC " + (volumetric ? "1" : "0") + "\n#define FC_STRIPES " +
+                                                      (striped ? "1" : "0") + "\n");
       set_frame_uniforms(prog, in.frame);
       if (prepare) prepare(prog);
     }
     glUseProgram(prog);
-    s->draw(prog, in.frame.exact, BackFaces::Culled);
+    s->draw(prog, in.frame.exact, backs);
   }
 }
 

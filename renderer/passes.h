@@ -85,12 +85,13 @@ void draw_room_panel(const PassInputs& in);
 // carries the whole chord); open ones (ribbon strips, stream surfaces) show both sides.
 void begin_transparent_geometry(const PassInputs& in);
 
-// The transparent surfaces, in their order, with mesh.vert and `frag` compiled with `defines`:
-// a surface of constant opacity takes the variant without the volumetric one (FC_VOLUMETRIC 0;
-// llvmpipe runs both sides of a branch on a uniform, so the constant opacity paid for both).
-// Each variant is made current with the frame uniforms, then `prepare` sets its own uniforms.
-void draw_transparent_surfaces(const PassInputs& in, std::string_view frag, const std::string& defines,
-                               const std::function<void(GLuint)>& prepare = {});
+// `surfaces`, in their order, with mesh.vert and `frag` under `defines`, each by the program
+// variant its material needs: without the volumetric opacity (FC_VOLUMETRIC 0) for a constant
+// one, without stripes (FC_STRIPES 0) where it has none. llvmpipe runs both sides of a branch on
+// a uniform, so a feature a surface does not use is compiled out instead. Each variant is made
+// current with the frame uniforms, then `prepare` sets its own uniforms.
+void draw_surfaces(const PassInputs& in, const std::vector<const SurfaceBuffers*>& surfaces, std::string_view frag,
+                   const std::string& defines, BackFaces backs, const std::function<void(GLuint)>& prepare = {});
 
 // Illuminated lines (shaders/line.frag) in a pass: `pass` is its LINE_PASS, `defines` the
 // pass's own (moment count). The program is made current with the frame uniforms set.

@@ -9,9 +9,15 @@ uniform float u_stripe_width;
 uniform float u_stripe_phase;
 uniform sampler1D u_stripe_texture;
 
+// Compiled in per material (renderer/passes.h draw_surfaces): 0 where it has no stripes.
+#ifndef FC_STRIPES
+#define FC_STRIPES 1
+#endif
+
 // How dark the stripes make this fragment: 0 none, 1 on a line.
 float stripe_darkness(float contour, float time) {
   float dark = 0.0;
+#if FC_STRIPES
   if (u_stripes > 0) dark = texture(u_stripe_texture, contour).r;
   if (u_time_stripes > 0) {
     float x = time * float(u_time_stripes) - u_stripe_phase;
@@ -19,6 +25,7 @@ float stripe_darkness(float contour, float time) {
     float d = fract(x);
     dark = max(dark, smoothstep(0.0, w, d) * (1.0 - smoothstep(u_stripe_width, u_stripe_width + w, d)));
   }
+#endif
   return dark;
 }
 

@@ -34,7 +34,7 @@ uniform sampler1D u_opacity_map;     // transfer-function opacity over the value
 #if FC_AO
 uniform sampler1D u_ao_opacity_map;  // opacity over the line AO (density peeling)
 #endif
-// The renderer compiles a variant per opacity model (renderer/passes.h draw_transparent_surfaces).
+// The renderer compiles a variant per opacity model (renderer/passes.h draw_surfaces).
 #ifndef FC_VOLUMETRIC
 #define FC_VOLUMETRIC 1
 #endif
