@@ -79,7 +79,7 @@ vec2 line_light(vec3 t, vec3 v, vec3 l) {
 vec3 line_color() {
 #if LINE_HALO
   return u_halo_color.rgb;
-#endif
+#else
   vec3 t = normalize(v_tangent);
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   vec3 base = texture(u_transfer, color_input(v_color_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
@@ -95,6 +95,7 @@ vec3 line_color() {
     c += ((k.r - u_ambient) * base + k.g) * u_light_radiance[i] / d2;
   }
   return occluded(c, v_occlusion);
+#endif
 }
 
 // -1: cut off (not there at all).
