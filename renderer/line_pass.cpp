@@ -19,13 +19,16 @@ GLuint use_line_program(const PassInputs& in, int pass, const std::string& defin
 
 void draw_line_halos(const PassInputs& in) {
   std::optional<TimedPass> timed;
+  GLuint variants[2] = {0, 0};  // visible, invisible
   for (const auto* list : {&in.opaque_lines, &in.transparent_lines})
     for (const LineBuffers* l : *list) {
       if (!l->has_halo()) continue;
       if (!timed) timed.emplace(in.timer, Pass::Halos);
       // Its own variant: an invisible halo writes depth alone, a visible one its colour unshaded.
       const bool invisible = l->style.halo == HaloMode::Invisible;
-      const GLuint prog = use_line_program(in, 0, invisible ? "#define LINE_HALO 2" : "#define LINE_HALO 1");
+      GLuint& prog = variants[invisible];
+      if (!prog) prog = use_line_program(in, 0, invisible ? "#define LINE_HALO 2" : "#define LINE_HALO 1");
+      glUseProgram(prog);
       if (invisible) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       l->draw(prog, true, in.scene_radius, in.view.background, in.frame.exact);
       if (invisible) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

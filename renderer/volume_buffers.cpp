@@ -84,8 +84,7 @@ VolumeBuffers VolumeBuffers::upload(const ImplicitVolume& v) {
         }
         f[2 * i + 1] = mixed ? 1 : 0;
       }
-  b.surface_mixed = std::move(f);
-  b.upload_surface_layers();
+  b.surface_mixed = std::move(f);  // surface_layer is made by set_look, once the layers are known
   const std::vector<std::uint16_t> u = filled(v, v.u), w = filled(v, v.v);
   std::vector<std::uint16_t> uv(2 * n);
   for (std::size_t i = 0; i < n; ++i) uv[2 * i] = u[i], uv[2 * i + 1] = w[i];
@@ -118,7 +117,7 @@ void VolumeBuffers::set_look(const std::vector<SceneStyle::Inflow>& inflow, cons
     glTextureSubImage3D(array.get(), 0, 0, 0, GLint(k), w, h, 1, GL_RGBA, GL_FLOAT, texels.data());
     layer_of_surface[inflow[k].surface] = std::uint8_t(k + 1);
   }
-  if (layer_of_surface != layers_before) upload_surface_layers();
+  if (layer_of_surface != layers_before || !surface_layer) upload_surface_layers();
   glTextureParameteri(array.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(array.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(array.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
