@@ -48,9 +48,8 @@ void set_frame_uniforms(GLuint prog, const FrameUniforms& f) {
   glUniform1i(glGetUniformLocation(prog, "u_pulse_per_segment"), f.pulse_per_segment);
   glUniform2fv(glGetUniformLocation(prog, "u_color_depth_range"), 1, glm::value_ptr(f.color_depth_range));
   glUniform1f(glGetUniformLocation(prog, "u_pixels_per_unit"), f.pixels_per_unit);
-  glUniform1i(glGetUniformLocation(prog, "u_headlight"), f.lighting.headlight);
+  // The headlight and the number of point lights are compiled in (frame_features).
   const int n = std::min(int(f.lighting.lights.size()), kMaxPointLights);
-  glUniform1i(glGetUniformLocation(prog, "u_light_count"), n);
   for (int i = 0; i < n; ++i) {
     const PointLight& l = f.lighting.lights[std::size_t(i)];
     const glm::vec3 radiance = l.color * l.intensity;

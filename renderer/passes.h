@@ -34,8 +34,8 @@ struct FrameUniforms {
   float depth_cutoff = 0.f;
   bool depth_opacity_enabled = false;
   std::array<float, 4> depth_opacity{1.f, 1.f, 1.f, 1.f};
-  // The shader features this frame uses (FC_AO, FC_PULSE, FC_CUTOFF), as #define lines every
-  // surface program is linked with.
+  // The shader features this frame uses (FC_AO, FC_PULSE, FC_CUTOFF, the lights, ...), as
+  // #define lines every surface and line program is linked with.
   std::string features;
   bool pulse_enabled = false, pulse_width = false;
   Pulse pulse;

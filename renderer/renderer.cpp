@@ -193,7 +193,8 @@ void Renderer::draw(const View& v) {
   frame.features = std::string("#define FC_AO ") + (s.any_occlusion ? "1" : "0") + "\n#define FC_PULSE " + (v.pulse_enabled ? "1" : "0") +
                    "\n#define FC_CUTOFF " + (v.depth_cutoff > 0.f ? "1" : "0") + "\n#define FC_DEPTH_OPACITY " +
                    (v.depth_opacity_enabled ? "1" : "0") + "\n#define FC_DEPTH_COLOR " + (v.color_by_depth ? "1" : "0") + "\n#define FC_EXACT " +
-                   (v.exact ? "1" : "0") + "\n";
+                   (v.exact ? "1" : "0") + "\n#define FC_HEADLIGHT " + (s.lighting.headlight ? "1" : "0") + "\n#define FC_POINT_LIGHTS " +
+                   std::to_string(std::min(int(s.lighting.lights.size()), kMaxPointLights)) + "\n";
   frame.exact = v.exact;
   frame.inverse_view_projection = glm::inverse(frame.view_projection);
   frame.pixel_origin = glm::vec2(first);

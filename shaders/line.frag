@@ -84,16 +84,18 @@ vec3 line_color() {
   vec3 v = u_orthographic ? -u_view_dir : normalize(u_eye - v_world);
   vec3 base = texture(u_transfer, color_input(v_color_value, v_world, u_eye, u_view_dir, u_orthographic)).rgb;
   vec3 c = u_ambient * base;
-  if (u_headlight) {
-    vec2 k = line_light(t, v, v);
-    c += (k.r - u_ambient) * base + k.g;
-  }
-  for (int i = 0; i < u_light_count; ++i) {
+#if FC_HEADLIGHT
+  vec2 k = line_light(t, v, v);
+  c += (k.r - u_ambient) * base + k.g;
+#endif
+#if FC_POINT_LIGHTS > 0
+  for (int i = 0; i < FC_POINT_LIGHTS; ++i) {
     vec3 to_light = u_light_position[i] - v_world;
     float d2 = max(dot(to_light, to_light), 1e-8);
     vec2 k = line_light(t, v, to_light * inversesqrt(d2));
     c += ((k.r - u_ambient) * base + k.g) * u_light_radiance[i] / d2;
   }
+#endif
   return occluded(c, v_occlusion);
 #endif
 }

@@ -27,12 +27,16 @@ vec3 ggx_light(vec3 n, vec3 v, vec3 l, vec3 base, float roughness) {
 }
 
 // The scene's lighting (core/scene.h Lighting): the headlight at the eye, point lights with
-// intensity over squared distance, and a little ambient.
-const int MAX_POINT_LIGHTS = 8;
-uniform bool u_headlight;
-uniform int u_light_count;
-uniform vec3 u_light_position[MAX_POINT_LIGHTS];
-uniform vec3 u_light_radiance[MAX_POINT_LIGHTS];  // colour x intensity
+// intensity over squared distance, and a little ambient. Whether the headlight is on and how
+// many point lights there are is compiled in (FC_HEADLIGHT, FC_POINT_LIGHTS: the frame's
+// features), since llvmpipe runs an if's body and one trip of a loop whatever a uniform says.
+#if !defined(FC_HEADLIGHT) || !defined(FC_POINT_LIGHTS)
+#error "compiled without the frame's features (FC_HEADLIGHT, FC_POINT_LIGHTS)"
+#endif
+#if FC_POINT_LIGHTS > 0
+uniform vec3 u_light_position[FC_POINT_LIGHTS];
+uniform vec3 u_light_radiance[FC_POINT_LIGHTS];  // colour x intensity
+#endif
 
 // Features the renderer compiles in only when a frame uses them (FC_AO, FC_CUTOFF; FC_PULSE in
 // pulse.glsl): on llvmpipe every varying and instruction costs every triangle and fragment.
@@ -84,11 +88,15 @@ vec3 occluded(vec3 color, float occlusion) { return color; }
 
 vec3 shade_surface(vec3 n, vec3 v, vec3 world, vec3 base, float roughness) {
   vec3 c = 0.08 * base;
-  if (u_headlight) c += ggx_light(n, v, v, base, roughness);
-  for (int i = 0; i < u_light_count; ++i) {
+#if FC_HEADLIGHT
+  c += ggx_light(n, v, v, base, roughness);
+#endif
+#if FC_POINT_LIGHTS > 0
+  for (int i = 0; i < FC_POINT_LIGHTS; ++i) {
     vec3 to_light = u_light_position[i] - world;
     float d2 = max(dot(to_light, to_light), 1e-8);
     c += ggx_light(n, v, to_light * inversesqrt(d2), base, roughness) * u_light_radiance[i] / d2;
   }
+#endif
   return c;
 }

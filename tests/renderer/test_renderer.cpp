@@ -506,6 +506,48 @@ TEST(Renderer, PointLightsFollowTheInverseSquareLaw) {
   EXPECT_NEAR(side / centre, expected(25.f / 64.f, 1.f / 64.f) / expected(1.f / 64.f, 1.f / 64.f), 0.03f);
 }
 
+// The lights are compiled into the programs (FC_HEADLIGHT, FC_POINT_LIGHTS), so a style that
+// adds, moves or removes lights must give the next frame programs for the new lighting: one
+// renderer, restyled, draws what a renderer made with each lighting draws, opaque and
+// transparent (MBOIT and depth peeling).
+TEST(Renderer, LightingEditedLiveDrawsAsIfMadeSo) {
+  FC_REQUIRE_GL();
+  Lighting dark;
+  dark.headlight = false;
+  std::vector<Lighting> lightings(4, dark);
+  lightings[1].lights.push_back(PointLight{{0.f, 0.f, 1.f}, glm::vec3(1.f), 1.f});
+  lightings[2] = lightings[1];
+  lightings[2].lights.push_back(PointLight{{0.5f, 0.f, 0.5f}, glm::vec3(0.f, 0.f, 1.f), 0.5f});
+  lightings[3].headlight = true;
+  Material opaque = grey(), see_through = transparent(0.6f, 0.f, "grey");
+  opaque.roughness = see_through.roughness = 1.f;
+  const std::pair<Material, View::Transparency> cases[] = {
+      {opaque, View::Transparency::Mboit}, {see_through, View::Transparency::Mboit}, {see_through, View::Transparency::Exact}};
+  for (const auto& [material, mode] : cases) {
+    View v = orthographic(64, 64);
+    v.transparency = mode;
+    Scene scene = single_surface_scene(square(), material);
+    Renderer restyled;
+    restyled.set_scene(std::make_shared<const Scene>(scene));
+    for (std::size_t k = 0; k < 2 * lightings.size(); ++k) {  // each twice: on, and on again after the others
+      const std::size_t which = k % lightings.size();
+      SceneStyle style = style_of(scene, v, k + 1);
+      style.lighting = lightings[which];
+      restyled.set_style(style);
+      Scene lit = scene;
+      lit.lighting = lightings[which];
+      Renderer fresh;
+      fresh.set_scene(std::make_shared<const Scene>(lit));
+      const Image want = fresh.render(v), got = restyled.render(v);
+      const std::string where = "material " + std::string(material.transparent ? "transparent" : "opaque") + ", lighting " + std::to_string(which);
+      for (int y : {20, 31, 44})
+        for (int x : {20, 31, 44}) EXPECT_EQ(got.at(x, y), want.at(x, y)) << where << " at " << x << ", " << y;
+      if (which == 0 && !material.transparent) EXPECT_NEAR(got.at(31, 31).r, 0.08f, 1e-4f) << where;  // ambient alone
+      if (which == 2) EXPECT_GT(got.at(44, 31).b, got.at(44, 31).r + 0.01f) << where;                  // the blue light's side
+    }
+  }
+}
+
 // Line AO darkens by view direction: the square seen from +z takes the +z hemisphere's value.
 TEST(Renderer, LineAoDarkensTheHemispheresFacingTheViewer) {
   FC_REQUIRE_GL();
