@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,7 @@ struct BenchImplicit {
   BackendOptions backend;
   float tolerance = ImplicitParams{}.tolerance;
   bool render = true;
+  std::string mean;  // a field quantity whose mean along the paths is stored too
   int width = 1920, height = 1080, frames = 5;
   int seeds = 353, max_steps = 500;  // the tubes, as bench render's
 };
@@ -118,6 +120,8 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
   sub->add_option("--runs", cmd->runs, "timed runs per size (the median is reported; no warm-up: one run is long enough)")->capture_default_str()->check(CLI::Range(1, 100));
   add_backend_options(*sub, cmd->backend);
   sub->add_option("--tolerance", cmd->tolerance, "RK45 tolerance, cells")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--mean", cmd->mean, "also store the mean of velocity_magnitude, vorticity_magnitude or normalized_helicity along each path")
+      ->check(CLI::IsMember({"velocity_magnitude", "vorticity_magnitude", "normalized_helicity"}));
   sub->add_option("--render", cmd->render, "also time frames of the first size's volume (headless)")->capture_default_str();
   sub->add_option("--width", cmd->width, "frame width")->capture_default_str()->check(CLI::Range(16, 8192));
   sub->add_option("--height", cmd->height, "frame height")->capture_default_str()->check(CLI::Range(16, 8192));
@@ -134,6 +138,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
       ImplicitParams p;
       for (std::uint8_t f = 0; f < 6; ++f) p.surfaces.push_back(TerminationSurface{SurfaceKind::Face, f, f});
       p.tolerance = c.tolerance;
+      p.mean = c.mean;
       std::vector<double> secs;
       std::size_t terminated = 0, samples = 0;
       for (int r = 0; r < c.runs; ++r) {
@@ -155,6 +160,7 @@ CommandRun add_bench_implicit_command(CLI::App& bench) {
                                          {"simd", backend.avx2() ? "avx2" : "off"},
                                          {"runs", c.runs},
                                          {"tolerance", c.tolerance},
+                                         {"mean", c.mean.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.mean)},
                                          {"terminated", double(terminated) / double(samples)}}
                               .dump()
                               .c_str());

@@ -29,7 +29,10 @@ void advect_samples_cuda(CudaContext& cuda, const VectorField& field, const Impl
   device.v = device_array<std::uint16_t>(cuda, "implicit v", n);
   device.time = device_array<float>(cuda, "implicit time", n);
   device.max_speed = out.max_speed ? device_array<float>(cuda, "implicit max speed", n) : nullptr;
-  advect_samples_kernel<<<blocks_for(count), kThreadsPerBlock>>>(f, config, device_surfaces, surface_count, grid, device, count);
+  ImplicitConfig c = config;  // the mean's scalar, on the field's grid, goes to the device too
+  if (config.mean_of) c.mean_of = upload(cuda, "implicit mean scalar", config.mean_of, field.samples.size());
+  device.mean = out.mean ? device_array<float>(cuda, "implicit mean", n) : nullptr;
+  advect_samples_kernel<<<blocks_for(count), kThreadsPerBlock>>>(f, c, device_surfaces, surface_count, grid, device, count);
   cuda_check_kernel("the implicit flow's advection kernel");
   download(out.surface, device.surface, n, "implicit flow: copying f back");
   download(out.flag, device.flag, n, "implicit flow: copying the flags back");
@@ -37,6 +40,7 @@ void advect_samples_cuda(CudaContext& cuda, const VectorField& field, const Impl
   download(out.v, device.v, n, "implicit flow: copying v back");
   download(out.time, device.time, n, "implicit flow: copying t back");
   if (out.max_speed) download(out.max_speed, device.max_speed, n, "implicit flow: copying the maximum speeds back");
+  if (out.mean) download(out.mean, device.mean, n, "implicit flow: copying the means back");
 }
 
 }  // namespace fc

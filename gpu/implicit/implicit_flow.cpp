@@ -147,8 +147,7 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
   const ImplicitArrays arrays{out.surface.data(), out.flag.data(), out.u.data(), out.v.data(), out.time.data(),
                               params.max_speed ? out.max_speed.data() : nullptr, mean_of.empty() ? nullptr : out.mean.data()};
 #if FLOWCAVE_HAS_CUDA
-  // The mean along paths is computed by the CPU backend only (its scalar is not on the device).
-  if (mean_of.empty() && run_stage(
+  if (run_stage(
           backend, "the implicit flow's advection",
           [&](CudaContext& cuda) {
             if (progress) progress(0, std::int64_t(n));
@@ -160,7 +159,7 @@ ImplicitVolume compute_implicit_flow(const VectorField& field, const ImplicitPar
     return out;
 #endif
 #if FLOWCAVE_HAS_AVX2_LANES
-  if (backend.avx2() && !config.mean_of) {  // the AVX2 lanes do not integrate the mean
+  if (backend.avx2()) {
     backend.pool().run(
         std::int64_t(n), 512, [=](std::int64_t begin, std::int64_t end) { avx2::advect_range(f, config, surfaces, count, grid, arrays, begin, end); },
         progress);

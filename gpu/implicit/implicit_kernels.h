@@ -26,7 +26,7 @@ struct ImplicitConfig {
   int max_steps = 0;
   bool other_surfaces = false;  // a surface that is not a box face: steps are tested against it
   // A scalar on the field's grid (x fastest) whose time-weighted mean along each path is stored;
-  // null for none (a host pointer: the CPU backend computes the mean).
+  // null for none (the CUDA launcher passes the kernel its device copy).
   const float* mean_of = nullptr;
 };
 

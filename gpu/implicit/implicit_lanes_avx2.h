@@ -117,6 +117,34 @@ FC_LANES void sample_nearest_inside(const FieldView& f, const Lanes3* p, Lanes3*
   for (int g = 0; g < G; ++g) interpolate<false, 1>(f, &c[g], &tx[g], &ty[g], &tz[g], &out[g]);
 }
 
+// scalar_at for G groups of eight lanes: each lane's eight corners loaded one by one (two
+// samples of a step's mean against the seven of its vectors; AVX2 gathers were slower).
+template <int G>
+FC_LANES void scalar_at(const FieldView& f, const float* s, const Lanes3* p, F8* out) {
+  const std::int64_t nx = f.nx, nxy = f.nxy;
+  for (int g = 0; g < G; ++g) {
+    F8 tx, ty, tz;
+    I8 ix, iy, iz;
+    grid_axis(f, p[g].x, 0, tx, ix);
+    grid_axis(f, p[g].y, 1, ty, iy);
+    grid_axis(f, p[g].z, 2, tz, iz);
+    const I8 index = ix + f.nx * iy + f.nxy * iz;
+    float e[4][2][8];  // the x edges (y, z: 00, 10, 01, 11) of each lane, their two ends
+    for (int j = 0; j < 8; ++j) {
+      const float* c = s + index[j];
+      const std::int64_t at[4] = {0, nx, nxy, nxy + nx};
+      for (int k = 0; k < 4; ++k) e[k][0][j] = c[at[k]], e[k][1][j] = c[at[k] + 1];
+    }
+    F8 x_edge[4];
+    for (int k = 0; k < 4; ++k) {
+      const F8 a = F8(_mm256_loadu_ps(e[k][0])), b = F8(_mm256_loadu_ps(e[k][1]));
+      x_edge[k] = a + tx * (b - a);
+    }
+    const F8 c0 = x_edge[0] + ty * (x_edge[1] - x_edge[0]), c1 = x_edge[2] + ty * (x_edge[3] - x_edge[2]);
+    out[g] = c0 + tz * (c1 - c0);
+  }
+}
+
 // dopri5_lanes<8, /*Extend=*/true> in registers for G groups: every stage samples the field
 // continued outward, so every attempt completes. Lanes with dt = 0 compute nothing that is used.
 template <int G>
@@ -185,6 +213,7 @@ FC_LANES F8 step_factor(float tolerance, F8 err) {
 struct LaneBlock {
   Lanes3 p, v;
   F8 t, h, max_speed;
+  F8 scalar, scalar_integral;  // the mean's (ImplicitLane's): untouched without one
   I8 step, busy;
 };
 
@@ -193,6 +222,7 @@ inline ImplicitLane lane_of(const LaneBlock& b, int j) {
   s.p = F4{b.p.x[j], b.p.y[j], b.p.z[j], 0.f};
   s.v = F4{b.v.x[j], b.v.y[j], b.v.z[j], 0.f};
   s.t = b.t[j], s.h = b.h[j], s.max_speed = b.max_speed[j];
+  s.scalar = b.scalar[j], s.scalar_integral = b.scalar_integral[j];
   s.step = b.step[j];
   return s;
 }
@@ -201,6 +231,7 @@ inline void set_lane(LaneBlock& b, int j, const ImplicitLane& s) {
   b.p.x[j] = s.p[0], b.p.y[j] = s.p[1], b.p.z[j] = s.p[2];
   b.v.x[j] = s.v[0], b.v.y[j] = s.v[1], b.v.z[j] = s.v[2];
   b.t[j] = s.t, b.h[j] = s.h, b.max_speed[j] = s.max_speed;
+  b.scalar[j] = s.scalar, b.scalar_integral[j] = s.scalar_integral;
   b.step[j] = s.step;
   b.busy[j] = -1;
 }
@@ -234,6 +265,15 @@ inline void attempt(const FieldView& f, const ImplicitConfig& c, LaneBlock* b, R
     rare[g].ends = _mm256_movemask_ps(__m256(ends));
   }
   dopri5<G>(f, p, v, dt, pn, vn, err);
+  // integrate_scalar over a whole step: the scalar at the middle of its Hermite path (hermite_at
+  // at s = 1/2, whose weights are exact) and at its end, for every lane; the moving ones keep it.
+  F8 mid[G], end[G];
+  if (c.mean_of) {
+    Lanes3 q[G];
+    for (int g = 0; g < G; ++g) q[g] = 0.5f * p[g] + 0.125f * (dt[g] * v[g]) + 0.5f * pn[g] + (-0.125f) * (dt[g] * vn[g]);
+    scalar_at<G>(f, c.mean_of, q, mid);
+    scalar_at<G>(f, c.mean_of, pn, end);
+  }
   for (int g = 0; g < G; ++g) {
     LaneBlock& s = b[g];
     const F8 factor = step_factor(c.tolerance, err[g]);
@@ -253,6 +293,11 @@ inline void attempt(const FieldView& f, const ImplicitConfig& c, LaneBlock* b, R
     s.t = select(moved, t_next, s.t);
     s.p = select(moved, pn[g], s.p);
     s.v = select(moved, vn[g], s.v);
+    if (c.mean_of) {
+      const F8 integral = s.scalar_integral + (s.scalar + 4.f * mid[g] + end[g]) * (1.f / 6.f) * 1.f * -dt[g];
+      s.scalar_integral = select(moved, integral, s.scalar_integral);
+      s.scalar = select(moved, end[g], s.scalar);
+    }
   }
 }
 

@@ -286,6 +286,7 @@ TEST(CudaBackend, AdvectsTheCpusImplicitFlowVolume) {
   sphere.radius = 0.1f;
   p.surfaces.push_back(sphere);
   p.max_speed = true;
+  p.mean = "vorticity_magnitude";
   const ImplicitVolume a = compute_implicit_flow(field, p, Backend::cpu(2));
   const ImplicitVolume b = compute_implicit_flow(field, p, *cuda);
   ASSERT_EQ(a.samples(), b.samples());
@@ -297,7 +298,9 @@ TEST(CudaBackend, AdvectsTheCpusImplicitFlowVolume) {
     EXPECT_LE(std::abs(int(a.v[i]) - int(b.v[i])), 1) << i;
     EXPECT_LE(std::abs(a.time[i] - b.time[i]), 1e-5f * std::max(1.f, a.time[i])) << i;
     EXPECT_LE(std::abs(a.max_speed[i] - b.max_speed[i]), 1e-5f * std::max(1.f, a.max_speed[i])) << i;
+    EXPECT_LE(std::abs(a.mean[i] - b.mean[i]), 1e-4f * std::max(1.f, std::abs(a.mean[i]))) << i;
   }
+  ASSERT_EQ(b.mean.size(), b.samples());
   EXPECT_EQ(differ, 0u);
 }
 

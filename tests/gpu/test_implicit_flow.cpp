@@ -263,7 +263,9 @@ TEST(ImplicitFlow, ASuperimposedGridBeyondTheFieldFlagsItsOutsideSamples) {
 // of samples (on a grid that is not a cube, so that the sample index's axes are told apart; its
 // upper corner cells take the AVX2 form's short corner loads). Three setups reach each way an
 // attempt ends: the whole box (steps taken across the lanes), a short time limit (lanes cut off
-// there), and a sphere besides (every accepted step tested against it, lane by lane).
+// there), and a sphere besides (every accepted step tested against it, lane by lane); each
+// again with the mean of a scalar along the paths (integrated across the lanes, and by the
+// per-lane functions where a path ends).
 TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   const VectorField field = tornado_field({20, 13, 11});
   ImplicitParams box;
@@ -278,9 +280,17 @@ TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
   ball.centre = {0.5f, 0.5f, 0.3f};
   ball.radius = 0.1f;
   sphere.surfaces.push_back(ball);
+  std::vector<std::pair<std::string, ImplicitParams>> setups = {{"box", box}, {"short time", short_time}, {"sphere", sphere}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    ImplicitParams with_mean = setups[k].second;
+    with_mean.mean = "vorticity_magnitude";
+    setups.emplace_back(setups[k].first + " with a mean", with_mean);
+  }
   const FieldView f = view(field);
-  for (const auto& [name, p] : {std::pair{"box", box}, std::pair{"short time", short_time}, std::pair{"sphere", sphere}}) {
-    const ImplicitConfig config = resolve_implicit(field, p);
+  for (const auto& [name, p] : setups) {
+    ImplicitConfig config = resolve_implicit(field, p);
+    const std::vector<float> scalar = p.mean.empty() ? std::vector<float>{} : path_mean_scalar(field, p.mean, cpu());
+    config.mean_of = scalar.empty() ? nullptr : scalar.data();
     for (const bool simd : {false, true}) {
       SCOPED_TRACE(std::string(name) + (simd ? ", simd auto" : ", simd off"));
       const Backend backend = Backend::cpu(2, simd);
@@ -297,9 +307,13 @@ TEST(ImplicitFlow, TheLockstepLanesEqualThePlainPerSampleForm) {
         ASSERT_EQ(vol.v[i], unorm16(s.v)) << i;
         ASSERT_EQ(vol.time[i], s.flag == ImplicitFlag::Terminated ? s.time : 0.f) << i;
         ASSERT_EQ(vol.max_speed[i], s.max_speed) << i;
+        if (config.mean_of) {
+          ASSERT_EQ(vol.mean[i], s.mean) << i;
+        }
         on_sphere += vol.surface[i] == 9;
         timed_out += s.flag == ImplicitFlag::TimeLimit;
       }
+      EXPECT_EQ(vol.mean.size(), config.mean_of ? vol.samples() : 0u);
       EXPECT_EQ(on_sphere > 0, p.surfaces.size() == 7);
       EXPECT_EQ(timed_out > 0, p.max_time > 0.f);
     }

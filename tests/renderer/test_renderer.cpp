@@ -542,8 +542,12 @@ TEST(Renderer, LightingEditedLiveDrawsAsIfMadeSo) {
       const std::string where = "material " + std::string(material.transparent ? "transparent" : "opaque") + ", lighting " + std::to_string(which);
       for (int y : {20, 31, 44})
         for (int x : {20, 31, 44}) EXPECT_EQ(got.at(x, y), want.at(x, y)) << where << " at " << x << ", " << y;
-      if (which == 0 && !material.transparent) EXPECT_NEAR(got.at(31, 31).r, 0.08f, 1e-4f) << where;  // ambient alone
-      if (which == 2) EXPECT_GT(got.at(44, 31).b, got.at(44, 31).r + 0.01f) << where;                  // the blue light's side
+      if (which == 0 && !material.transparent) {
+        EXPECT_NEAR(got.at(31, 31).r, 0.08f, 1e-4f) << where;  // ambient alone
+      }
+      if (which == 2) {
+        EXPECT_GT(got.at(44, 31).b, got.at(44, 31).r + 0.01f) << where;  // the blue light's side
+      }
     }
   }
 }
