@@ -225,8 +225,7 @@ float fragment_alpha(vec3 ray) {
   if (cut_off(F_WORLD, u_eye, u_view_dir)) return -1.0;  // removed, as if not there
 #if !FC_VOLUMETRIC
   return modulated(u_alpha);
-#else
-  if (!(u_sigma > 0.0)) return modulated(u_alpha);
+#else  // chosen where sigma > 0 (draw_surfaces): no branch to a constant opacity, whose lookups llvmpipe would run too
   vec2 o;
   vec3 frame_ray;
   glyph_plane_inputs(ray, o, frame_ray);
