@@ -7,10 +7,12 @@ namespace fc {
 void DrawRuns::clear() {
   counts.clear();
   offsets.clear();
+  chunks.clear();
   indices = 0;
 }
 
-void DrawRuns::add(std::uint64_t first, std::uint64_t count) {
+void DrawRuns::add(std::uint64_t first, std::uint64_t count, std::uint32_t chunk) {
+  chunks.push_back(chunk);
   const auto* at = reinterpret_cast<const void*>(std::uintptr_t(first * 4u));
   if (!offsets.empty() && static_cast<const char*>(offsets.back()) + std::size_t(counts.back()) * 4u == at) counts.back() += GLsizei(count);
   else counts.push_back(GLsizei(count)), offsets.push_back(at);

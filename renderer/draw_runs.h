@@ -17,9 +17,10 @@ namespace fc {
 struct DrawRuns {
   std::vector<GLsizei> counts;
   std::vector<const void*> offsets;  // byte offsets into the index buffer
+  std::vector<std::uint32_t> chunks;  // the chunks added, in order (exact mode draws them one by one)
   std::size_t indices = 0;
   void clear();
-  void add(std::uint64_t first_index, std::uint64_t index_count);
+  void add(std::uint64_t first_index, std::uint64_t index_count, std::uint32_t chunk = 0);
 };
 
 // Gribb and Hartmann's planes in clip space, each a . x + w >= 0 inside: left, right, bottom,

@@ -264,6 +264,10 @@ void Renderer::draw(const View& v) {
     set_frame_uniforms(planes, frame);
     for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
       for (const SurfaceBuffers* b : *list) b->update_planes(planes, v.pulse_enabled && v.pulse_width);
+    const GLuint fronts = s.programs.get({"front_faces.comp"});
+    set_frame_uniforms(fronts, frame);
+    for (const std::vector<const SurfaceBuffers*>* list : {&opaque, &transparent})
+      for (const SurfaceBuffers* b : *list) b->keep_front_faces(fronts);
   }
   FrameTargets& t = *s.current;
   glViewport(-first.x, -first.y, full.x + 2 * m, full.y + 2 * m);

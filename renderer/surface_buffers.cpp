@@ -109,6 +109,7 @@ void SurfaceBuffers::set_material(const Material& m) {
 void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const glm::vec4& cut_plane, bool front_to_back) const {
   hidden_backs.clear();
   open_backs.clear();
+  fronts_current = false;
   if (chunks.empty()) {
     if (index_count) open_backs.add(0, std::uint32_t(index_count));
     return;
@@ -129,7 +130,7 @@ void SurfaceBuffers::cull_to(const glm::mat4& vp, const glm::vec4& ndc, const gl
   for (const auto& [depth, i] : kept_) {
     const MeshChunk& c = chunks[i];
     const bool hidden = closed && beyond(near, c.pieces_lo, c.pieces_hi) && (!cut || beyond(cut_plane, c.pieces_lo, c.pieces_hi));
-    (hidden ? hidden_backs : open_backs).add(c.first_index, c.index_count);
+    (hidden ? hidden_backs : open_backs).add(c.first_index, c.index_count, i);
   }
 }
 
@@ -163,10 +164,27 @@ void SurfaceBuffers::draw(GLuint prog, bool exact, BackFaces backs) const {
     if (runs->counts.empty()) continue;
     const bool cull = closed && (backs == BackFaces::Culled || (backs == BackFaces::CulledWhereHidden && runs == &hidden_backs));
     if (exact) {
-      // The rasterizer's winding test rounds like its interpolation, so the shader culls, by
-      // the triangle's plane. gl_PrimitiveID starts at 0 in every draw: each run says where it starts.
+      // The rasterizer's winding test rounds like its interpolation, so the triangle's plane
+      // decides: the front faces kept for this view are drawn where they are current, and the
+      // shader culls by the same rule. gl_PrimitiveID starts at 0 in every draw: each run (or
+      // chunk) says where it starts.
       glDisable(GL_CULL_FACE);
       glUniform1i(cull_back, cull);
+      if (cull && fronts_current) {  // the chunks' front faces alone (keep_front_faces), one draw each
+        glBindVertexArray(front_vao.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, front_planes.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, front_indices.get());
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, front_commands.get());
+        for (const std::uint32_t c : runs->chunks) {
+          glUniform1ui(first_triangle, chunks.empty() ? 0u : chunks[c].first_index / 3u);
+          glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(c) * 5u * sizeof(GLuint)));
+        }
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, indices.get());
+        glBindVertexArray(vao.get());
+        continue;
+      }
       for (std::size_t r = 0; r < runs->counts.size(); ++r) {
         glUniform1ui(first_triangle, GLuint(reinterpret_cast<std::uintptr_t>(runs->offsets[r]) / 12u));
         glDrawElements(GL_TRIANGLES, runs->counts[r], GL_UNSIGNED_INT, runs->offsets[r]);
@@ -178,6 +196,51 @@ void SurfaceBuffers::draw(GLuint prog, bool exact, BackFaces backs) const {
     }
   }
   glBindVertexArray(0);
+}
+
+void SurfaceBuffers::keep_front_faces(GLuint prog) const {
+  if (!closed || index_count == 0) return;
+  struct KeptChunk {
+    std::uint32_t first_triangle, triangle_count, chunk, unused;
+  };
+  std::vector<KeptChunk> kept;  // the chunks cull_to kept (the whole mesh: one, chunk 0)
+  if (chunks.empty()) kept.push_back({0, std::uint32_t(index_count / 3), 0, 0});
+  for (const auto& [depth, i] : kept_) kept.push_back({chunks[i].first_index / 3u, chunks[i].index_count / 3u, i, 0});
+  if (kept.empty()) return;
+  if (!front_vao) {
+    const std::size_t triangles = index_count / 3;
+    front_indices = upload_buffer(nullptr, index_count * sizeof(std::uint32_t));
+    front_planes = upload_buffer(nullptr, triangles * sizeof(glm::vec4));
+    front_commands = upload_buffer(nullptr, std::max<std::size_t>(chunks.size(), 1) * 5 * sizeof(GLuint));
+    front_vao = GlVertexArray::create();
+    const GLuint v = front_vao.get();
+    glVertexArrayVertexBuffer(v, 0, positions.get(), 0, sizeof(glm::vec3));
+    glVertexArrayVertexBuffer(v, 1, normals.get(), 0, sizeof(glm::vec3));
+    glVertexArrayVertexBuffer(v, 2, rings.get(), 0, 4);
+    glVertexArrayAttribFormat(v, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribFormat(v, 1, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribIFormat(v, 2, 1, GL_UNSIGNED_INT, 0);
+    for (GLuint a = 0; a < 3; ++a) {
+      glVertexArrayAttribBinding(v, a, a);
+      glEnableVertexArrayAttrib(v, a);
+    }
+    glVertexArrayElementBuffer(v, front_indices.get());
+  }
+  fill_stream_buffer(kept_chunks, kept_capacity, kept.data(), kept.size() * sizeof(KeptChunk));
+  glUseProgram(prog);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, kept_chunks.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, indices.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, front_indices.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, front_planes.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, planes.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, front_commands.get());
+  constexpr std::size_t max_groups = 65535;
+  for (std::size_t first = 0; first < kept.size(); first += max_groups) {
+    glUniform1ui(glGetUniformLocation(prog, "u_first"), GLuint(first));
+    glDispatchCompute(GLuint(std::min(max_groups, kept.size() - first)), 1, 1);
+  }
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+  fronts_current = true;
 }
 
 void SurfaceBuffers::update_planes(GLuint prog, bool moving) const {

@@ -27,6 +27,13 @@ struct SurfaceBuffers {
   // made on first use and again every frame while width pulses move the vertices.
   mutable GlBuffer planes;
   mutable bool planes_current = false;
+  // Exact mode, per view (keep_front_faces): of each chunk the view keeps, the triangles that
+  // face the eye, in the chunk's own range, their planes, and a draw command per chunk; the
+  // runs that cull back faces draw these, so back faces are not rasterized. Made on first use.
+  mutable GlBuffer kept_chunks, front_indices, front_planes, front_commands;
+  mutable GlVertexArray front_vao;
+  mutable std::size_t kept_capacity = 0;  // of kept_chunks, in bytes
+  mutable bool fronts_current = false;  // kept for the chunks cull_to kept last
   GlBuffer positions, normals, rings, indices, ring_data;
   MaterialTextures textures;
   GlTexture distance, layer_of_value;    // volumetric opacity; empty without a table
@@ -59,6 +66,9 @@ struct SurfaceBuffers {
   // Exact mode: the planes, made with `planes_program` (triangle_planes.comp, its frame
   // uniforms set) unless they are current; `moving`: width pulses move the vertices.
   void update_planes(GLuint planes_program, bool moving) const;
+  // Exact mode, after update_planes: the front faces of the kept chunks of a closed mesh, with
+  // `front_faces_program` (front_faces.comp, its frame uniforms set); a no-op for an open one.
+  void keep_front_faces(GLuint front_faces_program) const;
 };
 
 }  // namespace fc

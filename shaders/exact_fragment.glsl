@@ -16,13 +16,16 @@ uniform vec2 u_pixel_origin;   // where this target's pixel (0, 0) lies in it (w
 uniform bool u_cull_back;      // back faces give no fragments
 uniform uint u_first_triangle; // the draw's first triangle: a view draws its chunks one by one
 
-// The fragment's triangle in the mesh.
+#include "facing.glsl"
+
+// The fragment's triangle in the mesh (or in the triangles the view keeps of a chunk:
+// front_faces.comp, whose planes and indices are then bound instead).
 uint triangle_id() { return u_first_triangle + uint(gl_PrimitiveID); }
 
 // The triangle's plane, its normal turned towards the eye; `front`: it was wound so.
 vec4 exact_plane(out bool front) {
   vec4 p = triangle_plane[triangle_id()];
-  front = u_orthographic ? dot(p.xyz, u_view_dir) <= 0.0 : dot(p.xyz, u_eye) >= p.w;
+  front = plane_faces_eye(p);
   return front ? p : -p;
 }
 

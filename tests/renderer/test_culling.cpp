@@ -99,6 +99,36 @@ TEST(Culling, BackFacesCulledFromOutsideChangeNoPixel) {
   }
 }
 
+// Exact mode draws, of the chunks a view keeps, only the triangles whose planes face the eye
+// where a pass culls back faces (front_faces.comp): the opaque and the transparent (MBOIT)
+// helices look as the rasterizer draws them with its own culling, to within the rounding that
+// tells the two modes apart, and none of them is missing.
+TEST(Culling, ExactModeDrawsTheFrontFacesTheRasterizerKeeps) {
+  FC_REQUIRE_GL();
+  Mesh m = helices();
+  for (const bool transparent_tubes : {false, true}) {
+    Scene s;
+    s.version = 1;
+    s.surfaces.push_back(Surface{m, {}, transparent_tubes ? transparent(0.5f, 0.f, "grey") : grey()});
+    Renderer r;
+    r.set_scene(std::make_shared<const Scene>(std::move(s)));
+    View v = looking_at({2.5f, -3.f, 1.5f}, {0, 0, 0}, 0.5f);
+    v.background = {0.f, 0.f, 0.f, 1.f};
+    const Image rasterized = r.render(v);
+    v.exact = true;
+    const Image exact = r.render(v);
+    int differ = 0;
+    for (std::size_t i = 0; i < exact.pixels.size(); ++i) {
+      const glm::vec4 d = glm::abs(exact.pixels[i] - rasterized.pixels[i]);
+      differ += std::max({d.r, d.g, d.b}) > 0.02f;
+    }
+    // 2 and 3 silhouette pixels, where the modes' depths round apart; one triangle missing from
+    // each chunk: 15 and 18.
+    EXPECT_LE(differ, 6) << (transparent_tubes ? "transparent" : "opaque") << ": pixels that differ by more than rounding";
+    EXPECT_TRUE(shows_something(exact, v.background));
+  }
+}
+
 TEST(Culling, AnEyeInsideATubeSeesItsInside) {
   FC_REQUIRE_GL();
   Mesh tube = straight_tube(2.f, make_circle(12), 0.5f);
