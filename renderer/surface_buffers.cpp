@@ -49,6 +49,24 @@ void upload_distance_table(const DistanceTable& t, SurfaceBuffers& s) {
   s.table_radius = t.radius;
 }
 
+// The mesh's vertex attributes (mesh.vert: position, normal, ring) with `elements` as indices.
+GlVertexArray mesh_vertex_array(const SurfaceBuffers& s, const GlBuffer& elements) {
+  GlVertexArray vao = GlVertexArray::create();
+  const GLuint v = vao.get();
+  glVertexArrayVertexBuffer(v, 0, s.positions.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(v, 1, s.normals.get(), 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(v, 2, s.rings.get(), 0, 4);
+  glVertexArrayAttribFormat(v, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribFormat(v, 1, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribIFormat(v, 2, 1, GL_UNSIGNED_INT, 0);
+  for (GLuint a = 0; a < 3; ++a) {
+    glVertexArrayAttribBinding(v, a, a);
+    glEnableVertexArrayAttrib(v, a);
+  }
+  glVertexArrayElementBuffer(v, elements.get());
+  return vao;
+}
+
 }  // namespace
 
 SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
@@ -59,7 +77,6 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
   if (s.material.transparent && s.material.sigma > 0.f && surface.distance_table.size == 0) {
     throw std::invalid_argument("a volumetric material (sigma > 0) needs the surface's distance table");
   }
-  s.vao = GlVertexArray::create();
   s.positions = upload_buffer(mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
   s.normals = upload_buffer(mesh.normals.data(), mesh.normals.size() * sizeof(glm::vec3));
   s.rings = upload_buffer(mesh.ring_of_vertex.data(), mesh.ring_of_vertex.size() * 4);
@@ -77,18 +94,7 @@ SurfaceBuffers SurfaceBuffers::upload(const Surface& surface) {
     packed[5 * r + 4] = glm::vec4(o[0], o[1], o[2], o[3]);
   }
   s.ring_data = upload_buffer(packed.data(), packed.size() * sizeof(glm::vec4));
-  const GLuint vao = s.vao.get();
-  glVertexArrayVertexBuffer(vao, 0, s.positions.get(), 0, sizeof(glm::vec3));
-  glVertexArrayVertexBuffer(vao, 1, s.normals.get(), 0, sizeof(glm::vec3));
-  glVertexArrayVertexBuffer(vao, 2, s.rings.get(), 0, 4);
-  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribIFormat(vao, 2, 1, GL_UNSIGNED_INT, 0);
-  for (GLuint a = 0; a < 3; ++a) {
-    glVertexArrayAttribBinding(vao, a, a);
-    glEnableVertexArrayAttrib(vao, a);
-  }
-  glVertexArrayElementBuffer(vao, s.indices.get());
+  s.vao = mesh_vertex_array(s, s.indices);
   s.index_count = mesh.indices.size();
   s.closed = mesh.closed;
   s.chunks = mesh.chunks;
@@ -212,19 +218,7 @@ void SurfaceBuffers::keep_front_faces(GLuint prog) const {
     front_indices = upload_buffer(nullptr, index_count * sizeof(std::uint32_t));
     front_planes = upload_buffer(nullptr, triangles * sizeof(glm::vec4));
     front_commands = upload_buffer(nullptr, std::max<std::size_t>(chunks.size(), 1) * 5 * sizeof(GLuint));
-    front_vao = GlVertexArray::create();
-    const GLuint v = front_vao.get();
-    glVertexArrayVertexBuffer(v, 0, positions.get(), 0, sizeof(glm::vec3));
-    glVertexArrayVertexBuffer(v, 1, normals.get(), 0, sizeof(glm::vec3));
-    glVertexArrayVertexBuffer(v, 2, rings.get(), 0, 4);
-    glVertexArrayAttribFormat(v, 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribFormat(v, 1, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribIFormat(v, 2, 1, GL_UNSIGNED_INT, 0);
-    for (GLuint a = 0; a < 3; ++a) {
-      glVertexArrayAttribBinding(v, a, a);
-      glEnableVertexArrayAttrib(v, a);
-    }
-    glVertexArrayElementBuffer(v, front_indices.get());
+    front_vao = mesh_vertex_array(*this, front_indices);
   }
   fill_stream_buffer(kept_chunks, kept_capacity, kept.data(), kept.size() * sizeof(KeptChunk));
   glUseProgram(prog);
