@@ -12,7 +12,10 @@ cat > "$out/edits.jsonl" <<'EDITS'
 {"frame": 6, "patch": {"extrusion": {"radius": 0.015}}}
 {"frame": 6, "patch": {"render": {"transparency": "mboit", "alpha": 0.6}}}
 EDITS
-run=(run --display config/displays/desktop.json --scale 0.2 --cache none --window no --frames 10 --dims 24 --seeds 80 --max-steps 80 --direction both)
+# 30 frames: the rebuilds of the edits at frames 4 and 6 finish whenever they finish (a frame
+# waits at most a quarter of a frame), and under a sanitizer beside other tests that took more
+# than the four frames after the last edit that a 10-frame run left them.
+run=(run --display config/displays/desktop.json --scale 0.2 --cache none --window no --frames 30 --dims 24 --seeds 80 --max-steps 80 --direction both)
 "$fc" "${run[@]}" --edits "$out/edits.jsonl" --record "$out/session.jsonl" --out "$out/live" --swap-log "$out/live_swaps.jsonl" > /dev/null
 grep -q '"source":"edit"' "$out/session.jsonl" || { echo "no edit recorded"; exit 1; }
 grep -q '"source":"rebuilt"' "$out/session.jsonl" || { echo "no rebuilt scene recorded"; exit 1; }
