@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -86,6 +87,34 @@ ProgressFn stage_progress(const BuildHooks& hooks, const char* stage, ProgressBa
 }
 }  // namespace
 
+const VectorField& ScenePipeline::field_for(const SceneSpec& s) {
+  DataSpec data = s.data;
+  data.lines.clear();  // a field is not read for a line file
+  SceneSpec field_only;
+  field_only.data = data;
+  const std::string key = to_json(field_only)["data"].dump() + stamp(s.data.field);
+  if (!field_ || key != field_key_) {
+    field_key_.clear();  // a field that fails to load leaves none
+    mean_key_.clear();
+    field_ = std::make_shared<const VectorField>(load_field(field_source(s.data)));
+    field_key_ = key;
+    ++runs_.fields;
+  }
+  return *field_;
+}
+
+const std::vector<float>& ScenePipeline::mean_scalar_for(const SceneSpec& s, const std::string& name) {
+  field_for(s);
+  const std::string key = field_key_ + "\nmean " + name;
+  if (key != mean_key_) {
+    mean_key_.clear();
+    mean_scalar_ = load_mean_scalar(field_source(s.data), name);
+    mean_key_ = key;
+    runs_.mean_scalars += !mean_scalar_.empty();
+  }
+  return mean_scalar_;
+}
+
 StageKeys stage_keys(const SceneSpec& s) {
   const nlohmann::json j = to_json(s);
   StageKeys k;
@@ -141,7 +170,10 @@ LineDrawing resolved_line_drawing(const SceneSpec& s) {
   return d;
 }
 
-LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks, Bounds* domain) {
+namespace {
+// make_lines with the field the spec names from `field_of_spec` (called only for a traced field).
+LineSet lines_of(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks, Bounds* domain,
+                 const std::function<const VectorField&()>& field_of_spec) {
   if (!s.data.lines.empty()) {
     LineSet lines = read_line_file(s.data.lines);
     if (domain) {
@@ -152,7 +184,7 @@ LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks&
     compute_feature_selections(lines, backend);
     return lines;
   }
-  const VectorField field = load_field(field_source(s.data));
+  const VectorField& field = field_of_spec();
   if (domain) {
     const Box box = bounds(field);
     *domain = Bounds{};
@@ -162,6 +194,12 @@ LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks&
   ProgressBar trace_bar("tracing", !hooks.quiet), attribute_bar("attributes", !hooks.quiet);
   TraceProgress progress{stage_progress(hooks, "trace", trace_bar), stage_progress(hooks, "attributes", attribute_bar)};
   return trace_with_attributes(field, place_seeds(seed_spec(s.seeding), field), effective_tracing(s), {}, backend, progress).lines;
+}
+}  // namespace
+
+LineSet make_lines(const SceneSpec& s, const Backend& backend, const BuildHooks& hooks, Bounds* domain) {
+  VectorField field;
+  return lines_of(s, backend, hooks, domain, [&]() -> const VectorField& { return field = load_field(field_source(s.data)); });
 }
 
 ExtrudedLines extrude_with_focus(const LineSet& lines, const ExtrusionSpec& extrusion, const std::string& focus, const Backend& backend) {
@@ -194,7 +232,7 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
     return true;
   };
   if (rerun(keys_.lines, k.lines, {&keys_.filter, &keys_.ao, &keys_.meshes})) {
-    traced_ = make_lines(s, backend, hooks, &domain_);
+    traced_ = lines_of(s, backend, hooks, &domain_, [&]() -> const VectorField& { return field_for(s); });
     traced_attributes_ = std::make_shared<const std::vector<Attribute>>(traced_.line_attributes);
     keys_.lines = k.lines;
     ++runs_.lines;
@@ -260,16 +298,16 @@ std::shared_ptr<const Scene> ScenePipeline::build(const SceneSpec& s, const Back
   if (rerun(keys_.implicit, k.implicit, {&keys_.flow_surfaces})) {
     implicit_.reset();
     if (s.implicit) {
-      const VectorField field = load_field(field_source(s.data));
-      std::vector<float> mean_of;  // a field file's array
+      const VectorField& field = field_for(s);
+      const std::vector<float>* mean_of = nullptr;  // a field file's array
       try {
-        mean_of = load_mean_scalar(field_source(s.data), s.implicit->mean);
+        mean_of = &mean_scalar_for(s, s.implicit->mean);
       } catch (const std::exception& e) {
         throw ConfigError("/implicit/mean", e.what());
       }
       ProgressBar bar("implicit flow", !hooks.quiet);
       implicit_ = std::make_shared<const ImplicitVolume>(
-          compute_implicit_flow(field, *s.implicit, backend, stage_progress(hooks, "implicit", bar), mean_of));
+          compute_implicit_flow(field, *s.implicit, backend, stage_progress(hooks, "implicit", bar), *mean_of));
       ++runs_.implicit;
     }
     keys_.implicit = k.implicit;

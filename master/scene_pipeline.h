@@ -12,12 +12,14 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/scene_spec.h"
 #include "core/implicit_volume.h"
 #include "core/line_set.h"
 #include "core/scene.h"
 #include "core/scene_style.h"
+#include "core/vector_field.h"
 #include "gpu/backend/backend.h"
 
 namespace fc {
@@ -47,6 +49,7 @@ class ScenePipeline {
 
   struct Runs {
     int lines = 0, filters = 0, ao = 0, meshes = 0, tables = 0, scenes = 0, implicit = 0, flow_surfaces = 0;
+    int fields = 0, mean_scalars = 0;  // field files read (or built-in fields made), and arrays for the mean
   };
   const Runs& runs() const { return runs_; }
   // Milliseconds each stage took in the last build (0: it did not run).
@@ -67,9 +70,18 @@ class ScenePipeline {
   std::shared_ptr<const ImplicitVolume> implicit_volume() const { return implicit_; }
 
  private:
+  // The field the lines and the implicit flow are made from, and the field file's array the
+  // implicit flow averages, each kept with the key it was made for (the data spec without the
+  // line file, and the file's stamp): a reseed or another tracing step or grid reads nothing.
+  const VectorField& field_for(const SceneSpec& spec);
+  const std::vector<float>& mean_scalar_for(const SceneSpec& spec, const std::string& name);
+
   Runs runs_;
   StageTimes times_;
   StageKeys keys_;
+  std::string field_key_, mean_key_;
+  std::shared_ptr<const VectorField> field_;
+  std::vector<float> mean_scalar_;
   LineSet traced_, filtered_;
   Bounds domain_;
   std::shared_ptr<const LineSet> lines_;

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -331,6 +332,47 @@ TEST(ScenePipeline, TheMeanOfAFieldFilesArrayIsReadWithTheField) {
       EXPECT_NE(e.message.find(error), std::string::npos) << e.message;
     }
   }
+}
+
+// The field is read once and kept: new seeds, another tracing step, another implicit grid and
+// the implicit flow's mean of the file's array read nothing again; a field file changed on disk
+// (another size or time stamp) and another field are read anew, the array with it.
+TEST(ScenePipeline, KeepsTheFieldItReadBetweenBuilds) {
+  const Backend backend = Backend::cpu(1);
+  const std::filesystem::path copy = test::scratch_dir() / "kept_field.vti";
+  std::filesystem::copy_file(test::data_file("field_ascii.vti"), copy, std::filesystem::copy_options::overwrite_existing);
+  SceneSpec s = scene_spec_from_json(nlohmann::json::parse(R"({"data": {"field": ")" + copy.string() + R"("}, "seeding": {"count": 5},
+      "implicit": {"surfaces": [{"box": true}], "mean": "pressure"}})"));
+  ScenePipeline p;
+  ASSERT_TRUE(p.build(s, backend));
+  EXPECT_EQ(p.runs().fields, 1);
+  EXPECT_EQ(p.runs().mean_scalars, 1);
+  for (const char* edit : {R"({"seeding": {"count": 7}})", R"({"tracing": {"step": 0.1}})", R"({"implicit": {"grid": {"dims": 3}}})"}) {
+    s = patched(s, edit);
+    ASSERT_TRUE(p.build(s, backend)) << edit;
+    EXPECT_EQ(p.runs().fields, 1) << edit;
+    EXPECT_EQ(p.runs().mean_scalars, 1) << edit;
+  }
+  EXPECT_EQ(p.runs().lines, 3);
+  EXPECT_EQ(p.runs().implicit, 2);
+  // The same file rewritten with one more line (another size): read again.
+  std::ofstream(copy, std::ios::app) << "\n";
+  s = patched(s, R"({"seeding": {"count": 6}})");
+  ASSERT_TRUE(p.build(s, backend));
+  EXPECT_EQ(p.runs().fields, 2);
+  EXPECT_EQ(p.runs().mean_scalars, 2);
+  EXPECT_EQ(p.runs().implicit, 3);  // its key has the file's stamp too
+  // A built-in field, then back to the file: each read (made) once more.
+  s = patched(s, R"({"data": {"field": "uniform", "dims": 5}, "implicit": {"mean": "velocity_magnitude"}})");
+  ASSERT_TRUE(p.build(s, backend));
+  EXPECT_EQ(p.runs().fields, 3);
+  EXPECT_EQ(p.runs().mean_scalars, 2);  // a field quantity is the stage's own
+  s = patched(s, (R"({"data": {"field": ")" + copy.string() + R"("}, "implicit": {"mean": "pressure"}})").c_str());
+  ASSERT_TRUE(p.build(s, backend));
+  EXPECT_EQ(p.runs().fields, 4);
+  EXPECT_EQ(p.runs().mean_scalars, 3);
+  for (float m : p.implicit_volume()->mean) EXPECT_NEAR(m, 7.f, 1e-5f);
+  std::filesystem::remove(copy);
 }
 
 }  // namespace
