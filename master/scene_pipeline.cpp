@@ -94,9 +94,10 @@ const VectorField& ScenePipeline::field_for(const SceneSpec& s) {
   field_only.data = data;
   const std::string key = to_json(field_only)["data"].dump() + stamp(s.data.field);
   if (!field_ || key != field_key_) {
-    field_key_.clear();  // a field that fails to load leaves none
+    field_.reset();  // the old field goes before the new one is read; one that fails leaves none
+    field_key_.clear();
     mean_key_.clear();
-    field_ = std::make_shared<const VectorField>(load_field(field_source(s.data)));
+    field_ = load_field(field_source(s.data));
     field_key_ = key;
     ++runs_.fields;
   }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,7 +81,7 @@ class ScenePipeline {
   StageTimes times_;
   StageKeys keys_;
   std::string field_key_, mean_key_;
-  std::shared_ptr<const VectorField> field_;
+  std::optional<VectorField> field_;
   std::vector<float> mean_scalar_;
   LineSet traced_, filtered_;
   Bounds domain_;
